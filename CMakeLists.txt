@@ -98,7 +98,7 @@ function(skinsim_test name)
 endfunction()
 
 # Code folders, in dependency order; tests/ and bench/ mirror them.
-set(SKINSIM_FOLDERS core numerics models hardware_models controller scenario traces scheduler apps)
+set(SKINSIM_FOLDERS core numerics models hardware_models controller scenario traces scheduler sweep apps)
 # Adds every folder of SKINSIM_FOLDERS below the current source dir that has a CMakeLists.txt.
 macro(skinsim_add_folders)
   foreach(dir ${SKINSIM_FOLDERS})

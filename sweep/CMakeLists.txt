@@ -1,0 +1,6 @@
+# sweep: studies (STUDY.yaml -> cases), the case runner (local threads, MPI ranks),
+# resumable per-case results, the results table, JSON summary and plots.
+file(GLOB sweep_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+skinsim_library(sweep SOURCES ${sweep_sources}
+  PUBLIC_DEPS skinsim::core skinsim::scenario skinsim::hardware_models skinsim::traces
+              skinsim::scheduler)

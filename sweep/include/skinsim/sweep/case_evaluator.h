@@ -1,0 +1,42 @@
+// The contract between the study runner and what a study measures. A study names a base
+// scenario and parameters to sweep; every swept parameter is a scenario key path, so a
+// case is the base scenario with one "key.path=value" override per parameter. An
+// evaluator (one per study kind: "run" = the co-simulation, "interference" = the
+// module-interference bench) turns one case into named metrics. Evaluators are pure
+// functions of their CaseInput: the same case gives the same metrics on any rank/thread.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "skinsim/scenario/scenario.h"
+
+namespace skinsim::sweep {
+
+struct CaseInput {
+  std::size_t index = 0;   // 0-based position of the case in the study's case list
+  std::uint64_t seed = 0;  // derived from the study seed and the index only
+  std::vector<std::pair<std::string, std::string>> sets;  // key path -> value, study order
+  scenario::Scenario scenario;  // the base scenario with `sets` applied and checked
+  std::string fidelity;         // "circuit" | "envelope" (the study's choice)
+};
+
+struct CaseMetrics {
+  // Numeric results in a fixed order (the CSV columns), e.g. {"error_counts_max", 3.0}.
+  std::vector<std::pair<std::string, double>> values;
+  // Text results, e.g. {"result", "reached"}.
+  std::vector<std::pair<std::string, std::string>> labels;
+};
+
+using CaseEvaluator = std::function<CaseMetrics(const CaseInput&)>;
+
+// The evaluator for a study kind; throws InputError for an unknown kind.
+CaseEvaluator evaluator_for(const std::string& kind);
+// The known kinds, sorted.
+std::vector<std::string> evaluator_kinds();
+
+}  // namespace skinsim::sweep
