@@ -231,3 +231,30 @@ sim:
   watchdog_period: 1 ms                 # period of the host's true-geometry contact watchdog
   leg_settle: 72 ms                     # pause after a leg ends before the next target is sent
   event_trace: true                     # write the full event trace
+interference:
+  victim_module: 0                      # module whose reading is hit
+  victim_pair: -1                       # victim pair; -1 = auto (the pair the aggressor couples into most)
+  aggressor_module: 2                   # module whose LED light reaches the victim
+  aggressor_pair: -1                    # lit aggressor pair; -1 = auto (the pair that couples into the victim most)
+  theta1_deg: 0                         # [deg] bench pose: shoulder
+  theta2_deg: 153                       # [deg] bench pose: elbow; angle between the links = 180 - |theta2|; limits not enforced
+  df_hz: 0                              # [Hz] aggressor f0 minus victim f0 (overrides the aggressor's hardware.modules f0)
+  aggressor_phase_cycles: 0             # [cycles] aggressor's initial VCO phase minus the victim's
+  coupling: "optics"                    # foreign light from the optics at the pose, or foreign_photocurrent_a; one of optics | photocurrent
+  coupling_scale: 1                     # multiplies the optical coupling (occlusion, what-if)
+  foreign_photocurrent_a: 0             # [A] for coupling photocurrent: the foreign pulse photocurrent
+  victim_signal:
+    source: "none"                      # own signal: none, a square target on axis, the pose's own coupling, or a photocurrent; one of none | target | pose | photocurrent
+    target_distance_in: 2.5             # [in] for target: distance on the pair's axis
+    target_size_in: 2                   # [in] for target: square side
+    target_albedo: 0.8                  # for target: reflectance
+    photocurrent_a: 0                   # [A] for photocurrent: the own pulse photocurrent
+  aggressor_signal:
+    source: "none"                      # own signal: none, a square target on axis, the pose's own coupling, or a photocurrent; one of none | target | pose | photocurrent
+    target_distance_in: 2.5             # [in] for target: distance on the pair's axis
+    target_size_in: 2                   # [in] for target: square side
+    target_albedo: 0.8                  # for target: reflectance
+    photocurrent_a: 0                   # [A] for photocurrent: the own pulse photocurrent
+  settle: 5 ms                          # first sample instant
+  duration: 20 ms                       # end of the bench run (last sample)
+  sample_period: 50 us                  # time between samples

@@ -40,7 +40,7 @@ constexpr double kDwellS = 1.25e-3;
 // Circuit, one module: 20 ms per iteration (16 reference dwells), sampled at each dwell
 // end, with the reference 120 Hz ripple. Args: rel_tol exponent, abs_tol exponent
 // (0 = the ReceiverParams defaults). Counters: real-time factor, CVODE steps and
-// right-hand-side evaluations and restarts per VCO cycle.
+// right-hand-side evaluations and restarts (light edges) per VCO cycle.
 void BM_CircuitOneModule(benchmark::State& state) {
   const Setup& s = setup();
   hm::ReceiverParams p = s.params;
@@ -48,7 +48,8 @@ void BM_CircuitOneModule(benchmark::State& state) {
   if (state.range(1) != 0) p.abs_tol = std::pow(10.0, -static_cast<double>(state.range(1)));
   hm::ReceiverInput in = s.input;
   in.ambient_ripple_a = hm::OpticsParams{}.ambient_ripple_a;
-  // Accuracy: analog out at the dwell ends against a run 100x tighter than the defaults.
+  // Accuracy: analog out at the dwell ends against a run 1000x tighter in rel_tol (rel
+  // 1e-8, abs 1e-11) than the defaults.
   static const std::vector<double> reference = [&] {
     hm::ReceiverParams tight = s.params;
     tight.rel_tol = 1e-8;

@@ -1,42 +1,92 @@
 // Real-time factor of the co-simulation on the paper's rectangle experiment: simulated
-// seconds per wall-clock second, at envelope and at circuit fidelity, one core, no output
-// files. The first iteration pays the receiver calibration (cached in memory afterwards),
-// so the benchmark runs a warm-up first; set SKINSIM_CACHE_DIR to cache it on disk too.
+// seconds per wall-clock second and per CPU second, at envelope and at circuit fidelity,
+// one core, no output files. The first iteration pays the receiver calibration (cached in
+// memory afterwards), so the benchmark runs a warm-up first; set SKINSIM_CACHE_DIR to cache
+// it on disk too. The *Reference benchmarks run without the speed approximations of
+// CosimOptions (CVODE arm, optics at every servo tick), for comparison.
+// COSIM_BENCH_SIM_S overrides the simulated time of the envelope runs (s).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 
 #include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/cosim.h"
 
 namespace {
 
-void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s) {
+// CPU time of this process, s.
+double cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s,
+                   const skinsim::scheduler::CosimOptions& base) {
+  if (const char* e = std::getenv("COSIM_BENCH_SIM_S"); e && std::string(fidelity) == "envelope")
+    sim_s = std::atof(e);
   const std::string file = std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml";
   const std::vector<std::string> sets = {"sim.max_time=" + std::to_string(sim_s)};
   const skinsim::scenario::Scenario s = skinsim::scenario::load_scenario_or_throw(file, sets);
-  skinsim::scheduler::CosimOptions o;
+  skinsim::scheduler::CosimOptions o = base;
   o.fidelity = fidelity;
   {  // warm-up: calibration and envelope tables
     skinsim::scenario::Scenario warm = s;
     warm.sim.max_time = skinsim::SimTime::ms(10);
     skinsim::scheduler::run_cosimulation(warm, o, nullptr);
   }
-  double simulated = 0, wall = 0;
+  double simulated = 0, wall = 0, cpu = 0;
+  skinsim::scheduler::CosimResult last;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto r = skinsim::scheduler::run_cosimulation(s, o, nullptr);
+    const double c0 = cpu_s();
+    last = skinsim::scheduler::run_cosimulation(s, o, nullptr);
+    cpu += cpu_s() - c0;
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    simulated += r.sim_time.seconds();
-    benchmark::DoNotOptimize(r.min_clearance_m);
+    simulated += last.sim_time.seconds();
+    benchmark::DoNotOptimize(last.min_clearance_m);
   }
   state.counters["sim_s_per_wall_s"] = simulated / wall;
+  state.counters["sim_s_per_cpu_s"] = simulated / cpu;
+  state.counters["optics_evals"] = static_cast<double>(last.samples.optics_evaluations);
+  state.counters["optics_reuses"] = static_cast<double>(last.samples.optics_reuses);
+  if (o.optics_check) {
+    state.counters["optics_max_err_counts"] = last.samples.optics_max_error_counts;
+    state.counters["optics_mean_err_counts"] = last.samples.optics_mean_error_counts;
+  }
 }
 
-void BM_RectangleEnvelope(benchmark::State& state) { run_rectangle(state, "envelope", 10.0); }
-void BM_RectangleCircuit(benchmark::State& state) { run_rectangle(state, "circuit", 0.05); }
+// The defaults of CosimOptions (with the speed approximations).
+skinsim::scheduler::CosimOptions fast() {
+  skinsim::scheduler::CosimOptions o;
+  if (const char* e = std::getenv("COSIM_BENCH_REUSE_M")) o.optics_reuse_below_m = std::atof(e);
+  if (std::getenv("COSIM_BENCH_CHECK")) o.optics_check = true;
+  return o;
+}
+// Without them: the exact reference computation.
+skinsim::scheduler::CosimOptions reference() {
+  skinsim::scheduler::CosimOptions o;
+  o.arm_rk4_substeps = 0;
+  o.optics_reuse_below_m = 0.0;
+  return o;
+}
+
+void BM_RectangleEnvelope(benchmark::State& state) {
+  run_rectangle(state, "envelope", 10.0, fast());
+}
+void BM_RectangleCircuit(benchmark::State& state) { run_rectangle(state, "circuit", 0.05, fast()); }
+void BM_RectangleEnvelopeReference(benchmark::State& state) {
+  run_rectangle(state, "envelope", 10.0, reference());
+}
+void BM_RectangleCircuitReference(benchmark::State& state) {
+  run_rectangle(state, "circuit", 0.05, reference());
+}
 
 BENCHMARK(BM_RectangleEnvelope)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_RectangleCircuit)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_RectangleEnvelopeReference)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_RectangleCircuitReference)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -34,6 +34,11 @@ bool crosses(const Eigen::Vector2d& d, const Contact& c, double tolerance) {
   return d.dot(c.normal) > tolerance;
 }
 
+bool is_twin(const Contact& a, const Contact& b, double tolerance) {
+  const Eigen::Vector2d t(-a.normal.y(), a.normal.x());
+  return a.normal.dot(b.normal) > 0 && std::abs(t.dot(b.normal)) <= tolerance;
+}
+
 double rotation_deg(double vs_v, const PlannerParams& p) {
   const double r = p.kp_deg_per_v * (p.reference_v - vs_v);
   return std::clamp(r, -p.max_rotation_deg, p.max_rotation_deg);
@@ -68,12 +73,20 @@ StepChoice choose_step(std::span<const Contact> contacts, LocalDirection dir,
   }
   const Contact& c = contacts[static_cast<std::size_t>(out.chosen)];
   out.tangent = oriented_tangent(c.normal, dir);
-  out.rot_deg = rotation_deg(c.vs_v, p);
+  // Twins: contacts on the same tangent line (other pairs seeing the same surface). Rot
+  // deliberately crosses that line, so a twin neither vetoes it nor is ignored: the nearest
+  // of them (lowest Vs) sets Rot.
+  auto twin = [&](const Contact& o) { return is_twin(c, o, tol); };
+  double vs = c.vs_v;
+  for (const Contact& o : contacts)
+    if (twin(o)) vs = std::min(vs, o.vs_v);
+  out.rot_deg = rotation_deg(vs, p);
   const double sign = dir == LocalDirection::kLeft ? 1.0 : -1.0;
   out.direction = rotate(out.tangent, sign * out.rot_deg * std::numbers::pi / 180.0);
   if (!out.blocked)
     for (std::size_t j = 0; j < contacts.size(); ++j)
-      if (static_cast<int>(j) != out.chosen && crosses(out.direction, contacts[j], tol)) {
+      if (static_cast<int>(j) != out.chosen && !twin(contacts[j]) &&
+          crosses(out.direction, contacts[j], tol)) {
         out.direction = out.tangent;
         out.rotation_dropped = true;
         break;

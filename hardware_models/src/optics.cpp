@@ -1,7 +1,10 @@
 // Ray-bundle optics of the sensor pairs (see optics.h for the model).
 #include "skinsim/hardware_models/optics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
 #include <optional>
 #include <string>
 
@@ -30,6 +33,61 @@ bool line_of_sight(const models::World& world, const Eigen::Vector3d& a, const E
   if (len <= 2.0 * kSurfaceEps_m) return true;
   const Eigen::Vector3d u = v / len;
   return !world.cast_ray(a + kSurfaceEps_m * u, u, len - 2.0 * kSurfaceEps_m, models::kRayAll);
+}
+
+// A convex prism through the arm's plane as its corners (for the cone test below).
+struct Prism {
+  std::vector<Eigen::Vector3d> corners;
+  std::vector<Eigen::Vector3d> normals;  // candidate separating directions (face normals)
+};
+
+// The prism over a planar convex outline (ccw), z in [-half_depth, half_depth].
+void prism_from_outline(std::span<const Eigen::Vector2d> outline, double half_depth, Prism& p) {
+  p.corners.clear();
+  p.normals.clear();
+  const std::size_t n = outline.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = outline[i];
+    p.corners.emplace_back(a.x(), a.y(), -half_depth);
+    p.corners.emplace_back(a.x(), a.y(), half_depth);
+    const Eigen::Vector2d e = outline[(i + 1) % n] - a;
+    const double len = e.norm();
+    if (len > 0.0) p.normals.emplace_back(e.y() / len, -e.x() / len, 0.0);  // outward (ccw)
+  }
+  p.normals.emplace_back(0.0, 0.0, 1.0);
+  p.normals.emplace_back(0.0, 0.0, -1.0);
+}
+
+// True when the cone {o + t u : angle(u, a) <= theta, 0 <= t <= range} is certainly
+// separated from the convex hull of `p` by at least `margin`: some plane with normal n (a
+// face normal of the prism, the reversed axis, or the direction to the prism) has the cone
+// on one side and every corner farther than margin on the other.
+bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
+                 double sin_theta, double range, const Prism& p, double margin) {
+  // Support of the cone along unit n: max over the cone of n.(x - o) = range max(0, n.u*),
+  // n.u* = cos(max(0, psi - theta)) with psi the angle between n and the axis.
+  auto cone_support = [&](const Eigen::Vector3d& n) {
+    const double c = std::clamp(n.dot(a), -1.0, 1.0);
+    if (c >= cos_theta) return range;
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    return range * std::max(0.0, c * cos_theta + s * sin_theta);
+  };
+  // Separated along unit n when the prism lies entirely below the cone: max over corners
+  // of n.(c - o) < min over the cone of n.(x - o) = -support(-n), by the margin.
+  auto separated = [&](const Eigen::Vector3d& n) {
+    double prism_max = -std::numeric_limits<double>::infinity();
+    for (const auto& c : p.corners) prism_max = std::max(prism_max, n.dot(c - o));
+    return prism_max + margin < -cone_support(-n);
+  };
+  if (separated(a) || separated(-a)) return true;  // behind the apex plane / beyond
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& c : p.corners) centre += c;
+  centre /= static_cast<double>(p.corners.size());
+  const Eigen::Vector3d to = centre - o;
+  if (to.norm() > 0.0 && separated(-to.normalized())) return true;
+  for (const auto& n : p.normals)
+    if (separated(n)) return true;
+  return false;
 }
 
 }  // namespace
@@ -91,12 +149,60 @@ double Optics::intensity_per_sr(double off_axis_rad) const {
   return std::exp(-off_axis_rad * off_axis_rad / (2.0 * sigma_ * sigma_)) / norm_;
 }
 
+// The targets among `targets` that the bundle's cone from `origin` along unit `a` may
+// reach (the others are certainly missed by every ray, so leaving them out is exact).
+std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::Vector3d& origin,
+                                       const Eigen::Vector3d& a, std::uint8_t targets) const {
+  constexpr double kMargin_m = 1e-6;  // far beyond rounding of the ray casts
+  const double cos_theta = std::cos(half_angle_), sin_theta = std::sin(half_angle_);
+  std::uint8_t out = 0;
+  Prism prism;
+  if (targets & models::kRayObstacles) {
+    const auto& obstacles = world.params().obstacles;
+    for (const models::WorldPart& part : world.parts()) {
+      const double half_depth =
+          0.5 * obstacles[static_cast<std::size_t>(part.obstacle_index)].depth_m;
+      if (part.is_circle) {  // the circumscribed square
+        const Eigen::Vector2d c = part.centre_m;
+        const double r = part.radius_m;
+        const Eigen::Vector2d sq[4] = {c + Eigen::Vector2d(-r, -r), c + Eigen::Vector2d(r, -r),
+                                       c + Eigen::Vector2d(r, r), c + Eigen::Vector2d(-r, r)};
+        prism_from_outline(sq, half_depth, prism);
+      } else {
+        prism_from_outline(part.outline, half_depth, prism);
+      }
+      if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m)) {
+        out |= models::kRayObstacles;
+        break;
+      }
+    }
+  }
+  const models::ArmKinematics& kin = world.kinematics();
+  const models::JointAngles& q = world.arm_pose();
+  const std::uint8_t bits[2] = {models::kRayUpperArm, models::kRayForearm};
+  for (int l = 0; l < 2; ++l) {
+    if (!(targets & bits[l])) continue;
+    const models::LinkBox box = l == 0 ? kin.upper_arm(q) : kin.forearm(q);
+    const Eigen::Vector2d n(-box.axis.y(), box.axis.x());
+    const Eigen::Vector2d h = 0.5 * box.width_m * n, e = box.length_m * box.axis;
+    const Eigen::Vector2d rect[4] = {box.start - h, box.start + e - h, box.start + e + h,
+                                     box.start + h};  // ccw
+    prism_from_outline(rect, 0.5 * models::kLinkThickness_m, prism);
+    if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m)) out |= bits[l];
+  }
+  return out;
+}
+
 double Optics::reflected(const models::World& world, const OrientedPoint& led,
                          const OrientedPoint& det, std::uint8_t targets, int& hit,
                          int& counted) const {
   const Eigen::Vector3d a = led.normal.normalized();
   const Eigen::Vector3d e1 = any_perpendicular(a), e2 = a.cross(e1);
   const Eigen::Vector3d origin = led.position + kSurfaceEps_m * a;
+  if (cone_culling_) {
+    targets = reachable_targets(world, origin, a, targets);
+    if (targets == 0) return 0.0;  // no ray can meet anything
+  }
   std::vector<Eigen::Vector3d> dirs(dirs_.size());
   for (std::size_t i = 0; i < dirs_.size(); ++i)
     dirs[i] = dirs_[i].x() * e1 + dirs_[i].y() * e2 + dirs_[i].z() * a;

@@ -1,5 +1,7 @@
 // The `circuit` receiver: block equations of SYSTEM.md section 5 integrated by CVODE, with
-// every VCO quarter-cycle edge found as a root and every pulse end scheduled.
+// every VCO quarter-cycle edge and clamp limit found as a root and every pulse end and
+// foreign-light edge scheduled. The sign-dependent detectors are closed forms of
+// sign-free carrier states (receiver_circuit.h), so only light edges restart CVODE.
 #include "skinsim/hardware_models/receiver_circuit.h"
 
 #include <cmath>
@@ -14,25 +16,37 @@
 namespace skinsim::hardware_models {
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// -(exp(-x) - 1) = 1 - exp(-x), accurate for small x.
+double one_minus_exp(double x) { return -std::expm1(-x); }
+
+// IC4's free response (zeta = 1/sqrt2) after dt from value y0 and slope v0.
+void ic4_homogeneous(double w, double y0, double v0, double dt, double& y, double& v) {
+  const double sigma = -w / std::numbers::sqrt2, wd = w / std::numbers::sqrt2;
+  const double e = std::exp(sigma * dt), c = std::cos(wd * dt), s = std::sin(wd * dt);
+  y = e * (y0 * c + (v0 - sigma * y0) / wd * s);
+  v = e * (v0 * c + (sigma * v0 - (sigma * sigma + wd * wd) * y0) / wd * s);
+}
+
+// (exp(a dt) - 1) / a, and dt at a = 0.
+double expm1_over(double a, double dt) {
+  const double x = a * dt;
+  if (std::abs(x) < 1e-12) return dt * (1.0 + 0.5 * x);
+  return std::expm1(x) / a;
+}
+
 }  // namespace
 
-// The ODE right-hand side and its Jacobian; reads the discrete state (signs, LED,
-// foreign light) from the owning receiver, which changes it only between segments.
+// The ODE right-hand side and its Jacobian (nothing here depends on the reference signs),
+// and the root functions, which read the current segment from the owning receiver.
 class CircuitReceiver::System final : public numerics::OdeSystem {
  public:
   explicit System(const CircuitReceiver& owner) : r_(owner) {}
   std::size_t size() const override { return kSize; }
-  std::size_t num_roots() const override { return 1; }
+  std::size_t num_roots() const override { return 3; }
   bool has_jacobian() const override { return true; }
 
-  // Reference signs of the current quarter cycle: sign(sin 2 pi phi), sign(cos 2 pi phi).
-  double loop_sign() const { return r_.local_quadrant() <= 1 ? 1.0 : -1.0; }
-  double output_sign() const {
-    const long m = r_.local_quadrant();
-    return (m == 0 || m == 3) ? 1.0 : -1.0;
-  }
-
-  // dy/dt of all states for the current segment.
+  // dy/dt of the CVODE states.
   void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
     const ReceiverParams& p = r_.params_;
     const double i_ph = r_.total_photocurrent_a(t);
@@ -41,20 +55,19 @@ class CircuitReceiver::System final : public numerics::OdeSystem {
     ydot[kHpC] = v_hp * kTwoPi * p.highpass_hz;
     ydot[kVa] = (blocks::amplifier_target_v(p, v_hp) - y[kVa]) * kTwoPi * p.amp_pole_hz;
     const double v_in = blocks::limiter_v(p, y[kVa]);
-    ydot[kPhi] = blocks::vco_hz(p, r_.module_.f0_hz, p.v2_quiescent_v + y[kE2]);
-    ydot[kE2] = (p.gm_a_v * v_in * loop_sign() - y[kE2] / p.r2_ohm) / p.c2_f;
-    ydot[kE1] = (p.gm_a_v * v_in * output_sign() - y[kE1] / p.r3_ohm) / p.c3_f;
+    ydot[kU1] = (p.gm_a_v * v_in - y[kU1] / p.r3_ohm) / p.c3_f;
+    ydot[kU2] = (p.gm_a_v * v_in - y[kU2] / p.r2_ohm) / p.c2_f;
+    ydot[kP1] = y[kU1];
+    ydot[kP2] = y[kU2];
     const double w = kTwoPi * p.out_corner_hz;
-    const double u = p.out_offset_v - p.out_gain * y[kE1];
+    const double u = -p.out_gain * y[kU1];
     if (p.out_order == 1) {
-      ydot[kY] = w * (u - y[kY]);
-      ydot[kYd] = 0.0;
+      ydot[kYu] = w * (u - y[kYu]);
+      ydot[kYud] = 0.0;
     } else {
-      ydot[kY] = y[kYd];
-      ydot[kYd] = w * w * (u - y[kY]) - std::numbers::sqrt2 * w * y[kYd];
+      ydot[kYu] = y[kYud];
+      ydot[kYud] = w * w * (u - y[kYu]) - std::numbers::sqrt2 * w * y[kYud];
     }
-    ydot[kQ1] = y[kE1];
-    ydot[kQ2] = y[kE2];
   }
 
   // Analytic Jacobian of rhs (column-major, jac[j * kSize + i] = d f_i / d y_j).
@@ -83,45 +96,110 @@ class CircuitReceiver::System final : public numerics::OdeSystem {
     J(kVa, kVe) = ga * wa;
     J(kVa, kHpC) = -ga * wa;
     J(kVa, kVa) = -wa;
-    // VCO (flat outside its clamp), detectors through the limiter's slope.
-    const double rel = 1.0 + p.kv_per_v * y[kE2];
-    if (rel > 1.0 - p.vco_clamp && rel < 1.0 + p.vco_clamp)
-      J(kPhi, kE2) = r_.module_.f0_hz * p.kv_per_v;
+    // Carriers through the limiter's slope.
     const double tl = std::tanh(y[kVa] / p.limiter_v);
     const double dvin = p.gm_a_v * (1.0 - tl * tl);
-    J(kE2, kVa) = dvin * loop_sign() / p.c2_f;
-    J(kE2, kE2) = -1.0 / (p.r2_ohm * p.c2_f);
-    J(kE1, kVa) = dvin * output_sign() / p.c3_f;
-    J(kE1, kE1) = -1.0 / (p.r3_ohm * p.c3_f);
-    // IC4.
+    J(kU1, kVa) = dvin / p.c3_f;
+    J(kU1, kU1) = -1.0 / (p.r3_ohm * p.c3_f);
+    J(kU2, kVa) = dvin / p.c2_f;
+    J(kU2, kU2) = -1.0 / (p.r2_ohm * p.c2_f);
+    J(kP1, kU1) = 1.0;
+    J(kP2, kU2) = 1.0;
     const double w = kTwoPi * p.out_corner_hz;
     if (p.out_order == 1) {
-      J(kY, kE1) = -w * p.out_gain;
-      J(kY, kY) = -w;
+      J(kYu, kU1) = -w * p.out_gain;
+      J(kYu, kYu) = -w;
     } else {
-      J(kY, kYd) = 1.0;
-      J(kYd, kE1) = -w * w * p.out_gain;
-      J(kYd, kY) = -w * w;
-      J(kYd, kYd) = -std::numbers::sqrt2 * w;
+      J(kYu, kYud) = 1.0;
+      J(kYud, kU1) = -w * w * p.out_gain;
+      J(kYud, kYu) = -w * w;
+      J(kYud, kYud) = -std::numbers::sqrt2 * w;
     }
-    J(kQ1, kE1) = 1.0;
-    J(kQ2, kE2) = 1.0;
     return true;
   }
 
-  // Crosses zero when the VCO phase reaches the next quarter-cycle boundary.
-  void roots(double, std::span<const double> y, std::span<double> g) override {
-    g[0] = y[kPhi] - static_cast<double>(r_.local_quadrant() + 1) / 4.0;
+  // g0: the VCO phase reaches the next quarter-cycle boundary; g1, g2: the VCO's
+  // relative frequency deviation k_v e2 reaches +-vco_clamp.
+  void roots(double t, std::span<const double> y, std::span<double> g) override {
+    const ReceiverParams& p = r_.params_;
+    g[0] = r_.phi_at(t, y) - static_cast<double>(r_.local_quadrant() + 1) / 4.0;
+    const double dev = p.kv_per_v * r_.e2_at(t, y);
+    g[1] = dev - p.vco_clamp;
+    g[2] = dev + p.vco_clamp;
   }
 
  private:
   const CircuitReceiver& r_;
 };
 
+double CircuitReceiver::e2_at(double t, std::span<const double> y) const {
+  const double dt = t - seg_.t0;
+  const double c2 = seg_.at0.e2 - seg_.r_loop * seg_.u2;
+  return seg_.r_loop * y[kU2] + c2 * std::exp(-dt / tau2_s_);
+}
+
+double CircuitReceiver::phi_at(double t, std::span<const double> y) const {
+  const double dt = t - seg_.t0;
+  if (seg_.clamp != 0)
+    return seg_.at0.phi + module_.f0_hz * (1.0 + seg_.clamp * params_.vco_clamp) * dt;
+  const double c2 = seg_.at0.e2 - seg_.r_loop * seg_.u2;
+  const double i2 = seg_.r_loop * (y[kP2] - seg_.p2) + c2 * tau2_s_ * one_minus_exp(dt / tau2_s_);
+  return seg_.at0.phi + module_.f0_hz * (dt + params_.kv_per_v * i2);
+}
+
+CircuitReceiver::Detectors CircuitReceiver::detectors_at(double t,
+                                                         std::span<const double> y) const {
+  const ReceiverParams& p = params_;
+  const double dt = t - seg_.t0;
+  const double ro = seg_.r_out, rl = seg_.r_loop;
+  const double c1 = seg_.at0.e1 - ro * seg_.u1, c2 = seg_.at0.e2 - rl * seg_.u2;
+  const double ex1 = std::exp(-dt / tau1_s_), ex2 = std::exp(-dt / tau2_s_);
+  Detectors d;
+  d.e1 = ro * y[kU1] + c1 * ex1;
+  d.e2 = rl * y[kU2] + c2 * ex2;
+  d.q1 = seg_.at0.q1 + ro * (y[kP1] - seg_.p1) + c1 * tau1_s_ * one_minus_exp(dt / tau1_s_);
+  d.q2 = seg_.at0.q2 + rl * (y[kP2] - seg_.p2) + c2 * tau2_s_ * one_minus_exp(dt / tau2_s_);
+  d.phi = phi_at(t, y);
+  // IC4: offset response + the carrier's response + the response to c1 exp(-t/tau1),
+  // plus the free response that matches the state at the segment start.
+  const double w = kTwoPi * p.out_corner_hz, off = p.out_offset_v;
+  if (p.out_order == 1) {
+    const double ew = std::exp(-w * dt);
+    d.y = off + ro * y[kYu] + ew * (seg_.at0.y - off - ro * seg_.yu) -
+          p.out_gain * w * c1 * ew * expm1_over(w - 1.0 / tau1_s_, dt);
+    d.yd = 0.0;
+  } else {
+    const double a = 1.0 / tau1_s_;
+    const double k = -p.out_gain * w * w * c1 / (a * a - std::numbers::sqrt2 * w * a + w * w);
+    double hy = 0.0, hv = 0.0;
+    ic4_homogeneous(w, seg_.at0.y - off - k - ro * seg_.yu, seg_.at0.yd + k * a - ro * seg_.yud, dt,
+                    hy, hv);
+    d.y = off + k * ex1 + ro * y[kYu] + hy;
+    d.yd = -k * a * ex1 + ro * y[kYud] + hv;
+  }
+  return d;
+}
+
+void CircuitReceiver::begin_segment(const Detectors& d) {
+  const auto y = state();
+  seg_.t0 = t_s_;
+  seg_.at0 = d;
+  seg_.u1 = y[kU1];
+  seg_.u2 = y[kU2];
+  seg_.p1 = y[kP1];
+  seg_.p2 = y[kP2];
+  seg_.yu = y[kYu];
+  seg_.yud = y[kYud];
+  const long m = local_quadrant();
+  seg_.r_loop = m <= 1 ? 1.0 : -1.0;             // sign(sin 2 pi phi)
+  seg_.r_out = (m == 0 || m == 3) ? 1.0 : -1.0;  // sign(cos 2 pi phi)
+  now_ = d;
+}
+
 const std::array<const char*, CircuitReceiver::kSize>& CircuitReceiver::state_names() {
   static const std::array<const char*, kSize> names = {
-      "vb_v",      "ve_v",    "highpass_cap_v",   "amp_out_v",      "vco_phase_cycles", "v2_rise_v",
-      "v1_rise_v", "ic4_y_v", "ic4_ydot_v_per_s", "v1_rise_int_vs", "v2_rise_int_vs"};
+      "vb_v", "ve_v",  "highpass_cap_v", "amp_out_v",     "u1_v",
+      "u2_v", "p1_vs", "p2_vs",          "ic4_carrier_v", "ic4_carrier_v_per_s"};
   return names;
 }
 
@@ -134,13 +212,11 @@ const char* CircuitReceiver::block_of(std::size_t index) {
       return "high-pass";
     case kVa:
       return "amplifier";
-    case kPhi:
-      return "VCO";
-    case kE2:
-    case kQ2:
+    case kU2:
+    case kP2:
       return "loop filter (pin 2)";
-    case kE1:
-    case kQ1:
+    case kU1:
+    case kP1:
       return "quadrature detector (pin 1)";
     default:
       return "output stage (IC4)";
@@ -151,37 +227,36 @@ CircuitReceiver::CircuitReceiver(const ReceiverParams& params, const ModuleParam
                                  const ReceiverInput& input)
     : params_(params), module_(module), input_(input) {
   validate_receiver_params(params_, module_);
+  tau1_s_ = params_.r3_ohm * params_.c3_f;
+  tau2_s_ = params_.r2_ohm * params_.c2_f;
   system_ = std::make_unique<System>(*this);
-  std::array<double, kSize> y0{};
+  std::array<double, kSize> y0{};  // carriers start at 0 (any start works: see detectors_at)
   const double i_dc = params_.dark_current_a + input_.ambient_a;
   const blocks::PhototransistorDc dc = blocks::phototransistor_dc(params_, i_dc);
   y0[kVb] = dc.vb;
   y0[kVe] = dc.ve;
   y0[kHpC] = dc.ve;
   y0[kVa] = 0.0;
-  const double cycle0 = std::floor(module_.phase0);
-  y0[kPhi] = module_.phase0 - cycle0;
-  y0[kE2] = 0.0;
-  y0[kE1] = 0.0;
-  y0[kY] = blocks::output_stage_input_v(params_, params_.v1_quiescent_v);
-  y0[kYd] = 0.0;
   quadrant_ = static_cast<long>(std::floor(4.0 * module_.phase0));
   numerics::CvodeOptions o;
   o.method = numerics::CvodeOptions::Method::kBdf;
   o.rel_tol = params_.rel_tol;
   o.abs_tol = params_.abs_tol;
-  // Volts and cycles share abs_tol; the Butterworth's velocity state is in V/s, the
-  // integrals in V s (scaled by the detector time constant).
+  // Volts share abs_tol; the Butterworth carrier's velocity is in V/s, the integrals in
+  // V s (scaled by the detector time constant).
   o.abs_tol_per_component.assign(kSize, params_.abs_tol);
-  o.abs_tol_per_component[kYd] = params_.abs_tol * kTwoPi * params_.out_corner_hz;
+  o.abs_tol_per_component[kYud] = params_.abs_tol * kTwoPi * params_.out_corner_hz;
   // The amplifier output only feeds the limiter, which the pulses saturate: 1000x looser
   // (1e-4 V by default) costs < 0.3 mV of analog out and saves ~30 % of the steps.
   o.abs_tol_per_component[kVa] = params_.abs_tol * 1e3;
-  o.abs_tol_per_component[kQ1] = o.abs_tol_per_component[kQ2] =
-      params_.abs_tol * params_.r3_ohm * params_.c3_f;
+  o.abs_tol_per_component[kP1] = o.abs_tol_per_component[kP2] = params_.abs_tol * tau1_s_;
   o.name = "receiver circuit";
   o.max_num_steps = 20000;
   cvode_ = std::make_unique<numerics::Cvode>(*system_, 0.0, y0, o);
+  Detectors d;
+  d.phi = module_.phase0 - std::floor(module_.phase0);
+  d.y = blocks::output_stage_input_v(params_, params_.v1_quiescent_v);
+  begin_segment(d);
   foreign_a_ = 0.0;
   for (const auto& f : input_.foreign)
     if (f.start_s <= 0.0 && 0.0 < f.end_s) foreign_a_ += f.amplitude_a;
@@ -244,7 +319,15 @@ void CircuitReceiver::restart() {
   stats_done_.root_evals += s.root_evals;
   stats_done_.error_test_fails += s.error_test_fails;
   ++restarts_;
-  cvode_->reset(t_s_, cvode_->state());
+  // Re-base the integrals at 0 (only their differences within a segment are used), so
+  // their relative tolerance never loosens as they grow.
+  std::array<double, kSize> y{};
+  const auto cur = cvode_->state();
+  std::copy(cur.begin(), cur.end(), y.begin());
+  seg_.p1 -= y[kP1];
+  seg_.p2 -= y[kP2];
+  y[kP1] = y[kP2] = 0.0;
+  cvode_->reset(t_s_, y);
 }
 
 void CircuitReceiver::fire_one_shot() {
@@ -269,40 +352,52 @@ void CircuitReceiver::advance_to(double t_end) {
       rethrow_named(e, cvode_->time());
     }
     t_s_ = r.t;
-    bool changed = false;
+    now_ = detectors_at(t_s_, state());
+    bool light_changed = false;
     if (r.root) {
-      ++quadrant_;
-      const long q = local_quadrant();
-      // Snap the phase onto the boundary (wrapping to 0 at a whole cycle).
-      cvode_->mutable_state()[kPhi] = static_cast<double>(q) / 4.0;
-      if (q == 0) fire_one_shot();  // rising VCO edge
-      changed = true;
+      Detectors d = now_;
+      const int clamp = seg_.clamp;
+      if (r.root_directions[0] != 0) {
+        ++quadrant_;
+        const long q = local_quadrant();
+        d.phi = static_cast<double>(q) / 4.0;  // snap onto the boundary (0 at a whole cycle)
+        if (q == 0) {
+          fire_one_shot();  // rising VCO edge
+          light_changed = true;
+        }
+      }
+      begin_segment(d);
+      // Entering (+1 rising / -1 falling) or leaving a clamp limit.
+      if (r.root_directions[1] != 0)
+        seg_.clamp = r.root_directions[1] > 0 ? 1 : 0;
+      else if (r.root_directions[2] != 0)
+        seg_.clamp = r.root_directions[2] < 0 ? -1 : 0;
+      else
+        seg_.clamp = clamp;
     }
     if (led_on_ && t_s_ >= led_off_s_) {
       led_on_ = false;
-      changed = true;
+      light_changed = true;
     }
     if (t_s_ >= t_foreign) {
       foreign_a_ = 0.0;
       for (const auto& f : input_.foreign)
         if (f.start_s <= t_s_ && t_s_ < f.end_s) foreign_a_ += f.amplitude_a;
-      changed = true;
+      light_changed = true;
     }
-    if (changed) restart();
+    if (light_changed) restart();
     update_digital();
   }
 }
 
 void CircuitReceiver::update_digital() {
   const double th = digital_threshold_v(params_);
-  const double rise = state()[kE1];
+  const double rise = now_.e1;
   if (!digital_ && rise > th) digital_ = true;
   if (digital_ && rise < th * (1.0 - params_.digital_hysteresis)) digital_ = false;
 }
 
-double CircuitReceiver::analog_out_v() const {
-  return blocks::output_clamp_v(params_, state()[kY]);
-}
+double CircuitReceiver::analog_out_v() const { return blocks::output_clamp_v(params_, now_.y); }
 
 double CircuitReceiver::vco_hz() const { return blocks::vco_hz(params_, module_.f0_hz, v2_v()); }
 
@@ -344,7 +439,8 @@ void CircuitReceiver::rethrow_named(const std::exception& e, double t) const {
   os << "block " << block_of(worst) << " (state " << state_names()[worst] << "): " << e.what()
      << "; state:";
   for (std::size_t i = 0; i < kSize; ++i) os << " " << state_names()[i] << "=" << y[i];
-  os << " led_on=" << led_on_ << " quadrant=" << quadrant_;
+  os << " phi=" << now_.phi << " v1_rise_v=" << now_.e1 << " v2_rise_v=" << now_.e2
+     << " ic4_y_v=" << now_.y << " led_on=" << led_on_ << " quadrant=" << quadrant_;
   throw NumericalError(std::string("receiver circuit/") + block_of(worst), t, os.str());
 }
 

@@ -1,6 +1,7 @@
 // The PUMA controller: 1 kHz PD joint loop, 36 ms velocity-command cycles (see puma_servo.h).
 #include "skinsim/models/puma_servo.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,11 +19,13 @@ void require_positive(double v, const char* name) {
 }  // namespace
 
 JointAngles PumaServoState::angles() const {
+  if (!cvode) return {view_y[0], view_y[1]};
   const auto y = cvode->state();
   return {y[0], y[1]};
 }
 
 Eigen::Vector2d PumaServoState::velocity_rad_s() const {
+  if (!cvode) return {view_y[2], view_y[3]};
   const auto y = cvode->state();
   return {y[2], y[3]};
 }
@@ -59,13 +62,29 @@ PumaServo::PumaServo(const ArmParams& p, numerics::CvodeOptions cvode)
   ref_max_ = {kin_.theta1_max_rad(), kin_.theta2_max_rad()};
 }
 
+PumaServo PumaServo::with_fixed_step(const ArmParams& p, int substeps) {
+  if (substeps < 1 || substeps > 1000)
+    throw InputError("servo: fixed-step substeps must be in [1, 1000], got " +
+                     std::to_string(substeps));
+  PumaServo servo(p);
+  servo.fixed_substeps_ = substeps;
+  servo.fixed_step_s_ = servo.inner_period_.seconds() / substeps;
+  return servo;
+}
+
 PumaServoState PumaServo::make_state(const JointAngles& q0, double t0_s,
                                      const Eigen::Vector2d& omega0_rad_s) const {
   PumaServoState s;
   s.dynamics = dyn_;
   s.ode = std::make_unique<ArmOde>(*s.dynamics);
   const double y0[4] = {q0.theta1_rad, q0.theta2_rad, omega0_rad_s(0), omega0_rad_s(1)};
-  s.cvode = std::make_unique<numerics::Cvode>(*s.ode, t0_s, y0, cvode_options_);
+  if (fixed_substeps_ > 0) {
+    std::copy(std::begin(y0), std::end(y0), s.grid_y.begin());
+    s.view_y = s.grid_y;
+    s.anchor_s = s.view_s = t0_s;
+  } else {
+    s.cvode = std::make_unique<numerics::Cvode>(*s.ode, t0_s, y0, cvode_options_);
+  }
   s.ref_start_rad =
       Eigen::Vector2d(q0.theta1_rad, q0.theta2_rad).cwiseMax(ref_min_).cwiseMin(ref_max_);
   s.cycle_start_s = t0_s;
@@ -73,7 +92,49 @@ PumaServoState PumaServo::make_state(const JointAngles& q0, double t0_s,
   return s;
 }
 
-void PumaServo::advance_to(PumaServoState& s, double t_s) const { s.cvode->advance_to(t_s); }
+void PumaServo::advance_to(PumaServoState& s, double t_s) const {
+  if (s.cvode)
+    s.cvode->advance_to(t_s);
+  else
+    advance_fixed(s, t_s);
+}
+
+namespace {
+// One classic RK4 step of length h with the ODE's held torque.
+void rk4_step(ArmOde& ode, double t, double h, const std::array<double, 4>& y,
+              std::array<double, 4>& out) {
+  std::array<double, 4> k1, k2, k3, k4, tmp;
+  ode.rhs(t, y, k1);
+  for (int i = 0; i < 4; ++i) tmp[i] = y[i] + 0.5 * h * k1[i];
+  ode.rhs(t + 0.5 * h, tmp, k2);
+  for (int i = 0; i < 4; ++i) tmp[i] = y[i] + 0.5 * h * k2[i];
+  ode.rhs(t + 0.5 * h, tmp, k3);
+  for (int i = 0; i < 4; ++i) tmp[i] = y[i] + h * k3[i];
+  ode.rhs(t + h, tmp, k4);
+  for (int i = 0; i < 4; ++i) out[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+}
+}  // namespace
+
+// Whole steps on the grid up to t_s, then one uncommitted partial step to t_s, so a read
+// between two grid points does not change the trajectory.
+void PumaServo::advance_fixed(PumaServoState& s, double t_s) const {
+  if (t_s == s.view_s) return;
+  if (t_s < s.view_s)
+    throw NumericalError("arm", s.view_s, "advance_to a time in the past: " + std::to_string(t_s));
+  const double h = fixed_step_s_, slack = 1e-9 * h;
+  double t_grid = s.anchor_s + static_cast<double>(s.grid_steps) * h;
+  while (s.anchor_s + static_cast<double>(s.grid_steps + 1) * h <= t_s + slack) {
+    rk4_step(*s.ode, t_grid, h, s.grid_y, s.grid_y);
+    ++s.grid_steps;
+    t_grid = s.anchor_s + static_cast<double>(s.grid_steps) * h;
+  }
+  const double rest = t_s - t_grid;
+  if (rest > slack)
+    rk4_step(*s.ode, t_grid, rest, s.grid_y, s.view_y);
+  else
+    s.view_y = s.grid_y;
+  s.view_s = t_s;
+}
 
 JointAngles PumaServo::reference(const PumaServoState& s, double t_s) const {
   const Eigen::Vector2d r = (s.ref_start_rad + s.ref_velocity_rad_s * (t_s - s.cycle_start_s))
@@ -101,7 +162,13 @@ void PumaServo::on_inner_tick(PumaServoState& s, double t_s) const {
   if (p_.gravity_compensation) tau += dyn_->gravity(q_enc);
   s.torque_nm = dyn_->saturate(tau);
   s.ode->set_torque(s.torque_nm);
-  s.cvode->reset(t_s, s.cvode->state());  // the right-hand side jumps here
+  if (s.cvode) {
+    s.cvode->reset(t_s, s.cvode->state());  // the right-hand side jumps here
+  } else {  // the grid restarts at the tick
+    s.grid_y = s.view_y;
+    s.anchor_s = t_s;
+    s.grid_steps = 0;
+  }
   ++s.inner_ticks;
 }
 

@@ -159,6 +159,7 @@ void visit(ParamVisitor& v, Scenario& s) {
   v.section("timing", [&] { visit(v, s.timing); });
   v.section("expect", [&] { visit(v, s.expect); });
   v.section("sim", [&] { visit(v, s.sim); });
+  v.section("interference", [&] { visit(v, s.interference); });
   if (!v.reading()) return;
   std::set<std::string> ops;
   for (const auto& c : s.hardware.costs) ops.insert(c.op);
@@ -176,6 +177,13 @@ void visit(ParamVisitor& v, Scenario& s) {
       }
     }
   }
+  for (const auto& [key, module] :
+       {std::pair{"interference.victim_module", s.interference.victim_module},
+        std::pair{"interference.aggressor_module", s.interference.aggressor_module}})
+    if (module >= s.hardware.layout.modules)
+      v.error(key, "expected a module of hardware.layout (0.." +
+                       std::to_string(s.hardware.layout.modules - 1) + "), got " +
+                       std::to_string(module));
   if (!s.expect.leg_results.empty() && s.expect.leg_results.size() != s.host.targets.size())
     v.error("expect.leg_results", "expected one result per host target (" +
                                       std::to_string(s.host.targets.size()) + "), got " +

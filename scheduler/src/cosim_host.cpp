@@ -68,7 +68,22 @@ void Run::host_watchdog() {
   last_q_ = q;
   result_.path_length_rad += step;
   if (leg_active_) result_.legs.back().path_length_rad += step;
+  // Exact skip: no arm point has moved more than reach (|d theta1| + |d theta2|) since the
+  // last computed clearance, and the clearance is accurate to 0.5 mm (world.h), so when that
+  // bound stays 1 mm above both zero and the minimum so far, this check could neither find
+  // contact nor a new minimum; the recorder then computes its own value.
+  constexpr double kClearanceSlack_m = 1e-3;
+  const double moved_m = watchdog_reach_m_ * (std::abs(q.theta1_rad - clear_ref_q_.theta1_rad) +
+                                              std::abs(q.theta2_rad - clear_ref_q_.theta2_rad));
+  const double bound_m = clear_ref_m_ - moved_m - kClearanceSlack_m;
+  if (clear_ref_valid_ && bound_m > 0 && bound_m > result_.min_clearance_m) {
+    last_clearance_ = {SimTime::ns(-1), 0.0};
+    return;
+  }
   const double c = truth_->clearance_m(q);
+  clear_ref_valid_ = std::isfinite(c);
+  clear_ref_q_ = q;
+  clear_ref_m_ = c;
   last_clearance_ = {kernel_.now(), c};
   result_.min_clearance_m = std::min(result_.min_clearance_m, c);
   if (c <= 0) {

@@ -2,6 +2,7 @@
 // and the data the controller is given (sensor map, range table).
 #include "cosim_parts.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -43,13 +44,22 @@ SimTime CostSampler::operator()(std::string_view op) {
       lo + static_cast<std::int64_t>(rng_.below(static_cast<std::uint64_t>(hi - lo) + 1)));
 }
 
-ArmPlant::ArmPlant(const models::ArmParams& params, const models::JointAngles& q0)
-    : servo_(params), state_(servo_.make_state(q0, 0.0)) {}
+ArmPlant::ArmPlant(const models::ArmParams& params, const models::JointAngles& q0,
+                   int rk4_substeps)
+    : servo_(rk4_substeps > 0 ? models::PumaServo::with_fixed_step(params, rk4_substeps)
+                              : models::PumaServo(params)),
+      state_(servo_.make_state(q0, 0.0)) {}
 
+// Only notes the time: the integration happens when someone reads the state.
 std::optional<SimTime> ArmPlant::advance_to(SimTime t) {
-  servo_.advance_to(state_, t);
   t_ = t;
   return std::nullopt;
+}
+
+// Integrates the arm up to the kernel's time if it is behind.
+models::PumaServoState& ArmPlant::synced() const {
+  if (state_.time_s() < t_.seconds()) servo_.advance_to(state_, t_);
+  return state_;
 }
 
 SkinOptics::SkinOptics(const scenario::Scenario& sc, double responsivity_a, std::uint64_t seed)
@@ -58,12 +68,42 @@ SkinOptics::SkinOptics(const scenario::Scenario& sc, double responsivity_a, std:
       optics_(sc.hardware.optics, sc.hardware.layout, seed),
       kin_(sc.arm.geometry),
       world_(sc.world, sc.arm.geometry),
-      responsivity_a_(responsivity_a) {}
+      responsivity_a_(responsivity_a),
+      lever_m_(units::in_to_m(sc.hardware.optics.detection_distance_in)),
+      last_(static_cast<std::size_t>(sc.hardware.layout.modules)) {}
 
 double SkinOptics::photocurrent_a(int module, int pair, const models::JointAngles& q) {
-  world_.set_arm_pose(q);
+  return photocurrent_if_moved(module, pair, q, 0.0);
+}
+
+double SkinOptics::photocurrent_if_moved(int module, int pair, const models::JointAngles& q,
+                                         double reuse_below_m) {
   const int index = module * layout_.pairs_per_module() + pair;
   const hw::PairPose pose = layout_.pose(kin_, q, index);
+  Last& last = last_.at(static_cast<std::size_t>(module));
+  if (reuse_below_m > 0.0 && last.pair == pair) {
+    const double moved =
+        std::max((pose.led.position - last.pose.led.position).norm(),
+                 (pose.detector.position - last.pose.detector.position).norm()) +
+        lever_m_ * (pose.led.normal - last.pose.led.normal).norm();  // chord ~ angle
+    if (moved < reuse_below_m) {
+      ++reuses_;
+      return last.photocurrent_a;
+    }
+  }
+  ++evaluations_;
+  last = {pair, pose, evaluate(pose, q)};
+  return last.photocurrent_a;
+}
+
+double SkinOptics::exact_photocurrent_a(int module, int pair, const models::JointAngles& q) {
+  return evaluate(layout_.pose(kin_, q, module * layout_.pairs_per_module() + pair), q);
+}
+
+double SkinOptics::evaluate(const hw::PairPose& pose, const models::JointAngles& q) {
+  if (!(world_.arm_pose().theta1_rad == q.theta1_rad &&
+        world_.arm_pose().theta2_rad == q.theta2_rad))
+    world_.set_arm_pose(q);
   // Own-pair light via obstacles and the links; no direct path to its own detector.
   const hw::Coupling c = optics_.coupling(world_, pose.led, pose.detector, models::kRayAll, false);
   return responsivity_a_ * c.total();
@@ -79,18 +119,27 @@ SkinModel::SkinModel(const hw::ReceiverParams& receiver,
   }
 }
 
+// Only notes the time: receivers are advanced when read or when their input changes.
 std::optional<SimTime> SkinModel::advance_to(SimTime t) {
-  const double t_s = t.seconds();
-  for (auto& r : rx_) r->advance_to(t_s);
   t_ = t;
   return std::nullopt;
+}
+
+const hw::Receiver& SkinModel::receiver(int module) const {
+  hw::Receiver& r = *rx_.at(static_cast<std::size_t>(module));
+  const double t_s = t_.seconds();
+  if (r.time_s() < t_s) r.advance_to(t_s);
+  return r;
 }
 
 void SkinModel::set_photocurrent(int module, double photocurrent_a) {
   auto& current = photocurrent_a_.at(static_cast<std::size_t>(module));
   if (current == photocurrent_a) return;  // unchanged input: keep the integrator's history
   current = photocurrent_a;
-  rx_[static_cast<std::size_t>(module)]->set_input(hw::receiver_input(optics_, photocurrent_a));
+  hw::Receiver& r = *rx_[static_cast<std::size_t>(module)];
+  const double t_s = t_.seconds();
+  if (r.time_s() < t_s) r.advance_to(t_s);  // the old input up to now
+  r.set_input(hw::receiver_input(optics_, photocurrent_a));
 }
 
 namespace {

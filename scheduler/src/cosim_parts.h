@@ -53,22 +53,29 @@ class CostSampler {
   Rng rng_;
 };
 
-// The arm with its PUMA servo as a continuous model (no internal events).
+// The arm with its PUMA servo as a continuous model (no internal events). Lazy: the
+// kernel's advance_to only notes the time; the dynamics are integrated when the state is
+// read (the ticks, the optics, the watchdog, the recorder). With the fixed-step
+// integrator this is exact (reads never change the trajectory, see puma_servo.h).
 class ArmPlant : public ContinuousModel {
  public:
-  ArmPlant(const models::ArmParams& params, const models::JointAngles& q0);
+  // rk4_substeps > 0: fixed-step RK4 with that many steps per inner period; 0: CVODE.
+  ArmPlant(const models::ArmParams& params, const models::JointAngles& q0, int rk4_substeps);
   std::string name() const override { return "arm"; }
   SimTime time() const override { return t_; }
   std::optional<SimTime> advance_to(SimTime t) override;
   bool may_have_internal_events() const override { return false; }
 
   const models::PumaServo& servo() const { return servo_; }
-  models::PumaServoState& state() { return state_; }
-  const models::PumaServoState& state() const { return state_; }
+  // The state at time(), integrated up to it first.
+  models::PumaServoState& state() { return synced(); }
+  const models::PumaServoState& state() const { return synced(); }
 
  private:
+  models::PumaServoState& synced() const;
+
   models::PumaServo servo_;
-  models::PumaServoState state_;
+  mutable models::PumaServoState state_;
   SimTime t_;
 };
 
@@ -76,8 +83,18 @@ class ArmPlant : public ContinuousModel {
 class SkinOptics {
  public:
   SkinOptics(const scenario::Scenario& sc, double responsivity_a, std::uint64_t seed);
-  // Responsivity x own coupling of pair (module, pair) at the true pose q.
+  // Responsivity x own coupling of pair (module, pair) at the true pose q (always
+  // evaluated; remembered as the module's last evaluation).
   double photocurrent_a(int module, int pair, const models::JointAngles& q);
+  // The same, but the module's last evaluation is reused when it was for the same pair and
+  // the pair has moved less than `reuse_below_m` since (moved = the larger displacement of
+  // its LED and detector + the lever arm (the detection distance) x the LED's turn, rad).
+  double photocurrent_if_moved(int module, int pair, const models::JointAngles& q,
+                               double reuse_below_m);
+  // The exact photocurrent (always evaluated, not remembered): for the check mode.
+  double exact_photocurrent_a(int module, int pair, const models::JointAngles& q);
+  std::int64_t evaluations() const { return evaluations_; }
+  std::int64_t reuses() const { return reuses_; }
   const hardware_models::SkinLayout& layout() const { return layout_; }
   const hardware_models::OpticsParams& params() const { return optics_params_; }
 
@@ -88,9 +105,24 @@ class SkinOptics {
   models::ArmKinematics kin_;
   models::World world_;
   double responsivity_a_;
+  double lever_m_;  // turn -> displacement at the detection distance
+  struct Last {     // a module's last evaluation
+    int pair = -1;
+    hardware_models::PairPose pose;
+    double photocurrent_a = 0.0;
+  };
+  // Evaluates the pair at `pose` (the arm at q).
+  double evaluate(const hardware_models::PairPose& pose, const models::JointAngles& q);
+
+  std::vector<Last> last_;
+  std::int64_t evaluations_ = 0, reuses_ = 0;
 };
 
-// The five receivers as one continuous model; inputs change only at events.
+// The five receivers as one continuous model; inputs change only at events. Lazy: the
+// kernel's advance_to only notes the time; a receiver is advanced when it is read or its
+// input changes (between those instants its input is constant, so one step over the whole
+// span is the same linear solution as many short ones, up to rounding; the comparator is
+// then evaluated at those instants only, see docs/cosim.md).
 class SkinModel : public ContinuousModel {
  public:
   SkinModel(const hardware_models::ReceiverParams& receiver,
@@ -103,7 +135,8 @@ class SkinModel : public ContinuousModel {
 
   // New pulse photocurrent for `module` from now on (ambient from the optics params).
   void set_photocurrent(int module, double photocurrent_a);
-  const hardware_models::Receiver& receiver(int module) const { return *rx_.at(module); }
+  // Module m's receiver at time() (advanced to it first).
+  const hardware_models::Receiver& receiver(int module) const;
   int modules() const { return static_cast<int>(rx_.size()); }
 
  private:

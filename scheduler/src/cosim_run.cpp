@@ -41,11 +41,15 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
   calibration_ = hw::calibrate_optics(sc.hardware, 0, fidelity_, seed);
   const models::JointAngles q0 =
       models::from_degrees(sc.host.start_theta1_deg, sc.host.start_theta2_deg);
-  plant_ = std::make_unique<ArmPlant>(sc.arm, q0);
+  plant_ = std::make_unique<ArmPlant>(sc.arm, q0, options.arm_rk4_substeps);
   skin_ = std::make_unique<SkinModel>(calibration_.receiver, sc.hardware.modules, fidelity_,
                                       sc.hardware.optics);
   optics_ = std::make_unique<SkinOptics>(sc, calibration_.responsivity_a, seed);
   truth_ = std::make_unique<models::World>(sc.world, sc.arm.geometry);
+  {  // a point of the arm is at most this far from the shoulder (and from the elbow)
+    const auto& g = sc.arm.geometry;
+    watchdog_reach_m_ = g.l1_m + std::max(g.l2_m, g.elbow_tail_m) + g.upper_width_m + g.fore_width_m;
+  }
   senscon_cost_ =
       std::make_unique<CostSampler>(cost_model_, sc.sim.cost_mode, Rng(seed, "senscon-costs"));
   planner_cost_ =
@@ -135,9 +139,13 @@ CosimResult Run::execute() {
       host_finish("timeout", "sim.max_time reached");
   }
   result_.sim_time = kernel_.now();
-  if (result_.samples.samples > 0)
-    result_.samples.mean_error_counts =
-        sample_error_sum_ / static_cast<double>(result_.samples.samples);
+  if (result_.samples.samples > 0) {
+    const double n = static_cast<double>(result_.samples.samples);
+    result_.samples.mean_error_counts = sample_error_sum_ / n;
+    result_.samples.optics_mean_error_counts /= n;
+  }
+  result_.samples.optics_evaluations = optics_->evaluations();
+  result_.samples.optics_reuses = optics_->reuses();
   close_recorders(kernel_.now());
   return result_;
 }

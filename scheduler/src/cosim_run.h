@@ -45,6 +45,7 @@ class Run {
   void senscon_start_sample(SimTime t);
   void senscon_adc_start();
   void senscon_adc_read();
+  void check_optics(int module, double settled_v);
   // --- Planner and PUMA (cosim_planner.cpp) ---
   void planner_activation(std::int64_t k);
   void planner_write_bytes(controller::VelocityBytes bytes, controller::DppMode mode,
@@ -122,6 +123,11 @@ class Run {
   models::JointAngles last_q_;
   std::pair<SimTime, double> last_clearance_{SimTime::ns(-1), 0.0};  // watchdog's last check
   bool finished_ = false;
+  // The watchdog's last computed clearance, for its exact skip (cosim_host.cpp).
+  bool clear_ref_valid_ = false;
+  models::JointAngles clear_ref_q_;
+  double clear_ref_m_ = 0.0;
+  double watchdog_reach_m_ = 0.0;  // bounds any arm point's distance from the shoulder
 
   CosimResult result_;
   std::optional<Recorders> rec_;

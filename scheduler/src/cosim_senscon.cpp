@@ -13,6 +13,7 @@
 // The tangents of an address are computed during the next address's dwell, as in the cost
 // model's poll budget (hardware_models/cpu_cost.h), so the dwell hides them.
 #include "cosim_run.h"
+#include "skinsim/hardware_models/envelope_model.h"
 
 namespace skinsim::scheduler::cosim {
 
@@ -85,6 +86,7 @@ void Run::senscon_adc_start() {
       interface_.convert(interface_state_, now, w, rx.analog_out_v(), rx.settled_analog_out_v());
   const bool sensing = senscon_->calibration().distance_m(s.code).has_value();
   record_sample(s, sensing);
+  if (options_.optics_check) check_optics(e.module, rx.settled_analog_out_v());
   if (rec_) {
     vcd_change(now, rec_->module_select, static_cast<std::uint64_t>(e.module));
     vcd_change(now, rec_->adc_busy, 1);
@@ -104,6 +106,19 @@ void Run::senscon_adc_read() {
   const SimTime lookup_done = now + (*senscon_cost_)("table_lookup");
   poll_index_ = (poll_index_ + 1) % poll_.size();
   senscon_begin_entry(lookup_done);
+}
+
+// Check mode: how far the sampled module's settled output is from the exact input's.
+void Run::check_optics(int module, double settled_v) {
+  const double exact_a = optics_->exact_photocurrent_a(module, current_address_, true_angles());
+  const double exact_v = hardware_models::envelope::settled_analog_out_v(
+      calibration_.receiver, sc_.hardware.modules[static_cast<std::size_t>(module)], exact_a,
+      sc_.hardware.optics.ambient_dc_a);
+  const double lsb_v = sc_.hardware.adc.vref_v / static_cast<double>(1 << sc_.hardware.adc.bits);
+  const double err = std::abs(settled_v - exact_v) / lsb_v;
+  auto& st = result_.samples;
+  st.optics_max_error_counts = std::max(st.optics_max_error_counts, err);
+  st.optics_mean_error_counts += err;  // divided by the sample count at the end
 }
 
 }  // namespace skinsim::scheduler::cosim

@@ -1,12 +1,68 @@
-// Placeholder until the interference bench lands (replaced by its owner).
-#include "evaluators.h"
+// Study kind "interference": the module-interference bench (hardware_models/interference.h)
+// of the case's scenario section `interference`, its comparison with the baseline as metrics.
+#include <string>
 
+#include "evaluators.h"
 #include "skinsim/core/error.h"
+#include "skinsim/hardware_models/interference.h"
 
 namespace skinsim::sweep {
 
-CaseMetrics evaluate_interference_case(const CaseInput&) {
-  throw InputError("study kind 'interference' is not built yet");
+CaseMetrics evaluate_interference_case(const CaseInput& input) {
+  // The envelope model is a settled-output table driven by one pulse photocurrent: it has
+  // no second pulse train, so it cannot represent two frequencies beating.
+  if (!input.fidelity.empty() && input.fidelity != "circuit")
+    throw InputError("study kind 'interference' needs fidelity circuit, got '" + input.fidelity +
+                     "': the envelope model has no foreign pulse train and cannot represent the "
+                     "beat between two modules' frequencies (docs/interference.md)");
+  const scenario::Scenario& s = input.scenario;
+  // The optics seed is the scenario's run seed, not the case seed, so every case of a
+  // study sees the same ray bundle (the bench itself draws no random numbers).
+  const hardware_models::InterferenceResult r =
+      hardware_models::run_interference(s.interference, s.hardware, s.arm, s.world, s.sim.seed);
+  const hardware_models::InterferenceMetrics m =
+      hardware_models::interference_metrics(r, s.hardware.adc);
+  const double coupling = r.geometry.coupling_direct_per_m2 + r.geometry.coupling_reflected_per_m2;
+  CaseMetrics out;
+  out.values = {
+      {"error_counts_max", m.error_counts_max},
+      {"error_counts_mean_abs", m.error_counts_mean_abs},
+      {"error_counts_mean", m.error_counts_mean},
+      {"code_error_max", static_cast<double>(m.code_error_max)},
+      {"baseline_code_mean", m.baseline_code_mean},
+      {"false_detections", static_cast<double>(m.false_digital)},
+      {"missed_detections", static_cast<double>(m.missed_digital)},
+      {"false_analog", static_cast<double>(m.false_analog)},
+      {"missed_analog", static_cast<double>(m.missed_analog)},
+      {"samples", static_cast<double>(m.samples)},
+      {"vco_pull_hz", m.vco_pull_hz},
+      {"vco_dev_max_hz", m.vco_dev_max_hz},
+      {"victim_vco_hz", r.baseline.mean_vco_hz},
+      {"victim_f0_hz", r.victim_f0_hz},
+      {"aggressor_f0_hz", r.aggressor_f0_hz},
+      {"aggressor_mean_hz", r.aggressor_mean_hz},
+      {"victim_pair", static_cast<double>(r.geometry.victim_pair)},
+      {"aggressor_pair", static_cast<double>(r.geometry.aggressor_pair)},
+      {"coupling_per_m2", coupling * s.interference.coupling_scale},
+      {"coupling_direct_per_m2", r.geometry.coupling_direct_per_m2},
+      {"coupling_reflected_per_m2", r.geometry.coupling_reflected_per_m2},
+      {"foreign_photocurrent_a", r.foreign_photocurrent_a},
+      {"own_photocurrent_a", r.own_photocurrent_a},
+      {"foreign_over_lock_threshold", r.foreign_photocurrent_a / r.lock_threshold_a},
+  };
+  std::string path = "none";
+  if (s.interference.coupling == "photocurrent")
+    path = "given";
+  else if (r.geometry.coupling_direct_per_m2 > 0.0)
+    path = r.geometry.coupling_reflected_per_m2 > 0.0 ? "direct+reflected" : "direct";
+  else if (r.geometry.coupling_reflected_per_m2 > 0.0)
+    path = "reflected";
+  out.labels = {
+      {"fidelity", "circuit"},  // envelope cannot represent beats (docs/interference.md)
+      {"light_path", path},
+      {"within_joint_limits", r.geometry.within_joint_limits ? "yes" : "no"},
+  };
+  return out;
 }
 
 }  // namespace skinsim::sweep

@@ -9,5 +9,12 @@ namespace skinsim::sweep {
 CaseMetrics evaluate_run_case(const CaseInput& input);
 // kind "interference": the module-interference bench of the case's scenario.
 CaseMetrics evaluate_interference_case(const CaseInput& input);
+// kind "selftest": a cheap analytic function of the case (eval_selftest.cpp), for testing
+// the runner.
+CaseMetrics evaluate_selftest_case(const CaseInput& input);
+
+// The metric names (values, then labels) a kind reports, when known before running; nullptr
+// when only the results tell (plots naming a metric are then checked after the run).
+const std::vector<std::string>* known_metrics(const std::string& kind);
 
 }  // namespace skinsim::sweep

@@ -14,3 +14,12 @@ foreach(dir ${golden_dirs})
 endforeach()
 add_test(NAME install_find_package
   COMMAND bash ${apps_dir}/install_check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+find_program(SKINSIM_MPIRUN NAMES mpirun mpiexec)
+if(SKINSIM_MPIRUN)
+  add_test(NAME study_mpi_one_vs_two_and_resume
+    COMMAND bash ${apps_dir}/study_mpi_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR} ${SKINSIM_MPIRUN})
+  set_tests_properties(study_mpi_one_vs_two_and_resume PROPERTIES TIMEOUT 600)
+endif()
+add_test(NAME interference_study_ci
+  COMMAND bash ${apps_dir}/interference_study_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(interference_study_ci PROPERTIES TIMEOUT 300)

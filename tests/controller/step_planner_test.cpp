@@ -3,6 +3,7 @@
 // sign of Rot, and the command bytes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -147,6 +148,47 @@ TEST(StepPlanner, VelocityBytes) {
   EXPECT_EQ(b.joint1, 95);  // 127 * 0.75 = 95.25
   b = velocity_bytes(Vector2d(0, 0), 20, p);
   EXPECT_EQ(b.joint1, 0);
+}
+
+// Two pairs seeing the same C-space wall (twins: same normal) must count as one surface:
+// a follower that starts too far (or too close) settles at the following distance of the
+// NEARER pair, wherever the pairs are listed. Reference: the wall x = 0 and an ideal
+// sensor law Vs(d) = 3 + 2 (d - f) / (R - f) V, so the nearer pair reads 3 V at d = f.
+TEST(StepPlanner, TwinContactsSettleAtTheFollowingDistance) {
+  const PlannerParams p;                            // Kp = 10 deg/V
+  const double f = 2.0, range = 6.0, offset = 0.7;  // deg; the far pair reads d + offset
+  auto vs = [&](double d) { return std::clamp(3 + 2 * (d - f) / (range - f), 0.0, 5.0); };
+  for (double d0 : {1.0, 2.6, 4.5})
+    for (bool far_first : {true, false}) {
+      double d = d0, min_d = d0;  // distance of the nearer pair to the wall, deg
+      for (int k = 0; k < 1000; ++k) {
+        const Contact near_pair{Vector2d(1, 0), vs(d), 0},
+            far_pair{Vector2d(1, 0), vs(d + offset), 1};
+        const Contact list[2] = {far_first ? far_pair : near_pair,
+                                 far_first ? near_pair : far_pair};
+        const StepChoice ch = choose_step(list, LocalDirection::kLeft, p);
+        ASSERT_TRUE(ch.has_contact);
+        ASSERT_FALSE(ch.blocked);
+        d -= 0.1 * ch.direction.x();  // the obstacle is at +x
+        min_d = std::min(min_d, d);
+      }
+      EXPECT_NEAR(d, f, 0.05) << "start " << d0 << " far pair first " << far_first;
+      EXPECT_GE(min_d, std::min(d0, f) - 0.02) << "start " << d0;  // never closer than needed
+    }
+  // A contact that is not a twin (its tangent line differs by more than the crossing
+  // tolerance) still vetoes a rotation that would cross its tangent.
+  const double g = -5 * kPi / 180;
+  const Contact pair[2] = {{Vector2d(1, 0), 4.0, 0}, {Vector2d(std::cos(g), std::sin(g)), 4.5, 1}};
+  EXPECT_FALSE(is_twin(pair[0], pair[1], p.crossing_tolerance));
+  const StepChoice ch = choose_step(pair, LocalDirection::kLeft, p);
+  EXPECT_EQ(ch.chosen, 0);
+  EXPECT_TRUE(ch.rotation_dropped);
+  EXPECT_LE(ch.direction.dot(pair[1].normal), p.crossing_tolerance);
+  // Twin geometry: same line within the tolerance, pointing the same way.
+  const Contact a{Vector2d(0, 1), 3, 0};
+  EXPECT_TRUE(is_twin(a, Contact{Vector2d(0.015, 1).normalized(), 4, 1}, 0.02));
+  EXPECT_FALSE(is_twin(a, Contact{Vector2d(0.03, 1).normalized(), 4, 1}, 0.02));
+  EXPECT_FALSE(is_twin(a, Contact{Vector2d(0, -1), 4, 1}, 0.02));
 }
 
 }  // namespace

@@ -13,8 +13,11 @@
 //
 // Distance keeping: the chosen tangent is rotated by Rot = Kp (reference_v - Vs) degrees
 // of the chosen contact's Vs, clipped to +-max_rotation_deg; ccw for "left", cw for
-// "right", so Rot > 0 (too close, Vs < 3 V) always turns away from the obstacle. If the
-// rotated move would cross another contact's tangent the rotation is dropped.
+// "right", so Rot > 0 (too close, Vs < 3 V) always turns away from the obstacle. Contacts
+// on the chosen tangent line (twins, is_twin: other pairs seeing the same surface) count as
+// one: Rot uses the lowest Vs among them. If the rotated move would cross the tangent of
+// another contact that is not a twin, the rotation is dropped (a twin's tangent is the line
+// that Rot deliberately crosses).
 #pragma once
 
 #include <Eigen/Dense>
@@ -43,6 +46,9 @@ Eigen::Vector2d rotate(const Eigen::Vector2d& v, double angle_rad);
 Eigen::Vector2d oriented_tangent(const Eigen::Vector2d& normal, LocalDirection dir);
 // Whether the move d enters contact c's obstacle half-plane.
 bool crosses(const Eigen::Vector2d& d, const Contact& c, double tolerance);
+// Whether b lies on a's tangent line (its normal points the same way, within `tolerance`
+// of a's tangent on either side): another pair seeing the same surface. a is its own twin.
+bool is_twin(const Contact& a, const Contact& b, double tolerance);
 // Rot = Kp (reference - Vs) in degrees, clipped.
 double rotation_deg(double vs_v, const PlannerParams& p);
 

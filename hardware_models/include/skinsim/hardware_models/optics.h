@@ -69,17 +69,26 @@ class Optics {
   const std::vector<Eigen::Vector3d>& bundle_dirs() const { return dirs_; }
   const std::vector<double>& bundle_weights() const { return weights_; }
   const OpticsParams& params() const { return p_; }
+  // Cone culling (default on, exact): before casting the bundle, each obstacle part and
+  // each link is tested against the bundle's cone (apex, half-angle, 2 m range) with a few
+  // separating planes; what the cone certainly misses is left out of the ray casts, and
+  // with nothing left no ray is cast. Off only to test that it changes nothing.
+  void set_cone_culling(bool on) { cone_culling_ = on; }
+  bool cone_culling() const { return cone_culling_; }
   double beam_half_angle_rad() const { return half_angle_; }
   double detector_half_angle_rad() const { return det_half_angle_; }
 
  private:
   double reflected(const models::World& world, const OrientedPoint& led, const OrientedPoint& det,
                    std::uint8_t targets, int& hit, int& counted) const;
+  std::uint8_t reachable_targets(const models::World& world, const Eigen::Vector3d& origin,
+                                 const Eigen::Vector3d& a, std::uint8_t targets) const;
 
   OpticsParams p_;
   double half_angle_, det_half_angle_, sigma_, norm_;
   std::vector<Eigen::Vector3d> dirs_;
   std::vector<double> weights_;
+  bool cone_culling_ = true;
 };
 
 // The receiver input for a pulse photocurrent: the ambient DC and ripple of `optics`.

@@ -1,24 +1,27 @@
 // The `circuit` fidelity: one module's receive chain as an ODE system integrated by CVODE.
 //
-// State: base and emitter voltage of the phototransistor, high-pass capacitor voltage,
-// amplifier output, VCO phase within the current cycle (cycles, in [0, 1]), the loop
-// filter and quadrature detector as rises above their quiescent levels (e2 = v2 - v2_0,
-// e1 = v1 - v1_0, so the relative tolerance applies to the signal, not to 2.5 V), the
-// two states of IC4's Butterworth low-pass, and the running integrals of e1 and e2 (for
-// exact cycle averages). Between discontinuities the right-hand side is smooth: the
-// reference signs r_L, r_O are constant within a quarter cycle of the VCO, the LED and
-// foreign light are constant. Quarter-cycle boundaries (phi = k/4) are roots of
-// phi - next_boundary; a boundary at an integer fires the one-shot (and wraps phi to 0),
-// whose end is a scheduled stop; foreign-pulse edges and input changes are scheduled too.
-// After each discontinuity the integrator is restarted (Cvode::reset), so no edge is
-// stepped over; an input change that leaves the right-hand side unchanged (a new pulse
-// photocurrent while the LED is off) does not restart. BDF with the analytic Jacobian.
+// The model is SYSTEM.md section 5 unchanged; only its integration is split by where the
+// right-hand side jumps. CVODE integrates the blocks whose equations never see the VCO
+// reference signs: base and emitter voltage of the phototransistor, high-pass capacitor,
+// amplifier output, and six sign-free linear "carrier" states driven by the limiter
+// output v_in: U1, U2 (the pin-1 / pin-2 filters fed by gm v_in without the reference
+// sign), their integrals P1, P2, and IC4's low-pass driven by U1 (Yu, Yud). Within a
+// quarter cycle the reference signs r_O, r_L are constants, so by linearity the true
+// detector rises e1 = v1 - v1_0, e2 = v2 - v2_0, their integrals, IC4's output and the
+// VCO phase are exact closed forms of the carrier states and of their values at the
+// segment start (exponentials of the filter time constants, IC4's homogeneous solution).
+// Quarter-cycle boundaries (phi = k/4) and the VCO clamp limits are roots found by CVODE
+// on those closed forms; they start a new segment but need no restart, since nothing
+// CVODE integrates changes there. Only light edges restart CVODE: the one-shot (fired by
+// a rising VCO edge, ended by a scheduled stop), foreign-pulse edges and input changes
+// that change the photocurrent. BDF with the analytic Jacobian.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "skinsim/hardware_models/receiver.h"
@@ -28,7 +31,8 @@ namespace skinsim::hardware_models {
 
 class CircuitReceiver final : public Receiver {
  public:
-  enum Index : std::size_t { kVb, kVe, kHpC, kVa, kPhi, kE2, kE1, kY, kYd, kQ1, kQ2, kSize };
+  // The states CVODE integrates (see the file comment).
+  enum Index : std::size_t { kVb, kVe, kHpC, kVa, kU1, kU2, kP1, kP2, kYu, kYud, kSize };
   static const std::array<const char*, kSize>& state_names();
   static const char* block_of(std::size_t index);
 
@@ -43,27 +47,50 @@ class CircuitReceiver final : public Receiver {
   double analog_out_v() const override;
   bool digital_out() const override { return digital_; }
   double vco_hz() const override;
-  double v1_v() const override { return params_.v1_quiescent_v + state()[kE1]; }
-  double v2_v() const override { return params_.v2_quiescent_v + state()[kE2]; }
+  double v1_v() const override { return params_.v1_quiescent_v + now_.e1; }
+  double v2_v() const override { return params_.v2_quiescent_v + now_.e2; }
   double settled_analog_out_v() const override;
 
   const ReceiverParams& params() const { return params_; }
-  std::span<const double> state() const;
-  double limiter_out_v() const;  // v_in, the PLL's input
+  std::span<const double> state() const;  // the CVODE states (Index)
+  double limiter_out_v() const;           // v_in, the PLL's input
   bool led_on() const { return led_on_; }
   long pulses_fired() const { return pulses_; }
+  // When the one-shot last fired (-1 before the first pulse).
+  double last_pulse_start_s() const {
+    return pulses_ > 0 ? led_off_s_ - params_.pulse_width_s : -1.0;
+  }
   numerics::CvodeStats stats() const;  // summed over all restarts
   long restarts() const { return restarts_; }
   // Integrals of v1 - v1_0 and v2 - v2_0 over [0, time_s()] (V s), for exact averages.
-  double v1_rise_integral_vs() const { return state()[kQ1]; }
-  double v2_rise_integral_vs() const { return state()[kQ2]; }
+  double v1_rise_integral_vs() const { return now_.q1; }
+  double v2_rise_integral_vs() const { return now_.q2; }
   // VCO phase counted from t = 0 (cycles).
   double phase_cycles() const {
-    return static_cast<double>(quadrant_ - local_quadrant()) / 4.0 + state()[kPhi];
+    return static_cast<double>(quadrant_ - local_quadrant()) / 4.0 + now_.phi;
   }
+
+  // The sign-dependent part of the model at one instant: VCO phase within the cycle,
+  // detector rises, their integrals and IC4's two states.
+  struct Detectors {
+    double phi = 0.0, e1 = 0.0, e2 = 0.0, q1 = 0.0, q2 = 0.0, y = 0.0, yd = 0.0;
+  };
 
  private:
   class System;
+  // A stretch with constant reference signs and VCO clamp mode: the detector values and
+  // the carrier states at its start.
+  struct Segment {
+    double t0 = 0.0;
+    Detectors at0;
+    double u1 = 0.0, u2 = 0.0, p1 = 0.0, p2 = 0.0, yu = 0.0, yud = 0.0;
+    double r_loop = 1.0, r_out = 1.0;
+    int clamp = 0;  // 0 free, +1 at 1 + vco_clamp, -1 at 1 - vco_clamp
+  };
+  Detectors detectors_at(double t, std::span<const double> y) const;
+  double e2_at(double t, std::span<const double> y) const;
+  double phi_at(double t, std::span<const double> y) const;
+  void begin_segment(const Detectors& d);
   void restart();
   void fire_one_shot();
   void update_digital();
@@ -79,6 +106,9 @@ class CircuitReceiver final : public Receiver {
   double t_s_ = 0.0;
   long quadrant_ = 0;  // floor(4 phi) of the current segment (phi counted from t = 0)
   long local_quadrant() const { return ((quadrant_ % 4) + 4) % 4; }
+  Segment seg_;
+  Detectors now_;                       // at t_s_
+  double tau1_s_ = 0.0, tau2_s_ = 0.0;  // R3 C3, R2 C2
   bool led_on_ = false;
   double led_off_s_ = 0.0;
   double foreign_a_ = 0.0;  // foreign photocurrent in the current segment

@@ -44,9 +44,17 @@ using CommandBytes = std::array<std::int8_t, 2>;
 using EncoderCounts = std::array<std::int64_t, 2>;
 
 struct PumaServoState {
-  std::shared_ptr<const ArmDynamics> dynamics;          // keeps the model's dynamics alive
-  std::unique_ptr<ArmOde> ode;                          // right-hand side with the held torque
-  std::unique_ptr<numerics::Cvode> cvode;               // owns the continuous state (theta, omega)
+  std::shared_ptr<const ArmDynamics> dynamics;  // keeps the model's dynamics alive
+  std::unique_ptr<ArmOde> ode;                  // right-hand side with the held torque
+  // Owns the continuous state (theta, omega) with the CVODE integrator; null with the
+  // fixed-step one, which keeps it in the fields below.
+  std::unique_ptr<numerics::Cvode> cvode;
+  // Fixed-step RK4 (PumaServo::fixed_substeps() > 0): the state at the last grid point
+  // (grid anchored at the last inner tick, spacing inner period / substeps) and the state
+  // at the time last advanced to (a partial step from the grid point, not committed).
+  std::array<double, 4> grid_y{}, view_y{};
+  double anchor_s = 0.0, view_s = 0.0;
+  std::int64_t grid_steps = 0;  // grid point = anchor_s + grid_steps * step
   Eigen::Vector2d torque_nm = Eigen::Vector2d::Zero();  // held joint torque
   Eigen::Vector2d ref_start_rad = Eigen::Vector2d::Zero();       // r at the current cycle start
   Eigen::Vector2d ref_velocity_rad_s = Eigen::Vector2d::Zero();  // v of the current cycle
@@ -57,7 +65,7 @@ struct PumaServoState {
   std::int64_t inner_ticks = 0, command_ticks = 0;
 
   // Simulated time of the continuous state, s.
-  double time_s() const { return cvode->time(); }
+  double time_s() const { return cvode ? cvode->time() : view_s; }
   // True joint angles and velocities (not what the controller sees).
   JointAngles angles() const;
   Eigen::Vector2d velocity_rad_s() const;
@@ -69,6 +77,12 @@ class PumaServo {
   static numerics::CvodeOptions default_cvode_options();
   // Validates the servo parameters; throws InputError on bad values.
   explicit PumaServo(const ArmParams& p, numerics::CvodeOptions cvode = default_cvode_options());
+  // The same servo integrated by classic fixed-step RK4 instead of CVODE: `substeps` steps
+  // per inner period (the torque is constant over it). An approximation of the CVODE
+  // reference, measured in docs/cosim.md and tests/models/servo_fixed_step_test.cpp.
+  static PumaServo with_fixed_step(const ArmParams& p, int substeps);
+  // Steps per inner period of the fixed-step integrator; 0 with CVODE.
+  int fixed_substeps() const { return fixed_substeps_; }
 
   // A state at rest-or-moving at q0 at time t0_s; reference = q0, no command, zero torque
   // until the first inner tick (call it at t0). The reported position is q0 quantised.
@@ -116,7 +130,12 @@ class PumaServo {
   ServoParams p_;
   ArmKinematics kin_;
   std::shared_ptr<const ArmDynamics> dyn_;
+  // Fixed-step RK4 from the state's grid point to t_s (see PumaServoState).
+  void advance_fixed(PumaServoState& s, double t_s) const;
+
   numerics::CvodeOptions cvode_options_;
+  int fixed_substeps_ = 0;
+  double fixed_step_s_ = 0.0;
   SimTime inner_period_, command_period_;
   double vel_per_count_rad_s_, enc_res_rad_;
   Eigen::Vector2d kp_, kd_, ref_min_, ref_max_;

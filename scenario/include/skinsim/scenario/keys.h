@@ -23,6 +23,8 @@ void visit(scenario::ParamVisitor& v, ModuleParams& p);
 void visit(scenario::ParamVisitor& v, AdcParams& p);
 void visit(scenario::ParamVisitor& v, CostEntry& p);
 void visit(scenario::ParamVisitor& v, HardwareParams& p);
+void visit(scenario::ParamVisitor& v, InterferenceSignalParams& p);  // keys_interference.cpp
+void visit(scenario::ParamVisitor& v, InterferenceParams& p);
 }  // namespace skinsim::hardware_models
 
 namespace skinsim::controller {

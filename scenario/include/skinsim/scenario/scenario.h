@@ -5,6 +5,7 @@
 
 #include "skinsim/controller/controller_params.h"
 #include "skinsim/hardware_models/hardware_params.h"
+#include "skinsim/hardware_models/interference.h"
 #include "skinsim/models/arm_params.h"
 #include "skinsim/models/world_params.h"
 #include "skinsim/scenario/run_params.h"
@@ -23,6 +24,7 @@ struct Scenario {
   TimingModelParams timing;
   ExpectParams expect;
   SimParams sim;
+  hardware_models::InterferenceParams interference;  // the interference bench (studies)
 };
 
 }  // namespace skinsim::scenario

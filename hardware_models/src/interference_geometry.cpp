@@ -1,0 +1,100 @@
+// Interference bench: parameter checks, the facing pairs and their optical coupling
+// (see interference.h).
+#include <string>
+
+#include "skinsim/core/error.h"
+#include "skinsim/hardware_models/interference.h"
+#include "skinsim/hardware_models/optics.h"
+#include "skinsim/hardware_models/skin_layout.h"
+#include "skinsim/models/world.h"
+
+namespace skinsim::hardware_models {
+namespace {
+
+// Throws unless `source` is a known own-signal source with sane target values.
+void validate_signal(const InterferenceSignalParams& s, const std::string& who) {
+  if (s.source != "none" && s.source != "target" && s.source != "pose" &&
+      s.source != "photocurrent")
+    throw InputError("interference." + who +
+                     ".source must be none, target, pose or photocurrent, got '" + s.source + "'");
+  if (!(s.target_distance_in > 0.0) || !(s.target_size_in > 0.0) || s.target_albedo < 0.0 ||
+      s.target_albedo > 1.0 || s.photocurrent_a < 0.0)
+    throw InputError("interference." + who +
+                     ": target distance and size must be > 0, albedo in [0, 1], photocurrent >= 0");
+}
+
+// Throws unless `pair` is -1 (auto) or a pair of `module`.
+void validate_pair(int module, int pair, const HardwareParams& hw, const std::string& who) {
+  if (module < 0 || module >= hw.layout.modules || module >= static_cast<int>(hw.modules.size()))
+    throw InputError("interference." + who + "_module must be a module of the layout (0.." +
+                     std::to_string(hw.layout.modules - 1) + "), got " + std::to_string(module));
+  if (pair < -1 || pair >= hw.layout.pairs_per_module)
+    throw InputError("interference." + who + "_pair must be -1 (auto) or 0.." +
+                     std::to_string(hw.layout.pairs_per_module - 1) + ", got " +
+                     std::to_string(pair));
+}
+
+}  // namespace
+
+void validate_interference(const InterferenceParams& p, const HardwareParams& hw) {
+  validate_pair(p.victim_module, p.victim_pair, hw, "victim");
+  validate_pair(p.aggressor_module, p.aggressor_pair, hw, "aggressor");
+  if (p.victim_module == p.aggressor_module)
+    throw InputError(
+        "interference: victim and aggressor must be different modules (one module "
+        "lights one pair at a time), both are " +
+        std::to_string(p.victim_module));
+  if (p.coupling != "optics" && p.coupling != "photocurrent")
+    throw InputError("interference.coupling must be optics or photocurrent, got '" + p.coupling +
+                     "'");
+  if (p.coupling_scale < 0.0 || p.foreign_photocurrent_a < 0.0)
+    throw InputError("interference.coupling_scale and foreign_photocurrent_a must be >= 0");
+  validate_signal(p.victim_signal, "victim_signal");
+  validate_signal(p.aggressor_signal, "aggressor_signal");
+  if (!(p.settle >= SimTime::ns(0)) || !(p.duration > p.settle) ||
+      !(p.sample_period > SimTime::ns(0)))
+    throw InputError("interference: need 0 <= settle < duration and sample_period > 0");
+  const double f_v = hw.modules[static_cast<std::size_t>(p.victim_module)].f0_hz;
+  if (!(f_v + p.df_hz > 0.0))
+    throw InputError("interference.df_hz: the aggressor's f0 (victim f0 " + std::to_string(f_v) +
+                     " Hz + df) must be > 0");
+}
+
+InterferenceGeometry interference_geometry(const InterferenceParams& p, const HardwareParams& hw,
+                                           const models::ArmParams& arm,
+                                           const models::WorldParams& world_params,
+                                           std::uint64_t seed) {
+  validate_interference(p, hw);
+  const Optics optics(hw.optics, hw.layout, seed);
+  const SkinLayout layout(hw.layout, arm.geometry);
+  models::World world(world_params, arm.geometry);
+  const models::JointAngles q = models::from_degrees(p.theta1_deg, p.theta2_deg);
+  InterferenceGeometry g;
+  g.within_joint_limits = world.kinematics().within_limits(q);
+  const int n = hw.layout.pairs_per_module;
+  const int v0 = p.victim_pair < 0 ? 0 : p.victim_pair, v1 = p.victim_pair < 0 ? n : v0 + 1;
+  const int a0 = p.aggressor_pair < 0 ? 0 : p.aggressor_pair,
+            a1 = p.aggressor_pair < 0 ? n : a0 + 1;
+  g.victim_pair = v0;
+  g.aggressor_pair = a0;
+  double best = -1.0;
+  for (int vp = v0; vp < v1; ++vp) {
+    const int det = layout.site(p.victim_module, vp).index;
+    for (int ap = a0; ap < a1; ++ap) {
+      std::vector<int> lit(static_cast<std::size_t>(hw.layout.modules), -1);
+      lit[static_cast<std::size_t>(p.aggressor_module)] = ap;
+      const Coupling c = foreign_couplings(optics, layout, world, q, det,
+                                           lit)[static_cast<std::size_t>(p.aggressor_module)];
+      if (c.total() > best) {
+        best = c.total();
+        g.victim_pair = vp;
+        g.aggressor_pair = ap;
+        g.coupling_direct_per_m2 = c.direct_per_m2;
+        g.coupling_reflected_per_m2 = c.reflected_per_m2;
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace skinsim::hardware_models

@@ -1,0 +1,40 @@
+// MPI for `skinsim study` (docs/studies.md). MPI is initialised only when the process was
+// started by mpirun (OpenMPI sets OMPI_COMM_WORLD_SIZE; PMI_SIZE / PMIX_RANK are accepted
+// too), so plain runs never touch MPI. Only the thread that created the session calls MPI.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace skinsim::sweep {
+
+// True if the environment says this process is one rank of an MPI launch.
+bool mpi_launch_detected();
+
+class MpiSession {
+ public:
+  // Initialises MPI (MPI_THREAD_FUNNELED) when `enable`; otherwise a one-process session.
+  explicit MpiSession(bool enable);
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  ~MpiSession();  // MPI_Finalize
+
+  bool active() const { return active_; }
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+
+  // Point-to-point text messages (rank 0 gathers); tag distinguishes kinds of message.
+  void send(int to, int tag, const std::string& text) const;
+  // Receives the next message from any rank: (source, tag, text).
+  void receive_any(int& source, int& tag, std::string& text) const;
+  // Rank 0's `values` to every rank (the others' are replaced).
+  void broadcast(std::vector<unsigned long long>& values) const;
+  // All ranks agree: the maximum of `value` over the ranks.
+  int max_all(int value) const;
+
+ private:
+  bool active_ = false;
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace skinsim::sweep

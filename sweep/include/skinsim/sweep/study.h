@@ -1,0 +1,68 @@
+// A study file (STUDY.yaml, docs/studies.md): a base scenario, the parameters to sweep
+// (value lists, ranges, seeded random samples) and the plots to draw. Every problem is a
+// scenario::Diagnostic "FILE:LINE:COL: error: MESSAGE" at the study file's position of
+// the offending entry; each swept key and value is checked by the scenario loader.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "skinsim/scenario/load.h"
+
+namespace skinsim::sweep {
+
+struct Parameter {
+  enum class Mode { kValues, kRange, kRandom };
+  std::string key;  // scenario key path, e.g. "computers.planner.phase"
+  Mode mode = Mode::kValues;
+  // kValues, kRange: the values as scenario text (what "--set key=VALUE" takes), in order.
+  std::vector<std::string> values;
+  double min = 0, max = 0;  // kRange: the ends; kRandom: the sampling interval
+  std::string type;         // the scenario key's type: number, integer, duration, text, ...
+  std::string unit;         // the key's unit ("s" for durations), "" when none
+};
+
+struct Plot {
+  std::string type;  // "line" | "map"
+  std::string x, y, z,
+      series;  // line: x param, y metric, series param ("" = none); map: x, y params, z metric
+};
+
+struct Study {
+  std::string file;  // the study file as named (diagnostics)
+  std::string name, kind;
+  std::string fidelity;                  // "" = each case's scenario sim.fidelity
+  std::filesystem::path base_scenario;   // resolved against the study file's folder
+  std::string base_scenario_as_written;  // as in the study file
+  std::string base_scenario_text;        // the base scenario file's bytes
+  std::string base_scenario_hash;        // scenario::scenario_hash of the loaded base
+  std::uint64_t seed = 0;
+  std::size_t samples = 0;  // random samples per grid point (needed with random parameters)
+  std::vector<Parameter> parameters;
+  std::vector<Plot> plots;
+  std::string source_text;  // the study file's bytes (copied into the output folder)
+};
+
+struct StudyLoadResult {
+  Study study;
+  std::vector<scenario::Diagnostic> diagnostics;
+  bool ok() const { return diagnostics.empty(); }
+};
+
+// Reads and checks a study file.
+StudyLoadResult load_study(const std::filesystem::path& file);
+// Same from text; `file_name` is used in diagnostics, `base_dir` resolves base_scenario.
+StudyLoadResult load_study_from_string(std::string_view text, const std::string& file_name,
+                                       const std::filesystem::path& base_dir);
+// load_study, throwing skinsim::InputError (every diagnostic) on any problem.
+Study load_study_or_throw(const std::filesystem::path& file);
+
+// The numeric value of a parameter value for tables and plots: a number as such, a
+// duration in seconds, true/false as 1/0; false if the value is not numeric.
+bool numeric_value(const Parameter& p, const std::string& value, double& out);
+
+}  // namespace skinsim::sweep

@@ -1,0 +1,114 @@
+// Case enumeration, seeds and hashes (see cases.h).
+#include "skinsim/sweep/cases.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "skinsim/core/rng.h"
+#include "skinsim/scenario/duration.h"
+#include "skinsim/traces/hash.h"
+
+namespace skinsim::sweep {
+namespace {
+
+std::string number_text(double x) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+// The scenario text of a random draw `x` for parameter `p` (rounded to the key's grain).
+std::string random_value_text(const Parameter& p, double x) {
+  if (p.type == "integer") return std::to_string(std::llround(x));
+  if (p.type == "duration")
+    return scenario::format_duration(SimTime::ns(static_cast<std::int64_t>(std::round(x * 1e9))));
+  return number_text(x);
+}
+
+std::size_t grid_size(const Study& s) {
+  std::size_t n = 1;
+  for (const Parameter& p : s.parameters)
+    if (p.mode != Parameter::Mode::kRandom) n *= p.values.size();
+  return n;
+}
+
+// Appends `text` as a length-prefixed field (no separator ambiguity).
+void field(std::string& out, const std::string& text) {
+  out += std::to_string(text.size()) + ":" + text + ";";
+}
+
+}  // namespace
+
+std::size_t case_count(const Study& s) { return grid_size(s) * (s.samples > 0 ? s.samples : 1); }
+
+std::vector<Case> enumerate_cases(const Study& s) {
+  const std::size_t grid = grid_size(s), samples = s.samples > 0 ? s.samples : 1;
+  const std::string hash = study_hash(s);
+  Rng random(s.seed, "sweep.random");
+  std::vector<Case> cases;
+  cases.reserve(grid * samples);
+  for (std::size_t g = 0; g < grid; ++g) {
+    // Mixed-radix digits of g, the last grid parameter varying fastest.
+    std::vector<std::size_t> digit(s.parameters.size(), 0);
+    std::size_t rest = g;
+    for (std::size_t k = s.parameters.size(); k-- > 0;) {
+      const Parameter& p = s.parameters[k];
+      if (p.mode == Parameter::Mode::kRandom) continue;
+      digit[k] = rest % p.values.size();
+      rest /= p.values.size();
+    }
+    for (std::size_t r = 0; r < samples; ++r) {
+      Case c;
+      c.index = cases.size();
+      c.seed = case_seed(s.seed, c.index);
+      for (std::size_t k = 0; k < s.parameters.size(); ++k) {
+        const Parameter& p = s.parameters[k];
+        c.sets.emplace_back(p.key, p.mode == Parameter::Mode::kRandom
+                                       ? random_value_text(p, random.uniform(p.min, p.max))
+                                       : p.values[digit[k]]);
+      }
+      c.id = case_id(hash, c.index, c.sets);
+      cases.push_back(std::move(c));
+    }
+  }
+  return cases;
+}
+
+std::uint64_t case_seed(std::uint64_t study_seed, std::size_t index) {
+  return Rng(study_seed, "sweep.case." + std::to_string(index)).next_u64();
+}
+
+std::string study_hash(const Study& s) {
+  std::string text = "skinsim-study-v1;";
+  field(text, s.kind);
+  field(text, s.fidelity);
+  field(text, std::to_string(s.seed));
+  field(text, std::to_string(s.samples));
+  field(text, s.base_scenario_hash);
+  for (const Parameter& p : s.parameters) {
+    field(text, p.key);
+    field(text, std::to_string(static_cast<int>(p.mode)));
+    field(text, number_text(p.min));
+    field(text, number_text(p.max));
+    for (const std::string& v : p.values) field(text, v);
+    text += "|";
+  }
+  return traces::sha256_hex(text);
+}
+
+std::string case_id(const std::string& study_hash, std::size_t index,
+                    const std::vector<std::pair<std::string, std::string>>& sets) {
+  std::string text;
+  field(text, study_hash);
+  field(text, std::to_string(index));
+  for (const auto& [k, v] : sets) field(text, k), field(text, v);
+  return traces::sha256_hex(text);
+}
+
+std::vector<std::string> set_strings(const std::vector<std::pair<std::string, std::string>>& sets) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : sets) out.push_back(k + "=" + v);
+  return out;
+}
+
+}  // namespace skinsim::sweep

@@ -1,0 +1,27 @@
+// evaluator_for(): study kind -> evaluator, and the metrics each kind is known to report.
+#include "evaluators.h"
+#include "skinsim/core/error.h"
+
+namespace skinsim::sweep {
+
+CaseEvaluator evaluator_for(const std::string& kind) {
+  if (kind == "run") return &evaluate_run_case;
+  if (kind == "interference") return &evaluate_interference_case;
+  if (kind == "selftest") return &evaluate_selftest_case;
+  throw InputError("unknown study kind '" + kind + "'");
+}
+
+std::vector<std::string> evaluator_kinds() { return {"interference", "run", "selftest"}; }
+
+const std::vector<std::string>* known_metrics(const std::string& kind) {
+  static const std::vector<std::string> run = {
+      "min_clearance_m",  "path_length_rad",   "sim_time_s", "contact_count",   "legs_reached",
+      "planner_steps",    "planner_overruns",  "polls",      "max_poll_time_s", "adc_samples",
+      "max_error_counts", "mean_error_counts", "result",     "status"};
+  static const std::vector<std::string> selftest = {"sum", "product", "wave", "noise", "sign"};
+  if (kind == "run") return &run;
+  if (kind == "selftest") return &selftest;
+  return nullptr;
+}
+
+}  // namespace skinsim::sweep

@@ -1,0 +1,406 @@
+// The study runner (see runner.h): output folder and resume, local threads, MPI ranks,
+// final outputs.
+#include "skinsim/sweep/runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "case_store.h"
+#include "outputs.h"
+#include "skinsim/core/error.h"
+#include "skinsim/sweep/cases.h"
+#include "skinsim/sweep/mpi.h"
+#include "skinsim/traces/atomic_file.h"
+#include "skinsim/traces/gnuplot.h"
+#include "skinsim/traces/json_io.h"
+#include "skinsim/traces/output_dir.h"
+
+namespace skinsim::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::CaseRecord;
+
+constexpr int kTagRecord = 1, kTagError = 2;
+
+// Progress on stderr: cases done of the total, the rate and the ETA from case counts.
+class Progress {
+ public:
+  Progress(bool quiet, std::size_t total, std::size_t resumed)
+      : quiet_(quiet),
+        total_(total),
+        done_(resumed),
+        resumed_(resumed),
+        start_(std::chrono::steady_clock::now()) {
+    print(true);
+  }
+  // One more case finished (thread-safe).
+  void tick() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    print(done_ == total_);
+  }
+  void finish() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!quiet_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  void print(bool force) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    const double elapsed_s = std::chrono::duration<double>(now - start_).count();
+    const std::size_t fresh = done_ - resumed_;
+    const double rate = elapsed_s > 0 && fresh > 0 ? static_cast<double>(fresh) / elapsed_s : 0;
+    std::fprintf(stderr, "\rskinsim study: %zu/%zu cases", done_, total_);
+    if (resumed_) std::fprintf(stderr, " (%zu resumed)", resumed_);
+    if (rate > 0)
+      std::fprintf(stderr, ", %.3g cases/s, ETA %.0f s   ", rate,
+                   static_cast<double>(total_ - done_) / rate);
+    std::fflush(stderr);
+  }
+  std::mutex mutex_;
+  bool quiet_;
+  std::size_t total_, done_, resumed_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+// Every case's scenario loads (checked before anything runs, on every rank alike).
+void check_case_scenarios(const Study& s, const std::vector<Case>& cases) {
+  std::string problems;
+  std::size_t bad = 0;
+  for (const Case& c : cases) {
+    const auto r = scenario::load_scenario_from_string(
+        s.base_scenario_text, s.base_scenario.string(), set_strings(c.sets));
+    if (r.ok()) continue;
+    if (++bad > 10) continue;
+    std::string sets;
+    for (const auto& [k, v] : c.sets) sets += (sets.empty() ? "" : ", ") + k + "=" + v;
+    problems += "\n  case " + std::to_string(c.index) + " (" + sets +
+                "): " + scenario::format(r.diagnostics);
+  }
+  if (bad)
+    throw InputError(s.file + ": " + std::to_string(bad) +
+                     " case(s) give a scenario that does not load:" + problems);
+}
+
+// Prepares DIR (see runner.h) and returns the finished cases found there.
+std::vector<std::optional<CaseRecord>> prepare_dir(const Study& s, const std::string& hash,
+                                                   const std::vector<Case>& cases,
+                                                   const RunnerOptions& o, std::size_t& stale) {
+  const fs::path dir = o.out_dir, marker = dir / "study.json";
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": exists and is not a folder");
+    if (fs::exists(marker, ec)) {
+      const nlohmann::json m = traces::read_json_file(marker);
+      const std::string old = m.value("study_hash", "");
+      if (old != hash) {
+        if (!o.force)
+          throw InputError(dir.string() + " holds the results of a different study ('" +
+                           m.value("study", "?") + "', hash " + old.substr(0, 12) +
+                           "; this study's is " + hash.substr(0, 12) +
+                           "): use --force to discard them, or another -o");
+        fs::remove_all(dir / "cases");
+      }
+    } else if (!fs::is_empty(dir, ec)) {
+      if (!o.force)
+        throw InputError(dir.string() +
+                         " exists and is not a study folder (no study.json): use --force to "
+                         "replace its contents, or another -o");
+    } else if (o.resume) {
+      throw InputError("--resume: " + dir.string() + " holds no study to resume");
+    }
+  } else if (o.resume) {
+    throw InputError("--resume: " + dir.string() + " does not exist (nothing to resume)");
+  }
+  fs::create_directories(dir / "cases");
+  nlohmann::json m;
+  m["format"] = "skinsim-study-dir-v1";
+  m["study"] = s.name;
+  m["study_hash"] = hash;
+  m["kind"] = s.kind;
+  m["case_count"] = cases.size();
+  traces::write_json_file(marker, m);
+  std::vector<std::optional<CaseRecord>> done(cases.size());
+  for (const Case& c : cases) {
+    const fs::path f = detail::case_file(dir, c.index);
+    if (!fs::exists(f, ec)) continue;
+    std::string text;
+    try {
+      text = traces::read_file(f);
+    } catch (const InputError&) {
+    }
+    auto r = detail::parse_record(text);
+    if (r && r->c.index == c.index && r->c.id == c.id) {
+      r->c = c;
+      done[c.index] = std::move(r);
+    } else {
+      ++stale;
+    }
+  }
+  return done;
+}
+
+// Hard-links (or copies) `from` to `to`.
+void carry(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::create_directories(to.parent_path());
+  fs::create_hard_link(from, to, ec);
+  if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+// Stages DIR's marker and case files plus the results, summary and plots; publishes them.
+std::string write_outputs(const Study& s, const std::string& hash,
+                          const std::vector<CaseRecord>& records, const RunnerOptions& o) {
+  traces::OutputDir out(o.out_dir);
+  carry(o.out_dir / "study.json", out.path("study.json"));
+  for (const auto& r : records)
+    carry(detail::case_file(o.out_dir, r.c.index), detail::case_file(out.staging(), r.c.index));
+  out.write("study.yaml", s.source_text);
+  const std::string csv = detail::results_csv(s, records);
+  out.write("results.csv", csv);
+  nlohmann::json summary = detail::summary_json(s, hash, records, csv, o.software_version);
+  summary["plots"] = nlohmann::json::array();
+  if (o.plots && !s.plots.empty()) {
+    if (traces::gnuplot_available()) {
+      summary["plots"] = detail::write_plots(s, records, out.path("plots"));
+    } else if (!o.quiet) {
+      std::fprintf(stderr, "skinsim study: gnuplot not found; plots skipped\n");
+    }
+  }
+  out.write("summary.json", traces::json_text(summary));
+  out.commit();
+  return summary["results_sha256"].get<std::string>();
+}
+
+// A queue of finished records (non-root ranks: workers push, the MPI thread sends).
+struct Outbox {
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<std::pair<int, std::string>> items;  // (tag, text)
+  void push(int tag, std::string text) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      items.emplace_back(tag, std::move(text));
+    }
+    ready.notify_one();
+  }
+  std::pair<int, std::string> pop() {
+    std::unique_lock<std::mutex> lock(mutex);
+    ready.wait(lock, [&] { return !items.empty(); });
+    auto item = std::move(items.front());
+    items.pop_front();
+    return item;
+  }
+};
+
+}  // namespace
+
+StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
+  const bool mpi = o.mpi && o.mpi->active() && o.mpi->size() > 1;
+  const int rank = mpi ? o.mpi->rank() : 0, size = mpi ? o.mpi->size() : 1;
+  StudyRunResult result;
+  result.rank0 = rank == 0;
+  const std::vector<Case> cases = enumerate_cases(s);
+  result.cases = cases.size();
+  result.study_hash = study_hash(s);
+  const CaseEvaluator evaluate = o.evaluator ? o.evaluator : evaluator_for(s.kind);
+  check_case_scenarios(s, cases);
+
+  // Rank 0 prepares DIR and decides what is left; the others learn it by broadcast.
+  std::vector<std::optional<CaseRecord>> done;
+  std::vector<unsigned long long> todo_msg{0};  // [status, indices...]
+  std::string setup_error;
+  if (rank == 0) {
+    try {
+      done = prepare_dir(s, result.study_hash, cases, o, result.recomputed_stale);
+      for (std::size_t i = 0; i < cases.size(); ++i)
+        if (!done[i]) todo_msg.push_back(i);
+    } catch (const std::exception& e) {
+      setup_error = e.what();
+      todo_msg = {1};
+    }
+  }
+  if (mpi) o.mpi->broadcast(todo_msg);
+  if (todo_msg[0] != 0) {
+    if (rank == 0) throw InputError(setup_error);
+    throw InputError("rank 0 could not prepare the output folder");
+  }
+  const std::vector<unsigned long long> todo(todo_msg.begin() + 1, todo_msg.end());
+  result.resumed = cases.size() - todo.size();
+  if (rank == 0 && !o.quiet && result.recomputed_stale)
+    std::fprintf(stderr, "skinsim study: %zu case file(s) in %s do not match; recomputing them\n",
+                 result.recomputed_stale, o.out_dir.string().c_str());
+
+  // This rank's share: every size-th remaining case.
+  std::vector<std::size_t> mine;
+  for (std::size_t k = static_cast<std::size_t>(rank); k < todo.size(); k += size)
+    mine.push_back(static_cast<std::size_t>(todo[k]));
+
+  std::unique_ptr<Progress> progress;
+  if (rank == 0) progress = std::make_unique<Progress>(o.quiet, cases.size(), result.resumed);
+  std::mutex mutex;  // guards done, first_error
+  std::exception_ptr first_error;
+  std::atomic<bool> stop{false};
+  std::atomic<std::size_t> next{0}, computed{0};
+  Outbox outbox;
+
+  // Evaluates one case into its record.
+  auto evaluate_case = [&](std::size_t index) {
+    const Case& c = cases[index];
+    CaseInput in;
+    in.index = c.index;
+    in.seed = c.seed;
+    in.sets = c.sets;
+    in.fidelity = s.fidelity;
+    in.scenario = scenario::load_scenario_from_string(s.base_scenario_text,
+                                                      s.base_scenario.string(), set_strings(c.sets))
+                      .scenario;
+    return CaseRecord{c, evaluate(in)};
+  };
+  // Rank 0: saves a finished record (from any thread).
+  auto save = [&](CaseRecord r) {
+    detail::write_record(o.out_dir, r);
+    const std::size_t index = r.c.index;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      done[index] = std::move(r);
+    }
+    progress->tick();
+  };
+  auto worker = [&] {
+    while (!stop) {
+      const std::size_t k = next++;
+      if (k >= mine.size()) break;
+      try {
+        CaseRecord r = evaluate_case(mine[k]);
+        if (rank == 0)
+          save(std::move(r));
+        else
+          outbox.push(kTagRecord, detail::record_text(r));
+        const std::size_t n = ++computed;
+        if (o.stop_after && n >= *o.stop_after) stop = true;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!first_error) first_error = std::current_exception();
+        stop = true;
+        break;
+      }
+    }
+  };
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads =
+      std::max<std::size_t>(1, std::min<std::size_t>(o.jobs ? o.jobs : hw, mine.size()));
+  std::vector<std::thread> pool;
+  if (!mpi && threads == 1) {
+    worker();  // no thread needed
+  } else {
+    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+  }
+
+  if (mpi && rank != 0) {
+    // Forward every finished record to rank 0; an error ends this rank's share.
+    std::thread closer([&] {
+      for (auto& t : pool) t.join();
+      std::lock_guard<std::mutex> lock(mutex);
+      outbox.push(first_error ? kTagError : 0, "");
+    });
+    std::size_t sent = 0;
+    for (;;) {
+      auto [tag, text] = outbox.pop();
+      if (tag == kTagRecord) {
+        o.mpi->send(0, kTagRecord, text);
+        ++sent;
+        continue;
+      }
+      if (tag == kTagError || sent < mine.size()) {
+        // The kind of error first ('I'nput, 'N'umerical, 'O'ther), so rank 0 exits alike.
+        std::string what = "Oerror";
+        try {
+          if (first_error) std::rethrow_exception(first_error);
+        } catch (const InputError& e) {
+          what = std::string("I") + e.what();
+        } catch (const NumericalError& e) {
+          what = std::string("N") + e.what();
+        } catch (const std::exception& e) {
+          what = std::string("O") + e.what();
+        }
+        o.mpi->send(0, kTagError, what);
+      }
+      break;
+    }
+    closer.join();
+    result.computed = sent;
+    if (first_error) std::rethrow_exception(first_error);
+    return result;
+  }
+
+  if (mpi) {
+    // Rank 0 receives the other ranks' records while its own threads compute.
+    std::vector<std::size_t> remaining(static_cast<std::size_t>(size), 0);
+    for (std::size_t k = 0; k < todo.size(); ++k)
+      if (k % size != 0) ++remaining[k % size];
+    std::size_t waiting = todo.size() - mine.size();
+    std::exception_ptr remote_error;
+    while (waiting > 0) {
+      int source = 0, tag = 0;
+      std::string text;
+      o.mpi->receive_any(source, tag, text);
+      auto& left = remaining[static_cast<std::size_t>(source)];
+      if (tag == kTagError) {
+        if (!remote_error) {
+          const char kind = text.empty() ? 'O' : text[0];
+          const std::string what =
+              "rank " + std::to_string(source) + ": " + (text.empty() ? "" : text.substr(1));
+          remote_error = kind == 'I' ? std::make_exception_ptr(InputError(what))
+                         : kind == 'N'
+                             ? std::make_exception_ptr(NumericalError("study case", 0.0, what))
+                             : std::make_exception_ptr(std::runtime_error(what));
+        }
+        waiting -= left;
+        left = 0;
+        continue;
+      }
+      auto r = detail::parse_record(text);
+      if (!r || r->c.index >= cases.size() || r->c.id != cases[r->c.index].id)
+        throw std::runtime_error("rank " + std::to_string(source) +
+                                 " sent a malformed case record");
+      r->c = cases[r->c.index];
+      save(std::move(*r));
+      ++computed;
+      --left;
+      --waiting;
+    }
+    for (auto& t : pool) t.join();
+    if (remote_error && !first_error) first_error = remote_error;
+  } else {
+    for (auto& t : pool) t.join();
+  }
+  progress->finish();
+  result.computed = computed;
+  if (first_error) std::rethrow_exception(first_error);
+  if (o.stop_after && result.resumed + result.computed < cases.size()) {
+    result.interrupted = true;
+    return result;
+  }
+  std::vector<CaseRecord> records;
+  for (auto& d : done) {
+    if (!d) throw std::logic_error("study runner: a case is missing at the end");
+    records.push_back(std::move(*d));
+  }
+  result.results_sha256 = write_outputs(s, result.study_hash, records, o);
+  return result;
+}
+
+}  // namespace skinsim::sweep

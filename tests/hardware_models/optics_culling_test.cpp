@@ -1,0 +1,93 @@
+// Cone culling of the ray bundle (Optics::set_cone_culling) is exact: with it, every
+// coupling of every pair of the skin, over many arm poses and obstacle layouts (boxes, a
+// cylinder, a polygon, obstacles touching the beams and far away), is bit-identical to the
+// brute-force bundle that casts every ray against everything. The test also checks that
+// the culling does skip work (some evaluations cast no ray), so it cannot pass vacuously.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "skinsim/core/rng.h"
+#include "skinsim/core/units.h"
+#include "skinsim/hardware_models/optics.h"
+
+namespace hw = skinsim::hardware_models;
+namespace md = skinsim::models;
+
+namespace {
+
+md::WorldParams cluttered_world() {
+  md::WorldParams w;
+  md::ObstacleParams box;
+  box.shape = "box";
+  box.x_m = 0.5;
+  box.y_m = 0.58;
+  box.size_x_m = box.size_y_m = 0.14;
+  w.obstacles.push_back(box);
+  md::ObstacleParams tilted = box;
+  tilted.x_m = -0.3;
+  tilted.y_m = 0.7;
+  tilted.angle_deg = 30;
+  tilted.depth_m = 0.1;  // thin: rays leaving the plane pass over it
+  w.obstacles.push_back(tilted);
+  md::ObstacleParams cyl;
+  cyl.shape = "cylinder";
+  cyl.x_m = 0.6;
+  cyl.y_m = -0.3;
+  cyl.radius_m = 0.05;
+  w.obstacles.push_back(cyl);
+  md::ObstacleParams poly;
+  poly.shape = "polygon";
+  poly.points_m = {0.9, 0.2, 1.1, 0.2, 1.1, 0.5, 1.0, 0.3, 0.9, 0.5};  // non-convex
+  w.obstacles.push_back(poly);
+  md::ObstacleParams far = box;
+  far.x_m = 1.9;
+  far.y_m = -1.2;
+  w.obstacles.push_back(far);
+  return w;
+}
+
+// Bitwise equality of two couplings (all fields).
+bool same(const hw::Coupling& a, const hw::Coupling& b) {
+  return std::memcmp(&a.reflected_per_m2, &b.reflected_per_m2, sizeof(double)) == 0 &&
+         std::memcmp(&a.direct_per_m2, &b.direct_per_m2, sizeof(double)) == 0 &&
+         a.rays_hit == b.rays_hit && a.rays_counted == b.rays_counted;
+}
+
+}  // namespace
+
+TEST(OpticsCulling, BitIdenticalToTheFullBundleOverPosesAndWorlds) {
+  const md::ArmGeometryParams arm{};
+  const hw::SkinLayoutParams lp{};
+  const hw::SkinLayout layout(lp, arm);
+  hw::OpticsParams op;
+  hw::Optics culled(op, lp, 7), full(op, lp, 7);
+  full.set_cone_culling(false);
+  ASSERT_TRUE(culled.cone_culling());
+  skinsim::Rng rng(42, "culling-test");
+  int evaluations = 0, lit = 0, dark = 0;
+  for (const md::WorldParams& wp : {cluttered_world(), md::WorldParams{}}) {
+    md::World world(wp, arm);
+    for (int k = 0; k < 40; ++k) {
+      const md::JointAngles q{skinsim::units::deg_to_rad(-100 + 200 * rng.uniform()),
+                              skinsim::units::deg_to_rad(-130 + 260 * rng.uniform())};
+      const auto a = hw::pair_couplings(culled, layout, world, q);
+      const auto b = hw::pair_couplings(full, layout, world, q);
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        ++evaluations;
+        EXPECT_TRUE(same(a[i], b[i])) << "pose " << k << " pair " << i << ": "
+                                      << a[i].reflected_per_m2 << " vs " << b[i].reflected_per_m2;
+        (b[i].rays_hit > 0 ? lit : dark)++;
+      }
+      // Foreign (direct + reflected) couplings too.
+      std::vector<int> lit_pair(static_cast<std::size_t>(layout.modules()), 3);
+      const auto fa = hw::foreign_couplings(culled, layout, world, q, 5, lit_pair);
+      const auto fb = hw::foreign_couplings(full, layout, world, q, 5, lit_pair);
+      for (std::size_t m = 0; m < fa.size(); ++m) EXPECT_TRUE(same(fa[m], fb[m]));
+    }
+  }
+  EXPECT_EQ(evaluations, 2 * 40 * layout.size());
+  EXPECT_GT(lit, 100);   // the comparison covers many bundles that do meet surfaces
+  EXPECT_GT(dark, 100);  // and many that meet nothing (where the culling saves the casts)
+}
