@@ -1,7 +1,9 @@
 // `skinsim receiver`: one module's receiver on a bench, driven by a constant base pulse
-// photocurrent and ambient light; writes FILE.csv (time_s,vout_v,v1_v,v2_v,vco_hz,digital),
-// FILE.params.json (every effective parameter) and optionally an ngspice deck of the
-// same bench. Outputs are written completely (temporary file, then rename) or not at all.
+// photocurrent and ambient light, optionally with a periodic foreign pulse train (another
+// module's LED); writes FILE.csv (time_s,vout_v,v1_v,v2_v,vco_hz,digital), FILE.params.json
+// (every effective parameter) and optionally an ngspice deck of the same bench (the train
+// as a PULSE source). Outputs are written completely (temporary file, then rename) or not
+// at all.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
@@ -30,6 +32,8 @@ struct ReceiverOptions {
   int module = 0;
   double pulse_a = 0.0, ambient_a = 0.0, ripple_a = 0.0;
   double duration_s = 0.0, sample_period_s = 0.0;
+  double foreign_a = 0.0, foreign_hz = 0.0, foreign_delay_s = 0.0;
+  double foreign_width_s = -1.0;  // < 0: the module's own pulse width
   std::string fidelity = "circuit";
   std::string output;
   std::string spice_deck;
@@ -83,12 +87,21 @@ int run_receiver(const ReceiverOptions& o) {
   hardware_models::validate_receiver_params(hw.receiver, module);
   const hardware_models::ReceiverParams params =
       hardware_models::with_calibrated_gain(hw.receiver, module);
+  hardware_models::ForeignTrain train;
+  train.amplitude_a = o.foreign_a;
+  train.frequency_hz = o.foreign_hz;
+  train.delay_s = o.foreign_delay_s;
+  train.width_s = o.foreign_width_s < 0.0 ? params.pulse_width_s : o.foreign_width_s;
+  if (train.amplitude_a > 0.0 && fidelity != hardware_models::Fidelity::kCircuit)
+    throw InputError("receiver: foreign light needs --fidelity circuit");
+  const auto foreign = hardware_models::foreign_train_pulses(train, o.duration_s);
 
   hardware_models::ReceiverInput in;
   in.pulse_photocurrent_a = o.pulse_a;
   in.ambient_a = o.ambient_a;
   in.ambient_ripple_a = o.ripple_a;
   in.ambient_ripple_hz = hw.optics.ambient_ripple_hz;
+  in.foreign = foreign;
   auto rx = hardware_models::make_receiver(params, module, fidelity, in);
 
   std::ostringstream csv;
@@ -115,6 +128,12 @@ int run_receiver(const ReceiverOptions& o) {
                 {"ambient_a", o.ambient_a},
                 {"ambient_ripple_a", o.ripple_a},
                 {"ambient_ripple_hz", in.ambient_ripple_hz}};
+  if (train.amplitude_a > 0.0)
+    j["input"]["foreign_train"] = {{"amplitude_a", train.amplitude_a},
+                                   {"frequency_hz", train.frequency_hz},
+                                   {"delay_s", train.delay_s},
+                                   {"width_s", train.width_s},
+                                   {"pulses", foreign.size()}};
   j["bench"] = {{"duration_s", o.duration_s}, {"sample_period_s", o.sample_period_s}};
   j["derived"] = {
       {"digital_threshold_v1_rise_v", hardware_models::digital_threshold_v(params)},
@@ -127,6 +146,8 @@ int run_receiver(const ReceiverOptions& o) {
   if (!o.spice_deck.empty()) {
     hardware_models::SpiceBench bench;
     bench.input = in;
+    bench.input.foreign.clear();  // the same light, written as a PULSE source
+    bench.foreign_train = train;
     bench.duration_s = o.duration_s;
     bench.output_file = std::filesystem::path(o.spice_deck).replace_extension(".out").string();
     deck = hardware_models::spice_deck(params, module, bench);
@@ -154,6 +175,16 @@ void setup_receiver(CLI::App& sub, CommandContext& ctx) {
       ->check(CLI::IsMember({"circuit", "envelope"}));
   sub.add_option("-o,--output", o->output, "Output CSV")->required();
   sub.add_option("--spice-deck", o->spice_deck, "Also write the bench as an ngspice deck");
+  auto* fa = sub.add_option("--foreign-photocurrent-a", o->foreign_a,
+                            "Foreign light: photocurrent of another module's LED pulses");
+  auto* fh = sub.add_option("--foreign-hz", o->foreign_hz, "Foreign pulse rate (Hz)");
+  sub.add_option("--foreign-delay-s", o->foreign_delay_s, "Start of the first foreign pulse")
+      ->needs(fa);
+  sub.add_option("--foreign-width-s", o->foreign_width_s,
+                 "Foreign pulse width (default: receiver.pulse_width_s)")
+      ->needs(fa);
+  fa->needs(fh);
+  fh->needs(fa);
   sub.callback([&ctx, o] { ctx.exit_code = run_receiver(*o); });
 }
 

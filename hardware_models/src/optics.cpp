@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <span>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "skinsim/core/error.h"
@@ -90,6 +90,38 @@ bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_
   return false;
 }
 
+using Aabb = detail::OpticsAabb;
+
+// The prism's bounding box, grown by pad on every side.
+Aabb bounds(const Prism& p, double pad) {
+  Aabb b{p.corners.front(), p.corners.front()};
+  for (const auto& c : p.corners) {
+    b.lo = b.lo.cwiseMin(c);
+    b.hi = b.hi.cwiseMax(c);
+  }
+  b.lo.array() -= pad;
+  b.hi.array() += pad;
+  return b;
+}
+
+// True when the segment o + t d (unit d), t in [0, len], may meet the box (slab test).
+bool segment_meets(const Aabb& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double len) {
+  double t0 = 0.0, t1 = len;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0.0) {
+      if (o[k] < b.lo[k] || o[k] > b.hi[k]) return false;
+      continue;
+    }
+    const double inv = 1.0 / d[k];
+    double ta = (b.lo[k] - o[k]) * inv, tb = (b.hi[k] - o[k]) * inv;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::uint64_t seed)
@@ -152,7 +184,9 @@ double Optics::intensity_per_sr(double off_axis_rad) const {
 // The targets among `targets` that the bundle's cone from `origin` along unit `a` may
 // reach (the others are certainly missed by every ray, so leaving them out is exact).
 std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::Vector3d& origin,
-                                       const Eigen::Vector3d& a, std::uint8_t targets) const {
+                                       const Eigen::Vector3d& a, std::uint8_t targets,
+                                       std::vector<detail::OpticsAabb>& boxes) const {
+  boxes.clear();
   constexpr double kMargin_m = 1e-6;  // far beyond rounding of the ray casts
   const double cos_theta = std::cos(half_angle_), sin_theta = std::sin(half_angle_);
   std::uint8_t out = 0;
@@ -173,7 +207,7 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
       }
       if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m)) {
         out |= models::kRayObstacles;
-        break;
+        boxes.push_back(bounds(prism, kMargin_m));
       }
     }
   }
@@ -188,7 +222,10 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
     const Eigen::Vector2d rect[4] = {box.start - h, box.start + e - h, box.start + e + h,
                                      box.start + h};  // ccw
     prism_from_outline(rect, 0.5 * models::kLinkThickness_m, prism);
-    if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m)) out |= bits[l];
+    if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m)) {
+      out |= bits[l];
+      boxes.push_back(bounds(prism, kMargin_m));
+    }
   }
   return out;
 }
@@ -199,15 +236,25 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   const Eigen::Vector3d a = led.normal.normalized();
   const Eigen::Vector3d e1 = any_perpendicular(a), e2 = a.cross(e1);
   const Eigen::Vector3d origin = led.position + kSurfaceEps_m * a;
+  std::vector<Aabb> boxes;
   if (cone_culling_) {
-    targets = reachable_targets(world, origin, a, targets);
+    targets = reachable_targets(world, origin, a, targets, boxes);
     if (targets == 0) return 0.0;  // no ray can meet anything
   }
   std::vector<Eigen::Vector3d> dirs(dirs_.size());
   for (std::size_t i = 0; i < dirs_.size(); ++i)
     dirs[i] = dirs_[i].x() * e1 + dirs_[i].y() * e2 + dirs_[i].z() * a;
   std::vector<std::optional<models::RayHit>> hits(dirs.size());
-  world.cast_rays(origin, dirs, kMaxRange_m, hits, targets);
+  if (cone_culling_) {  // only the rays that meet a reachable target's bounding box
+    for (std::size_t i = 0; i < dirs.size(); ++i)
+      for (const Aabb& b : boxes)
+        if (segment_meets(b, origin, dirs[i], kMaxRange_m)) {
+          hits[i] = world.cast_ray(origin, dirs[i], kMaxRange_m, targets);
+          break;
+        }
+  } else {
+    world.cast_rays(origin, dirs, kMaxRange_m, hits, targets);
+  }
 
   const Eigen::Vector3d dn = det.normal.normalized();
   const double cos_det = std::cos(det_half_angle_);

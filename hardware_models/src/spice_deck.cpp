@@ -1,15 +1,96 @@
 // Writes the receiver bench as an ngspice netlist (see spice_deck.h).
 #include "skinsim/hardware_models/spice_deck.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/receiver_blocks.h"
 #include "skinsim/hardware_models/receiver_fields.h"
 
 namespace skinsim::hardware_models {
+namespace {
+
+// Writes the PWL current source of a ForeignPulse list (a level change at each edge,
+// ramped over kSpiceForeignEdgeS from the edge on); nothing for an empty list.
+void write_foreign_pwl(std::ostream& o, const std::vector<ForeignPulse>& pulses) {
+  if (pulses.empty()) return;
+  std::vector<std::pair<double, double>> edges;  // (time, level change)
+  for (const auto& f : pulses) {
+    if (!(f.end_s > f.start_s) || !std::isfinite(f.start_s) || !std::isfinite(f.end_s) ||
+        !std::isfinite(f.amplitude_a))
+      throw InputError("spice_deck: a foreign pulse needs finite start_s < end_s and amplitude");
+    edges.emplace_back(f.start_s, f.amplitude_a);
+    edges.emplace_back(f.end_s, -f.amplitude_a);
+  }
+  std::stable_sort(edges.begin(), edges.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  double level = 0.0;
+  std::size_t k = 0;
+  for (; k < edges.size() && edges[k].first <= 0.0; ++k) level += edges[k].second;
+  std::vector<std::pair<double, double>> pts{{0.0, level}};
+  while (k < edges.size()) {
+    const double t = edges[k].first;
+    double after = level;
+    for (; k < edges.size() && edges[k].first == t; ++k) after += edges[k].second;
+    if (t < pts.back().first)
+      throw InputError("spice_deck: foreign light edges closer than 1 ns cannot be written");
+    if (t > pts.back().first) pts.emplace_back(t, level);
+    pts.emplace_back(t + kSpiceForeignEdgeS, after);
+    level = after;
+  }
+  o << "* foreign light (ForeignPulse list): " << pulses.size() << " pulses\n";
+  o << "Iflist ncol nbase PWL(";
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (i % 4 == 0) o << "\n+";
+    o << " " << pts[i].first << " " << pts[i].second;
+  }
+  o << ")\n";
+}
+
+// Writes the PULSE current source of a periodic train; nothing for amplitude 0.
+void write_foreign_train(std::ostream& o, const ForeignTrain& f) {
+  validate_foreign_train(f);
+  if (f.amplitude_a == 0.0) return;
+  const double period_s = 1.0 / f.frequency_hz, tr = kSpiceForeignEdgeS;
+  o << "* foreign light (periodic train): " << f.amplitude_a << " A at " << f.frequency_hz
+    << " Hz, delay " << f.delay_s << " s, width " << f.width_s << " s\n";
+  o << "Iftrain ncol nbase PULSE(0 " << f.amplitude_a << " " << f.delay_s << " " << tr << " " << tr
+    << " " << f.width_s - tr << " " << period_s << ")\n";
+}
+
+}  // namespace
+
+void validate_foreign_train(const ForeignTrain& f) {
+  if (!(f.amplitude_a >= 0.0) || !std::isfinite(f.amplitude_a))
+    throw InputError("foreign train: amplitude_a must be >= 0 and finite");
+  if (f.amplitude_a == 0.0) return;
+  if (!(f.frequency_hz > 0.0) || !std::isfinite(f.frequency_hz))
+    throw InputError("foreign train: frequency_hz must be > 0 and finite");
+  if (!(f.delay_s >= 0.0) || !std::isfinite(f.delay_s))
+    throw InputError("foreign train: delay_s must be >= 0 and finite");
+  if (!(f.width_s > kSpiceForeignEdgeS) || !(f.width_s < 1.0 / f.frequency_hz - kSpiceForeignEdgeS))
+    throw InputError("foreign train: width_s must lie between 1 ns and the period minus 1 ns");
+}
+
+std::vector<ForeignPulse> foreign_train_pulses(const ForeignTrain& f, double end_s) {
+  validate_foreign_train(f);
+  std::vector<ForeignPulse> out;
+  if (f.amplitude_a == 0.0) return out;
+  const double period_s = 1.0 / f.frequency_hz;
+  if ((end_s - f.delay_s) / period_s > 1e8)
+    throw InputError("foreign train: more than 1e8 pulses requested");
+  for (long k = 0;; ++k) {
+    const double t = f.delay_s + static_cast<double>(k) * period_s;  // as ngspice's PULSE
+    if (!(t < end_s)) break;
+    out.push_back({t, t + f.width_s, f.amplitude_a});
+  }
+  return out;
+}
 
 std::string spice_deck(const ReceiverParams& p, const ModuleParams& m, const SpiceBench& b) {
   if (p.out_gain <= 0.0) throw InputError("spice_deck: out_gain must be calibrated (> 0)");
@@ -32,6 +113,8 @@ std::string spice_deck(const ReceiverParams& p, const ModuleParams& m, const Spi
   o << "* module f0_hz = " << m.f0_hz << ", phase0 = " << m.phase0 << "\n";
   o << "* input: pulse " << in.pulse_photocurrent_a << " A, ambient " << in.ambient_a
     << " A, ripple " << in.ambient_ripple_a << " A at " << in.ambient_ripple_hz << " Hz\n";
+  if (!in.foreign.empty() || b.foreign_train.amplitude_a != 0.0)
+    o << "* foreign light: in parallel with the photocurrent, collector -> base\n";
   o << ".options TEMP=" << celsius << " TNOM=" << celsius
     << " RELTOL=1e-6 ABSTOL=1e-15 VNTOL=1e-9\n";
   o << "* 1 phototransistor, collector at vcc, photocurrent collector -> base\n";
@@ -44,6 +127,8 @@ std::string spice_deck(const ReceiverParams& p, const ModuleParams& m, const Spi
   o << "Bph ncol nbase I = " << p.dark_current_a << " + " << in.ambient_a << " + "
     << in.ambient_ripple_a << "*sin(" << two_pi * in.ambient_ripple_hz << "*time) + "
     << in.pulse_photocurrent_a << "*v(nled)\n";
+  write_foreign_pwl(o, in.foreign);
+  write_foreign_train(o, b.foreign_train);
   o << "* 2 load\nRL nemit 0 " << p.load_ohm << "\n";
   o << "* 3 high-pass (buffered so it does not load the emitter)\n";
   o << "Bbuf nbuf 0 V = v(nemit)\nChp nbuf nhp " << c_hp << "\nRhp nhp 0 " << r_hp << "\n";

@@ -164,7 +164,7 @@ void PumaServo::on_inner_tick(PumaServoState& s, double t_s) const {
   s.ode->set_torque(s.torque_nm);
   if (s.cvode) {
     s.cvode->reset(t_s, s.cvode->state());  // the right-hand side jumps here
-  } else {  // the grid restarts at the tick
+  } else {                                  // the grid restarts at the tick
     s.grid_y = s.view_y;
     s.anchor_s = t_s;
     s.grid_steps = 0;

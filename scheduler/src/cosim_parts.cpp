@@ -44,8 +44,7 @@ SimTime CostSampler::operator()(std::string_view op) {
       lo + static_cast<std::int64_t>(rng_.below(static_cast<std::uint64_t>(hi - lo) + 1)));
 }
 
-ArmPlant::ArmPlant(const models::ArmParams& params, const models::JointAngles& q0,
-                   int rk4_substeps)
+ArmPlant::ArmPlant(const models::ArmParams& params, const models::JointAngles& q0, int rk4_substeps)
     : servo_(rk4_substeps > 0 ? models::PumaServo::with_fixed_step(params, rk4_substeps)
                               : models::PumaServo(params)),
       state_(servo_.make_state(q0, 0.0)) {}

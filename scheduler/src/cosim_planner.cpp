@@ -84,8 +84,8 @@ void Run::servo_inner_tick() {
   if (current_address_ < 0) return;
   const models::JointAngles q = true_angles();
   for (int m = 0; m < skin_->modules(); ++m)
-    skin_->set_photocurrent(m, optics_->photocurrent_if_moved(m, current_address_, q,
-                                                              options_.optics_reuse_below_m));
+    skin_->set_photocurrent(
+        m, optics_->photocurrent_if_moved(m, current_address_, q, options_.optics_reuse_below_m));
 }
 
 }  // namespace skinsim::scheduler::cosim

@@ -48,7 +48,8 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
   truth_ = std::make_unique<models::World>(sc.world, sc.arm.geometry);
   {  // a point of the arm is at most this far from the shoulder (and from the elbow)
     const auto& g = sc.arm.geometry;
-    watchdog_reach_m_ = g.l1_m + std::max(g.l2_m, g.elbow_tail_m) + g.upper_width_m + g.fore_width_m;
+    watchdog_reach_m_ =
+        g.l1_m + std::max(g.l2_m, g.elbow_tail_m) + g.upper_width_m + g.fore_width_m;
   }
   senscon_cost_ =
       std::make_unique<CostSampler>(cost_model_, sc.sim.cost_mode, Rng(seed, "senscon-costs"));

@@ -1,6 +1,7 @@
 // Study kind "interference": the module-interference bench (hardware_models/interference.h)
 // of the case's scenario section `interference`, its comparison with the baseline as metrics.
 #include <string>
+#include <vector>
 
 #include "evaluators.h"
 #include "skinsim/core/error.h"
@@ -63,6 +64,39 @@ CaseMetrics evaluate_interference_case(const CaseInput& input) {
       {"within_joint_limits", r.geometry.within_joint_limits ? "yes" : "no"},
   };
   return out;
+}
+
+const std::vector<std::string>& interference_metric_names() {
+  static const std::vector<std::string> names = {
+      "error_counts_max",
+      "error_counts_mean_abs",
+      "error_counts_mean",
+      "code_error_max",
+      "baseline_code_mean",
+      "false_detections",
+      "missed_detections",
+      "false_analog",
+      "missed_analog",
+      "samples",
+      "vco_pull_hz",
+      "vco_dev_max_hz",
+      "victim_vco_hz",
+      "victim_f0_hz",
+      "aggressor_f0_hz",
+      "aggressor_mean_hz",
+      "victim_pair",
+      "aggressor_pair",
+      "coupling_per_m2",
+      "coupling_direct_per_m2",
+      "coupling_reflected_per_m2",
+      "foreign_photocurrent_a",
+      "own_photocurrent_a",
+      "foreign_over_lock_threshold",
+      "fidelity",
+      "light_path",
+      "within_joint_limits",
+  };
+  return names;
 }
 
 }  // namespace skinsim::sweep

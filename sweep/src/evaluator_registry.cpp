@@ -21,6 +21,7 @@ const std::vector<std::string>* known_metrics(const std::string& kind) {
   static const std::vector<std::string> selftest = {"sum", "product", "wave", "noise", "sign"};
   if (kind == "run") return &run;
   if (kind == "selftest") return &selftest;
+  if (kind == "interference") return &interference_metric_names();
   return nullptr;
 }
 

@@ -9,6 +9,8 @@ namespace skinsim::sweep {
 CaseMetrics evaluate_run_case(const CaseInput& input);
 // kind "interference": the module-interference bench of the case's scenario.
 CaseMetrics evaluate_interference_case(const CaseInput& input);
+// The value and label names evaluate_interference_case reports, in its order.
+const std::vector<std::string>& interference_metric_names();
 // kind "selftest": a cheap analytic function of the case (eval_selftest.cpp), for testing
 // the runner.
 CaseMetrics evaluate_selftest_case(const CaseInput& input);

@@ -3,7 +3,8 @@
 # `skinsim study` and checks its results table against what the bench must show
 # (docs/interference.md): no coupling at the non-facing angle (error exactly 0), the facing
 # pair hit at every frequency difference, the beat smaller 3 kHz away than at 0-100 Hz, the
-# plots drawn, and a resume that recomputes nothing and reproduces the table byte for byte.
+# plots drawn, a resume that recomputes nothing and reproduces the table byte for byte, and
+# the same table from one worker thread as from two.
 set -euo pipefail
 skinsim="$1"; root="$2"
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
@@ -32,4 +33,7 @@ cp "$csv" "$tmp/first.csv"
 out=$("$skinsim" study "$root/studies/interference-ci.yaml" -o "$tmp/out" --resume -q 2>&1 || true)
 echo "$out" | grep -q "0 computed" || { echo "resume recomputed cases: $out"; exit 1; }
 cmp "$csv" "$tmp/first.csv"
+# One worker thread gives the same table as two.
+"$skinsim" study "$root/studies/interference-ci.yaml" -o "$tmp/one" -j 1 -q --no-plot
+cmp "$tmp/one/results.csv" "$tmp/first.csv"
 echo "interference study: 8 cases ok"

@@ -40,10 +40,13 @@ PlannerParams params() {
   return p;
 }
 
-// The ideal sensor, optionally with a twin for every contact: a second pair seeing the same
-// surface from 0.6 cell farther (same normal, higher Vs), listed first.
-std::vector<Contact> sense(const IdealSensor& s, const Vector2d& pos, bool twins) {
+// The ideal sensor (contacts nearest first, or farthest first if `reversed`: the step
+// planner's choice must not hinge on the order), optionally with a twin for every contact: a
+// second pair seeing the same surface from 0.6 cell farther (same normal, higher Vs),
+// listed first.
+std::vector<Contact> sense(const IdealSensor& s, const Vector2d& pos, bool twins, bool reversed) {
   std::vector<Contact> c = s.sense(pos);
+  if (reversed) std::reverse(c.begin(), c.end());
   if (!twins) return c;
   std::vector<Contact> out;
   for (const Contact& k : c) {
@@ -61,7 +64,8 @@ struct Outcome {
   std::vector<Vector2d> path;  // cells
 };
 
-Outcome run(const GridWorld& w, const Vector2d& s, const Vector2d& t, bool twins) {
+Outcome run(const GridWorld& w, const Vector2d& s, const Vector2d& t, bool twins,
+            bool reversed = false) {
   const Dpp dpp(params());
   const IdealSensor sensor(w, kFollow, kRange);
   auto rad = [](const Vector2d& u) -> Vector2d { return (Vector2d::Constant(-90) + u) * kDeg; };
@@ -69,7 +73,7 @@ Outcome run(const GridWorld& w, const Vector2d& s, const Vector2d& t, bool twins
   Outcome o;
   Vector2d pos = s;
   for (o.steps = 0; o.steps < kStepCap; ++o.steps) {
-    const std::vector<Contact> cs = sense(sensor, pos, twins);
+    const std::vector<Contact> cs = sense(sensor, pos, twins, reversed);
     const DppOutput out = dpp.update(st, rad(pos), cs);
     if (out.mode == DppMode::kReached || out.mode == DppMode::kUnreachable) break;
     pos += kStep * out.direction;
@@ -136,12 +140,13 @@ TEST(DppPassage, SplitRingFamilyTerminates) {
       for (int shift : {-12, 0, 9}) {
         GridWorld w = split_ring(top, bottom, shift);
         for (const Vector2d& s : starts)
-          for (bool twins : {false, true}) {
+          for (int variant = 0; variant < 3; ++variant) {  // plain, twins, reversed order
+            const bool twins = variant == 1, reversed = variant == 2;
             ++runs;
             const int sx = w.cell_of(s.x()), sy = w.cell_of(s.y());
             const bool closed = !w.seen(w.flood(sx, sy, kFollow), 90, 90);
             const bool open = w.seen(w.flood(sx, sy, kRange), 90, 90);
-            const Outcome o = run(w, s, t, twins);
+            const Outcome o = run(w, s, t, twins, reversed);
             max_steps = std::max(max_steps, o.steps);
             capped += o.steps >= kStepCap;
             collided += o.collided;

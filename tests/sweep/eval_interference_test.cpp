@@ -8,6 +8,8 @@
 #include "skinsim/core/error.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/sweep/case_evaluator.h"
+#include "skinsim/sweep/study.h"
+#include "sweep_test_util.h"
 
 namespace skinsim::sweep {
 namespace {
@@ -96,6 +98,31 @@ TEST(EvalInterference, BadKeysAreScenarioErrors) {
   EXPECT_FALSE(r2.ok());
   const scenario::LoadResult r3 = scenario::load_defaults({"interference.coupling=laser"});
   EXPECT_FALSE(r3.ok());
+}
+
+// The plot names a study may use are checked when the study is loaded: every value the
+// evaluator reports is accepted, a name it never reports is refused at its position.
+TEST(EvalInterference, StudyPlotsKnowEveryReportedMetric) {
+  const CaseMetrics m = evaluator_for("interference")(make_case({{"interference.df_hz", "0"}}));
+  testing::TempDir dir;
+  dir.write("base.yaml", "name: base\n");
+  const std::string head =
+      "study: {name: s, kind: interference, base_scenario: base.yaml}\n"
+      "parameters:\n  - {key: interference.df_hz, values: [0, 10]}\n"
+      "plots:\n";
+  std::string plots;
+  for (const auto& [name, value] : m.values)
+    plots += "  - {type: line, x: interference.df_hz, y: " + name + "}\n";
+  const StudyLoadResult good = load_study(dir.write("good.yaml", head + plots));
+  EXPECT_TRUE(good.ok()) << scenario::format(good.diagnostics);
+  const auto bad_file =
+      dir.write("bad.yaml", head + "  - {type: line, x: interference.df_hz, y: error_max}\n");
+  const StudyLoadResult bad = load_study(bad_file);
+  ASSERT_EQ(bad.diagnostics.size(), 1u);
+  EXPECT_EQ(bad.diagnostics[0].line, 5);
+  EXPECT_EQ(bad.diagnostics[0].col, 44);  // the "error_max" value
+  EXPECT_NE(bad.diagnostics[0].message.find("error_max"), std::string::npos)
+      << bad.diagnostics[0].message;
 }
 
 }  // namespace

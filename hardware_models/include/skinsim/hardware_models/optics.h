@@ -47,6 +47,13 @@ struct Coupling {
   double total() const { return reflected_per_m2 + direct_per_m2; }
 };
 
+namespace detail {
+// A padded axis-aligned bounding box (the culling's internal data).
+struct OpticsAabb {
+  Eigen::Vector3d lo, hi;
+};
+}  // namespace detail
+
 class Optics {
  public:
   // Validates the parameters (InputError) and builds the ray bundle.
@@ -81,8 +88,10 @@ class Optics {
  private:
   double reflected(const models::World& world, const OrientedPoint& led, const OrientedPoint& det,
                    std::uint8_t targets, int& hit, int& counted) const;
+  // The targets the bundle's cone may reach, and their padded bounding boxes.
   std::uint8_t reachable_targets(const models::World& world, const Eigen::Vector3d& origin,
-                                 const Eigen::Vector3d& a, std::uint8_t targets) const;
+                                 const Eigen::Vector3d& a, std::uint8_t targets,
+                                 std::vector<detail::OpticsAabb>& boxes) const;
 
   OpticsParams p_;
   double half_angle_, det_half_angle_, sigma_, norm_;

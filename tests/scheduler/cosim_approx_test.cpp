@@ -1,0 +1,60 @@
+// The co-simulation's speed approximations (CosimOptions) against the exact reference
+// computation, on the rectangle experiment up to and through its first contour following
+// (12 s, envelope fidelity):
+//  - optics reuse (optics_reuse_below_m = 0.1 mm, the default): in check mode the settled
+//    value each ADC sample sees is compared with the settled value of the exact coupling at
+//    that instant; its worst error stays within that of the reference (optics at every
+//    servo tick, which is also up to a servo period stale) + 2 counts, its mean within
+//    0.02 counts, and the reuse does save evaluations;
+//  - the RK4 arm (arm_rk4_substeps = 4) with both: the legs end the same way, the minimum
+//    clearance agrees within 0.5 mm and the path length within 0.5 %.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "skinsim/scenario/load.h"
+#include "skinsim/scheduler/cosim.h"
+
+namespace skinsim::scheduler {
+namespace {
+
+scenario::Scenario rectangle(double max_time_s) {
+  return scenario::load_scenario_or_throw(
+      std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml",
+      {"sim.max_time=" + std::to_string(max_time_s), "sim.fidelity=envelope"});
+}
+
+TEST(CosimApprox, OpticsReuseKeepsTheSampledSettledValues) {
+  const auto s = rectangle(12.0);
+  CosimOptions exact, reuse;
+  exact.optics_reuse_below_m = 0.0;
+  exact.optics_check = reuse.optics_check = true;
+  reuse.optics_reuse_below_m = 1e-4;
+  const CosimResult a = run_cosimulation(s, exact, nullptr);
+  const CosimResult b = run_cosimulation(s, reuse, nullptr);
+  ASSERT_GT(a.samples.sensing_samples, 100);  // the run does sense the obstacle
+  EXPECT_EQ(a.samples.optics_reuses, 0);
+  EXPECT_GT(b.samples.optics_reuses, b.samples.optics_evaluations / 4);
+  EXPECT_LE(b.samples.optics_max_error_counts, a.samples.optics_max_error_counts + 2.0)
+      << a.samples.optics_max_error_counts;
+  EXPECT_LT(b.samples.optics_mean_error_counts, 0.02) << a.samples.optics_mean_error_counts;
+}
+
+TEST(CosimApprox, ApproximatedRunMatchesTheReferenceRun) {
+  const auto s = rectangle(12.0);
+  CosimOptions ref;
+  ref.arm_rk4_substeps = 0;
+  ref.optics_reuse_below_m = 0.0;
+  const CosimResult a = run_cosimulation(s, ref, nullptr);
+  const CosimResult b = run_cosimulation(s, CosimOptions{}, nullptr);
+  ASSERT_EQ(a.legs.size(), b.legs.size());
+  for (std::size_t i = 0; i < a.legs.size(); ++i) {
+    EXPECT_EQ(a.legs[i].result, b.legs[i].result);
+    EXPECT_EQ(a.legs[i].hits, b.legs[i].hits);
+  }
+  EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 5e-4);
+  EXPECT_NEAR(a.path_length_rad, b.path_length_rad, 5e-3 * a.path_length_rad);
+}
+
+}  // namespace
+}  // namespace skinsim::scheduler
