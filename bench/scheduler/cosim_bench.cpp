@@ -4,7 +4,9 @@
 // memory afterwards), so the benchmark runs a warm-up first; set SKINSIM_CACHE_DIR to cache
 // it on disk too. The *Reference benchmarks run without the speed approximations of
 // CosimOptions (CVODE arm, optics at every servo tick), for comparison.
-// COSIM_BENCH_SIM_S overrides the simulated time of the envelope runs (s).
+// Environment, for measurements: COSIM_BENCH_SIM_S overrides the simulated time of the
+// envelope runs (s); COSIM_BENCH_REUSE_M sets optics_reuse_below_m of the default runs;
+// COSIM_BENCH_CHECK (any value) turns on the optics check mode and reports its errors.
 #include <benchmark/benchmark.h>
 
 #include <chrono>

@@ -92,28 +92,40 @@ bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_
 
 using Aabb = detail::OpticsAabb;
 
-// The prism's bounding box, grown by pad on every side.
+// The prism's axis-aligned bounding box, grown by pad on every side.
 Aabb bounds(const Prism& p, double pad) {
-  Aabb b{p.corners.front(), p.corners.front()};
+  Eigen::Vector3d lo = p.corners.front(), hi = lo;
   for (const auto& c : p.corners) {
-    b.lo = b.lo.cwiseMin(c);
-    b.hi = b.hi.cwiseMax(c);
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
   }
-  b.lo.array() -= pad;
-  b.hi.array() += pad;
-  return b;
+  return {0.5 * (lo + hi), 0.5 * (hi - lo) + Eigen::Vector3d::Constant(pad),
+          Eigen::Matrix3d::Identity()};
 }
 
-// True when the segment o + t d (unit d), t in [0, len], may meet the box (slab test).
+// A link's box in its own frame (tighter than axis-aligned when the link is oblique).
+Aabb link_bounds(const models::LinkBox& box, double pad) {
+  Eigen::Matrix3d axes;
+  axes << box.axis.x(), box.axis.y(), 0.0, -box.axis.y(), box.axis.x(), 0.0, 0.0, 0.0, 1.0;
+  const Eigen::Vector2d c = box.start + 0.5 * box.length_m * box.axis;
+  return {Eigen::Vector3d(c.x(), c.y(), 0.0),
+          Eigen::Vector3d(0.5 * box.length_m + pad, 0.5 * box.width_m + pad,
+                          0.5 * models::kLinkThickness_m + pad),
+          axes};
+}
+
+// True when the segment o + t d (unit d), t in [0, len], may meet the box (slab test in
+// the box's frame).
 bool segment_meets(const Aabb& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double len) {
+  const Eigen::Vector3d ol = b.axes * (o - b.centre), dl = b.axes * d;
   double t0 = 0.0, t1 = len;
   for (int k = 0; k < 3; ++k) {
-    if (d[k] == 0.0) {
-      if (o[k] < b.lo[k] || o[k] > b.hi[k]) return false;
+    if (dl[k] == 0.0) {
+      if (std::abs(ol[k]) > b.half[k]) return false;
       continue;
     }
-    const double inv = 1.0 / d[k];
-    double ta = (b.lo[k] - o[k]) * inv, tb = (b.hi[k] - o[k]) * inv;
+    const double inv = 1.0 / dl[k];
+    double ta = (-b.half[k] - ol[k]) * inv, tb = (b.half[k] - ol[k]) * inv;
     if (ta > tb) std::swap(ta, tb);
     t0 = std::max(t0, ta);
     t1 = std::min(t1, tb);
@@ -224,7 +236,7 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
     prism_from_outline(rect, 0.5 * models::kLinkThickness_m, prism);
     if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m)) {
       out |= bits[l];
-      boxes.push_back(bounds(prism, kMargin_m));
+      boxes.push_back(link_bounds(box, kMargin_m));
     }
   }
   return out;

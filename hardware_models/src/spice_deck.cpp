@@ -119,11 +119,13 @@ std::string spice_deck(const ReceiverParams& p, const ModuleParams& m, const Spi
     << " RELTOL=1e-6 ABSTOL=1e-15 VNTOL=1e-9\n";
   o << "* 1 phototransistor, collector at vcc, photocurrent collector -> base\n";
   o << "VCC ncol 0 DC " << p.vcc_v << "\n";
-  // Under UIC ngspice starts the BJT's junction charges at 0 V whatever the node .ic says
-  // (giving it IC= made the first step collapse), so the first ~0.8 ms differ.
+  // The constant junction capacitances are linear capacitors across the BJT's terminals
+  // (the same thing as CJE, CJC with MJE = MJC = 0: the model has no series resistances).
+  // Capacitors start from the .ic node voltages under UIC; with the BJT's own CJE, CJC
+  // and a consistent .ic, ngspice-39's first step failed to converge (also with IC=).
   o << "Q1 ncol nbase nemit QPH\n";
-  o << ".model QPH NPN(IS=" << p.is_a << " BF=" << p.beta_f << " BR=" << p.beta_r
-    << " CJE=" << p.cje_f << " CJC=" << p.cjc_f << " MJE=0 MJC=0 VJE=0.75 VJC=0.75 FC=0.5)\n";
+  o << ".model QPH NPN(IS=" << p.is_a << " BF=" << p.beta_f << " BR=" << p.beta_r << ")\n";
+  o << "Cje nbase nemit " << p.cje_f << "\nCjc nbase ncol " << p.cjc_f << "\n";
   o << "Bph ncol nbase I = " << p.dark_current_a << " + " << in.ambient_a << " + "
     << in.ambient_ripple_a << "*sin(" << two_pi * in.ambient_ripple_hz << "*time) + "
     << in.pulse_photocurrent_a << "*v(nled)\n";
@@ -140,10 +142,19 @@ std::string spice_deck(const ReceiverParams& p, const ModuleParams& m, const Spi
   o << "Bf 0 nphi I = " << m.f0_hz << "*min(max(1 + " << p.kv_per_v << "*(v(nv2) - "
     << p.v2_quiescent_v << "), " << 1.0 - p.vco_clamp << "), " << 1.0 + p.vco_clamp << ")\n";
   o << "Cphi nphi 0 1\n";
-  o << "* 7 one-shot: LED on for the first f*pulse_width cycles after each integer phase\n";
-  o << "Bled nled 0 V = u(" << p.pulse_width_s << "*" << m.f0_hz << "*min(max(1 + " << p.kv_per_v
-    << "*(v(nv2) - " << p.v2_quiescent_v << "), " << 1.0 - p.vco_clamp << "), " << 1.0 + p.vco_clamp
-    << ") - (v(nphi) - floor(v(nphi))))\n";
+  // The one-shot's width is a time, so the deck needs the phase pulse_width_s ago: a
+  // matched lossless line (Z0 = 1 ohm, both ends terminated) delivers v(nphi)(t - TD) / 2.
+  // (LED on while frac(phi) < pulse_width * f(t) instead makes each pulse ~0.17 % too long
+  // when v2 steps during it: a 0.03 Hz VCO offset, visible as drift in a beat.) Before
+  // t = TD the line holds its initial value: phase0, or just below it when phase0 is a
+  // whole cycle (the circuit fires its one-shot at t = 0 only then).
+  const double past_phase = m.phase0 == std::floor(m.phase0) ? m.phase0 - 0.5 : m.phase0;
+  o << "* 7 one-shot: LED on while a whole-cycle phase crossing lies in (t - pulse_width, t]\n";
+  o << "Bphs nphs 0 V = v(nphi)\nRphs nphs nphb 1\n";
+  o << "Tdel nphb 0 nphd 0 Z0=1 TD=" << p.pulse_width_s << " IC=" << 0.5 * past_phase << ","
+    << 0.5 * past_phase << "," << 0.5 * past_phase << "," << -0.5 * past_phase << "\n";
+  o << "Rphd nphd 0 1\n";
+  o << "Bled nled 0 V = u(floor(v(nphi)) - floor(2*v(nphd)) - 0.5)\n";
   o << "* 8 phase detector + loop filter (pin 2)\n";
   o << "Bv2 0 nv2 I = " << p.gm_a_v << "*v(nvin)*sgn(sin(" << two_pi << "*v(nphi)))\n";
   o << "R2 nv2 nv20 " << p.r2_ohm << "\nC2 nv2 0 " << p.c2_f << "\nV20 nv20 0 DC "
@@ -163,7 +174,9 @@ std::string spice_deck(const ReceiverParams& p, const ModuleParams& m, const Spi
       << "*v(nyd)\nCyd nyd 0 1\n";
   }
   o << "Bout nout 0 V = min(max(v(ny), " << p.out_min_v << "), " << p.out_max_v << ")\n";
-  o << ".ic v(nbase)=" << dc.vb << " v(nemit)=" << dc.ve << " v(nbuf)=" << dc.ve << " v(nhp)=0"
+  // v(ncol) too: a node .ic leaves out counts as 0 V in the capacitors' initial voltages.
+  o << ".ic v(ncol)=" << p.vcc_v << " v(nbase)=" << dc.vb << " v(nemit)=" << dc.ve
+    << " v(nbuf)=" << dc.ve << " v(nhp)=0"
     << " v(nat)=0 v(na)=0 v(nphi)=" << m.phase0 << " v(nv2)=" << p.v2_quiescent_v
     << " v(nv1)=" << p.v1_quiescent_v << " v(ny)=" << y0 << (p.out_order == 2 ? " v(nyd)=0" : "")
     << "\n";

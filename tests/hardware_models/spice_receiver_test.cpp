@@ -3,51 +3,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <vector>
+#include <string>
 
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_circuit.h"
 #include "skinsim/hardware_models/spice_deck.h"
+#include "spice_run.h"
 
 namespace hm = skinsim::hardware_models;
 
 namespace {
 
-// Linear interpolation of column `col` of ngspice's wrdata output at time t.
-struct Wave {
-  std::vector<double> t, v;
-  double at(double tq) const {
-    auto it = std::lower_bound(t.begin(), t.end(), tq);
-    if (it == t.begin()) return v.front();
-    if (it == t.end()) return v.back();
-    const std::size_t i = static_cast<std::size_t>(it - t.begin());
-    const double f = (tq - t[i - 1]) / (t[i] - t[i - 1]);
-    return v[i - 1] + f * (v[i] - v[i - 1]);
-  }
-};
-
-Wave read_wrdata(const std::string& path) {
-  Wave w;
-  std::ifstream in(path);
-  double t, v, v1, v2;  // wr_singlescale: one time column, then vout, v1, v2
-  while (in >> t >> v >> v1 >> v2) {
-    if (!w.t.empty() && t <= w.t.back()) continue;
-    w.t.push_back(t);
-    w.v.push_back(v);
-  }
-  return w;
-}
-
-bool ngspice_on_path() { return std::system("command -v ngspice > /dev/null 2>&1") == 0; }
-
 class SpiceReference : public ::testing::TestWithParam<double> {};
 
 TEST_P(SpiceReference, AnalogOutWithin10mVAtSampleInstants) {
-  if (!ngspice_on_path()) GTEST_SKIP() << "ngspice is not on PATH";
+  if (!spice_test::ngspice_on_path()) GTEST_SKIP() << "ngspice is not on PATH";
   const hm::ModuleParams module;
   const hm::ReceiverParams params = hm::with_calibrated_gain(hm::ReceiverParams{}, module);
   const double lock_a = hm::lock_threshold_photocurrent_a(params, module);
@@ -55,28 +25,18 @@ TEST_P(SpiceReference, AnalogOutWithin10mVAtSampleInstants) {
   bench.input.pulse_photocurrent_a = GetParam() * lock_a;
   bench.input.ambient_a = params.calibration_ambient_a;
   bench.duration_s = 2e-3;
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("skinsim_spice_" + std::to_string(static_cast<int>(GetParam() * 100)));
-  std::filesystem::create_directories(dir);
-  bench.output_file = (dir / "out.txt").string();
-  {
-    std::ofstream deck(dir / "bench.cir");
-    deck << hm::spice_deck(params, module, bench);
-  }
-  std::filesystem::remove(bench.output_file);
-  const std::string cmd = "ngspice -b " + (dir / "bench.cir").string() + " > " +
-                          (dir / "ngspice.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << "ngspice failed, see " << dir / "ngspice.log";
-  const Wave spice = read_wrdata(bench.output_file);
+  const auto dir = spice_test::scratch_dir(std::to_string(static_cast<int>(GetParam() * 100)));
+  spice_test::Wave spice;
+  ASSERT_EQ(spice_test::run_ngspice(params, module, bench, dir, spice), 0)
+      << "ngspice failed, see " << dir / "ngspice.log";
   ASSERT_GT(spice.t.size(), 1000u);
   ASSERT_NEAR(spice.t.back(), bench.duration_s, 1e-7);
 
   hm::CircuitReceiver rx(params, module, bench.input);
   double worst = 0.0, worst_t = 0.0;
-  // ngspice's UIC start puts the BJT junctions at 0 V (see spice_deck.cpp); its start-up
-  // transient is gone after one reference dwell: compare from 1.25 ms on, every 50 us.
-  // (At 1.0-1.1 ms the strong case still differs by 13-20 mV from that artefact.)
-  for (int k = 25; k <= 40; ++k) {
+  // Both start in the same DC operating point (the deck's .ic, with linear junction
+  // capacitors): compare the whole run, every 50 us, start-up transient included.
+  for (int k = 1; k <= 40; ++k) {
     const double t = 50e-6 * k;
     rx.advance_to(t);
     const double d = rx.analog_out_v() - spice.at(t);
@@ -88,6 +48,7 @@ TEST_P(SpiceReference, AnalogOutWithin10mVAtSampleInstants) {
   }
   RecordProperty("worst_abs_diff_v", std::to_string(worst));
   RecordProperty("worst_at_s", std::to_string(worst_t));
+  if (!HasFailure()) std::filesystem::remove_all(dir);  // kept for inspection otherwise
 }
 
 INSTANTIATE_TEST_SUITE_P(WeakNominalStrong, SpiceReference, ::testing::Values(1.0, 4.0, 16.0));

@@ -48,9 +48,11 @@ struct Coupling {
 };
 
 namespace detail {
-// A padded axis-aligned bounding box (the culling's internal data).
+// A padded bounding box, oriented: points x with |axes.row(k) (x - centre)| <= half(k)
+// (the culling's internal data).
 struct OpticsAabb {
-  Eigen::Vector3d lo, hi;
+  Eigen::Vector3d centre, half;
+  Eigen::Matrix3d axes;
 };
 }  // namespace detail
 

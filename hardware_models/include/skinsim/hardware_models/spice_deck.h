@@ -1,9 +1,11 @@
 // The receiver bench as an ngspice netlist: the same blocks as the circuit model, with
 // the phototransistor as ngspice's own BJT (Ebers-Moll: Gummel-Poon with no high-level
-// effects, MJE = MJC = 0 for constant junction capacitances), the other blocks as
-// behavioural B-sources, the VCO as an integrator of its frequency with sgn(sin), sgn(cos)
-// references, and the one-shot as a behavioural pulse over the first f*pulse_width
-// cycles of each VCO period. A small maximum time step keeps every pulse resolved.
+// effects) with its constant junction capacitances as linear capacitors, the other
+// blocks as behavioural B-sources, the VCO as an integrator of its frequency with
+// sgn(sin), sgn(cos) references, and the one-shot as "a whole-cycle phase crossing within
+// the last pulse_width", the phase pulse_width ago coming from a matched delay line. Both
+// simulators start from the same DC operating point (.ic with UIC). A small maximum time
+// step keeps every pulse resolved.
 // Foreign light (another module's LED) is a current source in parallel with the
 // photocurrent injection: a PULSE source for a periodic train, a PWL source for an
 // arbitrary ForeignPulse list; their corners are ngspice breakpoints.

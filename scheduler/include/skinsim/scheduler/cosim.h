@@ -17,10 +17,12 @@
 //   Recorder         signal samples every trace_signal_period (30).
 // All actions of the three computers share one priority, so --shuffle permutes exactly the
 // simultaneous actions whose order the asynchronous hardware does not fix.
-// Continuous models (the arm dynamics, the five receivers) are advanced by the kernel to
-// every event time; their inputs (torque, photocurrents) change only at events: the optical
-// coupling of each module's addressed pair is re-evaluated at every pair-address change and
-// at every 1 kHz joint-loop tick (the arm moves at most about 0.5 mm in 1 ms).
+// Continuous models (the arm dynamics, the five receivers) are advanced lazily to the
+// kernel's time when read or when their input changes; their inputs (torque, photocurrents)
+// change only at events: the optical coupling of each module's addressed pair is
+// re-evaluated at every pair-address change and at a 1 kHz joint-loop tick once the pair
+// has moved optics_reuse_below_m since its last evaluation (the arm moves at most about
+// 0.5 mm in 1 ms). Speed approximations and their measured errors: docs/cosim.md.
 #pragma once
 
 #include <cstdint>
