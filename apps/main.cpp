@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "command.h"
 #include "skinsim/core/error.h"
@@ -41,7 +42,11 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? kOk : kBadInput;
   } catch (const skinsim::InputError& e) {
-    std::cerr << "skinsim: error: " << e.what() << "\n";
+    // Diagnostics already read "FILE:LINE:COL: error: ..."; other messages get a prefix.
+    const std::string what = e.what();
+    const std::string first_line = what.substr(0, what.find('\n'));
+    if (first_line.find(": error: ") == std::string::npos) std::cerr << "skinsim: error: ";
+    std::cerr << what << "\n";
     return kBadInput;
   } catch (const skinsim::NumericalError& e) {
     std::cerr << "skinsim: numerical failure: " << e.what() << "\n";
