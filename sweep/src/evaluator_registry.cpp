@@ -8,10 +8,11 @@ CaseEvaluator evaluator_for(const std::string& kind) {
   if (kind == "run") return &evaluate_run_case;
   if (kind == "interference") return &evaluate_interference_case;
   if (kind == "selftest") return &evaluate_selftest_case;
+  if (kind == "timing") return &evaluate_timing_case;
   throw InputError("unknown study kind '" + kind + "'");
 }
 
-std::vector<std::string> evaluator_kinds() { return {"interference", "run", "selftest"}; }
+std::vector<std::string> evaluator_kinds() { return {"interference", "run", "selftest", "timing"}; }
 
 const std::vector<std::string>* known_metrics(const std::string& kind) {
   static const std::vector<std::string> run = {

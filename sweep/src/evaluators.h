@@ -11,6 +11,8 @@ CaseMetrics evaluate_run_case(const CaseInput& input);
 CaseMetrics evaluate_interference_case(const CaseInput& input);
 // The value and label names evaluate_interference_case reports, in its order.
 const std::vector<std::string>& interference_metric_names();
+// kind "timing": the timing verification of the case (one run, phases as given).
+CaseMetrics evaluate_timing_case(const CaseInput& input);
 // kind "selftest": a cheap analytic function of the case (eval_selftest.cpp), for testing
 // the runner.
 CaseMetrics evaluate_selftest_case(const CaseInput& input);
