@@ -14,6 +14,7 @@
 #include <exception>
 #include <sstream>
 
+#include "fast_serial.h"
 #include "skinsim/core/error.h"
 
 namespace skinsim::numerics {
@@ -92,9 +93,10 @@ struct Cvode::Impl {
   static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
     try {
-      self->system.rhs(t, {N_VGetArrayPointer(y), self->n}, {N_VGetArrayPointer(ydot), self->n});
+      double* yd = NV_DATA_S(ydot);
+      self->system.rhs(t, {NV_DATA_S(y), self->n}, {yd, self->n});
       for (std::size_t i = 0; i < self->n; ++i)
-        if (!std::isfinite(N_VGetArrayPointer(ydot)[i])) return 1;  // recoverable: retry smaller
+        if (!std::isfinite(yd[i])) return 1;  // recoverable: retry smaller
       return 0;
     } catch (...) {
       self->callback_error = std::current_exception();
@@ -106,8 +108,8 @@ struct Cvode::Impl {
     auto* self = static_cast<Impl*>(user);
     try {
       SUNMatZero(jac);
-      const bool ok = self->system.jacobian(t, {N_VGetArrayPointer(y), self->n},
-                                            {SUNDenseMatrix_Data(jac), self->n * self->n});
+      const bool ok = self->system.jacobian(t, {NV_DATA_S(y), self->n},
+                                            {SM_DATA_D(jac), self->n * self->n});
       return ok ? 0 : 1;
     } catch (...) {
       self->callback_error = std::current_exception();
@@ -120,7 +122,7 @@ struct Cvode::Impl {
   static int root_cb(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
     auto* self = static_cast<Impl*>(user);
     try {
-      self->system.roots(t, {N_VGetArrayPointer(y), self->n}, {g, self->system.num_roots()});
+      self->system.roots(t, {NV_DATA_S(y), self->n}, {g, self->system.num_roots()});
       return 0;
     } catch (...) {
       self->callback_error = std::current_exception();
@@ -139,6 +141,7 @@ Cvode::Cvode(OdeSystem& system, double t0, std::span<const double> y0, CvodeOpti
   m.context.reset(ctx);
   m.y.reset(N_VNew_Serial(static_cast<sunindextype>(m.n), ctx));
   m.check_alloc(m.y, "state vector");
+  detail::install_fast_vector_ops(m.y.get());
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(m.y.get()));
 
   const bool bdf = m.options.method == CvodeOptions::Method::kBdf;
@@ -153,6 +156,7 @@ Cvode::Cvode(OdeSystem& system, double t0, std::span<const double> y0, CvodeOpti
       throw NumericalError(m.options.name, t0, "per-component tolerance has the wrong size");
     m.abstol.reset(N_VNew_Serial(static_cast<sunindextype>(m.n), ctx));
     m.check_alloc(m.abstol, "tolerance vector");
+    detail::install_fast_vector_ops(m.abstol.get());
     std::copy(m.options.abs_tol_per_component.begin(), m.options.abs_tol_per_component.end(),
               N_VGetArrayPointer(m.abstol.get()));
     m.check(CVodeSVtolerances(mem, m.options.rel_tol, m.abstol.get()), "CVodeSVtolerances", t0);
@@ -163,7 +167,8 @@ Cvode::Cvode(OdeSystem& system, double t0, std::span<const double> y0, CvodeOpti
     m.matrix.reset(
         SUNDenseMatrix(static_cast<sunindextype>(m.n), static_cast<sunindextype>(m.n), ctx));
     m.check_alloc(m.matrix, "dense matrix");
-    m.linsol.reset(SUNLinSol_Dense(m.y.get(), m.matrix.get(), ctx));
+    detail::install_fast_dense_matrix_ops(m.matrix.get());
+    m.linsol.reset(detail::make_fast_dense_solver(static_cast<sunindextype>(m.n), ctx));
     m.check_alloc(m.linsol, "dense linear solver");
     m.check(CVodeSetLinearSolver(mem, m.linsol.get(), m.matrix.get()), "CVodeSetLinearSolver", t0);
     if (system.has_jacobian()) m.check(CVodeSetJacFn(mem, &Impl::jac_cb), "CVodeSetJacFn", t0);

@@ -553,8 +553,8 @@ class StudyReader {
         const std::string path = plot_paths_[i] + "." + roles[r].first;
         const YAML::Mark mark = mark_of(nodes[r], plot_marks_[i]);
         const bool is_param = roles[r].second;
-        const std::vector<std::string>& names = is_param ? params : *metrics;
         if (!is_param && !metrics) continue;  // metrics of this kind known only after the run
+        const std::vector<std::string>& names = is_param ? params : *metrics;
         bool found = false;
         for (const auto& n : names) found = found || n == v;
         if (found) continue;
