@@ -114,10 +114,24 @@ Aabb link_bounds(const models::LinkBox& box, double pad) {
           axes};
 }
 
+// A box with the segment origin already in its frame (the same for every ray of a bundle).
+struct PlacedBox {
+  const Aabb* box;
+  Eigen::Vector3d origin_local;
+};
+
+// Places origin o in box b's frame (once per bundle, for segment_meets).
+PlacedBox place(const Aabb& b, const Eigen::Vector3d& o) {
+  const Eigen::Vector3d ol = b.axes * (o - b.centre);
+  return {&b, ol};
+}
+
 // True when the segment o + t d (unit d), t in [0, len], may meet the box (slab test in
-// the box's frame).
-bool segment_meets(const Aabb& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double len) {
-  const Eigen::Vector3d ol = b.axes * (o - b.centre), dl = b.axes * d;
+// the box's frame; o is the origin the box was placed with).
+bool segment_meets(const PlacedBox& pb, const Eigen::Vector3d& d, double len) {
+  const Aabb& b = *pb.box;
+  const Eigen::Vector3d& ol = pb.origin_local;
+  const Eigen::Vector3d dl = b.axes * d;
   double t0 = 0.0, t1 = len;
   for (int k = 0; k < 3; ++k) {
     if (dl[k] == 0.0) {
@@ -202,7 +216,7 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
   constexpr double kMargin_m = 1e-6;  // far beyond rounding of the ray casts
   const double cos_theta = std::cos(half_angle_), sin_theta = std::sin(half_angle_);
   std::uint8_t out = 0;
-  Prism prism;
+  thread_local Prism prism;  // scratch: keeps its capacity between calls
   if (targets & models::kRayObstacles) {
     const auto& obstacles = world.params().obstacles;
     for (const models::WorldPart& part : world.parts()) {
@@ -248,24 +262,13 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   const Eigen::Vector3d a = led.normal.normalized();
   const Eigen::Vector3d e1 = any_perpendicular(a), e2 = a.cross(e1);
   const Eigen::Vector3d origin = led.position + kSurfaceEps_m * a;
-  std::vector<Aabb> boxes;
+  thread_local std::vector<Aabb> boxes;  // scratch: keeps its capacity between calls
+  thread_local std::vector<PlacedBox> placed;
+  placed.clear();
   if (cone_culling_) {
     targets = reachable_targets(world, origin, a, targets, boxes);
     if (targets == 0) return 0.0;  // no ray can meet anything
-  }
-  std::vector<Eigen::Vector3d> dirs(dirs_.size());
-  for (std::size_t i = 0; i < dirs_.size(); ++i)
-    dirs[i] = dirs_[i].x() * e1 + dirs_[i].y() * e2 + dirs_[i].z() * a;
-  std::vector<std::optional<models::RayHit>> hits(dirs.size());
-  if (cone_culling_) {  // only the rays that meet a reachable target's bounding box
-    for (std::size_t i = 0; i < dirs.size(); ++i)
-      for (const Aabb& b : boxes)
-        if (segment_meets(b, origin, dirs[i], kMaxRange_m)) {
-          hits[i] = world.cast_ray(origin, dirs[i], kMaxRange_m, targets);
-          break;
-        }
-  } else {
-    world.cast_rays(origin, dirs, kMaxRange_m, hits, targets);
+    for (const Aabb& b : boxes) placed.push_back(place(b, origin));
   }
 
   const Eigen::Vector3d dn = det.normal.normalized();
@@ -275,10 +278,22 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   bis = bis.norm() > 1e-12 ? bis.normalized() : Eigen::Vector3d(-a);
   const double cos_spec = std::cos(units::deg_to_rad(p_.specular_tolerance_deg));
   double sum = 0.0;
-  for (std::size_t i = 0; i < hits.size(); ++i) {
-    if (!hits[i]) continue;
+  // Each ray is cast and its light added in bundle order (casts do not change the world).
+  for (std::size_t i = 0; i < dirs_.size(); ++i) {
+    const Eigen::Vector3d dir = dirs_[i].x() * e1 + dirs_[i].y() * e2 + dirs_[i].z() * a;
+    std::optional<models::RayHit> cast;
+    if (cone_culling_) {  // only the rays that meet a reachable target's bounding box
+      for (const PlacedBox& b : placed)
+        if (segment_meets(b, dir, kMaxRange_m)) {
+          cast = world.cast_ray(origin, dir, kMaxRange_m, targets);
+          break;
+        }
+    } else {
+      cast = world.cast_ray(origin, dir, kMaxRange_m, targets);
+    }
+    if (!cast) continue;
     ++hit;
-    const models::RayHit& h = *hits[i];
+    const models::RayHit& h = *cast;
     if (h.albedo <= 0.0) continue;
     if (h.specular && h.normal.dot(bis) < cos_spec) continue;
     const Eigen::Vector3d to_det = det.position - h.point_m;

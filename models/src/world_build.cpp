@@ -87,6 +87,8 @@ void check_common(std::size_t index, const ObstacleParams& o) {
 }  // namespace
 
 void ensure_ode_thread() {
+  thread_local bool ready = false;  // fast path: every ray cast calls this
+  if (ready) return;
   static std::once_flag once;
   std::call_once(once, [] {
     if (dInitODE2(0) == 0) throw NumericalError("world", 0.0, "dInitODE2 failed");
@@ -94,6 +96,7 @@ void ensure_ode_thread() {
   });
   thread_local OdeThreadData data;
   (void)data;
+  ready = true;
 }
 
 namespace detail {
@@ -200,6 +203,8 @@ World::Impl::Impl(const WorldParams& world, const ArmGeometryParams& arm)
   for (auto& p : parts) {
     p.lo3 = {p.lo2.x(), p.lo2.y(), -0.5 * p.depth_m};
     p.hi3 = {p.hi2.x(), p.hi2.y(), 0.5 * p.depth_m};
+    p.ray_is_box = dGeomGetClass(p.ray_geom) == dBoxClass;
+    if (p.ray_is_box) p.ray_box = detail::ray_box_of(p.ray_geom);
   }
   corner_length_m = max_depth_m + 2.0 * t;
   for (auto& probe : probes) {
@@ -242,6 +247,7 @@ void World::set_arm_pose(const JointAngles& q) {
     dGeomBoxSetLengths(m.arm_boxes[l].get(), 2.0 * pl.half_length, 2.0 * pl.half_width,
                        kLinkThickness_m);
     detail::set_planar_pose(m.arm_boxes[l].get(), pl.centre, pl.axis);
+    m.arm_ray_boxes[l] = detail::ray_box_of(m.arm_boxes[l].get());
   }
 }
 

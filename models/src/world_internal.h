@@ -26,6 +26,14 @@ struct ConvexData {
   std::vector<unsigned int> polygons;
 };
 
+// A dBox as ODE's ray-box collider reads it: rotation (3x4 row-major), position, half sides
+// (0.5 x the side lengths, as dCollideRayBox computes them). Copied when the box is placed.
+struct RayBox {
+  dReal r[12] = {};
+  dReal pos[3] = {};
+  dReal half[3] = {};
+};
+
 // One convex obstacle part, with what the queries need to cull it cheaply.
 // Collision geom: a dBox (box obstacles), a dConvex prism (polygon parts) or a dCapsule
 // standing in for a cylinder: ODE 0.16's cylinder-box collider misses about 6 % of
@@ -38,6 +46,8 @@ struct PartGeom {
   GeomPtr geom;
   GeomPtr own_ray_geom;        // cylinders only
   dGeomID ray_geom = nullptr;  // geom or own_ray_geom
+  bool ray_is_box = false;     // ray_geom is a dBox: rays use ray_box below
+  RayBox ray_box;
   std::unique_ptr<ConvexData> convex;
   Eigen::Vector2d lo2, hi2;        // planar bounding box
   Eigen::Vector3d lo3, hi3;        // 3D bounding box (rays)
@@ -52,6 +62,15 @@ struct PartGeom {
 // oblique rays miss). Exact Cyrus-Beck clipping against the planes of the ConvexData
 // attached to the geom with dGeomSetData. Installed once per process by ensure_ode_thread().
 int collide_ray_convex(dGeomID ray, dGeomID convex, int flags, dContactGeom* contact, int skip);
+
+// The ray-box data of a placed dBox.
+RayBox ray_box_of(dGeomID box);
+// What ODE 0.16's dCollideRayBox answers for a dRay at `start` with unit direction `dir` (as
+// dGeomRaySet normalises it: dSafeNormalize3) and `length`: the same arithmetic in the same
+// order, so the same bits (tested against dCollide), without the dispatch and without
+// placing the shared ray geom. True on a contact, with its depth and normal (facing the ray).
+bool ray_box_contact(const RayBox& b, const dReal* start, const dReal* dir, dReal length,
+                     dReal& depth, dReal normal[3]);
 
 // The geoms of one link for distance queries: the box itself and its inflation by d
 // (Minkowski sum with a disk: two boxes and four corner cylinders).
@@ -86,9 +105,10 @@ struct World::Impl {
   ArmKinematics kin;
   std::vector<detail::PartGeom> parts;
   std::vector<WorldPart> part_info;
-  double corner_length_m = 1.0;              // length of the corner capsules
-  std::array<detail::LinkProbe, 2> probes;   // scratch for collision and clearance
-  std::array<detail::GeomPtr, 2> arm_boxes;  // at arm_pose, for rays
+  double corner_length_m = 1.0;                 // length of the corner capsules
+  std::array<detail::LinkProbe, 2> probes;      // scratch for collision and clearance
+  std::array<detail::GeomPtr, 2> arm_boxes;     // at arm_pose, for rays
+  std::array<detail::RayBox, 2> arm_ray_boxes;  // their ray-box data, set with them
   std::array<detail::PlacedLink, 2> arm_placed;
   detail::GeomPtr ray;  // reused by every ray cast
   JointAngles arm_pose;

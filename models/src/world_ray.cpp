@@ -1,5 +1,6 @@
 // Ray casts on ODE: one reused dRay geom, a slab test against each convex part's bounding box
-// before dCollide, the nearest contact kept (ties: lower obstacle index, then link).
+// before dCollide (boxes: ODE's ray-box arithmetic called directly, ray_box_contact), the
+// nearest contact kept (ties: lower obstacle index, then link).
 #include <cmath>
 #include <limits>
 
@@ -54,14 +55,33 @@ bool inside_link(const detail::PlacedLink& l, const Eigen::Vector3d& p) {
 std::optional<RayHit> cast_one(World::Impl& m, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
                                double max_length_m, std::uint8_t targets) {
   dGeomID ray = m.ray.get();
-  dGeomRaySet(ray, o.x(), o.y(), o.z(), dir.x(), dir.y(), dir.z());
-  dGeomRaySetLength(ray, max_length_m);
+  // Boxes go through ray_box_contact (ODE's ray-box arithmetic on the direction as
+  // dGeomRaySet normalises it); the ray geom is placed only for the other geoms.
+  const dReal start[3] = {o.x(), o.y(), o.z()};
+  dVector3 unit = {dir.x(), dir.y(), dir.z(), 0.0};
+  dSafeNormalize3(unit);
+  bool ray_placed = false;
   const Eigen::Vector3d inv = dir.cwiseInverse();
   double best_t = std::numeric_limits<double>::infinity();
   int best_part = -1, best_link = -1;  // index into parts, or link
   dContactGeom best_contact{};
   dContactGeom contacts[kMaxRayContacts];
+  auto consider_box = [&](const detail::RayBox& b, int part, int link) {
+    dReal t = 0.0, normal[3];
+    if (!detail::ray_box_contact(b, start, unit, max_length_m, t, normal)) return;
+    if (t <= max_length_m && t < best_t) {
+      best_t = t;
+      best_part = part;
+      best_link = link;
+      for (int k = 0; k < 3; ++k) best_contact.normal[k] = normal[k];
+    }
+  };
   auto consider = [&](dGeomID g, int part, int link) {
+    if (!ray_placed) {
+      dGeomRaySet(ray, o.x(), o.y(), o.z(), dir.x(), dir.y(), dir.z());
+      dGeomRaySetLength(ray, max_length_m);
+      ray_placed = true;
+    }
     const int n =
         dCollide(ray, g, kMaxRayContacts, contacts, static_cast<int>(sizeof(dContactGeom)));
     for (int k = 0; k < n; ++k) {
@@ -78,7 +98,10 @@ std::optional<RayHit> cast_one(World::Impl& m, const Eigen::Vector3d& o, const E
     for (std::size_t i = 0; i < m.parts.size(); ++i) {
       const auto& p = m.parts[i];
       if (!slab_hit(p.lo3, p.hi3, o, dir, inv, std::min(best_t, max_length_m))) continue;
-      consider(p.ray_geom, static_cast<int>(i), -1);
+      if (p.ray_is_box)
+        consider_box(p.ray_box, static_cast<int>(i), -1);
+      else
+        consider(p.ray_geom, static_cast<int>(i), -1);
     }
   }
   const std::uint8_t link_bits[2] = {kRayUpperArm, kRayForearm};
@@ -88,7 +111,7 @@ std::optional<RayHit> cast_one(World::Impl& m, const Eigen::Vector3d& o, const E
     const Eigen::Vector3d lo(pl.lo.x(), pl.lo.y(), -0.5 * kLinkThickness_m);
     const Eigen::Vector3d hi(pl.hi.x(), pl.hi.y(), 0.5 * kLinkThickness_m);
     if (!slab_hit(lo, hi, o, dir, inv, std::min(best_t, max_length_m))) continue;
-    consider(m.arm_boxes[l].get(), -1, l);
+    consider_box(m.arm_ray_boxes[l], -1, l);
   }
   if (best_part < 0 && best_link < 0) return std::nullopt;
 

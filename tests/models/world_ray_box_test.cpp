@@ -1,0 +1,68 @@
+// ray_box_contact (World's direct ray-box intersection) against ODE's own dCollideRayBox
+// through dCollide: the same contact, bit for bit, on random boxes and rays.
+#include <gtest/gtest.h>
+#include <ode/ode.h>
+
+#include <cstring>
+
+#include "../../models/src/world_internal.h"
+#include "skinsim/core/rng.h"
+#include "skinsim/models/world.h"
+
+namespace skinsim::models {
+namespace {
+
+// Bitwise equality of two doubles.
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(WorldRayBox, MatchesOdeBitForBit) {
+  ensure_ode_thread();
+  Rng rng(7, "ray-box-test");
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
+  detail::GeomPtr box(dCreateBox(nullptr, 1.0, 1.0, 1.0));
+  detail::GeomPtr ray(dCreateRay(nullptr, 1.0));
+  int hits = 0, inside_starts = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    dGeomBoxSetLengths(box.get(), u(0.01, 0.5), u(0.01, 0.5), u(0.01, 0.5));
+    dGeomSetPosition(box.get(), u(-0.5, 0.5), u(-0.5, 0.5), u(-0.2, 0.2));
+    dMatrix3 r;
+    if (trial % 4 == 0)  // about z only, as World's boxes
+      dRFromAxisAndAngle(r, 0.0, 0.0, 1.0, u(-3.2, 3.2));
+    else
+      dRFromAxisAndAngle(r, u(-1, 1), u(-1, 1), u(-1, 1), u(-3.2, 3.2));
+    if (trial % 13 == 0) dRSetIdentity(r);  // faces parallel to zero direction components
+    dGeomSetRotation(box.get(), r);
+    const dReal* c = dGeomGetPosition(box.get());
+    // Rays aimed near the box (some from inside it), un-normalised directions, some with
+    // zero components.
+    const dReal start[3] = {c[0] + u(-0.6, 0.6), c[1] + u(-0.6, 0.6), c[2] + u(-0.3, 0.3)};
+    dReal d[3] = {c[0] + u(-0.2, 0.2) - start[0], c[1] + u(-0.2, 0.2) - start[1],
+                  c[2] + u(-0.1, 0.1) - start[2]};
+    d[0] *= u(0.1, 3.0);
+    if (trial % 7 == 0) d[2] = 0.0;
+    if (trial % 11 == 0) d[1] = 0.0;
+    if (d[0] == 0 && d[1] == 0 && d[2] == 0) continue;
+    const double length = u(0.05, 2.0);
+    dGeomRaySet(ray.get(), start[0], start[1], start[2], d[0], d[1], d[2]);
+    dGeomRaySetLength(ray.get(), length);
+    dContactGeom ode{};
+    const int n_ode = dCollide(ray.get(), box.get(), 1, &ode, sizeof(dContactGeom));
+    dVector3 unit = {d[0], d[1], d[2], 0.0};
+    dSafeNormalize3(unit);
+    dReal depth = 0.0, normal[3] = {0.0, 0.0, 0.0};
+    const bool mine =
+        detail::ray_box_contact(detail::ray_box_of(box.get()), start, unit, length, depth, normal);
+    ASSERT_EQ(n_ode == 1, mine) << "trial " << trial;
+    if (!mine) continue;
+    ++hits;
+    if (dGeomBoxPointDepth(box.get(), start[0], start[1], start[2]) > 0) ++inside_starts;
+    ASSERT_TRUE(same_bits(ode.depth, depth)) << "trial " << trial;
+    for (int k = 0; k < 3; ++k)
+      ASSERT_TRUE(same_bits(ode.normal[k], normal[k])) << "trial " << trial << " k " << k;
+  }
+  EXPECT_GT(hits, 2000);  // the comparison saw many contacts, from outside and inside
+  EXPECT_GT(inside_starts, 50);
+}
+
+}  // namespace
+}  // namespace skinsim::models
