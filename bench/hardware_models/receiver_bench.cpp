@@ -40,7 +40,7 @@ constexpr double kDwellS = 1.25e-3;
 // Circuit, one module: 20 ms per iteration (16 reference dwells), sampled at each dwell
 // end, with the reference 120 Hz ripple. Args: rel_tol exponent, abs_tol exponent
 // (0 = the ReceiverParams defaults). Counters: real-time factor, CVODE steps and
-// right-hand-side evaluations and restarts (light edges) per VCO cycle.
+// right-hand-side and root-function evaluations and restarts (light edges) per VCO cycle.
 void BM_CircuitOneModule(benchmark::State& state) {
   const Setup& s = setup();
   hm::ReceiverParams p = s.params;
@@ -62,7 +62,8 @@ void BM_CircuitOneModule(benchmark::State& state) {
     }
     return out;
   }();
-  double sim_s = 0.0, cycles = 0.0, steps = 0.0, rhs = 0.0, restarts = 0.0, worst_v = 0.0;
+  double sim_s = 0.0, cycles = 0.0, steps = 0.0, rhs = 0.0, roots = 0.0, restarts = 0.0,
+         worst_v = 0.0;
   for (auto _ : state) {
     hm::CircuitReceiver rx(p, s.module, in);
     for (int k = 1; k <= 16; ++k) {
@@ -74,11 +75,13 @@ void BM_CircuitOneModule(benchmark::State& state) {
     cycles += static_cast<double>(rx.pulses_fired());
     steps += static_cast<double>(rx.stats().steps);
     rhs += static_cast<double>(rx.stats().rhs_evals);
+    roots += static_cast<double>(rx.stats().root_evals);
     restarts += static_cast<double>(rx.restarts());
   }
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
   state.counters["steps_per_cycle"] = steps / cycles;
   state.counters["rhs_per_cycle"] = rhs / cycles;
+  state.counters["root_evals_per_cycle"] = roots / cycles;
   state.counters["restarts_per_cycle"] = restarts / cycles;
   state.counters["max_err_mv"] = 1e3 * worst_v;
 }

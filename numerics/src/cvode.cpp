@@ -4,7 +4,6 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
@@ -108,8 +107,8 @@ struct Cvode::Impl {
     auto* self = static_cast<Impl*>(user);
     try {
       SUNMatZero(jac);
-      const bool ok = self->system.jacobian(t, {NV_DATA_S(y), self->n},
-                                            {SM_DATA_D(jac), self->n * self->n});
+      const bool ok =
+          self->system.jacobian(t, {NV_DATA_S(y), self->n}, {SM_DATA_D(jac), self->n * self->n});
       return ok ? 0 : 1;
     } catch (...) {
       self->callback_error = std::current_exception();
