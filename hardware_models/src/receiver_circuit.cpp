@@ -288,9 +288,14 @@ double CircuitReceiver::total_photocurrent_a(double t) const {
   return i;
 }
 
+double CircuitReceiver::switched_light_a() const {
+  return foreign_a_ + (led_on_ ? input_.pulse_photocurrent_a : 0.0);
+}
+
 double CircuitReceiver::next_foreign_edge_s(double after_s) const {
   double next = std::numeric_limits<double>::infinity();
   for (const auto& f : input_.foreign) {
+    if (f.amplitude_a == 0.0) continue;  // no edge in the photocurrent
     if (f.start_s > after_s) next = std::min(next, f.start_s);
     if (f.end_s > after_s) next = std::min(next, f.end_s);
   }
@@ -342,7 +347,9 @@ void CircuitReceiver::advance_to(double t_end) {
                          "advance_to a time in the past: " + std::to_string(t_end));
   while (t_s_ < t_end) {
     double t_stop = t_end;
-    if (led_on_) t_stop = std::min(t_stop, led_off_s_);
+    // A pulse end is an edge only if the pulse lights the detector (a dark module's LED
+    // edges leave the right-hand side unchanged, and are not stopped at or restarted on).
+    if (led_on_ && input_.pulse_photocurrent_a != 0.0) t_stop = std::min(t_stop, led_off_s_);
     const double t_foreign = next_foreign_edge_s(t_s_);
     t_stop = std::min(t_stop, t_foreign);
     numerics::AdvanceResult r;
@@ -353,7 +360,7 @@ void CircuitReceiver::advance_to(double t_end) {
     }
     t_s_ = r.t;
     now_ = detectors_at(t_s_, state());
-    bool light_changed = false;
+    const double light_before_a = switched_light_a();
     if (r.root) {
       Detectors d = now_;
       const int clamp = seg_.clamp;
@@ -361,10 +368,7 @@ void CircuitReceiver::advance_to(double t_end) {
         ++quadrant_;
         const long q = local_quadrant();
         d.phi = static_cast<double>(q) / 4.0;  // snap onto the boundary (0 at a whole cycle)
-        if (q == 0) {
-          fire_one_shot();  // rising VCO edge
-          light_changed = true;
-        }
+        if (q == 0) fire_one_shot();           // rising VCO edge
       }
       begin_segment(d);
       // Entering (+1 rising / -1 falling) or leaving a clamp limit.
@@ -375,17 +379,14 @@ void CircuitReceiver::advance_to(double t_end) {
       else
         seg_.clamp = clamp;
     }
-    if (led_on_ && t_s_ >= led_off_s_) {
-      led_on_ = false;
-      light_changed = true;
-    }
+    if (led_on_ && t_s_ >= led_off_s_) led_on_ = false;
     if (t_s_ >= t_foreign) {
       foreign_a_ = 0.0;
       for (const auto& f : input_.foreign)
         if (f.start_s <= t_s_ && t_s_ < f.end_s) foreign_a_ += f.amplitude_a;
-      light_changed = true;
     }
-    if (light_changed) restart();
+    // Restart only where the photocurrent actually jumps.
+    if (switched_light_a() != light_before_a) restart();
     update_digital();
   }
 }

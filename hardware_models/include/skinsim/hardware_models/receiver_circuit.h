@@ -13,8 +13,9 @@
 // Quarter-cycle boundaries (phi = k/4) and the VCO clamp limits are roots found by CVODE
 // on those closed forms; they start a new segment but need no restart, since nothing
 // CVODE integrates changes there. Only light edges restart CVODE: the one-shot (fired by
-// a rising VCO edge, ended by a scheduled stop), foreign-pulse edges and input changes
-// that change the photocurrent. BDF with the analytic Jacobian.
+// a rising VCO edge, ended by a scheduled stop), foreign-pulse edges and input changes,
+// and each only where it changes the photocurrent (a dark module's LED edges do not).
+// BDF with the analytic Jacobian.
 #pragma once
 
 #include <array>
@@ -97,6 +98,8 @@ class CircuitReceiver final : public Receiver {
   [[noreturn]] void rethrow_named(const std::exception& e, double t) const;
   double total_photocurrent_a(double t) const;
   double next_foreign_edge_s(double after_s) const;
+  // The switched part of the photocurrent: own LED pulse (while lit) plus foreign light.
+  double switched_light_a() const;
 
   ReceiverParams params_;
   ModuleParams module_;
