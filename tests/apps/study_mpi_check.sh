@@ -27,12 +27,14 @@ cmp "$tmp/n1/results.csv" "$tmp/n2/results.csv"
 cmp "$tmp/n1/results.csv" "$tmp/plain/results.csv"
 passed=$((passed + 1))
 
-# Interrupted, then resumed on 2 ranks: co-simulation cases (kind run, 20 ms each).
+# Interrupted, then resumed on 2 ranks: co-simulation cases (kind run, circuit fidelity,
+# 0.2 s each: slow enough, about 0.2 s of CPU per case, to be killed after two of eight).
+cases=8
 cat > "$tmp/run.yaml" <<YAML
-study: {name: mpi-run, kind: run, base_scenario: $root/scenarios/paper/rectangle.yaml}
+study: {name: mpi-run, kind: run, base_scenario: $root/scenarios/paper/rectangle.yaml, fidelity: circuit}
 parameters:
-  - {key: sim.max_time, values: [20 ms]}
-  - {key: computers.planner.phase, values: [0 s, 0.3 ms, 0.6 ms, 0.9 ms, 1.2 ms, 1.5 ms]}
+  - {key: sim.max_time, values: [0.2 s]}
+  - {key: computers.planner.phase, values: [0 s, 0.2 ms, 0.4 ms, 0.6 ms, 0.8 ms, 1.0 ms, 1.2 ms, 1.4 ms]}
 YAML
 "$skinsim" study "$tmp/run.yaml" -o "$tmp/ref" -j 2 -q --no-plot >/dev/null
 "$skinsim" study "$tmp/run.yaml" -o "$tmp/cut" -j 1 -q --no-plot >/dev/null &
@@ -48,8 +50,8 @@ wait "$pid" 2>/dev/null || true
 [ ! -e "$tmp/cut/results.csv" ] || { echo "an interrupted study wrote results.csv"; exit 1; }
 done_before=$(ls "$tmp/cut/cases" | grep -c '\.json$')
 $mpirun -n 2 "$skinsim" study "$tmp/run.yaml" -o "$tmp/cut" -j 1 -q --no-plot --resume >"$tmp/resume.out"
-grep -q "($((6 - done_before)) computed, $done_before resumed" "$tmp/resume.out" ||
+grep -q "($((cases - done_before)) computed, $done_before resumed" "$tmp/resume.out" ||
   { echo "expected $done_before resumed: $(cat "$tmp/resume.out")"; exit 1; }
 cmp "$tmp/ref/results.csv" "$tmp/cut/results.csv"
 passed=$((passed + 1))
-echo "$passed passed, 0 failed: results.csv identical for 1 and 2 MPI processes and after kill + resume ($done_before of 6 cases kept)"
+echo "$passed passed, 0 failed: results.csv identical for 1 and 2 MPI processes and after kill + resume ($done_before of $cases cases kept)"
