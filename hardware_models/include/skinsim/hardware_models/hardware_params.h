@@ -51,7 +51,7 @@ struct ReceiverParams {
   // 2 load
   double load_ohm = 1000.0;
   // 3 high-pass
-  // Raised from the spec's 1.6 kHz (receiver engineer, docs/receiver.md): 120 Hz ripple
+  // Raised from the spec's 1.6 kHz (docs/receiver.md): 120 Hz ripple
   // through a 1.6 kHz first-order high-pass shifts the saturated pulses on the limiter
   // and moves analog out by ~10 counts per 2 % ripple.
   double highpass_hz = 6400.0;
@@ -78,7 +78,7 @@ struct ReceiverParams {
   double out_min_v = 0.0, out_max_v = 5.0;
   // 11 digital out: comparator on v1 with hysteresis
   double digital_hysteresis = 0.10;
-  // Lock criterion (receiver engineer): the LM567-type input threshold, an in-phase
+  // Lock criterion (docs/receiver.md): the LM567-type input threshold, an in-phase
   // fundamental of this rms value at the detector input trips the comparator; the v1 rise
   // it gives is the comparator threshold (docs/receiver.md).
   double lock_input_vrms = 0.020;
