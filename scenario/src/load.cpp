@@ -15,6 +15,7 @@
 
 #include "skinsim/core/error.h"
 #include "skinsim/scenario/keys.h"
+#include "skinsim/scenario/yaml_documents.h"
 #include "yaml_reader.h"
 
 namespace skinsim::scenario {
@@ -31,24 +32,6 @@ bool same_check(const Diagnostic& a, const Diagnostic& b) {
   return a.key_path == b.key_path && a.message == b.message;
 }
 
-// Counts the documents of a YAML stream and notes where each one starts.
-class DocumentCounter final : public YAML::EventHandler {
- public:
-  std::vector<YAML::Mark> starts;
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
-
 // Position of a yaml-cpp mark as (line, col), 1-based; (0, 0) when unknown.
 Diagnostic at_mark(const std::string& file, const YAML::Mark& m, std::string message) {
   return file_error(file, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1,
@@ -61,13 +44,9 @@ Diagnostic at_mark(const std::string& file, const YAML::Mark& m, std::string mes
 // upstream by PR #1319). A document that does not advance the parser is malformed.
 std::optional<YAML::Node> parse_document(const std::string& text, const std::string& file,
                                          std::vector<Diagnostic>& out) {
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  DocumentCounter counter;
-  while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
-  }
-  if (counter.starts.size() >= 2) {
-    const YAML::Mark first = counter.starts[0], second = counter.starts[1];
+  const std::vector<YAML::Mark> starts = yaml_document_starts(text, 2);
+  if (starts.size() >= 2) {
+    const YAML::Mark first = starts[0], second = starts[1];
     if (second.pos == first.pos) {
       const std::size_t at = static_cast<std::size_t>(std::max(0, first.pos));
       const std::string what = at < text.size() ? "'" + text.substr(at, 1) + "'" : "end of input";
@@ -78,7 +57,7 @@ std::optional<YAML::Node> parse_document(const std::string& text, const std::str
     return std::nullopt;
   }
   YAML::Node root = YAML::Load(text);
-  if (counter.starts.empty() || root.IsNull()) {
+  if (starts.empty() || root.IsNull()) {
     out.push_back(file_error(file, 0, 0,
                              "empty scenario: expected a map of sections (write {} to take every "
                              "default)"));

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-namespace skinsim::scenario::detail {
+namespace skinsim::scenario {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   const std::size_t n = a.size(), m = b.size();
@@ -47,4 +47,4 @@ std::string quoted_list(const std::vector<std::string>& items) {
   return out;
 }
 
-}  // namespace skinsim::scenario::detail
+}  // namespace skinsim::scenario

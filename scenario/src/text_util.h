@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "skinsim/scenario/suggest.h"
+
 namespace skinsim::scenario::detail {
 
 // Shortest text that reads back to exactly `x` ("0.4318", "1e-14").
@@ -24,13 +26,9 @@ inline std::string format_short(double x) {
   return buf;
 }
 
-// Optimal-string-alignment edit distance (insert, delete, substitute, swap neighbours).
-std::size_t edit_distance(std::string_view a, std::string_view b);
-
-// The candidate closest to `word` if it is close enough to be a likely typo, else "".
-std::string closest(std::string_view word, const std::vector<std::string>& candidates);
-
-// `items` as "'a', 'b', 'c'".
-std::string quoted_list(const std::vector<std::string>& items);
+// The "did you mean" helpers (public: the study loader shares them).
+using scenario::closest;
+using scenario::edit_distance;
+using scenario::quoted_list;
 
 }  // namespace skinsim::scenario::detail

@@ -15,6 +15,7 @@
 #include "scenario_keys.h"
 #include "skinsim/core/error.h"
 #include "skinsim/scenario/duration.h"
+#include "skinsim/scenario/yaml_documents.h"
 #include "skinsim/sweep/study.h"
 #include "suggest.h"
 #include "yaml_map.h"
@@ -45,41 +46,18 @@ std::optional<double> parse_number(const std::string& s) {
   return x;
 }
 
-// Counts the documents of a YAML stream (as the scenario loader does; see load.cpp there
-// for why not YAML::LoadAll).
-class DocumentCounter final : public YAML::EventHandler {
- public:
-  std::vector<YAML::Mark> starts;
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-};
-
 // The root map of a single-document study, or nullopt after reporting why not.
 std::optional<YAML::Node> parse_root(const std::string& text, const DiagSink& sink) {
   try {
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentCounter counter;
-    while (counter.starts.size() < 2 && parser.HandleNextDocument(counter)) {
-    }
-    if (counter.starts.size() >= 2) {
-      const YAML::Mark a = counter.starts[0], b = counter.starts[1];
+    const std::vector<YAML::Mark> starts = scenario::yaml_document_starts(text, 2);
+    if (starts.size() >= 2) {
+      const YAML::Mark a = starts[0], b = starts[1];
       sink.error(b.pos == a.pos ? a : b, "",
                  b.pos == a.pos ? "malformed YAML" : "expected one YAML document, found several");
       return std::nullopt;
     }
     YAML::Node root = YAML::Load(text);
-    if (counter.starts.empty() || root.IsNull()) {
+    if (starts.empty() || root.IsNull()) {
       sink.error(YAML::Mark::null_mark(), "",
                  "empty study: expected a map with 'study' and 'parameters'");
       return std::nullopt;
