@@ -19,6 +19,13 @@ if(SKINSIM_MPIRUN)
   add_test(NAME study_mpi_one_vs_two_and_resume
     COMMAND bash ${apps_dir}/study_mpi_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR} ${SKINSIM_MPIRUN})
   set_tests_properties(study_mpi_one_vs_two_and_resume PROPERTIES TIMEOUT 600)
+  if(SKINSIM_SANITIZE)
+    # OpenMPI does not free what MPI_Init allocates (much of it in plugins unloaded at
+    # MPI_Finalize, so no suppression can name them): leak checking off for this script
+    # only. The runner's own memory is leak-checked in-process by sweep_tests.
+    set_tests_properties(study_mpi_one_vs_two_and_resume PROPERTIES
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endif()
 add_test(NAME interference_study_ci
   COMMAND bash ${apps_dir}/interference_study_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
