@@ -24,8 +24,8 @@ namespace {
 // its rising edges (quadratic interpolation; the phase is smooth between edges).
 constexpr int kPhaseSamplesPerCycle = 16;
 
-// The optical scale and the victim's IC4 gain, as calibrate_optics sets them (without the
-// range table, which the bench does not need). Cached per parameter set and seed.
+// The optical scale and the victim's IC4 gain (calibrate_optical_scale), cached per
+// parameter set and seed: a study calls the bench many times with the same hardware.
 struct BenchCalibration {
   double lock_threshold_a = 0.0, responsivity_a = 0.0;
   ReceiverParams receiver;
@@ -50,22 +50,11 @@ BenchCalibration calibrate_bench(const HardwareParams& hw, const ModuleParams& v
     std::lock_guard<std::mutex> lock(mutex);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
   }
-  const Optics optics(o, hw.layout, seed);
-  auto target = [&](double distance_in) {
-    return BenchTarget{units::in_to_m(distance_in), units::in_to_m(o.calibration_size_in),
-                       o.calibration_albedo, 0.0, false};
-  };
+  const OpticsCalibration full = calibrate_optical_scale(hw, victim, seed);
   BenchCalibration c;
-  c.lock_threshold_a = lock_threshold_photocurrent_a(rp, victim);
-  const double cal = bench_coupling(optics, hw.layout, target(o.detection_distance_in)).total();
-  if (!(cal > 0.0)) throw InputError("interference: the calibration target returns no light");
-  c.responsivity_a = o.responsivity_a > 0.0 ? o.responsivity_a : c.lock_threshold_a / cal;
-  const double nominal_a =
-      c.responsivity_a * bench_coupling(optics, hw.layout, target(o.nominal_distance_in)).total();
-  c.receiver = rp;
-  c.receiver.nominal_photocurrent_a = nominal_a;
-  if (c.receiver.out_gain == 0.0)
-    c.receiver.out_gain = calibrate_output_gain(rp, nominal_a, victim);
+  c.lock_threshold_a = full.lock_threshold_a;
+  c.responsivity_a = full.responsivity_a;
+  c.receiver = full.receiver;
   std::lock_guard<std::mutex> lock(mutex);
   cache.emplace(key, c);
   return c;

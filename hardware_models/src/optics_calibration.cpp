@@ -61,9 +61,8 @@ std::vector<double> range_table_distances_m() {
   return d;
 }
 
-OpticsCalibration calibrate_optics(const HardwareParams& hw, int module, Fidelity fidelity,
-                                   std::uint64_t seed) {
-  const ModuleParams& mp = module_params(hw, module);
+OpticsCalibration calibrate_optical_scale(const HardwareParams& hw, const ModuleParams& mp,
+                                          std::uint64_t seed) {
   const Optics optics(hw.optics, hw.layout, seed);
   const OpticsParams& o = hw.optics;
   if (!(o.detection_distance_in > 0 && o.nominal_distance_in > 0 && o.calibration_size_in > 0))
@@ -90,6 +89,13 @@ OpticsCalibration calibrate_optics(const HardwareParams& hw, int module, Fidelit
   c.out_gain = c.gain_calibrated ? calibrate_output_gain(rp, c.nominal_photocurrent_a, mp)
                                  : hw.receiver.out_gain;
   c.receiver.out_gain = c.out_gain;
+  return c;
+}
+
+OpticsCalibration calibrate_optics(const HardwareParams& hw, int module, Fidelity fidelity,
+                                   std::uint64_t seed) {
+  OpticsCalibration c = calibrate_optical_scale(hw, module_params(hw, module), seed);
+  const OpticsParams& o = hw.optics;
   std::vector<BenchTarget> targets;
   for (double d : range_table_distances_m()) {
     BenchTarget t = calibration_target(o, 1.0);

@@ -55,6 +55,11 @@ struct OpticsCalibration {
 // Distances of the range table: 0.25 in to 8 in in 0.125 in steps.
 std::vector<double> range_table_distances_m();
 
+// The optical scale and IC4 gain of calibrate_optics (everything but the range table) for
+// a module with parameters `module`; the interference bench needs no range table.
+OpticsCalibration calibrate_optical_scale(const HardwareParams& hw, const ModuleParams& module,
+                                          std::uint64_t seed = kDefaultOpticsSeed);
+
 // Calibrates as described above for `module` at `fidelity`; the range table uses the
 // calibration target (white paper, on axis) at range_table_distances_m().
 OpticsCalibration calibrate_optics(const HardwareParams& hw, int module, Fidelity fidelity,
