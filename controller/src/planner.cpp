@@ -9,7 +9,7 @@ std::vector<Contact> contacts_from_memory(const SharedMemory& mem, SimTime now,
   std::vector<Contact> out;
   const SimTime max_age = SimTime::from_seconds(p.max_record_age_s);
   for (int i = 0; i < kPairs; ++i) {
-    const auto r = mem.read(i);
+    const PairRecord* r = mem.peek(i);
     if (!r || !r->sensing || !r->tangent.ok) continue;
     if (now - r->written_at > max_age) continue;
     out.push_back(Contact{r->tangent.obstacle_normal, r->vs_v, i});

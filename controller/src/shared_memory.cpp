@@ -7,9 +7,12 @@
 
 namespace skinsim::controller {
 
+void SharedMemory::out_of_range(int index) {
+  throw InputError("shared memory: slot " + std::to_string(index) + " out of range");
+}
+
 SharedMemory::Slot& SharedMemory::slot(int index) {
-  if (index < 0 || index >= kPairs)
-    throw InputError("shared memory: slot " + std::to_string(index) + " out of range");
+  if (index < 0 || index >= kPairs) out_of_range(index);
   return slots_[static_cast<std::size_t>(index)];
 }
 const SharedMemory::Slot& SharedMemory::slot(int index) const {

@@ -106,10 +106,32 @@ PairPose SkinLayout::pose(const models::ArmKinematics& kin, const models::JointA
                           int index) const {
   if (index < 0 || index >= size())
     throw InputError("no sensor pair index " + std::to_string(index));
+  LinkFrames f{};  // only the pair's own link: frames() without the unused half
+  if (sites_[static_cast<std::size_t>(index)].link == 1) {
+    f.upper_axis = Eigen::Vector2d(std::cos(q.theta1_rad), std::sin(q.theta1_rad));
+  } else {
+    const double t12 = q.theta1_rad + q.theta2_rad;
+    f.fore_axis = Eigen::Vector2d(std::cos(t12), std::sin(t12));
+    f.elbow = kin.elbow(q);
+  }
+  return pose(f, index);
+}
+
+// The axes of kin.upper_arm(q) and kin.forearm(q) and kin.elbow(q), by the same arithmetic.
+SkinLayout::LinkFrames SkinLayout::frames(const models::ArmKinematics& kin,
+                                          const models::JointAngles& q) {
+  const double t12 = q.theta1_rad + q.theta2_rad;
+  const Eigen::Vector2d upper(std::cos(q.theta1_rad), std::sin(q.theta1_rad));
+  // kin.elbow(q) is l1 (cos theta1, sin theta1): the same products.
+  return {upper, Eigen::Vector2d(std::cos(t12), std::sin(t12)), kin.params().l1_m * upper};
+}
+
+PairPose SkinLayout::pose(const LinkFrames& f, int index) const {
+  if (index < 0 || index >= size())
+    throw InputError("no sensor pair index " + std::to_string(index));
   const PairSite& s = sites_[static_cast<std::size_t>(index)];
-  const models::LinkBox box = s.link == 1 ? kin.upper_arm(q) : kin.forearm(q);
-  const Eigen::Vector2d x = box.axis, y(-box.axis.y(), box.axis.x());
-  const Eigen::Vector2d origin = s.link == 1 ? Eigen::Vector2d::Zero() : kin.elbow(q);
+  const Eigen::Vector2d x = s.link == 1 ? f.upper_axis : f.fore_axis, y(-x.y(), x.x());
+  const Eigen::Vector2d origin = s.link == 1 ? Eigen::Vector2d::Zero() : f.elbow;
   const Eigen::Vector2d c = origin + s.s_m * x + s.lateral_m * y;
   const Eigen::Vector2d nrm = s.normal_link.x() * x + s.normal_link.y() * y;
   const Eigen::Vector2d tan = s.tangent_link.x() * x + s.tangent_link.y() * y;
@@ -127,7 +149,8 @@ std::vector<PairPose> SkinLayout::poses(const models::ArmKinematics& kin,
                                         const models::JointAngles& q) const {
   std::vector<PairPose> out;
   out.reserve(sites_.size());
-  for (int i = 0; i < size(); ++i) out.push_back(pose(kin, q, i));
+  const LinkFrames f = frames(kin, q);
+  for (int i = 0; i < size(); ++i) out.push_back(pose(f, i));
   return out;
 }
 

@@ -15,6 +15,22 @@ double coulomb(double w, double f_pos, double f_neg, double eps) {
   const double s = std::tanh(w / eps);
   return 0.5 * (f_pos + f_neg) * s + 0.5 * (f_pos - f_neg) * s * s;
 }
+// M(q) from cos and sin of the forearm axis angle.
+Eigen::Matrix2d mass_from(const ArmDynamicsParams& p, double rotor1, double rotor2, double cos_c2,
+                          double sin_c2) {
+  const double b = p.m_cos_kgm2 * cos_c2 + p.m_sin_kgm2 * sin_c2;
+  Eigen::Matrix2d m;
+  m(0, 0) = p.m11_link_kgm2 + rotor1 + 2.0 * b;
+  m(0, 1) = m(1, 0) = p.m12_const_kgm2 + b;
+  m(1, 1) = p.m22_link_kgm2 + rotor2;
+  return m;
+}
+// C(q, w) w from cos and sin of the forearm axis angle.
+Eigen::Vector2d coriolis_from(const ArmDynamicsParams& p, double cos_c2, double sin_c2,
+                              const Eigen::Vector2d& w) {
+  const double h = p.m_cos_kgm2 * sin_c2 - p.m_sin_kgm2 * cos_c2;
+  return {-h * (2.0 * w(0) * w(1) + w(1) * w(1)), h * w(0) * w(0)};
+}
 }  // namespace
 
 ArmDynamics::ArmDynamics(const ArmDynamicsParams& p, const ArmGeometryParams& geometry)
@@ -38,18 +54,12 @@ ArmDynamics::ArmDynamics(const ArmDynamicsParams& p, const ArmGeometryParams& ge
 
 Eigen::Matrix2d ArmDynamics::mass_matrix(const JointAngles& q) const {
   const double c2 = forearm_axis_angle_rad(q);
-  const double b = p_.m_cos_kgm2 * std::cos(c2) + p_.m_sin_kgm2 * std::sin(c2);
-  Eigen::Matrix2d m;
-  m(0, 0) = p_.m11_link_kgm2 + rotor1_ + 2.0 * b;
-  m(0, 1) = m(1, 0) = p_.m12_const_kgm2 + b;
-  m(1, 1) = p_.m22_link_kgm2 + rotor2_;
-  return m;
+  return mass_from(p_, rotor1_, rotor2_, std::cos(c2), std::sin(c2));
 }
 
 Eigen::Vector2d ArmDynamics::coriolis(const JointAngles& q, const Eigen::Vector2d& w) const {
   const double c2 = forearm_axis_angle_rad(q);
-  const double h = p_.m_cos_kgm2 * std::sin(c2) - p_.m_sin_kgm2 * std::cos(c2);
-  return {-h * (2.0 * w(0) * w(1) + w(1) * w(1)), h * w(0) * w(0)};
+  return coriolis_from(p_, std::cos(c2), std::sin(c2), w);
 }
 
 Eigen::Vector2d ArmDynamics::gravity(const JointAngles& q) const {
@@ -81,10 +91,14 @@ Eigen::Vector2d ArmDynamics::saturate(const Eigen::Vector2d& tau) const {
   return tau.cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
 }
 
+// M(q)^-1 (tau - C w - g - f), with the cos/sin that M and C share computed once.
 Eigen::Vector2d ArmDynamics::acceleration(const JointAngles& q, const Eigen::Vector2d& w,
                                           const Eigen::Vector2d& tau) const {
-  const Eigen::Vector2d rhs = tau - coriolis(q, w) - gravity(q) - friction(w);
-  return mass_matrix(q).inverse() * rhs;  // closed-form 2x2 inverse; M is SPD
+  const double c2 = forearm_axis_angle_rad(q);
+  const double cos_c2 = std::cos(c2), sin_c2 = std::sin(c2);
+  const Eigen::Vector2d rhs = tau - coriolis_from(p_, cos_c2, sin_c2, w) - gravity(q) - friction(w);
+  return mass_from(p_, rotor1_, rotor2_, cos_c2, sin_c2).inverse() *
+         rhs;  // closed-form 2x2 inverse; M is SPD
 }
 
 }  // namespace skinsim::models

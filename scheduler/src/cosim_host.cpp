@@ -1,5 +1,6 @@
 // The host workstation: sends the targets in sequence, times legs out, aborts on request,
 // and watches the true geometry for contact (the run stops at the first contact).
+#include <algorithm>
 #include <cmath>
 
 #include "cosim_run.h"
@@ -68,13 +69,19 @@ void Run::host_watchdog() {
   last_q_ = q;
   result_.path_length_rad += step;
   if (leg_active_) result_.legs.back().path_length_rad += step;
-  // Exact skip: no arm point has moved more than reach (|d theta1| + |d theta2|) since the
-  // last computed clearance, and the clearance is accurate to 0.5 mm (world.h), so when that
-  // bound stays 1 mm above both zero and the minimum so far, this check could neither find
-  // contact nor a new minimum; the recorder then computes its own value.
+  // Exact skip: since the last computed clearance no point of the upper arm has moved more
+  // than upper_reach |d theta1| (a turn about the shoulder) and none of the forearm more than
+  // l1 |d theta1| (the elbow) + fore_reach |d theta1 + d theta2| (its turn about the elbow);
+  // the clearance is accurate to 0.5 mm (world.h), so when the reference clearance less that
+  // motion stays 1 mm above both zero and the minimum so far, this check could neither find
+  // contact nor a new minimum; the recorder then computes its own value. (The minimum over
+  // the checks made is then the minimum over all checks, whichever are skipped.)
   constexpr double kClearanceSlack_m = 1e-3;
-  const double moved_m = watchdog_reach_m_ * (std::abs(q.theta1_rad - clear_ref_q_.theta1_rad) +
-                                              std::abs(q.theta2_rad - clear_ref_q_.theta2_rad));
+  const double d1 = q.theta1_rad - clear_ref_q_.theta1_rad;
+  const double d2 = q.theta2_rad - clear_ref_q_.theta2_rad;
+  const double moved_m =
+      std::max(upper_reach_m_ * std::abs(d1),
+               elbow_radius_m_ * std::abs(d1) + fore_reach_m_ * std::abs(d1 + d2));
   const double bound_m = clear_ref_m_ - moved_m - kClearanceSlack_m;
   if (clear_ref_valid_ && bound_m > 0 && bound_m > result_.min_clearance_m) {
     last_clearance_ = {SimTime::ns(-1), 0.0};

@@ -3,6 +3,7 @@
 #include "cosim_parts.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -27,8 +28,16 @@ CostSampler::CostSampler(const hw::CostModel& model, const std::string& mode, Rn
     throw InputError("sim.cost_mode: expected best, worst, nominal or random, got '" + mode + "'");
 }
 
+const hw::OpCost& CostSampler::cost(std::string_view op) {
+  const auto addr = reinterpret_cast<std::uintptr_t>(op.data());
+  Known& k = known_[(addr >> 3) % known_.size()];
+  if (k.data == 0 || k.data != addr || std::string_view(k.name) != op)
+    k = {addr, std::string(op), model_.cost(op)};
+  return k.cost;
+}
+
 SimTime CostSampler::operator()(std::string_view op) {
-  const hw::OpCost c = model_.cost(op);
+  const hw::OpCost& c = cost(op);
   const std::int64_t lo = c.best.count_ns(), hi = c.worst.count_ns();
   switch (mode_) {
     case Mode::kBest:
@@ -78,7 +87,7 @@ double SkinOptics::photocurrent_a(int module, int pair, const models::JointAngle
 double SkinOptics::photocurrent_if_moved(int module, int pair, const models::JointAngles& q,
                                          double reuse_below_m) {
   const int index = module * layout_.pairs_per_module() + pair;
-  const hw::PairPose pose = layout_.pose(kin_, q, index);
+  const hw::PairPose pose = pose_at(q, index);
   Last& last = last_.at(static_cast<std::size_t>(module));
   if (reuse_below_m > 0.0 && last.pair == pair) {
     const double moved =
@@ -96,7 +105,19 @@ double SkinOptics::photocurrent_if_moved(int module, int pair, const models::Joi
 }
 
 double SkinOptics::exact_photocurrent_a(int module, int pair, const models::JointAngles& q) {
-  return evaluate(layout_.pose(kin_, q, module * layout_.pairs_per_module() + pair), q);
+  return evaluate(pose_at(q, module * layout_.pairs_per_module() + pair), q);
+}
+
+const hw::SkinLayout::LinkFrames& SkinOptics::frames_at(const models::JointAngles& q) {
+  // Bitwise, so that -0.0 and 0.0 (equal, different sines) are not confused.
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  if (!frames_valid_ || bits(frames_q_.theta1_rad) != bits(q.theta1_rad) ||
+      bits(frames_q_.theta2_rad) != bits(q.theta2_rad)) {
+    frames_ = hw::SkinLayout::frames(kin_, q);
+    frames_q_ = q;
+    frames_valid_ = true;
+  }
+  return frames_;
 }
 
 double SkinOptics::evaluate(const hw::PairPose& pose, const models::JointAngles& q) {

@@ -48,9 +48,19 @@ class CostSampler {
   SimTime operator()(std::string_view op);
 
  private:
+  // The cost of `op` from the (immutable) model, remembered by the address of the op's
+  // characters (callers pass literals) and confirmed by comparing them.
+  const hardware_models::OpCost& cost(std::string_view op);
+
   const hardware_models::CostModel& model_;
   enum class Mode { kBest, kWorst, kNominal, kRandom } mode_;
   Rng rng_;
+  struct Known {
+    std::uintptr_t data = 0;  // an address only compared, never followed
+    std::string name;
+    hardware_models::OpCost cost;
+  };
+  std::array<Known, 16> known_{};
 };
 
 // The arm with its PUMA servo as a continuous model (no internal events). Lazy: the
@@ -113,9 +123,18 @@ class SkinOptics {
   };
   // Evaluates the pair at `pose` (the arm at q).
   double evaluate(const hardware_models::PairPose& pose, const models::JointAngles& q);
+  // The layout's link frames at q, kept for the last q (the modules are evaluated in turn at
+  // one pose); the same numbers as computing them again.
+  const hardware_models::SkinLayout::LinkFrames& frames_at(const models::JointAngles& q);
+  hardware_models::PairPose pose_at(const models::JointAngles& q, int index) {
+    return layout_.pose(frames_at(q), index);
+  }
 
   std::vector<Last> last_;
   std::int64_t evaluations_ = 0, reuses_ = 0;
+  bool frames_valid_ = false;
+  models::JointAngles frames_q_;
+  hardware_models::SkinLayout::LinkFrames frames_;
 };
 
 // The five receivers as one continuous model; inputs change only at events. Lazy: the

@@ -46,10 +46,11 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
                                       sc.hardware.optics);
   optics_ = std::make_unique<SkinOptics>(sc, calibration_.responsivity_a, seed);
   truth_ = std::make_unique<models::World>(sc.world, sc.arm.geometry);
-  {  // a point of the arm is at most this far from the shoulder (and from the elbow)
+  {  // the link boxes: upper arm [0, l1] x +-w1/2, forearm [-tail, l2] x +-w2/2
     const auto& g = sc.arm.geometry;
-    watchdog_reach_m_ =
-        g.l1_m + std::max(g.l2_m, g.elbow_tail_m) + g.upper_width_m + g.fore_width_m;
+    upper_reach_m_ = g.l1_m + 0.5 * g.upper_width_m;
+    fore_reach_m_ = std::max(g.l2_m, g.elbow_tail_m) + 0.5 * g.fore_width_m;
+    elbow_radius_m_ = g.l1_m;
   }
   senscon_cost_ =
       std::make_unique<CostSampler>(cost_model_, sc.sim.cost_mode, Rng(seed, "senscon-costs"));

@@ -127,7 +127,9 @@ class Run {
   bool clear_ref_valid_ = false;
   models::JointAngles clear_ref_q_;
   double clear_ref_m_ = 0.0;
-  double watchdog_reach_m_ = 0.0;  // bounds any arm point's distance from the shoulder
+  // Bounds on how far a point of the arm is from its joint: upper arm from the shoulder,
+  // forearm from the elbow; and the shoulder-elbow distance.
+  double upper_reach_m_ = 0.0, fore_reach_m_ = 0.0, elbow_radius_m_ = 0.0;
 
   CosimResult result_;
   std::optional<Recorders> rec_;

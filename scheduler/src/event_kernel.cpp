@@ -1,6 +1,7 @@
 // The event loop of skinsim::scheduler::Kernel (the step pseudocode is in event_kernel.h).
 #include "skinsim/scheduler/event_kernel.h"
 
+#include <algorithm>
 #include <exception>
 #include <limits>
 #include <string>
@@ -28,11 +29,21 @@ OwnerId Kernel::register_owner(std::string_view name) {
 }
 
 NameId Kernel::intern(std::string_view event_name) {
-  const auto it = name_ids_.find(event_name);
-  if (it != name_ids_.end()) return it->second;
-  const auto id = static_cast<NameId>(names_.size());
-  names_.emplace_back(event_name);
-  name_ids_.emplace(std::string(event_name), id);
+  // Fast path: the same characters at the same address as a recent call.
+  const auto addr = reinterpret_cast<std::uintptr_t>(event_name.data());
+  RecentName& recent = recent_names_[(addr >> 3) % recent_names_.size()];
+  if (recent.data != 0 && recent.data == addr && recent.size == event_name.size() &&
+      names_[recent.id] == event_name)
+    return recent.id;
+  NameId id;
+  if (const auto it = name_ids_.find(event_name); it != name_ids_.end()) {
+    id = it->second;
+  } else {
+    id = static_cast<NameId>(names_.size());
+    names_.emplace_back(event_name);
+    name_ids_.emplace(std::string(event_name), id);
+  }
+  recent = {addr, event_name.size(), id};
   return id;
 }
 
@@ -129,7 +140,7 @@ std::optional<RunStatus> Kernel::step(SimTime stop_time) {
   if (!have_event && (models_.empty() || stop_time == SimTime::max()))
     return RunStatus{RunStatus::kQueueEmpty, now_};
   SimTime horizon = stop_time;
-  if (have_event && queue_.next_time() < horizon) horizon = queue_.next_time();
+  if (have_event) horizon = std::min(horizon, queue_.next_time());
 
   if (!models_.empty()) {
     now_ = advance_models(horizon);
@@ -160,17 +171,27 @@ std::optional<RunStatus> Kernel::step(SimTime stop_time) {
   return std::nullopt;
 }
 
+namespace {
+// Throws the error for a model that broke the advance_to/rewind_to contract (out of line:
+// the check itself runs at every step).
+[[noreturn, gnu::noinline, gnu::cold]] void contract_broken(const ContinuousModel& m,
+                                                            SimTime before, SimTime target,
+                                                            std::optional<SimTime> r) {
+  throw NumericalError(m.name(), m.time().seconds(),
+                       "continuous model broke the advance contract: asked for " + ns_text(target) +
+                           " from " + ns_text(before) + ", reported " +
+                           (r ? "an internal event at " + ns_text(*r) : "no internal event") +
+                           ", now at " + ns_text(m.time()));
+}
+}  // namespace
+
 // Enforces the advance_to/rewind_to contract, so a faulty model ends the run with a
-// status instead of corrupting the clock.
-std::optional<SimTime> Kernel::checked(const ContinuousModel& m, SimTime before, SimTime target,
-                                       std::optional<SimTime> r) const {
+// status instead of corrupting the clock. (Inline: it runs for every model at every step.)
+[[gnu::always_inline]] inline std::optional<SimTime> Kernel::checked(
+    const ContinuousModel& m, SimTime before, SimTime target, std::optional<SimTime> r) const {
   const SimTime reached = r ? *r : target;
   if ((r && (*r <= before || *r > target)) || m.time() != reached)
-    throw NumericalError(m.name(), m.time().seconds(),
-                         "continuous model broke the advance contract: asked for " +
-                             ns_text(target) + " from " + ns_text(before) + ", reported " +
-                             (r ? "an internal event at " + ns_text(*r) : "no internal event") +
-                             ", now at " + ns_text(m.time()));
+    contract_broken(m, before, target, r);
   return r;
 }
 
@@ -183,8 +204,9 @@ SimTime Kernel::advance_models(SimTime horizon) {
     reports_[i] = checked(m, before, target, m.advance_to(target));
     if (reports_[i] && *reports_[i] < target) target = *reports_[i];
   }
-  // Models advanced before an earlier internal event was found are beyond it: rewind them.
-  bool lowered = true;
+  // Models advanced before an earlier internal event was found are beyond it: rewind them
+  // (none is when the target was never lowered: each stopped at or before it).
+  bool lowered = target < horizon;
   while (lowered) {
     lowered = false;
     for (const std::size_t i : advance_order_) {

@@ -68,11 +68,6 @@ void EventQueue::drop_dead_tops() {
   }
 }
 
-SimTime EventQueue::next_time() {
-  drop_dead_tops();
-  return SimTime::ns(heap_.front().time_ns);
-}
-
 EventRecord EventQueue::pop() {
   drop_dead_tops();
   const std::uint32_t slot = heap_.front().slot;

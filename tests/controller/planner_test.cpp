@@ -29,6 +29,13 @@ TEST(Planner, ContactsFromMemoryAndBytes) {
   mem.write(5, bad, SimTime::ms(100));
   mem.write(6, good, SimTime::ms(10));  // 140 ms old at t = 150 ms
   mem.begin_write(7, good);             // not committed
+  // peek sees what read returns, without the copy: nothing before the first commit.
+  EXPECT_EQ(mem.peek(7), nullptr);
+  EXPECT_FALSE(mem.read(7).has_value());
+  ASSERT_NE(mem.peek(4), nullptr);
+  EXPECT_EQ(mem.peek(4)->seq, mem.read(4)->seq);
+  EXPECT_EQ(mem.peek(4)->sensing, false);
+  EXPECT_EQ(mem.peek(6)->written_at, SimTime::ms(10));
   const auto c = contacts_from_memory(mem, SimTime::ms(150), p);
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].id, 3);

@@ -262,6 +262,30 @@ TEST(Scheduling, RejectsPastTimesBadPrioritiesAndUnknownOwners) {
   EXPECT_EQ(k.intern("x"), k.intern("x"));
 }
 
+// Names are interned by their characters, not by where they are stored: a buffer reused
+// for another name (same address, same length) gets that name's id, and equal text from
+// different buffers gets one id.
+TEST(Scheduling, InternDependsOnTheTextNotTheAddress) {
+  Kernel k;
+  char buffer[4] = "abc";
+  const NameId abc = k.intern(std::string_view(buffer, 3));
+  buffer[0] = 'x';
+  const NameId xbc = k.intern(std::string_view(buffer, 3));
+  EXPECT_NE(abc, xbc);
+  EXPECT_EQ(k.event_name(abc), "abc");
+  EXPECT_EQ(k.event_name(xbc), "xbc");
+  const std::string copy = "abc";
+  EXPECT_EQ(k.intern(copy), abc);
+  buffer[0] = 'a';
+  EXPECT_EQ(k.intern(std::string_view(buffer, 3)), abc);
+  EXPECT_EQ(k.intern(std::string_view(buffer, 2)), k.intern("ab"));
+  EXPECT_NE(k.intern("ab"), abc);
+  for (int i = 0; i < 200; ++i) {  // more names than the fast path remembers
+    const std::string name = "n" + std::to_string(i % 70);
+    EXPECT_EQ(k.event_name(k.intern(name)), name);
+  }
+}
+
 TEST(Scheduling, SchedulingInThePastFromACallbackIsAnErrorStatus) {
   Kernel k;
   const OwnerId a = k.register_owner("planner");

@@ -41,6 +41,13 @@ class SharedMemory {
   void write(int index, const PairRecord& rec, SimTime t);
   // The newest complete value of slot `index`, if any was ever committed.
   std::optional<PairRecord> read(int index) const;
+  // The same value without a copy: null if none was ever committed; valid until the
+  // slot's next commit.
+  const PairRecord* peek(int index) const {
+    if (index < 0 || index >= kPairs) out_of_range(index);
+    const Slot& s = slots_[static_cast<std::size_t>(index)];
+    return s.committed ? &*s.committed : nullptr;
+  }
   bool write_pending(int index) const;
 
  private:
@@ -48,6 +55,7 @@ class SharedMemory {
     std::optional<PairRecord> committed, pending;
     std::uint64_t seq = 0;
   };
+  [[noreturn]] static void out_of_range(int index);  // throws InputError
   Slot& slot(int index);
   const Slot& slot(int index) const;
   std::array<Slot, kPairs> slots_{};

@@ -77,6 +77,13 @@ class SkinLayout {
 
   // World pose of pair `index` at `q`; `kin` must be built from the same arm geometry.
   PairPose pose(const models::ArmKinematics& kin, const models::JointAngles& q, int index) const;
+  // The links' axes and the elbow at one q, for several poses at that q.
+  struct LinkFrames {
+    Eigen::Vector2d upper_axis, fore_axis, elbow;
+  };
+  static LinkFrames frames(const models::ArmKinematics& kin, const models::JointAngles& q);
+  // The same pose as pose(kin, q, index), from frames(kin, q).
+  PairPose pose(const LinkFrames& frames, int index) const;
   // All poses at `q`, in index order.
   std::vector<PairPose> poses(const models::ArmKinematics& kin, const models::JointAngles& q) const;
 

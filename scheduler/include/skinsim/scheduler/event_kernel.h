@@ -58,6 +58,7 @@
 // every run() returns that same status.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -159,6 +160,15 @@ class Kernel {
   std::vector<std::string> owners_;
   std::vector<std::string> names_;
   std::map<std::string, NameId, std::less<>> name_ids_;
+  // Recently interned names by the address of their characters (the callers pass string
+  // literals, so the same name comes back at the same address); a hit is confirmed by
+  // comparing the characters, so a reused buffer with other text cannot alias.
+  struct RecentName {
+    std::uintptr_t data = 0;  // an address only compared, never followed
+    std::size_t size = 0;
+    NameId id = 0;
+  };
+  std::array<RecentName, 64> recent_names_{};
   std::vector<ContinuousModel*> models_;         // registration order
   std::vector<std::size_t> advance_order_;       // root-capable models first
   std::vector<std::optional<SimTime>> reports_;  // last advance_to/rewind_to result per model

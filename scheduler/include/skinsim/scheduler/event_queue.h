@@ -52,7 +52,10 @@ class EventQueue {
   std::size_t size() const { return live_; }
   bool empty() const { return live_ == 0; }
   // Time of the earliest pending event; precondition: !empty(). Drops cancelled tops.
-  SimTime next_time();
+  SimTime next_time() {
+    if (!slots_[heap_.front().slot].live) drop_dead_tops();
+    return SimTime::ns(heap_.front().time_ns);
+  }
   // Removes and returns the earliest pending event; precondition: !empty().
   EventRecord pop();
   // Drops every pending event.
