@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "skinsim/core/error.h"
 #include "skinsim/core/rng.h"
@@ -148,13 +149,70 @@ bool segment_meets(const PlacedBox& pb, const Eigen::Vector3d& d, double len) {
   return true;
 }
 
+// The obstacles' culling prisms and padded bounds: fixed for a world, so built once and
+// kept (per thread) while the world's parts and depths stay the same.
+struct ObstaclePrisms {
+  std::vector<models::WorldPart> parts;  // what they were built from (the cache key)
+  std::vector<double> depths_m;
+  double pad_m = 0.0;
+  std::vector<Prism> prisms;
+  std::vector<Aabb> bounds;
+};
+
+// True when two convex parts are the same (every field, exactly).
+bool same_part(const models::WorldPart& x, const models::WorldPart& y) {
+  return x.obstacle_index == y.obstacle_index && x.part_index == y.part_index &&
+         x.is_circle == y.is_circle && x.centre_m == y.centre_m && x.radius_m == y.radius_m &&
+         x.outline == y.outline;
+}
+
+// The culling prisms of `world`'s obstacle parts (a circle: its circumscribed square), and
+// their bounds grown by pad_m; rebuilt only when the world's parts or depths differ.
+const ObstaclePrisms& obstacle_prisms(const models::World& world, double pad_m) {
+  thread_local ObstaclePrisms cache;
+  const auto& parts = world.parts();
+  const auto& obstacles = world.params().obstacles;
+  auto depth_of = [&](const models::WorldPart& part) {
+    return obstacles[static_cast<std::size_t>(part.obstacle_index)].depth_m;
+  };
+  bool same = cache.pad_m == pad_m && cache.parts.size() == parts.size();
+  for (std::size_t i = 0; same && i < parts.size(); ++i)
+    same = cache.depths_m[i] == depth_of(parts[i]) && same_part(cache.parts[i], parts[i]);
+  if (same) return cache;
+  cache.parts = parts;
+  cache.pad_m = pad_m;
+  cache.depths_m.clear();
+  cache.prisms.assign(parts.size(), Prism{});
+  cache.bounds.clear();
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const models::WorldPart& part = parts[i];
+    cache.depths_m.push_back(depth_of(part));
+    const double half_depth = 0.5 * cache.depths_m.back();
+    if (part.is_circle) {  // the circumscribed square
+      const Eigen::Vector2d c = part.centre_m;
+      const double r = part.radius_m;
+      const Eigen::Vector2d sq[4] = {c + Eigen::Vector2d(-r, -r), c + Eigen::Vector2d(r, -r),
+                                     c + Eigen::Vector2d(r, r), c + Eigen::Vector2d(-r, r)};
+      prism_from_outline(sq, half_depth, cache.prisms[i]);
+    } else {
+      prism_from_outline(part.outline, half_depth, cache.prisms[i]);
+    }
+    cache.bounds.push_back(bounds(cache.prisms[i], pad_m));
+  }
+  return cache;
+}
+
 }  // namespace
 
 Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::uint64_t seed)
     : p_(optics),
       half_angle_(units::deg_to_rad(layout.beam_half_angle_deg)),
       det_half_angle_(units::deg_to_rad(optics.detector_half_angle_deg)),
-      sigma_(units::deg_to_rad(optics.beam_profile_sigma_deg)) {
+      sigma_(units::deg_to_rad(optics.beam_profile_sigma_deg)),
+      cos_half_(std::cos(half_angle_)),
+      sin_half_(std::sin(half_angle_)),
+      cos_det_(std::cos(det_half_angle_)),
+      cos_spec_(std::cos(units::deg_to_rad(optics.specular_tolerance_deg))) {
   if (p_.rays_per_beam < 1 || p_.rays_per_beam > 100000)
     throw InputError("optics.rays_per_beam must be in [1, 100000], got " +
                      std::to_string(p_.rays_per_beam));
@@ -186,6 +244,17 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
   const double r0 = rng.uniform();
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
   const int N = p_.rays_per_beam;
+  if (p_.bundle == "rings") {
+    build_rings(r0, golden);
+    return;
+  }
+  if (p_.bundle == "profile_spiral") {
+    build_profile_spiral(r0, golden);
+    return;
+  }
+  if (p_.bundle != "spiral")
+    throw InputError("optics.bundle must be spiral, profile_spiral or rings, got '" + p_.bundle +
+                     "'");
   const double one_minus_cos = 1.0 - std::cos(half_angle_);
   double wsum = 0.0;
   for (int i = 0; i < N; ++i) {
@@ -202,6 +271,143 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
   for (auto& w : weights_) w /= wsum;
 }
 
+// Gauss quadrature for the profile-weighted measure on the cap in u = cos(theta): n nodes
+// u_j and weights W_j (sum 1) with sum W_j g(u_j) = int g(u) p(u) du / int p(u) du exactly
+// for polynomials g of degree < 2n. Recurrence coefficients by the discretised Stieltjes
+// procedure (composite Simpson, 4000 intervals, in t = (u - u0) / (1 - u0)), nodes and
+// weights from the Jacobi matrix (Golub-Welsch).
+namespace {
+std::vector<std::pair<double, double>> profile_gauss_nodes(int n, double half_angle_rad,
+                                                           double sigma_rad) {
+  const int m = 4000;
+  const double u0 = std::cos(half_angle_rad);
+  std::vector<double> t(m + 1), w(m + 1);
+  for (int k = 0; k <= m; ++k) {
+    t[static_cast<std::size_t>(k)] = static_cast<double>(k) / m;
+    const double u = u0 + t[static_cast<std::size_t>(k)] * (1.0 - u0);
+    const double th = std::acos(std::min(1.0, u));
+    w[static_cast<std::size_t>(k)] = (k == 0 || k == m ? 1.0 : (k % 2 ? 4.0 : 2.0)) *
+                                     std::exp(-th * th / (2.0 * sigma_rad * sigma_rad));
+  }
+  std::vector<double> alpha(static_cast<std::size_t>(n)), beta(static_cast<std::size_t>(n));
+  std::vector<double> prev(m + 1, 0.0), cur(m + 1, 1.0), next(m + 1);
+  double norm_prev = 1.0;
+  for (int j = 0; j < n; ++j) {
+    double nrm = 0.0, xm = 0.0;
+    for (int k = 0; k <= m; ++k) {
+      const double c2 = w[static_cast<std::size_t>(k)] * cur[static_cast<std::size_t>(k)] *
+                        cur[static_cast<std::size_t>(k)];
+      nrm += c2;
+      xm += c2 * t[static_cast<std::size_t>(k)];
+    }
+    alpha[static_cast<std::size_t>(j)] = xm / nrm;
+    beta[static_cast<std::size_t>(j)] = j == 0 ? nrm : nrm / norm_prev;
+    for (int k = 0; k <= m; ++k) {
+      const std::size_t kk = static_cast<std::size_t>(k);
+      next[kk] = (t[kk] - alpha[static_cast<std::size_t>(j)]) * cur[kk] -
+                 (j == 0 ? 0.0 : beta[static_cast<std::size_t>(j)]) * prev[kk];
+    }
+    prev.swap(cur);
+    cur.swap(next);
+    norm_prev = nrm;
+  }
+  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < n; ++j) {
+    jac(j, j) = alpha[static_cast<std::size_t>(j)];
+    if (j + 1 < n) jac(j, j + 1) = jac(j + 1, j) = std::sqrt(beta[static_cast<std::size_t>(j + 1)]);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(jac);
+  std::vector<std::pair<double, double>> out;
+  for (int j = 0; j < n; ++j) {
+    const double v0 = eig.eigenvectors()(0, j);
+    out.emplace_back(u0 + eig.eigenvalues()(j) * (1.0 - u0), v0 * v0);
+  }
+  return out;
+}
+}  // namespace
+
+// The rings bundle: bundle_rings rings at the Gauss nodes of profile_gauss_nodes, ring j
+// with n_j rays at evenly spaced azimuths (n_j proportional to sin(theta_j), at least 3,
+// sum rays_per_beam; largest remainders), each ring turned by its own golden-ratio offset
+// from the seeded r0; ray weight W_j / n_j.
+void Optics::build_rings(double r0, double golden) {
+  const int rings = p_.bundle_rings, total = p_.rays_per_beam;
+  if (rings < 1 || total < 3 * rings)
+    throw InputError(
+        "optics.bundle rings needs bundle_rings >= 1 and rays_per_beam >= 3 x "
+        "bundle_rings, got " +
+        std::to_string(rings) + " rings and " + std::to_string(total) + " rays");
+  const auto nodes = profile_gauss_nodes(rings, half_angle_, sigma_);
+  std::vector<double> sines;
+  double sum_s = 0.0;
+  for (const auto& [u, w] : nodes) {
+    sines.push_back(std::sqrt(std::max(0.0, 1.0 - u * u)));
+    sum_s += sines.back();
+  }
+  // Rays per ring: 3 each, the rest shared in proportion to sin(theta_j).
+  const int spare = total - 3 * rings;
+  std::vector<int> count(static_cast<std::size_t>(rings), 3);
+  std::vector<std::pair<double, int>> remainders;
+  int given = 0;
+  for (int j = 0; j < rings; ++j) {
+    const double share = spare * sines[static_cast<std::size_t>(j)] / sum_s;
+    const int whole = static_cast<int>(std::floor(share));
+    count[static_cast<std::size_t>(j)] += whole;
+    given += whole;
+    remainders.emplace_back(-(share - whole), j);
+  }
+  std::sort(remainders.begin(), remainders.end());
+  for (int k = 0; k < spare - given; ++k)
+    ++count[static_cast<std::size_t>(remainders[static_cast<std::size_t>(k)].second)];
+  for (int j = 0; j < rings; ++j) {
+    const auto [u, w] = nodes[static_cast<std::size_t>(j)];
+    const double st = sines[static_cast<std::size_t>(j)];
+    const int n = count[static_cast<std::size_t>(j)];
+    double offset = r0 + j * golden;
+    offset -= std::floor(offset);
+    for (int k = 0; k < n; ++k) {
+      const double ph = 2.0 * units::kPi * (k + offset) / n;
+      dirs_.emplace_back(st * std::cos(ph), st * std::sin(ph), u);
+      weights_.push_back(w / n);
+    }
+  }
+  double wsum = 0.0;
+  for (double w : weights_) wsum += w;
+  for (auto& w : weights_) w /= wsum;
+}
+
+// The profile spiral: the golden spiral with ray i at the cos(theta) where the profile's
+// cumulative power (from the axis) is (i + 1/2) / N (table of 4000 trapezoids in u,
+// inverted linearly), all weights 1/N: the rays' density follows the profile.
+void Optics::build_profile_spiral(double r0, double golden) {
+  const int m = 4000, N = p_.rays_per_beam;
+  const double u0 = std::cos(half_angle_);
+  std::vector<double> u(m + 1), cdf(m + 1, 0.0);
+  auto p = [&](double x) {
+    const double th = std::acos(std::min(1.0, x));
+    return std::exp(-th * th / (2.0 * sigma_ * sigma_));
+  };
+  for (int k = 0; k <= m; ++k) u[static_cast<std::size_t>(k)] = 1.0 - (1.0 - u0) * k / m;
+  for (int k = 1; k <= m; ++k) {
+    const std::size_t kk = static_cast<std::size_t>(k);
+    cdf[kk] = cdf[kk - 1] + 0.5 * (p(u[kk - 1]) + p(u[kk])) * (u[kk - 1] - u[kk]);
+  }
+  for (int i = 0; i < N; ++i) {
+    const double target = (i + 0.5) / N * cdf.back();
+    const std::size_t k =
+        static_cast<std::size_t>(std::lower_bound(cdf.begin(), cdf.end(), target) - cdf.begin());
+    const std::size_t k1 = std::max<std::size_t>(k, 1);
+    const double f = (target - cdf[k1 - 1]) / (cdf[k1] - cdf[k1 - 1]);
+    const double ct = u[k1 - 1] + f * (u[k1] - u[k1 - 1]);
+    const double st = std::sqrt(std::max(0.0, 1.0 - ct * ct));
+    double frac = i * golden + r0;
+    frac -= std::floor(frac);
+    const double ph = 2.0 * units::kPi * frac;
+    dirs_.emplace_back(st * std::cos(ph), st * std::sin(ph), ct);
+    weights_.push_back(1.0 / N);
+  }
+}
+
 double Optics::intensity_per_sr(double off_axis_rad) const {
   if (off_axis_rad < 0.0 || off_axis_rad > half_angle_) return 0.0;
   return std::exp(-off_axis_rad * off_axis_rad / (2.0 * sigma_ * sigma_)) / norm_;
@@ -214,26 +420,16 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
                                        std::vector<detail::OpticsAabb>& boxes) const {
   boxes.clear();
   constexpr double kMargin_m = 1e-6;  // far beyond rounding of the ray casts
-  const double cos_theta = std::cos(half_angle_), sin_theta = std::sin(half_angle_);
+  const double cos_theta = cos_half_, sin_theta = sin_half_;
   std::uint8_t out = 0;
   thread_local Prism prism;  // scratch: keeps its capacity between calls
   if (targets & models::kRayObstacles) {
-    const auto& obstacles = world.params().obstacles;
-    for (const models::WorldPart& part : world.parts()) {
-      const double half_depth =
-          0.5 * obstacles[static_cast<std::size_t>(part.obstacle_index)].depth_m;
-      if (part.is_circle) {  // the circumscribed square
-        const Eigen::Vector2d c = part.centre_m;
-        const double r = part.radius_m;
-        const Eigen::Vector2d sq[4] = {c + Eigen::Vector2d(-r, -r), c + Eigen::Vector2d(r, -r),
-                                       c + Eigen::Vector2d(r, r), c + Eigen::Vector2d(-r, r)};
-        prism_from_outline(sq, half_depth, prism);
-      } else {
-        prism_from_outline(part.outline, half_depth, prism);
-      }
-      if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m)) {
+    const ObstaclePrisms& statics = obstacle_prisms(world, kMargin_m);
+    for (std::size_t i = 0; i < statics.prisms.size(); ++i) {
+      if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, statics.prisms[i],
+                       kMargin_m)) {
         out |= models::kRayObstacles;
-        boxes.push_back(bounds(prism, kMargin_m));
+        boxes.push_back(statics.bounds[i]);
       }
     }
   }
@@ -272,11 +468,11 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   }
 
   const Eigen::Vector3d dn = det.normal.normalized();
-  const double cos_det = std::cos(det_half_angle_);
+  const double cos_det = cos_det_;
   // Specular surfaces answer only when their normal is near the bisector of the reversed axes.
   Eigen::Vector3d bis = -(a + dn);
   bis = bis.norm() > 1e-12 ? bis.normalized() : Eigen::Vector3d(-a);
-  const double cos_spec = std::cos(units::deg_to_rad(p_.specular_tolerance_deg));
+  const double cos_spec = cos_spec_;
   double sum = 0.0;
   // Each ray is cast and its light added in bundle order (casts do not change the world).
   for (std::size_t i = 0; i < dirs_.size(); ++i) {
@@ -318,7 +514,7 @@ double Optics::direct_coupling(const models::World& world, const OrientedPoint& 
   const Eigen::Vector3d u = v / r;
   const double cos_a = std::clamp(led.normal.normalized().dot(u), -1.0, 1.0);
   const double cos_b = -det.normal.normalized().dot(u);
-  if (cos_a < std::cos(half_angle_) || cos_b < std::cos(det_half_angle_)) return 0.0;
+  if (cos_a < cos_half_ || cos_b < cos_det_) return 0.0;
   if (!line_of_sight(world, led.position + kSurfaceEps_m * led.normal.normalized(),
                      det.position + kSurfaceEps_m * det.normal.normalized()))
     return 0.0;

@@ -4,6 +4,7 @@
 #include <ode/ode.h>
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -71,6 +72,31 @@ RayBox ray_box_of(dGeomID box);
 // placing the shared ray geom. True on a contact, with its depth and normal (facing the ray).
 bool ray_box_contact(const RayBox& b, const dReal* start, const dReal* dir, dReal length,
                      dReal& depth, dReal normal[3]);
+
+// ODE 0.16's dSafeNormalize3 (as dGeomRaySet applies it), inline: the same operations in
+// the same order as the library's compiled code (largest |component| first: divide by it,
+// 1 / sqrt(1 + the other two squared), sign copied), so the same bits (tested against
+// dSafeNormalize3). A zero vector is left unchanged, as ODE does; true if normalised.
+inline bool safe_normalize3(dReal a[3]) {
+  const dReal a0 = std::fabs(a[0]), a1 = std::fabs(a[1]), a2 = std::fabs(a[2]);
+  int idx;
+  if (a1 > a0)
+    idx = a2 > a1 ? 2 : 1;
+  else if (a2 > a0)
+    idx = 2;
+  else if (!(a0 > 0.0))
+    return false;
+  else
+    idx = 0;
+  const int j = idx == 0 ? 1 : 0, k = idx == 2 ? 1 : 2;  // the other two, in order
+  const dReal recip = 1.0 / (idx == 0 ? a0 : idx == 1 ? a1 : a2);
+  const dReal x = a[j] * recip, y = a[k] * recip;
+  const dReal l = 1.0 / std::sqrt(x * x + 1.0 + y * y);
+  a[j] = x * l;
+  a[k] = y * l;
+  a[idx] = std::copysign(l, a[idx]);
+  return true;
+}
 
 // The geoms of one link for distance queries: the box itself and its inflation by d
 // (Minkowski sum with a disk: two boxes and four corner cylinders).

@@ -59,7 +59,7 @@ std::optional<RayHit> cast_one(World::Impl& m, const Eigen::Vector3d& o, const E
   // dGeomRaySet normalises it); the ray geom is placed only for the other geoms.
   const dReal start[3] = {o.x(), o.y(), o.z()};
   dVector3 unit = {dir.x(), dir.y(), dir.z(), 0.0};
-  dSafeNormalize3(unit);
+  detail::safe_normalize3(unit);  // dSafeNormalize3's bits, without the library call
   bool ray_placed = false;
   const Eigen::Vector3d inv = dir.cwiseInverse();
   double best_t = std::numeric_limits<double>::infinity();

@@ -33,6 +33,8 @@ void visit(ParamVisitor& v, SkinLayoutParams& p) {
 // Section 4: ray bundles, ambient light and the optical calibration target.
 void visit(ParamVisitor& v, OpticsParams& p) {
   v.integer("rays_per_beam", p.rays_per_beam, Range::closed(1, 1e6), "rays sampled per beam");
+  v.text("bundle", p.bundle, {"spiral", "profile_spiral", "rings"}, "ray bundle layout");
+  v.integer("bundle_rings", p.bundle_rings, Range::closed(1, 32), "rings of the rings bundle");
   v.number("beam_profile_sigma_deg", p.beam_profile_sigma_deg, Range::positive(), "deg",
            "Gaussian LED profile off axis");
   v.number("detector_half_angle_deg", p.detector_half_angle_deg, Range::closed(0, 90), "deg",

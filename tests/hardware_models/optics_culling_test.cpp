@@ -91,3 +91,33 @@ TEST(OpticsCulling, BitIdenticalToTheFullBundleOverPosesAndWorlds) {
   EXPECT_GT(lit, 100);   // the comparison covers many bundles that do meet surfaces
   EXPECT_GT(dark, 100);  // and many that meet nothing (where the culling saves the casts)
 }
+
+// The obstacles' culling prisms are kept between evaluations (per thread) while the world's
+// parts stay the same: alternating between worlds that differ only in one obstacle's
+// position or depth must still give each world's own brute-force couplings, bit for bit.
+TEST(OpticsCulling, KeptPrismsFollowTheWorldBeingAsked) {
+  const md::ArmGeometryParams arm{};
+  const hw::SkinLayoutParams lp{};
+  const hw::SkinLayout layout(lp, arm);
+  hw::OpticsParams op;
+  hw::Optics culled(op, lp, 7), full(op, lp, 7);
+  full.set_cone_culling(false);
+  md::WorldParams near = cluttered_world(), moved = near, shallow = near;
+  moved.obstacles[0].y_m = 0.45;        // the box moved into other beams
+  shallow.obstacles[0].depth_m = 0.02;  // the same outline, thin: rays pass over it
+  std::vector<md::World> worlds;
+  for (const auto& wp : {near, moved, shallow}) worlds.emplace_back(wp, arm);
+  const md::JointAngles q{skinsim::units::deg_to_rad(40), skinsim::units::deg_to_rad(30)};
+  int differing = 0;
+  for (int round = 0; round < 2; ++round)
+    for (md::World& world : worlds) {
+      const auto a = hw::pair_couplings(culled, layout, world, q);
+      const auto b = hw::pair_couplings(full, layout, world, q);
+      const auto ref0 = hw::pair_couplings(full, layout, worlds[0], q);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_TRUE(same(a[i], b[i])) << "round " << round << " pair " << i;
+        differing += !same(b[i], ref0[i]);
+      }
+    }
+  EXPECT_GT(differing, 4);  // the worlds do give different couplings
+}

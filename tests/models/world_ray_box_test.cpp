@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <ode/ode.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "../../models/src/world_internal.h"
@@ -62,6 +63,37 @@ TEST(WorldRayBox, MatchesOdeBitForBit) {
   }
   EXPECT_GT(hits, 2000);  // the comparison saw many contacts, from outside and inside
   EXPECT_GT(inside_starts, 50);
+}
+
+// The inline safe_normalize3 against ODE's dSafeNormalize3 (the library function): the same
+// bits and the same answer on random vectors of many scales, with zero and tied components.
+TEST(WorldRayBox, InlineNormaliseMatchesOdeBitForBit) {
+  Rng rng(11, "normalise-test");
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
+  int normalised = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    dReal v[3];
+    const double scale = std::pow(10.0, u(-30.0, 30.0));
+    for (double& x : v) x = scale * u(-1.0, 1.0);
+    if (trial % 5 == 0) v[trial % 3] = 0.0;
+    if (trial % 17 == 0) v[(trial + 1) % 3] = v[trial % 3];   // tied magnitudes
+    if (trial % 19 == 0) v[(trial + 2) % 3] = -v[trial % 3];  // tied, opposite signs
+    if (trial % 997 == 0) v[0] = v[1] = v[2] = 0.0;
+    if (trial % 3 == 0) {  // near-unit vectors, as the ray casts see them
+      const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (n > 0.0)
+        for (double& x : v) x /= n;
+    }
+    dVector3 ode = {v[0], v[1], v[2], 0.0};
+    dReal mine[3] = {v[0], v[1], v[2]};
+    const int r_ode = dSafeNormalize3(ode);
+    const bool r_mine = detail::safe_normalize3(mine);
+    ASSERT_EQ(r_ode != 0, r_mine) << "trial " << trial;
+    for (int k = 0; k < 3; ++k)
+      ASSERT_TRUE(same_bits(ode[k], mine[k])) << "trial " << trial << " k " << k;
+    normalised += r_mine;
+  }
+  EXPECT_GT(normalised, 199000);
 }
 
 }  // namespace

@@ -6,8 +6,13 @@
 // (a spherical-cap Fibonacci spiral: ray i at cos(theta) = 1 - (i + 1/2)/N (1 - cos
 // theta_max), azimuth 2 pi (i phi + r), phi the golden-ratio fraction and r one number drawn
 // from skinsim::Rng(seed, "optics")); ray i carries the fraction w_i of the LED's power
-// (w_i proportional to the profile, sum w_i = 1). A ray that meets a matte surface of
-// albedo rho sends to a detector at distance r from the hit
+// (w_i proportional to the profile, sum w_i = 1). With optics.bundle = rings instead:
+// bundle_rings rings at the Gauss nodes of cos(theta) for the profile-weighted measure,
+// ring j with n_j ~ sin(theta_j) evenly spaced azimuths (seeded offset per ring), weights
+// the Gauss weights / n_j (rays_per_beam rays in all). With optics.bundle = profile_spiral:
+// the same spiral but ray i at the cos(theta) where the profile's cumulative power is
+// (i + 1/2)/N, all weights 1/N (ray density follows the profile). A ray that meets a matte surface
+// of albedo rho sends to a detector at distance r from the hit
 //     rho w_i cos(gamma) cos(beta) / (pi r^2)
 // (Lambertian radiance; gamma = emission angle at the surface towards the detector, which
 // for a pair equals the incidence angle alpha up to the 6 mm LED-detector gap; beta = angle
@@ -95,8 +100,15 @@ class Optics {
                                  const Eigen::Vector3d& a, std::uint8_t targets,
                                  std::vector<detail::OpticsAabb>& boxes) const;
 
+  // The rings bundle (optics.bundle = rings) into dirs_ and weights_.
+  void build_rings(double r0, double golden);
+  // The profile spiral (optics.bundle = profile_spiral) into dirs_ and weights_.
+  void build_profile_spiral(double r0, double golden);
+
   OpticsParams p_;
   double half_angle_, det_half_angle_, sigma_, norm_;
+  // Cosines and sine of the fixed angles, computed once (the same expressions as before).
+  double cos_half_, sin_half_, cos_det_, cos_spec_;
   std::vector<Eigen::Vector3d> dirs_;
   std::vector<double> weights_;
   bool cone_culling_ = true;
