@@ -30,6 +30,7 @@ struct RunOptions {
   std::int64_t shuffle = -1;
   bool no_plot = false;
   bool quiet = false;
+  bool held_reference = false;
 };
 
 int run_run(const RunOptions& o) {
@@ -37,6 +38,7 @@ int run_run(const RunOptions& o) {
   scheduler::CosimOptions co;
   if (!o.fidelity.empty()) co.fidelity = o.fidelity;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
+  co.held_reference = o.held_reference;
   if (!o.quiet) {
     co.progress = [](SimTime t, SimTime max) {
       std::fprintf(stderr, "\rskinsim run: simulated %.1f s (limit %.0f s)", t.seconds(),
@@ -83,6 +85,9 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
                  "Permute simultaneous equal-priority events with this seed")
       ->check(CLI::NonNegativeNumber);
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");
+  sub.add_flag("--held-reference", o->held_reference,
+               "Also record each ADC sample's held-input reference (settling after the address "
+               "step alone; envelope fidelity)");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   sub.callback([&ctx, o] { ctx.exit_code = run_run(*o); });
 }

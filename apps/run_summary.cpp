@@ -62,6 +62,10 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
                       {"sensing", r.samples.sensing_samples},
                       {"max_error_counts", r.samples.max_error_counts},
                       {"mean_error_counts", r.samples.mean_error_counts}};
+  if (r.samples.held_reference) {
+    j["adc_samples"]["held_max_error_counts"] = r.samples.held_max_error_counts;
+    j["adc_samples"]["input_changed"] = r.samples.input_changed_samples;
+  }
   j["computers"] = {{"planner_steps", r.planner_steps},
                     {"planner_overruns", r.planner_overruns},
                     {"polls", r.polls},

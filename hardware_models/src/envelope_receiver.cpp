@@ -61,6 +61,10 @@ class EnvelopeReceiver final : public Receiver {
   }
 
   // New input: settled rises at the DC ambient and the first harmonic of the ripple.
+  std::unique_ptr<Receiver> clone() const override {
+    return std::make_unique<EnvelopeReceiver>(*this);
+  }
+
   void set_input(const ReceiverInput& in) override {
     in_ = in;
     const double amb = in.ambient_a, r = std::abs(in.ambient_ripple_a);

@@ -111,7 +111,10 @@ double SkinOptics::evaluate(const hw::PairPose& pose, const models::JointAngles&
 SkinModel::SkinModel(const hw::ReceiverParams& receiver,
                      const std::vector<hw::ModuleParams>& modules, hw::Fidelity fidelity,
                      const hw::OpticsParams& optics)
-    : photocurrent_a_(modules.size(), 0.0), optics_(optics) {
+    : held_(modules.size()),
+      photocurrent_a_(modules.size(), 0.0),
+      held_photocurrent_a_(modules.size(), 0.0),
+      optics_(optics) {
   for (const auto& m : modules) {
     rx_.push_back(hw::make_receiver(receiver, m, fidelity));
     rx_.back()->set_input(hw::receiver_input(optics_, 0.0));
@@ -129,6 +132,24 @@ const hw::Receiver& SkinModel::receiver(int module) const {
   const double t_s = t_.seconds();
   if (r.time_s() < t_s) r.advance_to(t_s);
   return r;
+}
+
+bool SkinModel::hold_reference(int module) {
+  const auto m = static_cast<std::size_t>(module);
+  held_.at(m) = receiver(module).clone();
+  held_photocurrent_a_[m] = photocurrent_a_[m];
+  return held_[m] != nullptr;
+}
+
+const hw::Receiver* SkinModel::held_reference(int module) const {
+  hw::Receiver* r = held_.at(static_cast<std::size_t>(module)).get();
+  if (r && r->time_s() < t_.seconds()) r->advance_to(t_.seconds());
+  return r;
+}
+
+bool SkinModel::input_changed_since_hold(int module) const {
+  const auto m = static_cast<std::size_t>(module);
+  return photocurrent_a_.at(m) != held_photocurrent_a_.at(m);
 }
 
 void SkinModel::set_photocurrent(int module, double photocurrent_a) {

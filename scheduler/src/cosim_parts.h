@@ -139,9 +139,19 @@ class SkinModel : public ContinuousModel {
   const hardware_models::Receiver& receiver(int module) const;
   int modules() const { return static_cast<int>(rx_.size()); }
 
+  // Held-input reference (docs/timing.md): a copy of module m's receiver taken now, whose
+  // input stays as it is now while the real receiver's follows the optics. False when the
+  // fidelity cannot copy itself.
+  bool hold_reference(int module);
+  // The copy taken by the last hold_reference(m), advanced to time(); null if none.
+  const hardware_models::Receiver* held_reference(int module) const;
+  // Whether module m's input changed since its last hold_reference.
+  bool input_changed_since_hold(int module) const;
+
  private:
   std::vector<std::unique_ptr<hardware_models::Receiver>> rx_;
-  std::vector<double> photocurrent_a_;
+  std::vector<std::unique_ptr<hardware_models::Receiver>> held_;
+  std::vector<double> photocurrent_a_, held_photocurrent_a_;
   hardware_models::OpticsParams optics_;
   SimTime t_;
 };

@@ -49,17 +49,22 @@ void Run::open_recorders(traces::OutputDir& out) {
                                                                {"torque2_Nm", ColumnType::kReal},
                                                                {"clearance_m", ColumnType::kReal},
                                                                {"mode", ColumnType::kText}});
-  r.samples = std::make_unique<traces::SignalTraceWriter>(
-      out.path("adc_samples.csv"),
-      std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
-                                      {"module", ColumnType::kInt},
-                                      {"pair", ColumnType::kInt},
-                                      {"code_count", ColumnType::kInt},
-                                      {"settled_code_count", ColumnType::kInt},
-                                      {"sampled_V", ColumnType::kReal},
-                                      {"settled_V", ColumnType::kReal},
-                                      {"error_count", ColumnType::kReal},
-                                      {"sensing", ColumnType::kInt}});
+  std::vector<traces::ColumnSpec> sample_columns{{"time_ns", ColumnType::kInt},
+                                                 {"module", ColumnType::kInt},
+                                                 {"pair", ColumnType::kInt},
+                                                 {"code_count", ColumnType::kInt},
+                                                 {"settled_code_count", ColumnType::kInt},
+                                                 {"sampled_V", ColumnType::kReal},
+                                                 {"settled_V", ColumnType::kReal},
+                                                 {"error_count", ColumnType::kReal},
+                                                 {"sensing", ColumnType::kInt}};
+  if (held_reference_) {  // only then: the files of ordinary runs keep their columns
+    sample_columns.push_back({"held_V", ColumnType::kReal});
+    sample_columns.push_back({"held_error_count", ColumnType::kReal});
+    sample_columns.push_back({"input_changed", ColumnType::kInt});
+  }
+  r.samples =
+      std::make_unique<traces::SignalTraceWriter>(out.path("adc_samples.csv"), sample_columns);
   r.planner = std::make_unique<traces::SignalTraceWriter>(
       out.path("planner.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
                                                                {"leg", ColumnType::kInt},
@@ -109,12 +114,18 @@ void Run::record_signals() {
   s.end_row();
 }
 
-void Run::record_sample(const hardware_models::AdcSample& smp, bool sensing) {
-  ++result_.samples.samples;
-  if (sensing) ++result_.samples.sensing_samples;
+void Run::record_sample(const hardware_models::AdcSample& smp, bool sensing,
+                        const std::optional<HeldSample>& held) {
+  auto& st = result_.samples;
+  ++st.samples;
+  if (sensing) ++st.sensing_samples;
   const double err = std::abs(smp.error_counts);
-  result_.samples.max_error_counts = std::max(result_.samples.max_error_counts, err);
+  st.max_error_counts = std::max(st.max_error_counts, err);
   sample_error_sum_ += err;
+  if (held) {
+    st.held_max_error_counts = std::max(st.held_max_error_counts, std::abs(held->error_counts));
+    if (held->input_changed) ++st.input_changed_samples;
+  }
   if (!rec_) return;
   auto& s = *rec_->samples;
   s.add_time(smp.time)
@@ -126,6 +137,10 @@ void Run::record_sample(const hardware_models::AdcSample& smp, bool sensing) {
       .add_real(smp.settled_v)
       .add_real(smp.error_counts)
       .add_int(sensing ? 1 : 0);
+  if (held_reference_) {
+    const HeldSample h = held.value_or(HeldSample{});
+    s.add_real(h.voltage_v).add_real(h.error_counts).add_int(h.input_changed ? 1 : 0);
+  }
   s.end_row();
 }
 

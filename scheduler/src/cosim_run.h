@@ -61,7 +61,13 @@ class Run {
   // --- Recorder (cosim_recorder.cpp) ---
   void open_recorders(traces::OutputDir& out);
   void record_signals();
-  void record_sample(const hardware_models::AdcSample& s, bool sensing);
+  // The held-input reference at a sample (CosimOptions::held_reference).
+  struct HeldSample {
+    double voltage_v = 0, error_counts = 0;
+    bool input_changed = false;
+  };
+  void record_sample(const hardware_models::AdcSample& s, bool sensing,
+                     const std::optional<HeldSample>& held);
   void record_planner(const controller::PlannerStep& step, const Eigen::Vector2d& theta);
   void record_digital(SimTime t);
   // A VCD change at t, after the pending end of a conversion if that comes first.
@@ -105,6 +111,7 @@ class Run {
   std::size_t commit_index_ = 0;
   SimTime dwell_end_, poll_start_;
   int current_address_ = -1;
+  bool held_reference_ = false;  // CosimOptions::held_reference and the receivers can copy
 
   // Planner state.
   std::unique_ptr<controller::Dpp> dpp_;

@@ -44,6 +44,8 @@ void Run::senscon_select_latched() {
   const models::JointAngles q = true_angles();
   for (int m = 0; m < skin_->modules(); ++m)
     skin_->set_photocurrent(m, optics_->photocurrent_a(m, current_address_, q));
+  if (held_reference_)
+    for (int m = 0; m < skin_->modules(); ++m) skin_->hold_reference(m);
   if (rec_) vcd_change(now, rec_->mux_addr, static_cast<std::uint64_t>(current_address_));
   dwell_end_ = now + SimTime::from_seconds(sc_.controller.senscon.dwell_s);
   committing_.swap(pending_);
@@ -85,7 +87,15 @@ void Run::senscon_adc_start() {
   const hardware_models::AdcSample s =
       interface_.convert(interface_state_, now, w, rx.analog_out_v(), rx.settled_analog_out_v());
   const bool sensing = senscon_->calibration().distance_m(s.code).has_value();
-  record_sample(s, sensing);
+  std::optional<HeldSample> held;
+  if (const hardware_models::Receiver* h =
+          held_reference_ ? skin_->held_reference(e.module) : nullptr) {
+    const double lsb_v =
+        sc_.hardware.adc.vref_v / static_cast<double>(std::int64_t{1} << sc_.hardware.adc.bits);
+    held = HeldSample{h->analog_out_v(), (h->analog_out_v() - h->settled_analog_out_v()) / lsb_v,
+                      skin_->input_changed_since_hold(e.module)};
+  }
+  record_sample(s, sensing, held);
   if (options_.optics_check) check_optics(e.module, rx.settled_analog_out_v());
   if (rec_) {
     vcd_change(now, rec_->module_select, static_cast<std::uint64_t>(e.module));

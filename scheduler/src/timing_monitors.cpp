@@ -80,7 +80,10 @@ std::string sample_text(const AdcSampleRow& s) {
   return "ADC sample t=" + std::to_string(s.time.count_ns()) + " ns module " +
          std::to_string(s.module) + " pair " + std::to_string(s.pair) + " code " +
          std::to_string(s.code) + " settled " + std::to_string(s.settled_code) +
-         (s.sensing ? " sensing" : " not sensing");
+         (s.sensing ? " sensing" : " not sensing") +
+         (s.held_error_counts ? " held error " + std::to_string(*s.held_error_counts) +
+                                    (s.input_changed ? " (input changed in the dwell)" : "")
+                              : "");
 }
 
 }  // namespace
@@ -105,6 +108,14 @@ std::vector<AdcSampleRow> read_adc_samples(const std::filesystem::path& file) {
     rows[i].error_counts = err->number(i);
     rows[i].sensing = sens->number(i) != 0;
   }
+  const int held = t.find("held_error_count"), changed = t.find("input_changed");
+  if ((held < 0) != (changed < 0))
+    throw InputError(file.string() + ": held_error_count and input_changed come together");
+  if (held >= 0)
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      rows[i].held_error_counts = t.columns[static_cast<std::size_t>(held)].number(i);
+      rows[i].input_changed = t.columns[static_cast<std::size_t>(changed)].number(i) != 0;
+    }
   return rows;
 }
 
@@ -176,6 +187,10 @@ MonitorResult monitor_trace(const std::vector<EventRecord>& ev,
   }
 
   // Settling error of every sample.
+  if (!samples.empty() && samples.front().held_error_counts) {
+    r.settling_on_held_reference = true;
+    r.settling_error.quantity = "|held - settled| at ADC samples (address step alone)";
+  }
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const std::size_t latch = k < ix.adc_start.size() ? ix.adc_start[k] : npos;
     std::size_t sel = npos;
@@ -183,8 +198,11 @@ MonitorResult monitor_trace(const std::vector<EventRecord>& ev,
       auto it = std::lower_bound(ix.select.begin(), ix.select.end(), latch);
       if (it != ix.select.begin()) sel = *(it - 1);
     }
-    observe(r.settling_error, std::abs(samples[k].error_counts), samples[k].time, ev, {sel, latch},
-            {sample_text(samples[k])});
+    const AdcSampleRow& smp = samples[k];
+    const double step_error = std::abs(smp.held_error_counts.value_or(smp.error_counts));
+    observe(r.settling_error, step_error, smp.time, ev, {sel, latch}, {sample_text(smp)});
+    observe(r.tracking_error, std::abs(smp.error_counts), smp.time, ev, {sel, latch},
+            {sample_text(smp)});
   }
 
   // Data age at accepted steps: commits in sample order.

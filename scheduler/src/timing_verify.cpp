@@ -32,6 +32,7 @@ SimTime uniform_time(Rng& rng, SimTime span) {
 std::string cosim_runner(const scenario::Scenario& sc, const RunSetup& setup, const fs::path& dir) {
   CosimOptions o;
   o.shuffle_seed = setup.shuffle_seed;
+  o.held_reference = true;  // settling after the address step, apart from motion
   traces::OutputDir out(dir);
   const CosimResult r = run_cosimulation(sc, o, &out);
   if (r.status.reason == RunStatus::kError)
@@ -173,7 +174,27 @@ std::vector<ConstraintVerdict> judge(const TimingModel& model, const TimingAnaly
       v.slack = cb.limit - cb.analytic;
     } else if (settling) {
       v.slack = cb.limit - std::max(cb.analytic, v.observed);
-      if (v.monitored && v.observed > cb.analytic)
+      bool held = false;
+      double tracking = 0;
+      int tracking_run = -1;
+      for (const auto& run : runs) {
+        if (!run.ok) continue;
+        held = held || run.measured.settling_on_held_reference;
+        const Measurement& t = run.measured.tracking_error;
+        if (t.count > 0 && (tracking_run < 0 || t.worst > tracking)) {
+          tracking = t.worst;
+          tracking_run = run.setup.index;
+        }
+      }
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%.2f counts (run %d)", tracking, tracking_run);
+      if (held && v.monitored)
+        v.note =
+            "measured on the held-input reference: each receiver copied at the address latch, "
+            "its input held (the address step alone, ripple included); the samples themselves, "
+            "with the optics' change during the dwell, are up to " +
+            std::string(buf) + " from their settled values, which no timing constraint bounds";
+      else if (v.monitored && v.observed > cb.analytic)
         v.note =
             "measured error includes ripple and the arm's motion during the dwell, which the "
             "transient bound of the address step does not cover";

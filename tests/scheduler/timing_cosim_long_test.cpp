@@ -38,10 +38,18 @@ TEST(TimingCosim, MotionMeasuredWithinBounds) {
   const Verification v = verify_timing(sc, o);
   EXPECT_EQ(v.failed_runs, 0);
   EXPECT_FALSE(v.any_analysis_error);
-  for (const auto& c : v.verdicts)
+  for (const auto& c : v.verdicts) {
     if (c.analysis.constraint.kind == ConstraintKind::kReaction) {
       EXPECT_GT(c.occurrences, 0);
     }
+    if (c.analysis.constraint.kind == ConstraintKind::kSettling) {
+      // Measured on the held-input references: the address step alone settles in time
+      // (the sampled values, moving past obstacle edges, do not: docs/timing.md).
+      EXPECT_TRUE(c.pass) << c.observed;
+      EXPECT_LE(c.observed, c.analysis.analytic);
+    }
+  }
+  EXPECT_TRUE(v.pass);
 }
 
 TEST(TimingCosim, PollOverBudgetIsObserved) {

@@ -92,6 +92,24 @@ TEST(TimingMonitors, MeasureTheSyntheticTrace) {
   EXPECT_FALSE(r.reaction.evidence.empty());
 }
 
+// With held-input references, settling is measured on them and the sampled error is
+// reported as tracking; without them both are the sampled error.
+TEST(TimingMonitors, SettlingUsesTheHeldReferenceWhenPresent) {
+  TraceBuilder b = synthetic();
+  const MonitorResult plain = monitor_trace(b.ev, b.samples, MonitorConfig{2, 16});
+  EXPECT_FALSE(plain.settling_on_held_reference);
+  EXPECT_EQ(plain.settling_error.worst, 3.0);
+  EXPECT_EQ(plain.tracking_error.worst, 3.0);
+  for (std::size_t k = 0; k < b.samples.size(); ++k) b.samples[k].held_error_counts = 0.01 * k;
+  b.samples[5].input_changed = true;  // the 3-count sample: the optics changed in its dwell
+  const MonitorResult held = monitor_trace(b.ev, b.samples, MonitorConfig{2, 16});
+  EXPECT_TRUE(held.settling_on_held_reference);
+  EXPECT_DOUBLE_EQ(held.settling_error.worst, 0.06);  // sample 6's held error
+  EXPECT_EQ(held.settling_error.worst_at, SimTime::us(67));
+  EXPECT_EQ(held.tracking_error.worst, 3.0);
+  EXPECT_EQ(held.tracking_error.worst_at, SimTime::us(55));
+}
+
 TEST(TimingMonitors, SamplesMustMatchTheEvents) {
   TraceBuilder b = synthetic();
   b.samples[2].time = SimTime::us(26);

@@ -51,6 +51,9 @@ class Receiver {
   virtual double v2_v() const = 0;
   // The value analog out would settle to if the present input stayed (no ripple).
   virtual double settled_analog_out_v() const = 0;
+  // An independent copy of this receiver in its present state and input (the co-simulation's
+  // held-input reference, docs/timing.md), or null when the fidelity cannot copy itself.
+  virtual std::unique_ptr<Receiver> clone() const { return nullptr; }
 };
 
 // Builds a receiver at t = 0 with `initial` as its input: the circuit starts in the DC

@@ -59,6 +59,13 @@ struct CosimOptions {
   // the true pose and record how far (ADC counts) the settled value of the receiver's input
   // is from the settled value of the exact input (SampleStats::optics_*). Slow.
   bool optics_check = false;
+  // Held-input reference (docs/timing.md): at every address latch each receiver is copied
+  // and the copy keeps the input it had at the latch, so each ADC sample also records how
+  // far the receiver is from settling after the address step alone, apart from the
+  // optics' change during the dwell (adc_samples.csv: held_V, held_error_count,
+  // input_changed). Envelope fidelity only (a circuit receiver cannot copy itself: the
+  // columns are then absent). Off by default; `skinsim timing` turns it on.
+  bool held_reference = false;
 };
 
 struct LegResult {
@@ -85,6 +92,11 @@ struct SampleStats {
   std::int64_t optics_evaluations = 0, optics_reuses = 0;
   // With CosimOptions::optics_check: |settled(input) - settled(exact input)|, ADC counts.
   double optics_max_error_counts = 0, optics_mean_error_counts = 0;
+  // With CosimOptions::held_reference: |held - settled(held input)| in ADC counts, worst,
+  // and the samples whose input changed during their dwell (after the address latch).
+  bool held_reference = false;  // whether the run kept held-input references
+  double held_max_error_counts = 0;
+  std::int64_t input_changed_samples = 0;
 };
 
 struct CosimResult {

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,11 @@ struct AdcSampleRow {
   int module = 0, pair = 0, code = 0, settled_code = 0;
   double error_counts = 0;
   bool sensing = false;
+  // From a run with the held-input reference (CosimOptions::held_reference): the held
+  // copy's |sampled - settled| (address step alone) and whether the input changed during
+  // the dwell. Absent in files written without it.
+  std::optional<double> held_error_counts;
+  bool input_changed = false;
 };
 
 // Reads adc_samples.csv as the co-simulation writes it; InputError on a missing column.
@@ -64,7 +70,12 @@ struct MonitorResult {
   Measurement data_age_oldest{"data age at planner.step (oldest record)"};
   Measurement data_age_newest{"data age at planner.step (newest record)"};
   Measurement reaction{"reaction: beam entry -> servo tick"};
+  // After the address step: the held-input reference's error when the file has it, else
+  // the sampled error (then it includes the optics' change during the dwell).
   Measurement settling_error{"|sampled - settled| at ADC samples", "counts"};
+  // The sampled error itself, optics' change during the dwell included (informational).
+  Measurement tracking_error{"|sampled - settled| at ADC samples, motion included", "counts"};
+  bool settling_on_held_reference = false;  // settling_error came from held references
   Measurement overruns{"planner overruns", "events"};
   SimTime trace_end;
 };

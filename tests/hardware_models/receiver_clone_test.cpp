@@ -1,0 +1,38 @@
+// Receiver::clone: an envelope copy continues exactly as the original would, and is
+// independent of it afterwards (the co-simulation's held-input reference relies on both).
+#include <gtest/gtest.h>
+
+#include "skinsim/hardware_models/receiver.h"
+
+namespace skinsim::hardware_models {
+namespace {
+
+TEST(ReceiverClone, EnvelopeCopyContinuesBitForBitAndIsIndependent) {
+  const ReceiverParams p = with_calibrated_gain(ReceiverParams{}, ModuleParams{});
+  ReceiverInput in;
+  in.ambient_a = 2e-6;
+  in.ambient_ripple_a = 4e-8;
+  in.ambient_ripple_hz = 120;
+  in.pulse_photocurrent_a = 2.0 * lock_threshold_photocurrent_a(p);
+  auto a = make_receiver(p, ModuleParams{}, Fidelity::kEnvelope, in);
+  a->advance_to(3e-4);  // mid-settling
+  auto b = a->clone();
+  ASSERT_NE(b, nullptr);
+  for (double t = 3.5e-4; t < 2e-3; t += 1.7e-4) {
+    a->advance_to(t);
+    b->advance_to(t);
+    ASSERT_EQ(a->analog_out_v(), b->analog_out_v()) << t;
+    ASSERT_EQ(a->settled_analog_out_v(), b->settled_analog_out_v());
+  }
+  const double before = b->analog_out_v();
+  ReceiverInput dark = in;
+  dark.pulse_photocurrent_a = 0.0;
+  a->set_input(dark);  // only the original sees the new input
+  a->advance_to(3e-3);
+  b->advance_to(3e-3);
+  EXPECT_GT(a->analog_out_v() - b->analog_out_v(), 0.05);  // dark reads farther (higher)
+  EXPECT_NEAR(b->analog_out_v(), before, 0.05);            // b is settled on its input
+}
+
+}  // namespace
+}  // namespace skinsim::hardware_models
