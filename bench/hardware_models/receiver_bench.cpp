@@ -4,6 +4,7 @@
 // Counters: sim_s_per_wall_s = simulated seconds per wall-clock second (real-time factor).
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_circuit.h"
 #include "skinsim/hardware_models/spice_deck.h"
+#include "skinsim/numerics/cvode.h"
 
 namespace hm = skinsim::hardware_models;
 
@@ -81,7 +83,7 @@ void BM_CircuitOneModule(benchmark::State& state) {
   state.counters["sim_s_per_wall_s"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
   state.counters["steps_per_cycle"] = steps / cycles;
   state.counters["rhs_per_cycle"] = rhs / cycles;
-  state.counters["root_evals_per_cycle"] = roots / cycles;
+  state.counters["root_evals_per_cycle"] = roots / cycles;  // edge functions (receiver's own)
   state.counters["restarts_per_cycle"] = restarts / cycles;
   state.counters["max_err_mv"] = 1e3 * worst_v;
 }
@@ -96,6 +98,56 @@ BENCHMARK(BM_CircuitOneModule)
     ->Args({3, 5})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
+
+// The floor of a CVODE step: a 10-state linear chain as stiff as the circuit (time
+// constants 0.16 us ... 100 us, a 10 kHz sine drive), BDF with an analytic Jacobian, the
+// circuit's tolerances, stepped one internal step at a time with numerics::Cvode (its
+// compiled vector, LU and Newton operations). The right-hand side costs a few ns, so
+// ns_per_step is what CVODE itself (and the operations it calls) costs per step.
+class StiffChain final : public skinsim::numerics::OdeSystem {
+ public:
+  static constexpr std::size_t kN = 10;
+  StiffChain() {
+    for (std::size_t i = 0; i < kN; ++i) rate_[i] = 1.0 / (1.6e-7 * std::pow(625.0, i / 9.0));
+  }
+  std::size_t size() const override { return kN; }
+  bool has_jacobian() const override { return true; }
+  void rhs(double t, std::span<const double> y, std::span<double> dy) override {
+    dy[0] = rate_[0] * (std::sin(kW * t) - y[0]);
+    for (std::size_t i = 1; i < kN; ++i) dy[i] = rate_[i] * (y[i - 1] - y[i]);
+  }
+  bool jacobian(double, std::span<const double>, std::span<double> jac) override {
+    for (std::size_t i = 0; i < kN; ++i) {
+      jac[i * kN + i] = -rate_[i];
+      if (i > 0) jac[(i - 1) * kN + i] = rate_[i];
+    }
+    return true;
+  }
+
+ private:
+  static constexpr double kW = 2.0 * 3.141592653589793 * 1e4;
+  double rate_[kN] = {};
+};
+
+void BM_CvodeStepFloor(benchmark::State& state) {
+  StiffChain sys;
+  skinsim::numerics::CvodeOptions o;
+  o.rel_tol = 1e-5;
+  o.abs_tol = 1e-7;
+  double steps = 0.0, rhs = 0.0;
+  for (auto _ : state) {
+    const std::array<double, StiffChain::kN> y0{};
+    skinsim::numerics::Cvode cv(sys, 0.0, y0, o);
+    while (cv.time() < 20e-3) cv.step(20e-3);
+    steps += static_cast<double>(cv.stats().steps);
+    rhs += static_cast<double>(cv.stats().rhs_evals);
+  }
+  state.counters["ns_per_step"] =
+      benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["steps_per_run"] = steps / static_cast<double>(state.iterations());
+  state.counters["rhs_per_step"] = rhs / steps;
+}
+BENCHMARK(BM_CvodeStepFloor)->Unit(benchmark::kMillisecond);
 
 // ngspice -b on the same 20 ms bench (process start included, as a user would run it);
 // wall-clock time, since the work is done in a child process.

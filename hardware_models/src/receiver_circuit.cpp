@@ -16,6 +16,9 @@
 namespace skinsim::hardware_models {
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Most CVODE steps between two stops (edges, light edges, requested times) before the
+// integration counts as stuck (CVODE's CV_TOO_MUCH_WORK for one CVode call before).
+constexpr long kMaxStepsPerStop = 20000;
 
 // -(exp(-x) - 1) = 1 - exp(-x), accurate for small x.
 double one_minus_exp(double x) { return -std::expm1(-x); }
@@ -37,13 +40,13 @@ double expm1_over(double a, double dt) {
 
 }  // namespace
 
-// The ODE right-hand side and its Jacobian (nothing here depends on the reference signs),
-// and the root functions, which read the current segment from the owning receiver.
+// The ODE right-hand side and its Jacobian (nothing here depends on the reference signs).
+// The edge functions are not CVODE roots: the receiver checks them itself at every step
+// end (edges()) and locates crossings on CVODE's dense output (next_event()).
 class CircuitReceiver::System final : public numerics::OdeSystem {
  public:
   explicit System(const CircuitReceiver& owner) : r_(owner) {}
   std::size_t size() const override { return kSize; }
-  std::size_t num_roots() const override { return 3; }
   bool has_jacobian() const override { return true; }
 
   // dy/dt of the CVODE states.
@@ -118,24 +121,28 @@ class CircuitReceiver::System final : public numerics::OdeSystem {
     return true;
   }
 
-  // g0: the VCO phase reaches the next quarter-cycle boundary; g1, g2: the VCO's
-  // relative frequency deviation k_v e2 reaches +-vco_clamp.
-  void roots(double t, std::span<const double> y, std::span<double> g) override {
-    const ReceiverParams& p = r_.params_;
-    g[0] = r_.phi_at(t, y) - static_cast<double>(r_.local_quadrant() + 1) / 4.0;
-    const double dev = p.kv_per_v * r_.e2_at(t, y);
-    g[1] = dev - p.vco_clamp;
-    g[2] = dev + p.vco_clamp;
-  }
-
  private:
   const CircuitReceiver& r_;
 };
 
-double CircuitReceiver::e2_at(double t, std::span<const double> y) const {
+// g0: the VCO phase reaches the next quarter-cycle boundary; g1, g2: the VCO's relative
+// frequency deviation k_v e2 reaches +-vco_clamp.
+CircuitReceiver::Edges CircuitReceiver::edges(double t, std::span<const double> y) const {
+  ++edge_evals_;
   const double dt = t - seg_.t0;
   const double c2 = seg_.at0.e2 - seg_.r_loop * seg_.u2;
-  return seg_.r_loop * y[kU2] + c2 * std::exp(-dt / tau2_s_);
+  const double em1 = std::expm1(-dt / tau2_s_);  // exp(-dt/tau2) - 1
+  const double e2 = seg_.r_loop * y[kU2] + c2 * (1.0 + em1);
+  double phi = 0.0;
+  if (seg_.clamp != 0) {
+    phi = seg_.at0.phi + module_.f0_hz * (1.0 + seg_.clamp * params_.vco_clamp) * dt;
+  } else {
+    const double i2 = seg_.r_loop * (y[kP2] - seg_.p2) - c2 * tau2_s_ * em1;
+    phi = seg_.at0.phi + module_.f0_hz * (dt + params_.kv_per_v * i2);
+  }
+  const double dev = params_.kv_per_v * e2;
+  return {phi - static_cast<double>(local_quadrant() + 1) / 4.0, dev - params_.vco_clamp,
+          dev + params_.vco_clamp};
 }
 
 double CircuitReceiver::phi_at(double t, std::span<const double> y) const {
@@ -194,6 +201,7 @@ void CircuitReceiver::begin_segment(const Detectors& d) {
   seg_.r_loop = m <= 1 ? 1.0 : -1.0;             // sign(sin 2 pi phi)
   seg_.r_out = (m == 0 || m == 3) ? 1.0 : -1.0;  // sign(cos 2 pi phi)
   now_ = d;
+  edges_valid_ = false;
 }
 
 const std::array<const char*, CircuitReceiver::kSize>& CircuitReceiver::state_names() {
@@ -251,8 +259,9 @@ CircuitReceiver::CircuitReceiver(const ReceiverParams& params, const ModuleParam
   o.abs_tol_per_component[kVa] = params_.abs_tol * 1e3;
   o.abs_tol_per_component[kP1] = o.abs_tol_per_component[kP2] = params_.abs_tol * tau1_s_;
   o.name = "receiver circuit";
-  o.max_num_steps = 20000;
+  o.max_num_steps = kMaxStepsPerStop;
   cvode_ = std::make_unique<numerics::Cvode>(*system_, 0.0, y0, o);
+  y_ = y0;
   Detectors d;
   d.phi = module_.phase0 - std::floor(module_.phase0);
   d.y = blocks::output_stage_input_v(params_, params_.v1_quiescent_v);
@@ -268,13 +277,13 @@ CircuitReceiver::CircuitReceiver(const ReceiverParams& params, const ModuleParam
 
 CircuitReceiver::~CircuitReceiver() = default;
 
-std::span<const double> CircuitReceiver::state() const { return cvode_->state(); }
+std::span<const double> CircuitReceiver::state() const { return y_; }
 numerics::CvodeStats CircuitReceiver::stats() const {
   numerics::CvodeStats s = cvode_->stats();
   s.steps += stats_done_.steps;
   s.rhs_evals += stats_done_.rhs_evals;
   s.jac_evals += stats_done_.jac_evals;
-  s.root_evals += stats_done_.root_evals;
+  s.root_evals += stats_done_.root_evals + edge_evals_;  // edges are located here, not by CVODE
   s.error_test_fails += stats_done_.error_test_fails;
   return s;
 }
@@ -326,13 +335,11 @@ void CircuitReceiver::restart() {
   ++restarts_;
   // Re-base the integrals at 0 (only their differences within a segment are used), so
   // their relative tolerance never loosens as they grow.
-  std::array<double, kSize> y{};
-  const auto cur = cvode_->state();
-  std::copy(cur.begin(), cur.end(), y.begin());
-  seg_.p1 -= y[kP1];
-  seg_.p2 -= y[kP2];
-  y[kP1] = y[kP2] = 0.0;
-  cvode_->reset(t_s_, y);
+  seg_.p1 -= y_[kP1];
+  seg_.p2 -= y_[kP2];
+  y_[kP1] = y_[kP2] = 0.0;
+  cvode_->reset(t_s_, y_);
+  edges_valid_ = false;
 }
 
 void CircuitReceiver::fire_one_shot() {
@@ -352,19 +359,18 @@ void CircuitReceiver::advance_to(double t_end) {
     if (led_on_ && input_.pulse_photocurrent_a != 0.0) t_stop = std::min(t_stop, led_off_s_);
     const double t_foreign = next_foreign_edge_s(t_s_);
     t_stop = std::min(t_stop, t_foreign);
-    numerics::AdvanceResult r;
+    Event r;
     try {
-      r = cvode_->advance_to(t_stop);
+      r = next_event(t_stop);
     } catch (const std::exception& e) {
       rethrow_named(e, cvode_->time());
     }
-    t_s_ = r.t;
-    now_ = detectors_at(t_s_, state());
+    now_ = detectors_at(t_s_, y_);
     const double light_before_a = switched_light_a();
     if (r.root) {
       Detectors d = now_;
       const int clamp = seg_.clamp;
-      if (r.root_directions[0] != 0) {
+      if (r.directions[0] != 0) {
         ++quadrant_;
         const long q = local_quadrant();
         d.phi = static_cast<double>(q) / 4.0;  // snap onto the boundary (0 at a whole cycle)
@@ -372,10 +378,10 @@ void CircuitReceiver::advance_to(double t_end) {
       }
       begin_segment(d);
       // Entering (+1 rising / -1 falling) or leaving a clamp limit.
-      if (r.root_directions[1] != 0)
-        seg_.clamp = r.root_directions[1] > 0 ? 1 : 0;
-      else if (r.root_directions[2] != 0)
-        seg_.clamp = r.root_directions[2] < 0 ? -1 : 0;
+      if (r.directions[1] != 0)
+        seg_.clamp = r.directions[1] > 0 ? 1 : 0;
+      else if (r.directions[2] != 0)
+        seg_.clamp = r.directions[2] < 0 ? -1 : 0;
       else
         seg_.clamp = clamp;
     }
@@ -389,6 +395,114 @@ void CircuitReceiver::advance_to(double t_end) {
     if (switched_light_a() != light_before_a) restart();
     update_digital();
   }
+}
+
+namespace {
+// g crossed zero going from g_lo to g_hi (a zero at the start is not a crossing).
+bool crosses(double g_lo, double g_hi) {
+  return (g_lo < 0.0 && g_hi >= 0.0) || (g_lo > 0.0 && g_hi <= 0.0);
+}
+}  // namespace
+
+// Steps CVODE (one internal step at a time, never past t_stop) until one of the edge
+// functions crosses zero inside a step or t_stop is reached. A crossing is located on
+// CVODE's dense output by the Illinois method to CVODE's own root tolerance and returned
+// just past the root, as CVODE's root finder would: the edge is never stepped over.
+CircuitReceiver::Event CircuitReceiver::next_event(double t_stop) {
+  Event ev;
+  for (long steps = 0;; ++steps) {
+    // CVODE's own work limit counts the steps of one CVode call, here always one.
+    if (steps > kMaxStepsPerStop)
+      throw NumericalError("receiver circuit", t_s_,
+                           "more than " + std::to_string(kMaxStepsPerStop) +
+                               " CVODE steps without reaching the next edge or stop");
+    // An unexamined stretch (t_s_, t_hi] of the last step (never beyond t_stop).
+    const double t_hi = std::min(cvode_->time(), t_stop);
+    if (t_hi > t_s_) {
+      if (!edges_valid_) {
+        edges_lo_ = edges(t_s_, y_);
+        edges_valid_ = true;
+      }
+      std::span<const double> y_hi = cvode_->state();
+      std::array<double, kSize> y_stop{};
+      if (t_hi < cvode_->time()) {
+        cvode_->interpolate(t_hi, y_stop);
+        y_hi = y_stop;
+      }
+      const Edges g_hi = edges(t_hi, y_hi);
+      bool any = false;
+      for (int i = 0; i < 3; ++i) any = any || crosses(edges_lo_.g[i], g_hi.g[i]);
+      if (!any) {
+        t_s_ = t_hi;
+        std::copy(y_hi.begin(), y_hi.end(), y_.begin());
+        edges_lo_ = g_hi;
+      } else {
+        locate_edge(t_hi, g_hi, ev);
+        return ev;
+      }
+    }
+    if (t_s_ >= t_stop) return ev;
+    cvode_->step(t_stop);
+  }
+}
+
+// Illinois (modified regula falsi) on the interpolated edge functions over (t_s_, t_hi];
+// sets t_s_, y_ just past the first crossing and the crossing directions in ev.
+void CircuitReceiver::locate_edge(double t_hi, Edges g_hi, Event& ev) {
+  double t_lo = t_s_;
+  Edges g_lo = edges_lo_;
+  const double h = t_hi - t_lo;
+  const double tol = 100.0 * std::numeric_limits<double>::epsilon() * (std::abs(t_hi) + h);
+  std::array<double, kSize> y_mid{};
+  double alpha = 1.0;
+  int side = 0, side_prev = 0;
+  while (t_hi - t_lo > tol) {
+    // The crossing function whose secant root lies earliest drives the iteration.
+    int imax = -1;
+    double best = -1.0;
+    for (int i = 0; i < 3; ++i)
+      if (crosses(g_lo.g[i], g_hi.g[i])) {
+        const double f = std::abs(g_hi.g[i] / (g_hi.g[i] - alpha * g_lo.g[i]));
+        if (f > best) {
+          best = f;
+          imax = i;
+        }
+      }
+    if (side != 0 && side == side_prev)
+      alpha = side == 2 ? alpha * 2.0 : alpha * 0.5;
+    else
+      alpha = 1.0;
+    const double gh = g_hi.g[imax], gl = g_lo.g[imax];
+    double t_mid = t_hi - (t_hi - t_lo) * gh / (gh - alpha * gl);
+    // Keep t_mid strictly inside, at least half a tolerance from either end.
+    const double w = t_hi - t_lo;
+    if (!(t_mid - t_lo >= 0.5 * tol)) t_mid = t_lo + std::min(0.5 * w, 0.5 * tol);
+    if (!(t_hi - t_mid >= 0.5 * tol)) t_mid = t_hi - std::min(0.5 * w, 0.5 * tol);
+    cvode_->interpolate(t_mid, y_mid);
+    const Edges g_mid = edges(t_mid, y_mid);
+    bool left = false;
+    for (int i = 0; i < 3; ++i) left = left || crosses(g_lo.g[i], g_mid.g[i]);
+    side_prev = side;
+    if (left) {
+      t_hi = t_mid;
+      g_hi = g_mid;
+      side = 1;
+    } else {
+      t_lo = t_mid;
+      g_lo = g_mid;
+      side = 2;
+    }
+  }
+  if (t_hi == cvode_->time()) {
+    const auto y = cvode_->state();
+    std::copy(y.begin(), y.end(), y_.begin());
+  } else {
+    cvode_->interpolate(t_hi, y_);
+  }
+  t_s_ = t_hi;
+  ev.root = true;
+  for (int i = 0; i < 3; ++i)
+    ev.directions[i] = crosses(g_lo.g[i], g_hi.g[i]) ? (g_hi.g[i] > g_lo.g[i] ? 1 : -1) : 0;
 }
 
 void CircuitReceiver::update_digital() {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <sstream>
 
 #include "fast_serial.h"
@@ -63,10 +64,14 @@ struct Cvode::Impl {
   ContextPtr context;
   VectorPtr y;
   VectorPtr abstol;
+  VectorPtr dky;  // dense-output buffer for interpolate()
   MatrixPtr matrix;
   LinSolPtr linsol;
   NonlinSolPtr nonlinsol;
   CvodeMemPtr mem;
+  // The stop time CVODE holds for step() (NaN = none known: CVODE clears it when reached,
+  // advance_to() and reset() set or may clear it), so step() sets it only when it changes.
+  double step_tstop = std::numeric_limits<double>::quiet_NaN();
   std::exception_ptr callback_error;  // an exception from rhs/roots, rethrown after CVode
   std::vector<int> root_info;
   std::string last_message;  // CVODE's own words for the last error, kept off stderr
@@ -75,7 +80,11 @@ struct Cvode::Impl {
 
   // Throws NumericalError when a SUNDIALS call did not succeed.
   void check(int flag, const char* call, double t) const {
-    if (flag >= 0) return;
+    if (flag >= 0) [[likely]]
+      return;
+    fail(flag, call, t);
+  }
+  [[noreturn]] __attribute__((noinline)) void fail(int flag, const char* call, double t) const {
     char* name = CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS
     const std::string flag_name = name ? name : "?";
     std::free(name);
@@ -170,6 +179,9 @@ Cvode::Cvode(OdeSystem& system, double t0, std::span<const double> y0, CvodeOpti
     m.linsol.reset(detail::make_fast_dense_solver(static_cast<sunindextype>(m.n), ctx));
     m.check_alloc(m.linsol, "dense linear solver");
     m.check(CVodeSetLinearSolver(mem, m.linsol.get(), m.matrix.get()), "CVodeSetLinearSolver", t0);
+    m.nonlinsol.reset(detail::make_fast_newton_solver(m.y.get(), ctx));
+    m.check_alloc(m.nonlinsol, "Newton solver");
+    m.check(CVodeSetNonlinearSolver(mem, m.nonlinsol.get()), "CVodeSetNonlinearSolver", t0);
     if (system.has_jacobian()) m.check(CVodeSetJacFn(mem, &Impl::jac_cb), "CVodeSetJacFn", t0);
   } else {
     m.nonlinsol.reset(SUNNonlinSol_FixedPoint(m.y.get(), 0, ctx));
@@ -205,6 +217,7 @@ AdvanceResult Cvode::advance_to(double t_stop) {
     return result;
   }
   void* mem = m.mem.get();
+  m.step_tstop = std::numeric_limits<double>::quiet_NaN();
   m.check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime", t_);
   sunrealtype t_reached = t_;
   const int flag = CVode(mem, t_stop, m.y.get(), &t_reached, CV_NORMAL);
@@ -227,10 +240,48 @@ AdvanceResult Cvode::advance_to(double t_stop) {
   return result;
 }
 
+double Cvode::step(double t_stop) {
+  Impl& m = *impl_;
+  if (!(t_stop >= t_))
+    throw NumericalError(m.options.name, t_,
+                         "step to a time in the past: " + std::to_string(t_stop));
+  // As in advance_to: nothing changes over an interval below the round-off floor.
+  const double floor = 4.0 * 2.2e-16 * std::max({std::abs(t_), std::abs(t_stop), 1e-300});
+  if (t_stop - t_ <= floor) return t_ = t_stop;
+  void* mem = m.mem.get();
+  if (!(m.step_tstop == t_stop)) {
+    m.check(CVodeSetStopTime(mem, t_stop), "CVodeSetStopTime", t_);
+    m.step_tstop = t_stop;
+  }
+  sunrealtype t_reached = t_;
+  const int flag = CVode(mem, t_stop, m.y.get(), &t_reached, CV_ONE_STEP);
+  if (flag != CV_SUCCESS) m.step_tstop = std::numeric_limits<double>::quiet_NaN();
+  if (m.callback_error) {
+    auto e = m.callback_error;
+    m.callback_error = nullptr;
+    std::rethrow_exception(e);
+  }
+  m.check(flag, "CVode", t_reached);
+  t_ = flag == CV_TSTOP_RETURN ? t_stop : t_reached;
+  return t_;
+}
+
+void Cvode::interpolate(double t, std::span<double> y) const {
+  Impl& m = *impl_;
+  if (!m.dky) {
+    m.dky.reset(N_VClone(m.y.get()));
+    m.check_alloc(m.dky, "dense-output vector");
+  }
+  m.check(CVodeGetDky(m.mem.get(), t, 0, m.dky.get()), "CVodeGetDky", t);
+  const double* d = N_VGetArrayPointer(m.dky.get());
+  std::copy(d, d + m.n, y.begin());
+}
+
 void Cvode::reset(double t, std::span<const double> y) {
   Impl& m = *impl_;
   if (y.data() != N_VGetArrayPointer(m.y.get()))
     std::copy(y.begin(), y.end(), N_VGetArrayPointer(m.y.get()));
+  m.step_tstop = std::numeric_limits<double>::quiet_NaN();
   m.check(CVodeReInit(m.mem.get(), t, m.y.get()), "CVodeReInit", t);
   t_ = t;
 }

@@ -2,10 +2,32 @@
 // arithmetic (see fast_serial.h).
 #include "fast_serial.h"
 
+#include <sundials/sundials_math.h>
+#include <sundials/sundials_nonlinearsolver.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <new>
 #include <vector>
+
+// Element-wise loops: every z[i] depends only on x[i], y[i] (z may be x or y itself), so
+// there is no loop-carried dependence; saying so lets the compiler vectorise them without
+// run-time overlap checks, which cost as much as the loop for CVODE's short vectors.
+#if defined(__clang__)
+#define SKINSIM_IVDEP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define SKINSIM_IVDEP _Pragma("GCC ivdep")
+#else
+#define SKINSIM_IVDEP
+#endif
+// The hottest loops also get an AVX2 clone, picked at load time on CPUs that have it
+// (GCC on x86-64 only). AVX2 without FMA: the same IEEE operations element by element,
+// so the results are bit-identical to the SSE2 / stock code.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SKINSIM_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SKINSIM_CLONES
+#endif
 
 namespace skinsim::numerics::detail {
 namespace {
@@ -14,27 +36,27 @@ inline sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
 inline double* dat(N_Vector v) { return NV_DATA_S(v); }
 
 // z = a x + b y with N_VLinearSum_Serial's special cases (same rounding in each).
-void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
+SKINSIM_CLONES void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
   const sunindextype n = len(x);
   const double *xd = dat(x), *yd = dat(y);
   double* zd = dat(z);
   auto axpy = [n](double c, const double* s, double* d) {  // d += c s
-    if (c == 1.0)
-      for (sunindextype i = 0; i < n; ++i) d[i] += s[i];
-    else if (c == -1.0)
-      for (sunindextype i = 0; i < n; ++i) d[i] -= s[i];
-    else
-      for (sunindextype i = 0; i < n; ++i) d[i] += c * s[i];
+    if (c == 1.0) SKINSIM_IVDEP
+    for (sunindextype i = 0; i < n; ++i) d[i] += s[i];
+    else if (c == -1.0) SKINSIM_IVDEP for (sunindextype i = 0; i < n; ++i) d[i] -= s[i];
+    else SKINSIM_IVDEP for (sunindextype i = 0; i < n; ++i) d[i] += c * s[i];
   };
   if (b == 1.0 && z == y) return axpy(a, xd, zd);
   if (a == 1.0 && z == x) return axpy(b, yd, zd);
   if (a == 1.0 && b == 1.0) {
+    SKINSIM_IVDEP
     for (sunindextype i = 0; i < n; ++i) zd[i] = xd[i] + yd[i];
     return;
   }
   if ((a == 1.0 && b == -1.0) || (a == -1.0 && b == 1.0)) {
     const double* p = a == 1.0 ? xd : yd;  // the +1 operand
     const double* m = a == 1.0 ? yd : xd;
+    SKINSIM_IVDEP
     for (sunindextype i = 0; i < n; ++i) zd[i] = p[i] - m[i];
     return;
   }
@@ -42,6 +64,7 @@ void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
     const bool ta = a == 1.0;
     const double c = ta ? b : a;
     const double *v1 = ta ? yd : xd, *v2 = ta ? xd : yd;
+    SKINSIM_IVDEP
     for (sunindextype i = 0; i < n; ++i) zd[i] = (c * v1[i]) + v2[i];
     return;
   }
@@ -49,53 +72,64 @@ void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
     const bool ta = a == -1.0;
     const double c = ta ? b : a;
     const double *v1 = ta ? yd : xd, *v2 = ta ? xd : yd;
+    SKINSIM_IVDEP
     for (sunindextype i = 0; i < n; ++i) zd[i] = (c * v1[i]) - v2[i];
     return;
   }
   if (a == b) {
+    SKINSIM_IVDEP
     for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
     return;
   }
   if (a == -b) {
+    SKINSIM_IVDEP
     for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
     return;
   }
+  SKINSIM_IVDEP
   for (sunindextype i = 0; i < n; ++i) zd[i] = (a * xd[i]) + (b * yd[i]);
 }
 
 void vconst(double c, N_Vector z) {
   double* zd = dat(z);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = len(z); i < n; ++i) zd[i] = c;
 }
 void prod(N_Vector x, N_Vector y, N_Vector z) {
   const double *xd = dat(x), *yd = dat(y);
   double* zd = dat(z);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 void vdiv(N_Vector x, N_Vector y, N_Vector z) {
   const double *xd = dat(x), *yd = dat(y);
   double* zd = dat(z);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] / yd[i];
 }
 // z = c x (copy, negation and in-place scaling give the same bits as c * x).
-void scale(double c, N_Vector x, N_Vector z) {
+SKINSIM_CLONES void scale(double c, N_Vector x, N_Vector z) {
   const double* xd = dat(x);
   double* zd = dat(z);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = c * xd[i];
 }
 void vabs(N_Vector x, N_Vector z) {
   const double* xd = dat(x);
   double* zd = dat(z);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::abs(xd[i]);
 }
 void inv(N_Vector x, N_Vector z) {
   const double* xd = dat(x);
   double* zd = dat(z);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = 1.0 / xd[i];
 }
 void add_const(N_Vector x, double b, N_Vector z) {
   const double* xd = dat(x);
   double* zd = dat(z);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] + b;
 }
 double dot(N_Vector x, N_Vector y) {
@@ -146,6 +180,7 @@ double vmin(N_Vector x) {
 void compare(double c, N_Vector x, N_Vector z) {
   const double* xd = dat(x);
   double* zd = dat(z);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::abs(xd[i]) >= c ? 1.0 : 0.0;
 }
 booleantype inv_test(N_Vector x, N_Vector z) {
@@ -161,24 +196,27 @@ booleantype inv_test(N_Vector x, N_Vector z) {
   return ok;
 }
 // z = sum c_i X_i, vector by vector like the stock fallback (scale, then axpy each).
-int linear_combination(int nvec, realtype* c, N_Vector* X, N_Vector z) {
+SKINSIM_CLONES int linear_combination(int nvec, realtype* c, N_Vector* X, N_Vector z) {
   const sunindextype n = len(z);
   double* zd = dat(z);
   const double* x0 = dat(X[0]);
+  SKINSIM_IVDEP
   for (sunindextype j = 0; j < n; ++j) zd[j] = c[0] * x0[j];
   for (int i = 1; i < nvec; ++i) {
     const double* xd = dat(X[i]);
+    SKINSIM_IVDEP
     for (sunindextype j = 0; j < n; ++j) zd[j] += c[i] * xd[j];
   }
   return 0;
 }
 // Z_i = a_i x + Y_i.
-int scale_add_multi(int nvec, realtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+SKINSIM_CLONES int scale_add_multi(int nvec, realtype* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   const sunindextype n = len(x);
   const double* xd = dat(x);
   for (int i = 0; i < nvec; ++i) {
     const double* yd = dat(Y[i]);
     double* zd = dat(Z[i]);
+    SKINSIM_IVDEP
     for (sunindextype j = 0; j < n; ++j) zd[j] = a[i] * xd[j] + yd[j];
   }
   return 0;
@@ -187,6 +225,7 @@ int scale_add_multi(int nvec, realtype* a, N_Vector x, N_Vector* Y, N_Vector* Z)
 // Dense matrix ops (column-major data, SM_LDATA_D entries).
 int mat_zero(SUNMatrix a) {
   double* d = SM_DATA_D(a);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = SM_LDATA_D(a); i < n; ++i) d[i] = 0.0;
   return 0;
 }
@@ -194,6 +233,7 @@ int mat_copy(SUNMatrix a, SUNMatrix b) {
   if (SM_ROWS_D(a) != SM_ROWS_D(b) || SM_COLUMNS_D(a) != SM_COLUMNS_D(b)) return SUNMAT_ILL_INPUT;
   const double* s = SM_DATA_D(a);
   double* d = SM_DATA_D(b);
+  SKINSIM_IVDEP
   for (sunindextype i = 0, n = SM_LDATA_D(a); i < n; ++i) d[i] = s[i];
   return 0;
 }
@@ -214,12 +254,16 @@ SUNMatrix mat_clone(SUNMatrix a) {
 }
 
 // The dense LU solver: pivots in its content; factors the matrix in place.
-// The nonzero pattern of the factors (set by setup) lets the solve skip the updates
-// whose multiplier is exactly zero: r - 0 * x = r, so the result is unchanged.
+// LINPACK-style storage: a row interchange at step k swaps only the trailing columns
+// k..n-1 and the solve applies the interchanges one by one between the elimination steps.
+// This performs exactly the floating-point operations of denseGETRF/GETRS in the same
+// order (the interchanges only relabel positions), so the solution is bit-identical, but
+// the nonzero pattern of each L column and U row is known when it is computed: setup and
+// solve skip the updates whose multiplier is exactly zero (r - 0 * x = r, unchanged).
 struct LuContent {
   std::vector<sunindextype> pivots;
   std::vector<sunindextype> l_rows, l_start;  // column k of L: l_rows[l_start[k] .. l_start[k+1])
-  std::vector<sunindextype> u_rows, u_start;  // column k of U above the diagonal
+  std::vector<sunindextype> u_cols, u_start;  // row k of U right of the diagonal, ascending
   sunindextype last_flag = 0;
 };
 LuContent& lu(SUNLinearSolver s) { return *static_cast<LuContent*>(s->content); }
@@ -230,13 +274,15 @@ int lu_initialize(SUNLinearSolver s) {
   lu(s).last_flag = 0;
   return SUNLS_SUCCESS;
 }
-// denseGETRF: partial pivoting on the largest |a(i,k)| (first on ties), row swaps across
-// all columns, multipliers stored below the diagonal, zero a(k,j) columns skipped.
+// denseGETRF's pivoting (largest |a(i,k)|, first on ties) and elimination (zero a(k,j)
+// columns skipped); multipliers stored below the diagonal in the row order of step k.
 int lu_setup(SUNLinearSolver s, SUNMatrix a) {
   LuContent& c = lu(s);
   const sunindextype m = SM_ROWS_D(a), n = SM_COLUMNS_D(a);
   double** col = SM_COLS_D(a);
   sunindextype* p = c.pivots.data();
+  sunindextype *lr = c.l_rows.data(), *uc = c.u_cols.data();  // sized n * n: no allocation
+  sunindextype nl = 0, nu = 0;
   for (sunindextype k = 0; k < n; ++k) {
     double* ck = col[k];
     sunindextype l = k;
@@ -248,59 +294,53 @@ int lu_setup(SUNLinearSolver s, SUNMatrix a) {
       return SUNLS_LUFACT_FAIL;
     }
     if (l != k)
-      for (sunindextype i = 0; i < n; ++i) std::swap(col[i][l], col[i][k]);
+      for (sunindextype j = k; j < n; ++j) std::swap(col[j][l], col[j][k]);
     const double mult = 1.0 / ck[k];
-    for (sunindextype i = k + 1; i < m; ++i) ck[i] *= mult;
+    c.l_start[k] = nl;
+    const sunindextype* rows = lr + nl;
+    for (sunindextype i = k + 1; i < m; ++i) {
+      ck[i] *= mult;
+      if (ck[i] != 0.0) lr[nl++] = i;
+    }
+    const sunindextype nr = nl - c.l_start[k];
+    c.u_start[k] = nu;
     for (sunindextype j = k + 1; j < n; ++j) {
       double* cj = col[j];
       const double akj = cj[k];
-      if (akj != 0.0)
-        for (sunindextype i = k + 1; i < m; ++i) cj[i] -= akj * ck[i];
+      if (akj == 0.0) continue;
+      uc[nu++] = j;
+      for (sunindextype q = 0; q < nr; ++q) cj[rows[q]] -= akj * ck[rows[q]];
     }
-  }
-  // Row lists sized n * n at construction: written by index, no allocation here.
-  sunindextype nl = 0, nu = 0;
-  sunindextype *lr = c.l_rows.data(), *ur = c.u_rows.data();
-  for (sunindextype k = 0; k < n; ++k) {
-    const double* ck = col[k];
-    c.l_start[k] = nl;
-    c.u_start[k] = nu;
-    for (sunindextype i = 0; i < k; ++i)
-      if (ck[i] != 0.0) ur[nu++] = i;
-    for (sunindextype i = k + 1; i < n; ++i)
-      if (ck[i] != 0.0) lr[nl++] = i;
   }
   c.l_start[n] = nl;
   c.u_start[n] = nu;
   c.last_flag = 0;
   return SUNLS_SUCCESS;
 }
-// denseGETRS on x = b, over the nonzeros of the factors.
+// denseGETRS on x = b: forward elimination with the interchanges applied step by step,
+// then back substitution row by row (each row's updates in GETRS's descending order).
 int lu_solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, realtype) {
   const sunindextype n = SM_COLUMNS_D(a);
   double** col = SM_COLS_D(a);
   const LuContent& c = lu(s);
   const sunindextype* p = c.pivots.data();
   const sunindextype *lr = c.l_rows.data(), *ls = c.l_start.data();
-  const sunindextype *ur = c.u_rows.data(), *us = c.u_start.data();
+  const sunindextype *uc = c.u_cols.data(), *us = c.u_start.data();
   const double* bd = dat(b);
   double* r = dat(x);
   if (r != bd)
     for (sunindextype i = 0; i < n; ++i) r[i] = bd[i];
-  for (sunindextype k = 0; k < n; ++k)
+  for (sunindextype k = 0; k < n; ++k) {
     if (p[k] != k) std::swap(r[k], r[p[k]]);
-  for (sunindextype k = 0; k < n - 1; ++k) {
     const double* ck = col[k];
     const double rk = r[k];
     for (sunindextype q = ls[k]; q < ls[k + 1]; ++q) r[lr[q]] -= ck[lr[q]] * rk;
   }
-  for (sunindextype k = n - 1; k > 0; --k) {
-    const double* ck = col[k];
-    r[k] /= ck[k];
-    const double rk = r[k];
-    for (sunindextype q = us[k]; q < us[k + 1]; ++q) r[ur[q]] -= ck[ur[q]] * rk;
+  for (sunindextype i = n - 1; i >= 0; --i) {
+    double ri = r[i];
+    for (sunindextype q = us[i + 1]; q-- > us[i];) ri -= col[uc[q]][i] * r[uc[q]];
+    r[i] = ri / col[i][i];
   }
-  r[0] /= col[0][0];
   lu(s).last_flag = 0;
   return SUNLS_SUCCESS;
 }
@@ -365,7 +405,7 @@ SUNLinearSolver make_fast_dense_solver(sunindextype n, SUNContext ctx) {
   const auto nn = static_cast<std::size_t>(n);
   content->pivots.assign(nn, 0);
   content->l_rows.assign(nn * nn, 0);
-  content->u_rows.assign(nn * nn, 0);
+  content->u_cols.assign(nn * nn, 0);
   content->l_start.assign(nn + 1, 0);
   content->u_start.assign(nn + 1, 0);
   s->content = content;

@@ -10,6 +10,7 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_nonlinearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 namespace skinsim::numerics::detail {
@@ -21,5 +22,8 @@ void install_fast_dense_matrix_ops(SUNMatrix a);
 // A dense LU linear solver (partial pivoting, same algorithm as SUNLinSol_Dense) for an
 // n x n SUNDenseMatrix; nullptr on allocation failure.
 SUNLinearSolver make_fast_dense_solver(sunindextype n, SUNContext ctx);
+// A Newton nonlinear solver with SUNNonlinSol_Newton's algorithm (fast_newton.cpp), for
+// vectors like y; nullptr on allocation failure.
+SUNNonlinearSolver make_fast_newton_solver(N_Vector y, SUNContext ctx);
 
 }  // namespace skinsim::numerics::detail

@@ -1,5 +1,6 @@
 // The CVODE wrapper against closed forms: decay, a harmonic oscillator's root times,
-// stop-time exactness, reset after a discontinuity, and error reporting.
+// stop-time exactness, reset after a discontinuity, error reporting, and one-step mode
+// with dense output.
 #include "skinsim/numerics/cvode.h"
 
 #include <gtest/gtest.h>
@@ -155,6 +156,53 @@ TEST(Cvode, AnalyticJacobianIsUsedAndAgreesWithTheClosedForm) {
       EXPECT_EQ(sys.jac_calls, 0);
     }
   }
+}
+
+// One-step mode with dense output: every step ends at or before the stop time and lands
+// on it exactly, the interpolant inside each step follows the closed form, and an edge
+// (x = 0 of the oscillator, with no CVODE root functions) bracketed at step ends and
+// located on the interpolant is at the analytic time pi/2 + k pi.
+struct FreeOscillator : OdeSystem {
+  std::size_t size() const override { return 2; }
+  void rhs(double, std::span<const double> y, std::span<double> dy) override {
+    dy[0] = y[1];
+    dy[1] = -y[0];
+  }
+};
+
+TEST(Cvode, StepByStepWithDenseOutputLocatesEdgesAtAnalyticTimes) {
+  FreeOscillator sys;
+  const double y0[2] = {1.0, 0.0};
+  Cvode cv(sys, 0.0, y0, {.rel_tol = 1e-10, .abs_tol = 1e-12});
+  const double t_stop = 10.0;
+  double t_lo = 0.0, x_lo = 1.0, y_mid[2] = {0.0, 0.0};
+  int steps = 0, found = 0;
+  while (cv.time() < t_stop) {
+    const double t_hi = cv.step(t_stop);
+    ++steps;
+    ASSERT_LE(t_hi, t_stop);
+    ASSERT_GT(t_hi, t_lo);
+    const double mid = 0.5 * (t_lo + t_hi);
+    cv.interpolate(mid, y_mid);
+    ASSERT_NEAR(y_mid[0], std::cos(mid), 1e-7);
+    const double x_hi = cv.state()[0];
+    if ((x_lo < 0.0) != (x_hi < 0.0)) {  // bisect the crossing on the interpolant
+      double a = t_lo, b = t_hi;
+      for (int i = 0; i < 60; ++i) {
+        const double m = 0.5 * (a + b);
+        cv.interpolate(m, y_mid);
+        ((y_mid[0] < 0.0) == (x_lo < 0.0) ? a : b) = m;
+      }
+      EXPECT_NEAR(b, std::numbers::pi / 2 + found * std::numbers::pi, 1e-7);
+      ++found;
+    }
+    t_lo = t_hi;
+    x_lo = x_hi;
+  }
+  EXPECT_EQ(cv.time(), t_stop);  // lands exactly on the stop time
+  EXPECT_EQ(found, 3);           // pi/2, 3pi/2, 5pi/2 < 10 < 7pi/2
+  EXPECT_GT(steps, 10);          // really one internal step per call
+  EXPECT_THROW(cv.step(5.0), NumericalError);
 }
 
 }  // namespace

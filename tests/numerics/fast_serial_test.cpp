@@ -144,10 +144,18 @@ TEST(FastSerial, DenseLuMatchesSunLinSolDenseOnSparseAndDenseMatrices) {
     SUNLinearSolver ls = SUNLinSol_Dense(b.stock, as, c.ctx);
     SUNLinearSolver lf = nd::make_fast_dense_solver(kN, c.ctx);
     ASSERT_EQ(SUNLinSolSetup(ls, as), SUNLinSolSetup(lf, af));
-    EXPECT_EQ(std::memcmp(SM_DATA_D(as), SM_DATA_D(af), sizeof(double) * kN * kN), 0);
-    ASSERT_EQ(SUNLinSolSolve(ls, as, x.stock, b.stock, 0.0), 0);
-    ASSERT_EQ(SUNLinSolSolve(lf, af, x.fast, b.fast, 0.0), 0);
-    EXPECT_TRUE(x.same()) << "trial " << trial;
+    // U (diagonal and above) has the same values (an exact zero may differ in sign: the
+    // stock code subtracts 0 * a from -0.0 where the fast one skips the update); L keeps
+    // LINPACK's row order, so it is checked through the solves, which are bit-identical.
+    for (sunindextype j = 0; j < kN; ++j)
+      for (sunindextype i = 0; i <= j; ++i)
+        EXPECT_EQ(SM_ELEMENT_D(as, i, j), SM_ELEMENT_D(af, i, j)) << i << "," << j;
+    for (int rhs = 0; rhs < 3; ++rhs) {
+      Pair b2(c.ctx, random_vector(g));
+      ASSERT_EQ(SUNLinSolSolve(ls, as, x.stock, rhs == 0 ? b.stock : b2.stock, 0.0), 0);
+      ASSERT_EQ(SUNLinSolSolve(lf, af, x.fast, rhs == 0 ? b.fast : b2.fast, 0.0), 0);
+      EXPECT_TRUE(x.same()) << "trial " << trial << " rhs " << rhs;
+    }
     SUNLinSolFree(ls);
     SUNLinSolFree(lf);
     SUNMatDestroy(as);

@@ -10,12 +10,13 @@
 // detector rises e1 = v1 - v1_0, e2 = v2 - v2_0, their integrals, IC4's output and the
 // VCO phase are exact closed forms of the carrier states and of their values at the
 // segment start (exponentials of the filter time constants, IC4's homogeneous solution).
-// Quarter-cycle boundaries (phi = k/4) and the VCO clamp limits are roots found by CVODE
-// on those closed forms; they start a new segment but need no restart, since nothing
-// CVODE integrates changes there. Only light edges restart CVODE: the one-shot (fired by
-// a rising VCO edge, ended by a scheduled stop), foreign-pulse edges and input changes,
-// and each only where it changes the photocurrent (a dark module's LED edges do not).
-// BDF with the analytic Jacobian.
+// Quarter-cycle boundaries (phi = k/4) and the VCO clamp limits are edges checked on
+// those closed forms at every CVODE step end and located inside the step on CVODE's dense
+// output (compiled code instead of CVODE's unoptimised root finder); they start a new segment but
+// need no restart, since nothing CVODE integrates changes there. Only light edges restart CVODE:
+// the one-shot (fired by a rising VCO edge, ended by a scheduled stop), foreign-pulse edges and
+// input changes, and each only where it changes the photocurrent (a dark module's LED edges do
+// not). BDF with the analytic Jacobian.
 #pragma once
 
 #include <array>
@@ -61,7 +62,8 @@ class CircuitReceiver final : public Receiver {
   double last_pulse_start_s() const {
     return pulses_ > 0 ? led_off_s_ - params_.pulse_width_s : -1.0;
   }
-  numerics::CvodeStats stats() const;  // summed over all restarts
+  // Summed over all restarts; root_evals counts the edge-function evaluations (edges()).
+  numerics::CvodeStats stats() const;
   long restarts() const { return restarts_; }
   // Integrals of v1 - v1_0 and v2 - v2_0 over [0, time_s()] (V s), for exact averages.
   double v1_rise_integral_vs() const { return now_.q1; }
@@ -88,8 +90,18 @@ class CircuitReceiver final : public Receiver {
     double r_loop = 1.0, r_out = 1.0;
     int clamp = 0;  // 0 free, +1 at 1 + vco_clamp, -1 at 1 - vco_clamp
   };
+  // The three edge functions (see edges()) and a stop found by next_event().
+  struct Edges {
+    std::array<double, 3> g{};
+  };
+  struct Event {
+    bool root = false;
+    std::array<int, 3> directions{};  // +1 rising, -1 falling, 0 no crossing
+  };
   Detectors detectors_at(double t, std::span<const double> y) const;
-  double e2_at(double t, std::span<const double> y) const;
+  Edges edges(double t, std::span<const double> y) const;
+  Event next_event(double t_stop);
+  void locate_edge(double t_hi, Edges g_hi, Event& ev);
   double phi_at(double t, std::span<const double> y) const;
   void begin_segment(const Detectors& d);
   void restart();
@@ -107,6 +119,10 @@ class CircuitReceiver final : public Receiver {
   std::unique_ptr<System> system_;
   std::unique_ptr<numerics::Cvode> cvode_;
   double t_s_ = 0.0;
+  std::array<double, kSize> y_{};  // the CVODE states at t_s_ (CVODE itself may be ahead)
+  Edges edges_lo_;                 // edges(t_s_, y_) when edges_valid_
+  bool edges_valid_ = false;
+  mutable long edge_evals_ = 0;
   long quadrant_ = 0;  // floor(4 phi) of the current segment (phi counted from t = 0)
   long local_quadrant() const { return ((quadrant_ % 4) + 4) % 4; }
   Segment seg_;

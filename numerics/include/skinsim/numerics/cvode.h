@@ -9,6 +9,12 @@
 //   otherwise return at exactly t_stop
 // After a discontinuity in the right-hand side (a pulse edge, a new command) call
 // reset(t, y) so the multistep history does not straddle the edge.
+//
+// Step-by-step use (edges located by the caller, outside CVODE's -O0 root finder):
+//   step(t_stop) takes one internal step, never past t_stop, and returns where it landed;
+//   interpolate(t, y) evaluates CVODE's dense output anywhere in that last step, so a
+//   caller can check its own edge functions at each step end, locate a crossing inside
+//   the step and then reset() there (an edge is never stepped over).
 #pragma once
 
 #include <cstddef>
@@ -68,6 +74,12 @@ class Cvode {
 
   // Integrates to exactly t_stop, or to the first root before it.
   AdvanceResult advance_to(double t_stop);
+  // One internal step towards t_stop (CV_ONE_STEP; never past it); returns the time
+  // reached, exactly t_stop when it is reached. Root functions are still checked by CVODE
+  // if the system has any; a root stops the step there (the returned time).
+  double step(double t_stop);
+  // CVODE's interpolating polynomial of the last step at t (within that step).
+  void interpolate(double t, std::span<double> y) const;
   // Restarts at (t, y) after a discontinuity.
   void reset(double t, std::span<const double> y);
   void set_max_step(double max_step);
