@@ -87,7 +87,7 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");
   sub.add_flag("--held-reference", o->held_reference,
                "Also record each ADC sample's held-input reference (settling after the address "
-               "step alone; envelope fidelity)");
+               "step alone)");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   sub.callback([&ctx, o] { ctx.exit_code = run_run(*o); });
 }

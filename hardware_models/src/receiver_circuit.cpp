@@ -246,6 +246,23 @@ CircuitReceiver::CircuitReceiver(const ReceiverParams& params, const ModuleParam
   y0[kHpC] = dc.ve;
   y0[kVa] = 0.0;
   quadrant_ = static_cast<long>(std::floor(4.0 * module_.phase0));
+  cvode_ = std::make_unique<numerics::Cvode>(*system_, 0.0, y0, cvode_options());
+  y_ = y0;
+  Detectors d;
+  d.phi = module_.phase0 - std::floor(module_.phase0);
+  d.y = blocks::output_stage_input_v(params_, params_.v1_quiescent_v);
+  begin_segment(d);
+  foreign_a_ = 0.0;
+  for (const auto& f : input_.foreign)
+    if (f.start_s <= 0.0 && 0.0 < f.end_s) foreign_a_ += f.amplitude_a;
+  // Starting exactly on a rising VCO edge fires the one-shot at t = 0.
+  if (static_cast<double>(quadrant_) == 4.0 * module_.phase0 && local_quadrant() == 0)
+    fire_one_shot();
+  update_digital();
+}
+
+// CVODE's settings for this receiver's parameters.
+numerics::CvodeOptions CircuitReceiver::cvode_options() const {
   numerics::CvodeOptions o;
   o.method = numerics::CvodeOptions::Method::kBdf;
   o.rel_tol = params_.rel_tol;
@@ -260,19 +277,34 @@ CircuitReceiver::CircuitReceiver(const ReceiverParams& params, const ModuleParam
   o.abs_tol_per_component[kP1] = o.abs_tol_per_component[kP2] = params_.abs_tol * tau1_s_;
   o.name = "receiver circuit";
   o.max_num_steps = kMaxStepsPerStop;
-  cvode_ = std::make_unique<numerics::Cvode>(*system_, 0.0, y0, o);
-  y_ = y0;
-  Detectors d;
-  d.phi = module_.phase0 - std::floor(module_.phase0);
-  d.y = blocks::output_stage_input_v(params_, params_.v1_quiescent_v);
-  begin_segment(d);
-  foreign_a_ = 0.0;
-  for (const auto& f : input_.foreign)
-    if (f.start_s <= 0.0 && 0.0 < f.end_s) foreign_a_ += f.amplitude_a;
-  // Starting exactly on a rising VCO edge fires the one-shot at t = 0.
-  if (static_cast<double>(quadrant_) == 4.0 * module_.phase0 && local_quadrant() == 0)
-    fire_one_shot();
-  update_digital();
+  return o;
+}
+
+// A copy in the same state: the plain state copied, a fresh integrator started at t_s_ from
+// y_ (so the copy continues within the solver's tolerance of the original, not bit for bit).
+CircuitReceiver::CircuitReceiver(const CircuitReceiver& o)
+    : params_(o.params_),
+      module_(o.module_),
+      input_(o.input_),
+      t_s_(o.t_s_),
+      y_(o.y_),
+      quadrant_(o.quadrant_),
+      seg_(o.seg_),
+      now_(o.now_),
+      tau1_s_(o.tau1_s_),
+      tau2_s_(o.tau2_s_),
+      led_on_(o.led_on_),
+      led_off_s_(o.led_off_s_),
+      foreign_a_(o.foreign_a_),
+      digital_(o.digital_),
+      pulses_(o.pulses_),
+      settled_cache_(o.settled_cache_) {
+  system_ = std::make_unique<System>(*this);
+  cvode_ = std::make_unique<numerics::Cvode>(*system_, t_s_, y_, cvode_options());
+}
+
+std::unique_ptr<Receiver> CircuitReceiver::clone() const {
+  return std::unique_ptr<Receiver>(new CircuitReceiver(*this));
 }
 
 CircuitReceiver::~CircuitReceiver() = default;

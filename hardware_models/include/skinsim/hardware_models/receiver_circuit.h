@@ -42,6 +42,8 @@ class CircuitReceiver final : public Receiver {
   CircuitReceiver(const ReceiverParams& params, const ModuleParams& module,
                   const ReceiverInput& input = {});
   ~CircuitReceiver() override;
+  // A copy in the present state with a fresh integrator (continues within tolerance).
+  std::unique_ptr<Receiver> clone() const override;
 
   void set_input(const ReceiverInput& input) override;
   void advance_to(double t_s) override;
@@ -98,6 +100,8 @@ class CircuitReceiver final : public Receiver {
     bool root = false;
     std::array<int, 3> directions{};  // +1 rising, -1 falling, 0 no crossing
   };
+  CircuitReceiver(const CircuitReceiver& other);  // for clone()
+  numerics::CvodeOptions cvode_options() const;
   Detectors detectors_at(double t, std::span<const double> y) const;
   Edges edges(double t, std::span<const double> y) const;
   Event next_event(double t_stop);

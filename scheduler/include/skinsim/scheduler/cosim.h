@@ -63,8 +63,8 @@ struct CosimOptions {
   // and the copy keeps the input it had at the latch, so each ADC sample also records how
   // far the receiver is from settling after the address step alone, apart from the
   // optics' change during the dwell (adc_samples.csv: held_V, held_error_count,
-  // input_changed). Envelope fidelity only (a circuit receiver cannot copy itself: the
-  // columns are then absent). Off by default; `skinsim timing` turns it on.
+  // input_changed). An envelope copy continues bit for bit; a circuit copy restarts its
+  // integrator (within its tolerance). Off by default; `skinsim timing` turns it on.
   bool held_reference = false;
 };
 
