@@ -21,7 +21,8 @@ TEST(ReceiverClone, EnvelopeCopyContinuesBitForBitAndIsIndependent) {
   a->advance_to(3e-4);  // mid-settling
   auto b = a->clone();
   ASSERT_NE(b, nullptr);
-  for (double t = 3.5e-4; t < 2e-3; t += 1.7e-4) {
+  for (int k = 0; k < 10; ++k) {
+    const double t = 3.5e-4 + 1.7e-4 * k;
     a->advance_to(t);
     b->advance_to(t);
     ASSERT_EQ(a->analog_out_v(), b->analog_out_v()) << t;
@@ -59,7 +60,8 @@ TEST(ReceiverClone, CircuitCopyContinuesWithinToleranceAndIsIndependent) {
   EXPECT_EQ(b->time_s(), a->time_s());
   EXPECT_EQ(b->analog_out_v(), a->analog_out_v());
   double worst = 0;
-  for (double t = 4.5e-4; t < 2.4e-3; t += 5e-5) {
+  for (int k = 0; k < 40; ++k) {
+    const double t = 4.5e-4 + 5e-5 * k;
     a->advance_to(t);
     b->advance_to(t);
     worst = std::max(worst, std::abs(a->analog_out_v() - b->analog_out_v()));
