@@ -44,6 +44,8 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
   plant_ = std::make_unique<ArmPlant>(sc.arm, q0, options.arm_rk4_substeps);
   skin_ = std::make_unique<SkinModel>(calibration_.receiver, sc.hardware.modules, fidelity_,
                                       sc.hardware.optics);
+  held_reference_ = options.held_reference && skin_->hold_reference(0);
+  result_.samples.held_reference = held_reference_;
   optics_ = std::make_unique<SkinOptics>(sc, calibration_.responsivity_a, seed);
   truth_ = std::make_unique<models::World>(sc.world, sc.arm.geometry);
   {  // the link boxes: upper arm [0, l1] x +-w1/2, forearm [-tail, l2] x +-w2/2
