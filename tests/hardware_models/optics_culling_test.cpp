@@ -56,13 +56,18 @@ bool same(const hw::Coupling& a, const hw::Coupling& b) {
 
 }  // namespace
 
-TEST(OpticsCulling, BitIdenticalToTheFullBundleOverPosesAndWorlds) {
+// The default skin with two optics of the same seed: one culling, one casting every ray.
+class OpticsCulling : public ::testing::Test {
+ protected:
+  OpticsCulling() { full.set_cone_culling(false); }
   const md::ArmGeometryParams arm{};
   const hw::SkinLayoutParams lp{};
-  const hw::SkinLayout layout(lp, arm);
+  const hw::SkinLayout layout{lp, arm};
   hw::OpticsParams op;
-  hw::Optics culled(op, lp, 7), full(op, lp, 7);
-  full.set_cone_culling(false);
+  hw::Optics culled{op, lp, 7}, full{op, lp, 7};
+};
+
+TEST_F(OpticsCulling, BitIdenticalToTheFullBundleOverPosesAndWorlds) {
   ASSERT_TRUE(culled.cone_culling());
   skinsim::Rng rng(42, "culling-test");
   int evaluations = 0, lit = 0, dark = 0;
@@ -95,13 +100,7 @@ TEST(OpticsCulling, BitIdenticalToTheFullBundleOverPosesAndWorlds) {
 // The obstacles' culling prisms are kept between evaluations (per thread) while the world's
 // parts stay the same: alternating between worlds that differ only in one obstacle's
 // position or depth must still give each world's own brute-force couplings, bit for bit.
-TEST(OpticsCulling, KeptPrismsFollowTheWorldBeingAsked) {
-  const md::ArmGeometryParams arm{};
-  const hw::SkinLayoutParams lp{};
-  const hw::SkinLayout layout(lp, arm);
-  hw::OpticsParams op;
-  hw::Optics culled(op, lp, 7), full(op, lp, 7);
-  full.set_cone_culling(false);
+TEST_F(OpticsCulling, KeptPrismsFollowTheWorldBeingAsked) {
   md::WorldParams near = cluttered_world(), moved = near, shallow = near;
   moved.obstacles[0].y_m = 0.45;        // the box moved into other beams
   shallow.obstacles[0].depth_m = 0.02;  // the same outline, thin: rays pass over it

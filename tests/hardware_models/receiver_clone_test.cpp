@@ -10,13 +10,19 @@
 namespace skinsim::hardware_models {
 namespace {
 
-TEST(ReceiverClone, EnvelopeCopyContinuesBitForBitAndIsIndependent) {
-  const ReceiverParams p = with_calibrated_gain(ReceiverParams{}, ModuleParams{});
+// Twice the lock threshold under the reference ambient with the lamp ripple.
+ReceiverInput lit_input(const ReceiverParams& p) {
   ReceiverInput in;
   in.ambient_a = 2e-6;
   in.ambient_ripple_a = 4e-8;
   in.ambient_ripple_hz = 120;
   in.pulse_photocurrent_a = 2.0 * lock_threshold_photocurrent_a(p);
+  return in;
+}
+
+TEST(ReceiverClone, EnvelopeCopyContinuesBitForBitAndIsIndependent) {
+  const ReceiverParams p = with_calibrated_gain(ReceiverParams{}, ModuleParams{});
+  const ReceiverInput in = lit_input(p);
   auto a = make_receiver(p, ModuleParams{}, Fidelity::kEnvelope, in);
   a->advance_to(3e-4);  // mid-settling
   auto b = a->clone();
@@ -38,21 +44,11 @@ TEST(ReceiverClone, EnvelopeCopyContinuesBitForBitAndIsIndependent) {
   EXPECT_NEAR(b->analog_out_v(), before, 0.05);            // b is settled on its input
 }
 
-}  // namespace
-}  // namespace skinsim::hardware_models
-
-namespace skinsim::hardware_models {
-namespace {
-
 // A circuit copy restarts its integrator: it continues within the solver's tolerance of
 // the original (sub-millivolt on analog out over 2 ms of pulses), and is independent.
 TEST(ReceiverClone, CircuitCopyContinuesWithinToleranceAndIsIndependent) {
   const ReceiverParams p = with_calibrated_gain(ReceiverParams{}, ModuleParams{});
-  ReceiverInput in;
-  in.ambient_a = 2e-6;
-  in.ambient_ripple_a = 4e-8;
-  in.ambient_ripple_hz = 120;
-  in.pulse_photocurrent_a = 2.0 * lock_threshold_photocurrent_a(p);
+  const ReceiverInput in = lit_input(p);
   auto a = make_receiver(p, ModuleParams{}, Fidelity::kCircuit, in);
   a->advance_to(4.03e-4);  // mid-settling, between pulses or within one
   auto b = a->clone();
