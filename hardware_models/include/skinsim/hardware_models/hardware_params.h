@@ -21,7 +21,7 @@ struct SkinLayoutParams {
 
 // Section 4.
 struct OpticsParams {
-  int rays_per_beam = 64;                 // bundle sampled over the emitter cone
+  int rays_per_beam = 64;  // bundle sampled over the emitter cone
   // Bundle layout: "spiral" (equal solid angle, profile-weighted), "profile_spiral" (ray
   // density follows the profile, equal weights) or "rings" (Gauss nodes in cos(theta) for
   // the profile-weighted measure, bundle_rings rings, evenly spaced azimuths); optics.h.
