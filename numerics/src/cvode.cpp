@@ -268,6 +268,8 @@ double Cvode::step(double t_stop) {
 
 void Cvode::interpolate(double t, std::span<double> y) const {
   Impl& m = *impl_;
+  if (y.size() != m.n)
+    throw NumericalError(m.options.name, t, "interpolate: the output has the wrong size");
   if (!m.dky) {
     m.dky.reset(N_VClone(m.y.get()));
     m.check_alloc(m.dky, "dense-output vector");

@@ -155,11 +155,10 @@ const hw::Receiver& SkinModel::receiver(int module) const {
   return r;
 }
 
-bool SkinModel::hold_reference(int module) {
+void SkinModel::hold_reference(int module) {
   const auto m = static_cast<std::size_t>(module);
   held_.at(m) = receiver(module).clone();
   held_photocurrent_a_[m] = photocurrent_a_[m];
-  return held_[m] != nullptr;
 }
 
 const hw::Receiver* SkinModel::held_reference(int module) const {

@@ -159,10 +159,9 @@ class SkinModel : public ContinuousModel {
   int modules() const { return static_cast<int>(rx_.size()); }
 
   // Held-input reference (docs/timing.md): a copy of module m's receiver taken now, whose
-  // input stays as it is now while the real receiver's follows the optics. False when the
-  // fidelity cannot copy itself.
-  bool hold_reference(int module);
-  // The copy taken by the last hold_reference(m), advanced to time(); null if none.
+  // input stays as it is now while the real receiver's follows the optics.
+  void hold_reference(int module);
+  // The copy taken by the last hold_reference(m), advanced to time(); null before the first.
   const hardware_models::Receiver* held_reference(int module) const;
   // Whether module m's input changed since its last hold_reference.
   bool input_changed_since_hold(int module) const;

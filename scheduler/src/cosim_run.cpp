@@ -44,7 +44,7 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
   plant_ = std::make_unique<ArmPlant>(sc.arm, q0, options.arm_rk4_substeps);
   skin_ = std::make_unique<SkinModel>(calibration_.receiver, sc.hardware.modules, fidelity_,
                                       sc.hardware.optics);
-  held_reference_ = options.held_reference && skin_->hold_reference(0);
+  held_reference_ = options.held_reference;
   result_.samples.held_reference = held_reference_;
   optics_ = std::make_unique<SkinOptics>(sc, calibration_.responsivity_a, seed);
   truth_ = std::make_unique<models::World>(sc.world, sc.arm.geometry);

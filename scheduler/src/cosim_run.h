@@ -111,7 +111,7 @@ class Run {
   std::size_t commit_index_ = 0;
   SimTime dwell_end_, poll_start_;
   int current_address_ = -1;
-  bool held_reference_ = false;  // CosimOptions::held_reference and the receivers can copy
+  bool held_reference_ = false;  // CosimOptions::held_reference
 
   // Planner state.
   std::unique_ptr<controller::Dpp> dpp_;

@@ -52,8 +52,8 @@ class Receiver {
   // The value analog out would settle to if the present input stayed (no ripple).
   virtual double settled_analog_out_v() const = 0;
   // An independent copy of this receiver in its present state and input (the co-simulation's
-  // held-input reference, docs/timing.md), or null when the fidelity cannot copy itself.
-  virtual std::unique_ptr<Receiver> clone() const { return nullptr; }
+  // held-input reference, docs/timing.md).
+  virtual std::unique_ptr<Receiver> clone() const = 0;
 };
 
 // Builds a receiver at t = 0 with `initial` as its input: the circuit starts in the DC
