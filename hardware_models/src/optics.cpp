@@ -2,6 +2,7 @@
 #include "skinsim/hardware_models/optics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -417,7 +418,8 @@ double Optics::intensity_per_sr(double off_axis_rad) const {
 // reach (the others are certainly missed by every ray, so leaving them out is exact).
 std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::Vector3d& origin,
                                        const Eigen::Vector3d& a, std::uint8_t targets,
-                                       std::vector<detail::OpticsAabb>& boxes) const {
+                                       std::vector<detail::OpticsAabb>& boxes,
+                                       std::array<models::LinkBox, 2>& links) const {
   boxes.clear();
   constexpr double kMargin_m = 1e-6;  // far beyond rounding of the ray casts
   const double cos_theta = cos_half_, sin_theta = sin_half_;
@@ -438,7 +440,8 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
   const std::uint8_t bits[2] = {models::kRayUpperArm, models::kRayForearm};
   for (int l = 0; l < 2; ++l) {
     if (!(targets & bits[l])) continue;
-    const models::LinkBox box = l == 0 ? kin.upper_arm(q) : kin.forearm(q);
+    const models::LinkBox& box = links[static_cast<std::size_t>(l)] =
+        l == 0 ? kin.upper_arm(q) : kin.forearm(q);
     const Eigen::Vector2d n(-box.axis.y(), box.axis.x());
     const Eigen::Vector2d h = 0.5 * box.width_m * n, e = box.length_m * box.axis;
     const Eigen::Vector2d rect[4] = {box.start - h, box.start + e - h, box.start + e + h,
@@ -452,6 +455,62 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
   return out;
 }
 
+namespace {
+
+// True when p lies inside the link's box by at least margin on every side.
+bool deep_inside(const models::LinkBox& box, const Eigen::Vector3d& p, double margin) {
+  const Eigen::Vector2d r = p.head<2>() - box.start;
+  const double along = r.dot(box.axis);
+  const double across = r.x() * -box.axis.y() + r.y() * box.axis.x();
+  return along > margin && along < box.length_m - margin &&
+         std::abs(across) < 0.5 * box.width_m - margin &&
+         std::abs(p.z()) < 0.5 * models::kLinkThickness_m - margin;
+}
+
+// True when the link box (planar rectangle) and the axis-aligned box b overlap in the plane.
+bool overlaps(const models::LinkBox& box, const Aabb& b) {
+  const Eigen::Vector2d n(-box.axis.y(), box.axis.x());
+  const Eigen::Vector2d h = 0.5 * box.width_m * n, e = box.length_m * box.axis;
+  Eigen::Vector2d lo = box.start - h, hi = lo;
+  for (const Eigen::Vector2d& c :
+       {Eigen::Vector2d(box.start + h), Eigen::Vector2d(box.start + e - h),
+        Eigen::Vector2d(box.start + e + h)}) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  const Eigen::Vector2d blo = b.centre.head<2>() - b.half.head<2>();
+  const Eigen::Vector2d bhi = b.centre.head<2>() + b.half.head<2>();
+  return lo.x() <= bhi.x() && blo.x() <= hi.x() && lo.y() <= bhi.y() && blo.y() <= hi.y();
+}
+
+}  // namespace
+
+// True when no ray of the bundle can bring light to the detector because both the rays'
+// origin and the detector lie deep inside one arm link the rays see (at the elbow the
+// planar links overlap, and the pairs there sit inside the other link), the cone misses the
+// other link (`targets` is what the culling left) and no obstacle reaches into the first.
+// Then every ray's nearest surface is where it leaves that link (nothing else lies on its
+// way), and the detector lies behind that exit face (inside the convex box), so
+// cos(gamma) < 0 for every ray: the full bundle gives 0 with every ray hit and none counted.
+bool Optics::buried(const models::World& world, const Eigen::Vector3d& origin,
+                    const Eigen::Vector3d& detector, std::uint8_t targets,
+                    const std::array<models::LinkBox, 2>& links) const {
+  constexpr double kMargin_m = 1e-6;  // cos(gamma) <= -1e-6 / r: far beyond rounding
+  const std::uint8_t bits[2] = {models::kRayUpperArm, models::kRayForearm};
+  for (std::size_t l = 0; l < 2; ++l) {
+    if (!(targets & bits[l]) || (targets & bits[1 - l])) continue;
+    const models::LinkBox& box = links[l];
+    if (!deep_inside(box, origin, kMargin_m) || !deep_inside(box, detector, kMargin_m)) continue;
+    if (std::hypot(std::hypot(box.length_m, box.width_m), models::kLinkThickness_m) >= kMaxRange_m)
+      continue;  // a ray might not reach the exit
+    bool clear = true;
+    for (const Aabb& b : obstacle_prisms(world, kMargin_m).bounds)
+      clear = clear && !overlaps(box, b);
+    if (clear) return true;
+  }
+  return false;
+}
+
 double Optics::reflected(const models::World& world, const OrientedPoint& led,
                          const OrientedPoint& det, std::uint8_t targets, int& hit,
                          int& counted) const {
@@ -462,8 +521,13 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   thread_local std::vector<PlacedBox> placed;
   placed.clear();
   if (cone_culling_) {
-    targets = reachable_targets(world, origin, a, targets, boxes);
+    thread_local std::array<models::LinkBox, 2> links;
+    targets = reachable_targets(world, origin, a, targets, boxes, links);
     if (targets == 0) return 0.0;  // no ray can meet anything
+    if (buried(world, origin, det.position, targets, links)) {
+      hit += static_cast<int>(dirs_.size());
+      return 0.0;
+    }
     for (const Aabb& b : boxes) placed.push_back(place(b, origin));
   }
 

@@ -1,5 +1,7 @@
 // Calibration from circuit runs: steady states, the lock threshold and the IC4 gain.
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -100,15 +102,29 @@ double nominal_photocurrent_a(const ReceiverParams& params, const ModuleParams& 
   return 4.0 * lock_threshold_photocurrent_a(params, module);  // 1/d^2 from 5 in to 2.5 in
 }
 
+// Memoised per process (a circuit steady state costs about 0.1 s): keyed by the parameter
+// key of the neutralised parameters (out_offset_v among them), the module and the exact bits of the
+// nominal current, so a hit returns what the computation would.
 double calibrate_output_gain(const ReceiverParams& params, double nominal_a,
                              const ModuleParams& module) {
+  static std::mutex mutex;
+  static std::map<std::string, double> cache;
   const ReceiverParams p = without_output_calibration(params);
+  const std::string key = receiver_params_key(p, module) +
+                          "nominal=" + std::to_string(std::bit_cast<std::uint64_t>(nominal_a));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
   const double rise = settled_v1_rise_v(p, module, nominal_a);
   if (!(rise > 0.0))
     throw NumericalError("receiver calibration", 0.0,
                          "the nominal photocurrent gives no v1 rise; cannot set IC4's gain");
   constexpr double kNominalOutV = 3.0;
-  return (params.out_offset_v - kNominalOutV) / rise;
+  const double gain = (params.out_offset_v - kNominalOutV) / rise;
+  std::lock_guard<std::mutex> lock(mutex);
+  cache[key] = gain;
+  return gain;
 }
 
 ReceiverParams with_calibrated_gain(const ReceiverParams& params, const ModuleParams& module) {

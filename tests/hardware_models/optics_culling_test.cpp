@@ -120,3 +120,39 @@ TEST_F(OpticsCulling, KeptPrismsFollowTheWorldBeingAsked) {
     }
   EXPECT_GT(differing, 4);  // the worlds do give different couplings
 }
+
+// Pairs at the elbow sit inside the other (overlapping) planar link; there the culling
+// knows without casting that no ray counts. Over a sweep of elbow angles, every pair whose
+// LED and detector both lie inside the other link's box (found here from the kinematics)
+// must still give the brute-force bundle's coupling bit for bit, including the pairs whose
+// fan normal lets rays meet their own link (where the full bundle does count light).
+TEST_F(OpticsCulling, PairsInsideTheOtherLinkMatchTheFullBundle) {
+  md::World world(cluttered_world(), arm);
+  const md::ArmKinematics kin(arm);
+  auto inside = [](const md::LinkBox& b, const Eigen::Vector3d& p) {
+    const Eigen::Vector2d r = p.head<2>() - b.start;
+    const double along = r.dot(b.axis), across = r.x() * -b.axis.y() + r.y() * b.axis.x();
+    return along > 0 && along < b.length_m && std::abs(across) < 0.5 * b.width_m;
+  };
+  int buried = 0, buried_dark = 0, buried_lit = 0;
+  for (int k = 0; k < 60; ++k) {
+    const md::JointAngles q{skinsim::units::deg_to_rad(20.0 + k),
+                            skinsim::units::deg_to_rad(-150.0 + 5.0 * k)};
+    const auto a = hw::pair_couplings(culled, layout, world, q);
+    const auto b = hw::pair_couplings(full, layout, world, q);
+    const auto poses = layout.poses(kin, q);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const int own = layout.sites()[i].link;  // 1 = upper arm, 2 = forearm
+      const md::LinkBox other = own == 1 ? kin.forearm(q) : kin.upper_arm(q);
+      if (!inside(other, poses[i].led.position) || !inside(other, poses[i].detector.position))
+        continue;
+      ++buried;
+      (b[i].rays_counted > 0 ? buried_lit : buried_dark)++;
+      EXPECT_TRUE(same(a[i], b[i])) << "pose " << k << " pair " << i << ": "
+                                    << a[i].reflected_per_m2 << " vs " << b[i].reflected_per_m2;
+    }
+  }
+  EXPECT_GT(buried_dark, 50);  // many buried pairs, where the shortcut applies
+  EXPECT_GT(buried_lit, 0);    // and some whose rays still reach their own link
+  EXPECT_EQ(buried, buried_dark + buried_lit);
+}

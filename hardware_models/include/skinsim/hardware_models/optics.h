@@ -30,6 +30,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -86,7 +87,9 @@ class Optics {
   // Cone culling (default on, exact): before casting the bundle, each obstacle part and
   // each link is tested against the bundle's cone (apex, half-angle, 2 m range) with a few
   // separating planes; what the cone certainly misses is left out of the ray casts, and
-  // with nothing left no ray is cast. Off only to test that it changes nothing.
+  // with nothing left no ray is cast. With it, too, a bundle whose origin and detector lie
+  // deep inside one link (the overlapping links at the elbow) is known to count no ray
+  // (buried) and casts none. Off only to test that both change nothing.
   void set_cone_culling(bool on) { cone_culling_ = on; }
   bool cone_culling() const { return cone_culling_; }
   double beam_half_angle_rad() const { return half_angle_; }
@@ -95,10 +98,18 @@ class Optics {
  private:
   double reflected(const models::World& world, const OrientedPoint& led, const OrientedPoint& det,
                    std::uint8_t targets, int& hit, int& counted) const;
-  // The targets the bundle's cone may reach, and their padded bounding boxes.
+  // The targets the bundle's cone may reach, their padded bounding boxes, and the boxes of
+  // the links among `targets` at the world's arm pose.
   std::uint8_t reachable_targets(const models::World& world, const Eigen::Vector3d& origin,
                                  const Eigen::Vector3d& a, std::uint8_t targets,
-                                 std::vector<detail::OpticsAabb>& boxes) const;
+                                 std::vector<detail::OpticsAabb>& boxes,
+                                 std::array<models::LinkBox, 2>& links) const;
+  // True when the rays' origin and the detector lie deep inside one link the rays see, no
+  // obstacle reaches into it and the cone misses the other link: no ray can then count
+  // (optics.cpp says why).
+  bool buried(const models::World& world, const Eigen::Vector3d& origin,
+              const Eigen::Vector3d& detector, std::uint8_t targets,
+              const std::array<models::LinkBox, 2>& links) const;
 
   // The rings bundle (optics.bundle = rings) into dirs_ and weights_.
   void build_rings(double r0, double golden);
