@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <span>
@@ -41,6 +43,8 @@ bool line_of_sight(const models::World& world, const Eigen::Vector3d& a, const E
 struct Prism {
   std::vector<Eigen::Vector3d> corners;
   std::vector<Eigen::Vector3d> normals;  // candidate separating directions (face normals)
+  Eigen::Vector3d ball_centre = Eigen::Vector3d::Zero();  // a ball holding every corner
+  double ball_radius_m = 0.0;
 };
 
 // The prism over a planar convex outline (ccw), z in [-half_depth, half_depth].
@@ -58,6 +62,27 @@ void prism_from_outline(std::span<const Eigen::Vector2d> outline, double half_de
   }
   p.normals.emplace_back(0.0, 0.0, 1.0);
   p.normals.emplace_back(0.0, 0.0, -1.0);
+  p.ball_centre.setZero();
+  for (const auto& c : p.corners) p.ball_centre += c;
+  p.ball_centre /= static_cast<double>(p.corners.size());
+  p.ball_radius_m = 0.0;
+  for (const auto& c : p.corners)
+    p.ball_radius_m = std::max(p.ball_radius_m, (c - p.ball_centre).norm());
+}
+
+// True when the prism's ball lies outside the cone {o + t u : angle(u, a) <= theta,
+// 0 <= t <= range} by more than margin: beyond the range, or farther than radius + margin
+// from the cone's lateral surface. The distance of the centre from it, d sin(phi - theta)
+// (phi = angle of the centre off the axis), is the true one when the lateral surface is
+// nearest and smaller when the apex is, so the test never calls a reachable prism missed.
+// A cheap first test; cone_misses decides the rest.
+bool ball_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
+                 double sin_theta, double range, const Prism& p, double margin) {
+  const Eigen::Vector3d v = p.ball_centre - o;
+  const double d2 = v.squaredNorm(), along = v.dot(a);
+  if (std::sqrt(d2) - p.ball_radius_m > range + margin) return true;
+  const double across = std::sqrt(std::max(0.0, d2 - along * along));
+  return across * cos_theta - along * sin_theta > p.ball_radius_m + margin;
 }
 
 // True when the cone {o + t u : angle(u, a) <= theta, 0 <= t <= range} is certainly
@@ -159,6 +184,14 @@ struct ObstaclePrisms {
   std::vector<Prism> prisms;
   std::vector<Aabb> bounds;
 };
+
+// True when two link boxes are the same, bit for bit.
+bool same_box(const models::LinkBox& x, const models::LinkBox& y) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  return bits(x.start.x()) == bits(y.start.x()) && bits(x.start.y()) == bits(y.start.y()) &&
+         bits(x.axis.x()) == bits(y.axis.x()) && bits(x.axis.y()) == bits(y.axis.y()) &&
+         bits(x.length_m) == bits(y.length_m) && bits(x.width_m) == bits(y.width_m);
+}
 
 // True when two convex parts are the same (every field, exactly).
 bool same_part(const models::WorldPart& x, const models::WorldPart& y) {
@@ -424,10 +457,11 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
   constexpr double kMargin_m = 1e-6;  // far beyond rounding of the ray casts
   const double cos_theta = cos_half_, sin_theta = sin_half_;
   std::uint8_t out = 0;
-  thread_local Prism prism;  // scratch: keeps its capacity between calls
   if (targets & models::kRayObstacles) {
     const ObstaclePrisms& statics = obstacle_prisms(world, kMargin_m);
     for (std::size_t i = 0; i < statics.prisms.size(); ++i) {
+      if (ball_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, statics.prisms[i], kMargin_m))
+        continue;
       if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, statics.prisms[i],
                        kMargin_m)) {
         out |= models::kRayObstacles;
@@ -435,21 +469,35 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
       }
     }
   }
-  const models::ArmKinematics& kin = world.kinematics();
-  const models::JointAngles& q = world.arm_pose();
+  // The links' prisms are kept per thread while the link boxes stay the same (the modules
+  // are evaluated in turn at one pose).
+  struct KeptLink {
+    models::LinkBox box{};
+    bool valid = false;
+    Prism prism;
+    Aabb bounds;
+  };
+  thread_local std::array<KeptLink, 2> kept;
   const std::uint8_t bits[2] = {models::kRayUpperArm, models::kRayForearm};
-  for (int l = 0; l < 2; ++l) {
+  const models::ArmLink ids[2] = {models::ArmLink::kUpperArm, models::ArmLink::kForearm};
+  for (std::size_t l = 0; l < 2; ++l) {
     if (!(targets & bits[l])) continue;
-    const models::LinkBox& box = links[static_cast<std::size_t>(l)] =
-        l == 0 ? kin.upper_arm(q) : kin.forearm(q);
-    const Eigen::Vector2d n(-box.axis.y(), box.axis.x());
-    const Eigen::Vector2d h = 0.5 * box.width_m * n, e = box.length_m * box.axis;
-    const Eigen::Vector2d rect[4] = {box.start - h, box.start + e - h, box.start + e + h,
-                                     box.start + h};  // ccw
-    prism_from_outline(rect, 0.5 * models::kLinkThickness_m, prism);
-    if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m)) {
+    const models::LinkBox& box = links[l] = world.arm_link(ids[l]);
+    KeptLink& k = kept[l];
+    if (!k.valid || !same_box(k.box, box)) {
+      const Eigen::Vector2d n(-box.axis.y(), box.axis.x());
+      const Eigen::Vector2d h = 0.5 * box.width_m * n, e = box.length_m * box.axis;
+      const Eigen::Vector2d rect[4] = {box.start - h, box.start + e - h, box.start + e + h,
+                                       box.start + h};  // ccw
+      prism_from_outline(rect, 0.5 * models::kLinkThickness_m, k.prism);
+      k.bounds = link_bounds(box, kMargin_m);
+      k.box = box;
+      k.valid = true;
+    }
+    if (ball_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m)) continue;
+    if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m)) {
       out |= bits[l];
-      boxes.push_back(link_bounds(box, kMargin_m));
+      boxes.push_back(k.bounds);
     }
   }
   return out;
@@ -537,23 +585,41 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   Eigen::Vector3d bis = -(a + dn);
   bis = bis.norm() > 1e-12 ? bis.normalized() : Eigen::Vector3d(-a);
   const double cos_spec = cos_spec_;
-  double sum = 0.0;
-  // Each ray is cast and its light added in bundle order (casts do not change the world).
+  // The rays that may meet something (with the culling: those meeting a reachable target's
+  // bounding box; the others meet nothing), cast as one batch.
+  thread_local std::vector<Eigen::Vector3d> ray_dirs;
+  thread_local std::vector<std::size_t> ray_index;
+  thread_local std::vector<std::optional<models::RayHit>> hits;
+  ray_dirs.clear();
+  ray_index.clear();
   for (std::size_t i = 0; i < dirs_.size(); ++i) {
     const Eigen::Vector3d dir = dirs_[i].x() * e1 + dirs_[i].y() * e2 + dirs_[i].z() * a;
-    std::optional<models::RayHit> cast;
-    if (cone_culling_) {  // only the rays that meet a reachable target's bounding box
-      for (const PlacedBox& b : placed)
-        if (segment_meets(b, dir, kMaxRange_m)) {
-          cast = world.cast_ray(origin, dir, kMaxRange_m, targets);
-          break;
-        }
-    } else {
-      cast = world.cast_ray(origin, dir, kMaxRange_m, targets);
-    }
-    if (!cast) continue;
+    bool candidate = !cone_culling_;
+    for (std::size_t b = 0; !candidate && b < placed.size(); ++b)
+      candidate = segment_meets(placed[b], dir, kMaxRange_m);
+    if (!candidate) continue;
+    ray_dirs.push_back(dir);
+    ray_index.push_back(i);
+  }
+  hits.resize(ray_dirs.size());
+  world.cast_rays(origin, ray_dirs, kMaxRange_m, hits, targets);
+
+  // Light of each hit towards the detector and the shadow ray it still needs (cast as
+  // line_of_sight casts it), all shadow rays as one batch; then the sum in bundle order.
+  thread_local std::vector<double> light;
+  thread_local std::vector<int> shadow_of;  // per light: its shadow ray, or -1 (none needed)
+  thread_local std::vector<Eigen::Vector3d> shadow_from, shadow_dir;
+  thread_local std::vector<double> shadow_len;
+  thread_local std::vector<std::uint8_t> blocked;
+  light.clear();
+  shadow_of.clear();
+  shadow_from.clear();
+  shadow_dir.clear();
+  shadow_len.clear();
+  for (std::size_t k = 0; k < hits.size(); ++k) {
+    if (!hits[k]) continue;
     ++hit;
-    const models::RayHit& h = *cast;
+    const models::RayHit& h = *hits[k];
     if (h.albedo <= 0.0) continue;
     if (h.specular && h.normal.dot(bis) < cos_spec) continue;
     const Eigen::Vector3d to_det = det.position - h.point_m;
@@ -563,9 +629,28 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
     const double cos_gamma = h.normal.dot(u);
     const double cos_beta = -dn.dot(u);
     if (cos_gamma <= 0.0 || cos_beta < cos_det) continue;
-    if (!line_of_sight(world, h.point_m + kSurfaceEps_m * h.normal, det.position)) continue;
+    light.push_back(h.albedo * weights_[ray_index[k]] * cos_gamma * cos_beta /
+                    (units::kPi * r * r));
+    const Eigen::Vector3d from = h.point_m + kSurfaceEps_m * h.normal;
+    const Eigen::Vector3d v = det.position - from;
+    const double len = v.norm();
+    if (len <= 2.0 * kSurfaceEps_m) {  // nothing can lie between
+      shadow_of.push_back(-1);
+      continue;
+    }
+    const Eigen::Vector3d w = v / len;
+    shadow_of.push_back(static_cast<int>(shadow_from.size()));
+    shadow_from.push_back(from + kSurfaceEps_m * w);
+    shadow_dir.push_back(w);
+    shadow_len.push_back(len - 2.0 * kSurfaceEps_m);
+  }
+  blocked.assign(shadow_from.size(), 0);
+  world.rays_blocked(shadow_from, shadow_dir, shadow_len, blocked, models::kRayAll);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < light.size(); ++k) {
+    if (shadow_of[k] >= 0 && blocked[static_cast<std::size_t>(shadow_of[k])]) continue;
     ++counted;
-    sum += h.albedo * weights_[i] * cos_gamma * cos_beta / (units::kPi * r * r);
+    sum += light[k];
   }
   return sum;
 }

@@ -240,9 +240,9 @@ void World::set_arm_pose(const JointAngles& q) {
   ensure_ode_thread();
   Impl& m = *impl_;
   m.arm_pose = q;
-  const LinkBox boxes[2] = {m.kin.upper_arm(q), m.kin.forearm(q)};
+  m.arm_links = {m.kin.upper_arm(q), m.kin.forearm(q)};
   for (int l = 0; l < 2; ++l) {
-    m.arm_placed[l] = detail::place_link(boxes[l]);
+    m.arm_placed[l] = detail::place_link(m.arm_links[static_cast<std::size_t>(l)]);
     const auto& pl = m.arm_placed[l];
     dGeomBoxSetLengths(m.arm_boxes[l].get(), 2.0 * pl.half_length, 2.0 * pl.half_width,
                        kLinkThickness_m);
@@ -252,6 +252,9 @@ void World::set_arm_pose(const JointAngles& q) {
 }
 
 const JointAngles& World::arm_pose() const { return impl_->arm_pose; }
+const LinkBox& World::arm_link(ArmLink link) const {
+  return impl_->arm_links[link == ArmLink::kUpperArm ? 0 : 1];
+}
 const ArmKinematics& World::kinematics() const { return impl_->kin; }
 const WorldParams& World::params() const { return impl_->params; }
 std::size_t World::obstacle_count() const { return impl_->params.obstacles.size(); }

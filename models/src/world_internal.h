@@ -64,6 +64,15 @@ struct PartGeom {
 // attached to the geom with dGeomSetData. Installed once per process by ensure_ode_thread().
 int collide_ray_convex(dGeomID ray, dGeomID convex, int flags, dContactGeom* contact, int skip);
 
+// True when p lies strictly inside the convex part's prism (depth_m along z).
+bool inside_part(const WorldPart& info, double depth_m, const Eigen::Vector3d& p);
+// True when p lies strictly inside a placed link box.
+struct PlacedLink;
+bool inside_link(const PlacedLink& l, const Eigen::Vector3d& p);
+// Checks a ray's arguments (InputError); returns the unit direction dir / |dir|.
+Eigen::Vector3d check_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                          double max_length_m);
+
 // The ray-box data of a placed dBox.
 RayBox ray_box_of(dGeomID box);
 // What ODE 0.16's dCollideRayBox answers for a dRay at `start` with unit direction `dir` (as
@@ -126,6 +135,14 @@ void set_planar_pose(dGeomID g, const Eigen::Vector2d& centre, const Eigen::Vect
 
 namespace skinsim::models {
 
+namespace detail {
+// The RayHit of a ray from o along unit dir (check_ray's) whose nearest contact is at t on
+// part `part` (index into parts) or link `link` (the other -1), with the contact normal
+// facing the ray as the colliders report it: flipped to the outward normal.
+RayHit finish_hit(const World::Impl& m, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
+                  double t, int part, int link, const dReal normal[3]);
+}  // namespace detail
+
 struct World::Impl {
   WorldParams params;
   ArmKinematics kin;
@@ -136,7 +153,8 @@ struct World::Impl {
   std::array<detail::GeomPtr, 2> arm_boxes;     // at arm_pose, for rays
   std::array<detail::RayBox, 2> arm_ray_boxes;  // their ray-box data, set with them
   std::array<detail::PlacedLink, 2> arm_placed;
-  detail::GeomPtr ray;  // reused by every ray cast
+  std::array<LinkBox, 2> arm_links{};  // the links' boxes at arm_pose
+  detail::GeomPtr ray;                 // reused by every ray cast
   JointAngles arm_pose;
 
   Impl(const WorldParams& world, const ArmGeometryParams& arm);

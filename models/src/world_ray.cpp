@@ -8,6 +8,66 @@
 #include "world_internal.h"
 
 namespace skinsim::models {
+namespace detail {
+
+// True when p lies strictly inside the convex part's prism.
+bool inside_part(const WorldPart& info, double depth_m, const Eigen::Vector3d& p) {
+  if (std::abs(p.z()) >= 0.5 * depth_m) return false;
+  const Eigen::Vector2d q = p.head<2>();
+  if (info.is_circle) return (q - info.centre_m).norm() < info.radius_m;
+  const auto& poly = info.outline;
+  for (std::size_t i = 0, n = poly.size(); i < n; ++i) {
+    const Eigen::Vector2d e = poly[(i + 1) % n] - poly[i], r = q - poly[i];
+    if (e.x() * r.y() - e.y() * r.x() <= 0.0) return false;
+  }
+  return true;
+}
+
+// True when p lies strictly inside a placed link box.
+bool inside_link(const detail::PlacedLink& l, const Eigen::Vector3d& p) {
+  const Eigen::Vector2d r = p.head<2>() - l.centre;
+  return std::abs(r.dot(l.axis)) < l.half_length && std::abs(r.dot(l.normal)) < l.half_width &&
+         std::abs(p.z()) < 0.5 * kLinkThickness_m;
+}
+
+RayHit finish_hit(const World::Impl& m, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
+                  double t, int part, int link, const dReal normal[3]) {
+  RayHit hit;
+  hit.distance_m = t;
+  hit.point_m = o + t * dir;
+  hit.normal = Eigen::Vector3d(normal[0], normal[1], normal[2]);
+  bool inside = false;
+  if (part >= 0) {
+    const auto& p = m.parts[static_cast<std::size_t>(part)];
+    hit.obstacle_index = p.obstacle_index;
+    hit.albedo = p.albedo;
+    hit.specular = p.specular;
+    inside = inside_part(m.part_info[static_cast<std::size_t>(part)], p.depth_m, o);
+  } else {
+    hit.link = static_cast<ArmLink>(link);
+    hit.albedo = m.params.arm_albedo;
+    hit.specular = m.params.arm_specular;
+    inside = inside_link(m.arm_placed[static_cast<std::size_t>(link)], o);
+  }
+  // Outward normal: against the ray where it enters a solid, along it where it leaves
+  // (ODE's ray colliders report the normal facing the ray).
+  if ((hit.normal.dot(dir) > 0.0) != inside) hit.normal = -hit.normal;
+  return hit;
+}
+
+// Checks a ray's arguments; returns the unit direction.
+Eigen::Vector3d check_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                          double max_length_m) {
+  const double n = dir.norm();
+  if (!(n > 0.0) || !std::isfinite(n) || !origin.allFinite())
+    throw InputError("cast_ray: origin must be finite and direction non-zero");
+  if (!(max_length_m > 0.0) || !std::isfinite(max_length_m))
+    throw InputError("cast_ray: max_length_m must be finite and > 0");
+  return dir / n;
+}
+
+}  // namespace detail
+
 namespace {
 
 constexpr int kMaxRayContacts = 4;
@@ -29,26 +89,6 @@ bool slab_hit(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen:
     if (t0 > t1) return false;
   }
   return true;
-}
-
-// True when p lies strictly inside the convex part's prism.
-bool inside_part(const WorldPart& info, double depth_m, const Eigen::Vector3d& p) {
-  if (std::abs(p.z()) >= 0.5 * depth_m) return false;
-  const Eigen::Vector2d q = p.head<2>();
-  if (info.is_circle) return (q - info.centre_m).norm() < info.radius_m;
-  const auto& poly = info.outline;
-  for (std::size_t i = 0, n = poly.size(); i < n; ++i) {
-    const Eigen::Vector2d e = poly[(i + 1) % n] - poly[i], r = q - poly[i];
-    if (e.x() * r.y() - e.y() * r.x() <= 0.0) return false;
-  }
-  return true;
-}
-
-// True when p lies strictly inside a placed link box.
-bool inside_link(const detail::PlacedLink& l, const Eigen::Vector3d& p) {
-  const Eigen::Vector2d r = p.head<2>() - l.centre;
-  return std::abs(r.dot(l.axis)) < l.half_length && std::abs(r.dot(l.normal)) < l.half_width &&
-         std::abs(p.z()) < 0.5 * kLinkThickness_m;
 }
 
 // The nearest hit of one ray; `dir` is a unit vector.
@@ -114,40 +154,7 @@ std::optional<RayHit> cast_one(World::Impl& m, const Eigen::Vector3d& o, const E
     consider_box(m.arm_ray_boxes[l], -1, l);
   }
   if (best_part < 0 && best_link < 0) return std::nullopt;
-
-  RayHit hit;
-  hit.distance_m = best_t;
-  hit.point_m = o + best_t * dir;
-  hit.normal =
-      Eigen::Vector3d(best_contact.normal[0], best_contact.normal[1], best_contact.normal[2]);
-  bool inside = false;
-  if (best_part >= 0) {
-    const auto& p = m.parts[best_part];
-    hit.obstacle_index = p.obstacle_index;
-    hit.albedo = p.albedo;
-    hit.specular = p.specular;
-    inside = inside_part(m.part_info[best_part], p.depth_m, o);
-  } else {
-    hit.link = static_cast<ArmLink>(best_link);
-    hit.albedo = m.params.arm_albedo;
-    hit.specular = m.params.arm_specular;
-    inside = inside_link(m.arm_placed[best_link], o);
-  }
-  // Outward normal: against the ray where it enters a solid, along it where it leaves
-  // (ODE's ray colliders report the normal facing the ray).
-  if ((hit.normal.dot(dir) > 0.0) != inside) hit.normal = -hit.normal;
-  return hit;
-}
-
-// Checks a ray's arguments; returns the unit direction.
-Eigen::Vector3d check_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
-                          double max_length_m) {
-  const double n = dir.norm();
-  if (!(n > 0.0) || !std::isfinite(n) || !origin.allFinite())
-    throw InputError("cast_ray: origin must be finite and direction non-zero");
-  if (!(max_length_m > 0.0) || !std::isfinite(max_length_m))
-    throw InputError("cast_ray: max_length_m must be finite and > 0");
-  return dir / n;
+  return detail::finish_hit(m, o, dir, best_t, best_part, best_link, best_contact.normal);
 }
 
 }  // namespace
@@ -155,19 +162,8 @@ Eigen::Vector3d check_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& 
 std::optional<RayHit> World::cast_ray(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& dir,
                                       double max_length_m, std::uint8_t targets) const {
   ensure_ode_thread();
-  const Eigen::Vector3d u = check_ray(origin_m, dir, max_length_m);
+  const Eigen::Vector3d u = detail::check_ray(origin_m, dir, max_length_m);
   return cast_one(*impl_, origin_m, u, max_length_m, targets);
-}
-
-void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Vector3d> dirs,
-                      double max_length_m, std::span<std::optional<RayHit>> hits,
-                      std::uint8_t targets) const {
-  ensure_ode_thread();
-  if (hits.size() != dirs.size()) throw InputError("cast_rays: hits.size() != dirs.size()");
-  for (std::size_t i = 0; i < dirs.size(); ++i) {
-    const Eigen::Vector3d u = check_ray(origin_m, dirs[i], max_length_m);
-    hits[i] = cast_one(*impl_, origin_m, u, max_length_m, targets);
-  }
 }
 
 }  // namespace skinsim::models

@@ -105,14 +105,23 @@ class World {
                                  double max_length_m, std::uint8_t targets = kRayObstacles) const;
   // The same for a bundle of directions from one origin; hits[i] answers dirs[i]
   // (hits.size() must equal dirs.size()).
+  // When everything among `targets` is a box (box obstacles, the links) the rays are cast
+  // four at a time with the same arithmetic, so the answers are cast_ray's, bit for bit.
   void cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Vector3d> dirs,
                  double max_length_m, std::span<std::optional<RayHit>> hits,
                  std::uint8_t targets = kRayObstacles) const;
+  // blocked[i] = 1 when cast_ray(origins[i], dirs[i], lengths_m[i], targets) meets
+  // anything (all spans of one size); batched like cast_rays.
+  void rays_blocked(std::span<const Eigen::Vector3d> origins, std::span<const Eigen::Vector3d> dirs,
+                    std::span<const double> lengths_m, std::span<std::uint8_t> blocked,
+                    std::uint8_t targets = kRayAll) const;
 
   // Places the link geoms that rays with kRayUpperArm / kRayForearm see (default: zero pose).
   // Collision and clearance queries take their own pose and ignore this one.
   void set_arm_pose(const JointAngles& q);
   const JointAngles& arm_pose() const;
+  // The link's box at arm_pose() (ArmKinematics::upper_arm / forearm, computed once per pose).
+  const LinkBox& arm_link(ArmLink link) const;
 
   const ArmKinematics& kinematics() const;
   const WorldParams& params() const;
