@@ -107,10 +107,7 @@ bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_
     return prism_max + margin < -cone_support(-n);
   };
   if (separated(a) || separated(-a)) return true;  // behind the apex plane / beyond
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& c : p.corners) centre += c;
-  centre /= static_cast<double>(p.corners.size());
-  const Eigen::Vector3d to = centre - o;
+  const Eigen::Vector3d to = p.ball_centre - o;    // towards the corners' mean
   if (to.norm() > 0.0 && separated(-to.normalized())) return true;
   for (const auto& n : p.normals)
     if (separated(n)) return true;
