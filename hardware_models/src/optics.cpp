@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "optics_ray_filter.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/rng.h"
 #include "skinsim/core/units.h"
@@ -43,14 +44,23 @@ bool line_of_sight(const models::World& world, const Eigen::Vector3d& a, const E
 struct Prism {
   std::vector<Eigen::Vector3d> corners;
   std::vector<Eigen::Vector3d> normals;  // candidate separating directions (face normals)
+  std::vector<double> normal_support;    // max over the corners of normal . corner
   Eigen::Vector3d ball_centre = Eigen::Vector3d::Zero();  // a ball holding every corner
   double ball_radius_m = 0.0;
 };
+
+// Max over the prism's corners of n . corner.
+double support(const Prism& p, const Eigen::Vector3d& n) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (const auto& c : p.corners) m = std::max(m, n.x() * c.x() + n.y() * c.y() + n.z() * c.z());
+  return m;
+}
 
 // The prism over a planar convex outline (ccw), z in [-half_depth, half_depth].
 void prism_from_outline(std::span<const Eigen::Vector2d> outline, double half_depth, Prism& p) {
   p.corners.clear();
   p.normals.clear();
+  p.normal_support.clear();
   const std::size_t n = outline.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d& a = outline[i];
@@ -62,6 +72,7 @@ void prism_from_outline(std::span<const Eigen::Vector2d> outline, double half_de
   }
   p.normals.emplace_back(0.0, 0.0, 1.0);
   p.normals.emplace_back(0.0, 0.0, -1.0);
+  for (const auto& nv : p.normals) p.normal_support.push_back(support(p, nv));
   p.ball_centre.setZero();
   for (const auto& c : p.corners) p.ball_centre += c;
   p.ball_centre /= static_cast<double>(p.corners.size());
@@ -101,16 +112,16 @@ bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_
   };
   // Separated along unit n when the prism lies entirely below the cone: max over corners
   // of n.(c - o) < min over the cone of n.(x - o) = -support(-n), by the margin.
-  auto separated = [&](const Eigen::Vector3d& n) {
-    double prism_max = -std::numeric_limits<double>::infinity();
-    for (const auto& c : p.corners) prism_max = std::max(prism_max, n.dot(c - o));
-    return prism_max + margin < -cone_support(-n);
+  // (max n.c - n.o rounds differently from max n.(c - o), by ~1e-16 m: far inside the margin.)
+  auto separated_by = [&](const Eigen::Vector3d& n, double prism_support) {
+    return prism_support - n.dot(o) + margin < -cone_support(-n);
   };
+  auto separated = [&](const Eigen::Vector3d& n) { return separated_by(n, support(p, n)); };
   if (separated(a) || separated(-a)) return true;  // behind the apex plane / beyond
   const Eigen::Vector3d to = p.ball_centre - o;    // towards the corners' mean
   if (to.norm() > 0.0 && separated(-to.normalized())) return true;
-  for (const auto& n : p.normals)
-    if (separated(n)) return true;
+  for (std::size_t k = 0; k < p.normals.size(); ++k)
+    if (separated_by(p.normals[k], p.normal_support[k])) return true;
   return false;
 }
 
@@ -144,32 +155,10 @@ struct PlacedBox {
   Eigen::Vector3d origin_local;
 };
 
-// Places origin o in box b's frame (once per bundle, for segment_meets).
+// Places origin o in box b's frame (once per bundle, for the ray filter).
 PlacedBox place(const Aabb& b, const Eigen::Vector3d& o) {
   const Eigen::Vector3d ol = b.axes * (o - b.centre);
   return {&b, ol};
-}
-
-// True when the segment o + t d (unit d), t in [0, len], may meet the box (slab test in
-// the box's frame; o is the origin the box was placed with).
-bool segment_meets(const PlacedBox& pb, const Eigen::Vector3d& d, double len) {
-  const Aabb& b = *pb.box;
-  const Eigen::Vector3d& ol = pb.origin_local;
-  const Eigen::Vector3d dl = b.axes * d;
-  double t0 = 0.0, t1 = len;
-  for (int k = 0; k < 3; ++k) {
-    if (dl[k] == 0.0) {
-      if (std::abs(ol[k]) > b.half[k]) return false;
-      continue;
-    }
-    const double inv = 1.0 / dl[k];
-    double ta = (-b.half[k] - ol[k]) * inv, tb = (b.half[k] - ol[k]) * inv;
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
-  }
-  return true;
 }
 
 // The obstacles' culling prisms and padded bounds: fixed for a world, so built once and
@@ -587,15 +576,39 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   thread_local std::vector<Eigen::Vector3d> ray_dirs;
   thread_local std::vector<std::size_t> ray_index;
   thread_local std::vector<std::optional<models::RayHit>> hits;
+  thread_local std::vector<double> dx, dy, dz;
+  thread_local std::vector<std::uint8_t> may_meet;
+  thread_local std::vector<detail::FilterBox> filter_boxes;
+  const std::size_t n = dirs_.size(), n4 = (n + 3) / 4 * 4;  // the filter takes groups of 4
+  dx.assign(n4, 0.0);
+  dy.assign(n4, 0.0);
+  dz.assign(n4, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {  // dirs_[i].x() e1 + dirs_[i].y() e2 + dirs_[i].z() a
+    const Eigen::Vector3d& b = dirs_[i];
+    dx[i] = b.x() * e1.x() + b.y() * e2.x() + b.z() * a.x();
+    dy[i] = b.x() * e1.y() + b.y() * e2.y() + b.z() * a.y();
+    dz[i] = b.x() * e1.z() + b.y() * e2.z() + b.z() * a.z();
+  }
+  may_meet.assign(n4, 1);
+  if (cone_culling_) {
+    filter_boxes.clear();
+    for (const PlacedBox& pb : placed) {
+      detail::FilterBox f{};
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) f.axes[3 * r + c] = pb.box->axes(r, c);
+        f.half[r] = pb.box->half[r];
+        f.origin_local[r] = pb.origin_local[r];
+      }
+      filter_boxes.push_back(f);
+    }
+    detail::rays_meeting_boxes(filter_boxes.data(), filter_boxes.size(), dx.data(), dy.data(),
+                               dz.data(), n4, kMaxRange_m, may_meet.data());
+  }
   ray_dirs.clear();
   ray_index.clear();
-  for (std::size_t i = 0; i < dirs_.size(); ++i) {
-    const Eigen::Vector3d dir = dirs_[i].x() * e1 + dirs_[i].y() * e2 + dirs_[i].z() * a;
-    bool candidate = !cone_culling_;
-    for (std::size_t b = 0; !candidate && b < placed.size(); ++b)
-      candidate = segment_meets(placed[b], dir, kMaxRange_m);
-    if (!candidate) continue;
-    ray_dirs.push_back(dir);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!may_meet[i]) continue;
+    ray_dirs.emplace_back(dx[i], dy[i], dz[i]);
     ray_index.push_back(i);
   }
   hits.resize(ray_dirs.size());

@@ -1,0 +1,61 @@
+// The optics' ray filter on four rays at a time (see optics_ray_filter.h). GCC vector
+// extensions; an AVX2 clone where the CPU has it. A filter only: a ray it passes is cast,
+// and the cast decides; every ray that can meet a box passes (the boxes are padded).
+#include "optics_ray_filter.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define SKINSIM_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SKINSIM_CLONES
+#endif
+
+namespace skinsim::hardware_models::detail {
+namespace {
+
+using v4d = double __attribute__((vector_size(32)));
+using v4m = decltype(v4d{} < v4d{});
+constexpr std::size_t kLanes = 4;
+
+// Loads four values, by reference (vector arguments would change the ABI by ISA).
+void load(v4d& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+
+}  // namespace
+
+SKINSIM_CLONES void rays_meeting_boxes(const FilterBox* boxes, std::size_t n_boxes,
+                                       const double* dx, const double* dy, const double* dz,
+                                       std::size_t n, double length_m, std::uint8_t* mask) {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t g = 0; g < n; g += kLanes) {
+    v4d x, y, z;
+    load(x, dx + g);
+    load(y, dy + g);
+    load(z, dz + g);
+    v4m any = v4m{};
+    for (std::size_t b = 0; b < n_boxes; ++b) {
+      const FilterBox& box = boxes[b];
+      v4d t0 = v4d{}, t1 = v4d{} + length_m;
+      v4m out = v4m{};
+      for (int k = 0; k < 3; ++k) {
+        const double* r = box.axes + 3 * k;
+        const v4d d = r[0] * x + r[1] * y + r[2] * z;
+        const double o = box.origin_local[k], h = box.half[k];
+        const v4m flat = d == 0.0;
+        if (std::abs(o) > h) out |= flat;  // parallel to the slab and outside it
+        const v4d inv = 1.0 / d;
+        const v4d ta = (-h - o) * inv, tb = (h - o) * inv;
+        const v4d lo = flat ? v4d{} - inf : (ta < tb ? ta : tb);
+        const v4d hi = flat ? v4d{} + inf : (ta < tb ? tb : ta);
+        t0 = lo > t0 ? lo : t0;
+        t1 = hi < t1 ? hi : t1;
+      }
+      any |= ~out & (t0 <= t1);
+    }
+    for (std::size_t i = 0; i < kLanes; ++i) mask[g + i] = any[i] != 0 ? 1 : 0;
+  }
+}
+
+}  // namespace skinsim::hardware_models::detail

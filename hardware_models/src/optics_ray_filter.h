@@ -1,0 +1,25 @@
+// Which rays of a bundle may meet a padded box (the optics' culling boxes), four rays at a
+// time: the slab test of each ray against each box in the box's frame. Internal to
+// hardware_models (optics.cpp).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace skinsim::hardware_models::detail {
+
+// A culling box with the bundle's origin already in its frame: points x with
+// |axes row k . (x - centre)| <= half[k]; origin_local = axes (origin - centre).
+struct FilterBox {
+  double axes[9];  // row-major
+  double half[3];
+  double origin_local[3];
+};
+
+// mask[i] = 1 when the segment origin + t (dx[i], dy[i], dz[i]), t in [0, length_m], may
+// meet one of the boxes (slab test; 0 = certainly meets none). n must be a multiple of 4.
+void rays_meeting_boxes(const FilterBox* boxes, std::size_t n_boxes, const double* dx,
+                        const double* dy, const double* dz, std::size_t n, double length_m,
+                        std::uint8_t* mask);
+
+}  // namespace skinsim::hardware_models::detail
