@@ -136,11 +136,14 @@ void set_planar_pose(dGeomID g, const Eigen::Vector2d& centre, const Eigen::Vect
 namespace skinsim::models {
 
 namespace detail {
+// True when o lies strictly inside part `part` (index into parts) or link `link` (the
+// other -1).
+bool starts_inside(const World::Impl& m, int part, int link, const Eigen::Vector3d& o);
 // The RayHit of a ray from o along unit dir (check_ray's) whose nearest contact is at t on
-// part `part` (index into parts) or link `link` (the other -1), with the contact normal
-// facing the ray as the colliders report it: flipped to the outward normal.
+// part `part` or link `link` (the other -1), with the contact normal facing the ray as the
+// colliders report it: flipped to the outward normal (`inside`: starts_inside of o).
 RayHit finish_hit(const World::Impl& m, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
-                  double t, int part, int link, const dReal normal[3]);
+                  double t, int part, int link, const dReal normal[3], bool inside);
 }  // namespace detail
 
 struct World::Impl {

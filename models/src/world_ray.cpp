@@ -30,24 +30,29 @@ bool inside_link(const detail::PlacedLink& l, const Eigen::Vector3d& p) {
          std::abs(p.z()) < 0.5 * kLinkThickness_m;
 }
 
+bool starts_inside(const World::Impl& m, int part, int link, const Eigen::Vector3d& o) {
+  if (part >= 0) {
+    const auto& p = m.parts[static_cast<std::size_t>(part)];
+    return inside_part(m.part_info[static_cast<std::size_t>(part)], p.depth_m, o);
+  }
+  return inside_link(m.arm_placed[static_cast<std::size_t>(link)], o);
+}
+
 RayHit finish_hit(const World::Impl& m, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
-                  double t, int part, int link, const dReal normal[3]) {
+                  double t, int part, int link, const dReal normal[3], bool inside) {
   RayHit hit;
   hit.distance_m = t;
   hit.point_m = o + t * dir;
   hit.normal = Eigen::Vector3d(normal[0], normal[1], normal[2]);
-  bool inside = false;
   if (part >= 0) {
     const auto& p = m.parts[static_cast<std::size_t>(part)];
     hit.obstacle_index = p.obstacle_index;
     hit.albedo = p.albedo;
     hit.specular = p.specular;
-    inside = inside_part(m.part_info[static_cast<std::size_t>(part)], p.depth_m, o);
   } else {
     hit.link = static_cast<ArmLink>(link);
     hit.albedo = m.params.arm_albedo;
     hit.specular = m.params.arm_specular;
-    inside = inside_link(m.arm_placed[static_cast<std::size_t>(link)], o);
   }
   // Outward normal: against the ray where it enters a solid, along it where it leaves
   // (ODE's ray colliders report the normal facing the ray).
@@ -154,7 +159,8 @@ std::optional<RayHit> cast_one(World::Impl& m, const Eigen::Vector3d& o, const E
     consider_box(m.arm_ray_boxes[l], -1, l);
   }
   if (best_part < 0 && best_link < 0) return std::nullopt;
-  return detail::finish_hit(m, o, dir, best_t, best_part, best_link, best_contact.normal);
+  return detail::finish_hit(m, o, dir, best_t, best_part, best_link, best_contact.normal,
+                            detail::starts_inside(m, best_part, best_link, o));
 }
 
 }  // namespace

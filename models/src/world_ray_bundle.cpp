@@ -3,6 +3,8 @@
 // dCollideRayBox arithmetic four at a time (GCC vector extensions, an AVX2 clone where the
 // CPU has it): the same operations in the same order as ray_box_contact, lane by lane, so
 // each ray gets exactly cast_ray's answer. Otherwise each ray goes through cast_ray's path.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -36,11 +38,18 @@ struct RayLanes {
   std::vector<double> sx, sy, sz, ux, uy, uz, length;
   std::vector<double> best_t, best_sign;
   std::vector<long> best_box, best_axis;
-  void resize(std::size_t n) {
-    for (auto* v : {&sx, &sy, &sz, &ux, &uy, &uz, &length, &best_t, &best_sign}) v->assign(n, 0.0);
-    best_box.assign(n, -1);
-    best_axis.assign(n, 0);
+  // Sizes for n rays (padded); the padding lanes hold a harmless ray of length 0.
+  void resize(std::size_t n, std::size_t padded_n) {
+    for (auto* v : {&sx, &sy, &sz, &ux, &uy, &uz, &length, &best_t, &best_sign})
+      v->resize(padded_n);
+    best_box.resize(padded_n);
+    best_axis.resize(padded_n);
     std::fill(best_t.begin(), best_t.end(), std::numeric_limits<double>::infinity());
+    std::fill(best_box.begin(), best_box.end(), -1);
+    for (std::size_t i = n; i < padded_n; ++i) {
+      sx[i] = sy[i] = sz[i] = uy[i] = uz[i] = length[i] = 0.0;
+      ux[i] = 1.0;
+    }
   }
 };
 
@@ -134,11 +143,17 @@ bool box_targets(const World::Impl& m, std::uint8_t targets, std::vector<BoxTarg
   return true;
 }
 
-// Fills lane i with a ray from o along unit u (check_ray's), direction normalised as
-// dGeomRaySet does.
-void set_lane(RayLanes& r, std::size_t i, const Eigen::Vector3d& o, const Eigen::Vector3d& u,
-              double length) {
-  dReal unit[3] = {u.x(), u.y(), u.z()};
+// Fills lane i with a ray from o along dir: check_ray's unit direction u = dir / |dir| (the
+// same arithmetic as Eigen's norm: sqrt((x x + y y) + z z)) into `unit_out` when given, and
+// u normalised as dGeomRaySet does into the lane. Returns false (lane unset) when dir is
+// zero or not finite, for the caller to raise check_ray's error.
+bool set_lane(RayLanes& r, std::size_t i, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
+              double length, Eigen::Vector3d* unit_out) {
+  const double n = std::sqrt(dir.x() * dir.x() + dir.y() * dir.y() + dir.z() * dir.z());
+  if (!(n > 0.0) || !std::isfinite(n)) return false;
+  const double u[3] = {dir.x() / n, dir.y() / n, dir.z() / n};
+  if (unit_out) *unit_out = Eigen::Vector3d(u[0], u[1], u[2]);
+  dReal unit[3] = {u[0], u[1], u[2]};
   detail::safe_normalize3(unit);
   r.sx[i] = o.x();
   r.sy[i] = o.y();
@@ -147,15 +162,50 @@ void set_lane(RayLanes& r, std::size_t i, const Eigen::Vector3d& o, const Eigen:
   r.uy[i] = unit[1];
   r.uz[i] = unit[2];
   r.length[i] = length;
+  return true;
 }
 
-// Runs the kernel on the first n lanes (padding lanes: a harmless ray of length 0).
+// Runs the kernel on the first n lanes.
 void run_lanes(RayLanes& r, std::size_t n, const std::vector<BoxTarget>& targets,
                std::vector<const detail::RayBox*>& boxes) {
-  for (std::size_t i = n; i < r.sx.size(); ++i) r.ux[i] = 1.0;
   boxes.clear();
   for (const BoxTarget& t : targets) boxes.push_back(t.box);
   nearest_box_contacts(boxes.data(), boxes.size(), r, n);
+}
+
+// Leaves out the targets whose bounds (as cast_one's slab test pads them) miss the bounds of
+// every segment of the first n lanes: cast_one would skip them for each of these rays.
+void drop_boxes_away_from(const World::Impl& m, const RayLanes& r, std::size_t n,
+                          std::vector<BoxTarget>& targets) {
+  if (n == 0) return;
+  constexpr double kPad = 1e-9;  // slab_hit's
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d a(r.sx[i], r.sy[i], r.sz[i]);
+    const Eigen::Vector3d b = a + r.length[i] * Eigen::Vector3d(r.ux[i], r.uy[i], r.uz[i]);
+    lo = lo.cwiseMin(a.cwiseMin(b));
+    hi = hi.cwiseMax(a.cwiseMax(b));
+  }
+  // The ends above carry rounding (and the direction is dGeomRaySet's, not check_ray's):
+  // grow the bounds far beyond it.
+  const Eigen::Vector3d grow = Eigen::Vector3d::Constant(1e-6) + 1e-9 * (hi - lo).cwiseAbs();
+  lo -= grow;
+  hi += grow;
+  auto misses = [&](const Eigen::Vector3d& blo, const Eigen::Vector3d& bhi) {
+    for (int k = 0; k < 3; ++k)
+      if (bhi[k] + kPad < lo[k] || blo[k] - kPad > hi[k]) return true;
+    return false;
+  };
+  std::erase_if(targets, [&](const BoxTarget& t) {
+    if (t.part >= 0) {
+      const auto& p = m.parts[static_cast<std::size_t>(t.part)];
+      return misses(p.lo3, p.hi3);
+    }
+    const auto& pl = m.arm_placed[static_cast<std::size_t>(t.link)];
+    return misses(Eigen::Vector3d(pl.lo.x(), pl.lo.y(), -0.5 * kLinkThickness_m),
+                  Eigen::Vector3d(pl.hi.x(), pl.hi.y(), 0.5 * kLinkThickness_m));
+  });
 }
 
 std::size_t padded(std::size_t n) { return (n + kLanes - 1) / kLanes * kLanes; }
@@ -177,24 +227,29 @@ void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Ve
     return;
   }
   const std::size_t n = dirs.size();
-  lanes.resize(padded(n));
+  lanes.resize(n, padded(n));
   units.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    units[i] = detail::check_ray(origin_m, dirs[i], max_length_m);
-    set_lane(lanes, i, origin_m, units[i], max_length_m);
-  }
+  if (n > 0) detail::check_ray(origin_m, dirs[0], max_length_m);  // origin and length
+  for (std::size_t i = 0; i < n; ++i)
+    if (!set_lane(lanes, i, origin_m, dirs[i], max_length_m, &units[i]))
+      detail::check_ray(origin_m, dirs[i], max_length_m);  // throws its error
   run_lanes(lanes, n, box_list, boxes);
+  thread_local std::vector<char> inside;  // per target: the common origin lies inside it
+  inside.resize(box_list.size());
+  for (std::size_t j = 0; j < box_list.size(); ++j)
+    inside[j] = detail::starts_inside(*impl_, box_list[j].part, box_list[j].link, origin_m);
   for (std::size_t i = 0; i < n; ++i) {
     if (lanes.best_box[i] < 0) {
       hits[i].reset();
       continue;
     }
-    const BoxTarget& t = box_list[static_cast<std::size_t>(lanes.best_box[i])];
+    const auto j = static_cast<std::size_t>(lanes.best_box[i]);
+    const BoxTarget& t = box_list[j];
     const long axis = lanes.best_axis[i];
     dReal normal[3];
     for (int k = 0; k < 3; ++k) normal[k] = t.box->r[k * 4 + axis] * lanes.best_sign[i];
-    hits[i] =
-        detail::finish_hit(*impl_, origin_m, units[i], lanes.best_t[i], t.part, t.link, normal);
+    hits[i] = detail::finish_hit(*impl_, origin_m, units[i], lanes.best_t[i], t.part, t.link,
+                                 normal, inside[j] != 0);
   }
 }
 
@@ -213,10 +268,14 @@ void World::rays_blocked(std::span<const Eigen::Vector3d> origins,
       blocked[i] = cast_ray(origins[i], dirs[i], lengths_m[i], targets).has_value() ? 1 : 0;
     return;
   }
-  lanes.resize(padded(n));
-  for (std::size_t i = 0; i < n; ++i)
-    set_lane(lanes, i, origins[i], detail::check_ray(origins[i], dirs[i], lengths_m[i]),
-             lengths_m[i]);
+  lanes.resize(n, padded(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite_args =
+        origins[i].allFinite() && lengths_m[i] > 0.0 && std::isfinite(lengths_m[i]);
+    if (!finite_args || !set_lane(lanes, i, origins[i], dirs[i], lengths_m[i], nullptr))
+      detail::check_ray(origins[i], dirs[i], lengths_m[i]);  // throws its error
+  }
+  drop_boxes_away_from(*impl_, lanes, n, box_list);
   run_lanes(lanes, n, box_list, boxes);
   for (std::size_t i = 0; i < n; ++i) blocked[i] = lanes.best_box[i] >= 0 ? 1 : 0;
 }
