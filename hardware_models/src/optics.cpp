@@ -45,6 +45,7 @@ struct Prism {
   std::vector<Eigen::Vector3d> corners;
   std::vector<Eigen::Vector3d> normals;  // candidate separating directions (face normals)
   std::vector<double> normal_support;    // max over the corners of normal . corner
+  std::vector<Eigen::Vector2d> outline;  // the planar outline (every corner's x, y)
   Eigen::Vector3d ball_centre = Eigen::Vector3d::Zero();  // a ball holding every corner
   double ball_radius_m = 0.0;
 };
@@ -61,6 +62,7 @@ void prism_from_outline(std::span<const Eigen::Vector2d> outline, double half_de
   p.corners.clear();
   p.normals.clear();
   p.normal_support.clear();
+  p.outline.assign(outline.begin(), outline.end());
   const std::size_t n = outline.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d& a = outline[i];
@@ -94,6 +96,26 @@ bool ball_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_
   if (std::sqrt(d2) - p.ball_radius_m > range + margin) return true;
   const double across = std::sqrt(std::max(0.0, d2 - along * along));
   return across * cos_theta - along * sin_theta > p.ball_radius_m + margin;
+}
+
+// True when the prism's outline lies outside the cone's planar wedge by more than margin.
+// Needs an axis in the plane (a.z = 0): then every point q of the cone projects into the
+// wedge {x : angle(x - o, a) <= theta} (the projection shortens |q - o| but keeps (q - o).a),
+// and a z-extrusion whose outline misses the wedge misses the cone. The wedge is the
+// intersection of two half-planes bounded by its edges (theta < 90 deg).
+bool wedge_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
+                  double sin_theta, const Prism& p, double margin) {
+  if (a.z() != 0.0 || !(cos_theta > 0.0)) return false;
+  const Eigen::Vector2d ax(a.x(), a.y()), perp(-a.y(), a.x());
+  const Eigen::Vector2d m_plus = -sin_theta * ax + cos_theta * perp;
+  const Eigen::Vector2d m_minus = -sin_theta * ax - cos_theta * perp;
+  double min_plus = std::numeric_limits<double>::infinity(), min_minus = min_plus;
+  for (const Eigen::Vector2d& v : p.outline) {
+    const Eigen::Vector2d r(v.x() - o.x(), v.y() - o.y());
+    min_plus = std::min(min_plus, r.dot(m_plus));
+    min_minus = std::min(min_minus, r.dot(m_minus));
+  }
+  return min_plus > margin || min_minus > margin;
 }
 
 // True when the cone {o + t u : angle(u, a) <= theta, 0 <= t <= range} is certainly
@@ -446,7 +468,8 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
   if (targets & models::kRayObstacles) {
     const ObstaclePrisms& statics = obstacle_prisms(world, kMargin_m);
     for (std::size_t i = 0; i < statics.prisms.size(); ++i) {
-      if (ball_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, statics.prisms[i], kMargin_m))
+      if (ball_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, statics.prisms[i], kMargin_m) ||
+          wedge_misses(origin, a, cos_theta, sin_theta, statics.prisms[i], kMargin_m))
         continue;
       if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, statics.prisms[i],
                        kMargin_m)) {
@@ -480,7 +503,9 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
       k.box = box;
       k.valid = true;
     }
-    if (ball_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m)) continue;
+    if (ball_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
+        wedge_misses(origin, a, cos_theta, sin_theta, k.prism, kMargin_m))
+      continue;
     if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m)) {
       out |= bits[l];
       boxes.push_back(k.bounds);
