@@ -44,7 +44,7 @@ bool line_of_sight(const models::World& world, const Eigen::Vector3d& a, const E
 struct Prism {
   std::vector<Eigen::Vector3d> corners;
   std::vector<Eigen::Vector3d> normals;  // candidate separating directions (face normals)
-  std::vector<double> normal_support;    // max over the corners of normal . corner
+  std::vector<double> normal_support;    // max over the corners of normal . corner (convex)
   std::vector<Eigen::Vector2d> outline;  // the planar outline (every corner's x, y)
   Eigen::Vector3d ball_centre = Eigen::Vector3d::Zero();  // a ball holding every corner
   double ball_radius_m = 0.0;
@@ -70,11 +70,15 @@ void prism_from_outline(std::span<const Eigen::Vector2d> outline, double half_de
     p.corners.emplace_back(a.x(), a.y(), half_depth);
     const Eigen::Vector2d e = outline[(i + 1) % n] - a;
     const double len = e.norm();
-    if (len > 0.0) p.normals.emplace_back(e.y() / len, -e.x() / len, 0.0);  // outward (ccw)
+    if (len > 0.0) {  // outward (ccw); the edge's own corners are the farthest along it
+      p.normals.emplace_back(e.y() / len, -e.x() / len, 0.0);
+      p.normal_support.push_back(p.normals.back().x() * a.x() + p.normals.back().y() * a.y());
+    }
   }
   p.normals.emplace_back(0.0, 0.0, 1.0);
   p.normals.emplace_back(0.0, 0.0, -1.0);
-  for (const auto& nv : p.normals) p.normal_support.push_back(support(p, nv));
+  p.normal_support.push_back(half_depth);
+  p.normal_support.push_back(half_depth);
   p.ball_centre.setZero();
   for (const auto& c : p.corners) p.ball_centre += c;
   p.ball_centre /= static_cast<double>(p.corners.size());
