@@ -32,13 +32,16 @@ void store(double* p, const v4d& v) { std::memcpy(p, &v, sizeof v); }
 void load(v4m& v, const long* p) { std::memcpy(&v, p, sizeof v); }
 void store(long* p, const v4m& v) { std::memcpy(p, &v, sizeof v); }
 
+// True when every lane of the mask is set.
+bool all_set(const v4m& m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
+
 // Rays in structure-of-arrays form, padded to whole groups of kLanes: starts, directions as
 // dGeomRaySet normalises them, lengths; and per ray the nearest box contact so far.
 struct RayLanes {
   std::vector<double> sx, sy, sz, ux, uy, uz, length;
   std::vector<double> best_t, best_sign;
   std::vector<long> best_box, best_axis;
-  // Sizes for n rays (padded); the padding lanes hold a harmless ray of length 0.
+  // Sizes for n rays (padded); the padding lanes hold a harmless ray of length 0, far away.
   void resize(std::size_t n, std::size_t padded_n) {
     for (auto* v : {&sx, &sy, &sz, &ux, &uy, &uz, &length, &best_t, &best_sign})
       v->resize(padded_n);
@@ -47,7 +50,8 @@ struct RayLanes {
     std::fill(best_t.begin(), best_t.end(), std::numeric_limits<double>::infinity());
     std::fill(best_box.begin(), best_box.end(), -1);
     for (std::size_t i = n; i < padded_n; ++i) {
-      sx[i] = sy[i] = sz[i] = uy[i] = uz[i] = length[i] = 0.0;
+      sx[i] = sy[i] = sz[i] = 1e9;  // far from everything: rejected at once
+      uy[i] = uz[i] = length[i] = 0.0;
       ux[i] = 1.0;
     }
   }
@@ -90,6 +94,7 @@ SKINSIM_CLONES void nearest_box_contacts(const detail::RayBox* const* boxes, std
       v4m reject = ((s[0] < -h[0]) & (v[0] <= 0)) | (s[0] > h[0]) | ((s[1] < -h[1]) & (v[1] <= 0)) |
                    (s[1] > h[1]) | ((s[2] < -h[2]) & (v[2] <= 0)) | (s[2] > h[2]) |
                    ((v[0] == 0) & (v[1] == 0) & (v[2] == 0));
+      if (all_set(reject)) continue;  // ODE's early exit, for all four rays
       v4d lo = -inf, hi = inf;
       v4m nlo = v4m{}, nhi = v4m{};
       for (int i = 0; i < 3; ++i) {
