@@ -39,11 +39,12 @@ bool all_set(const v4m& m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
 // dGeomRaySet normalises them, lengths; and per ray the nearest box contact so far.
 struct RayLanes {
   std::vector<double> sx, sy, sz, ux, uy, uz, length;
+  std::vector<double> cx, cy, cz;  // check_ray's unit direction (dir / |dir|)
   std::vector<double> best_t, best_sign;
   std::vector<long> best_box, best_axis;
   // Sizes for n rays (padded); the padding lanes hold a harmless ray of length 0, far away.
   void resize(std::size_t n, std::size_t padded_n) {
-    for (auto* v : {&sx, &sy, &sz, &ux, &uy, &uz, &length, &best_t, &best_sign})
+    for (auto* v : {&sx, &sy, &sz, &ux, &uy, &uz, &length, &cx, &cy, &cz, &best_t, &best_sign})
       v->resize(padded_n);
     best_box.resize(padded_n);
     best_axis.resize(padded_n);
@@ -56,6 +57,51 @@ struct RayLanes {
     }
   }
 };
+
+// Directions of the lanes from the raw directions in ux, uy, uz (padding lanes: +x):
+// check_ray's u = dir / |dir| (|dir| = sqrt((x x + y y) + z z), Eigen's order) into cx, cy,
+// cz, and u normalised as dSafeNormalize3 does (safe_normalize3, lane by lane: the largest
+// |component| first, the same operations) into ux, uy, uz. Returns false when some lane's
+// |dir| is zero or not finite (nothing is then to be trusted: the caller raises the error).
+SKINSIM_CLONES bool normalise_lanes(RayLanes& r, std::size_t n_padded) {
+  bool ok = true;
+  for (std::size_t g = 0; g < n_padded; g += kLanes) {
+    v4d x, y, z;
+    load(x, &r.ux[g]);
+    load(y, &r.uy[g]);
+    load(z, &r.uz[g]);
+    const v4d n2 = x * x + y * y + z * z;
+    v4d n;
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      n[k] = std::sqrt(n2[k]);
+      ok = ok && n[k] > 0.0 && std::isfinite(n[k]);
+    }
+    const v4d ux = x / n, uy = y / n, uz = z / n;
+    store(&r.cx[g], ux);
+    store(&r.cy[g], uy);
+    store(&r.cz[g], uz);
+    const v4d a0 = ux < 0 ? -ux : ux, a1 = uy < 0 ? -uy : uy, a2 = uz < 0 ? -uz : uz;
+    // idx: 2 when a1 > a0 and a2 > a1, 1 when a1 > a0 otherwise; else 2 when a2 > a0, else 0.
+    const v4m first = a1 > a0;
+    const v4m i2 = first ? (a2 > a1) : (a2 > a0);
+    const v4m i1 = first & ~i2;
+    const v4m i0 = ~first & ~i2;
+    const v4d big = i0 ? a0 : (i1 ? a1 : a2);
+    const v4d recip = 1.0 / big;
+    const v4d xj = (i0 ? uy : ux) * recip, yk = (i2 ? uy : uz) * recip;
+    const v4d q = xj * xj + 1.0 + yk * yk;
+    v4d root;
+    for (std::size_t k = 0; k < kLanes; ++k) root[k] = std::sqrt(q[k]);
+    const v4d l = 1.0 / root;
+    const v4d xl = xj * l, yl = yk * l;
+    const v4d signed_of = i0 ? ux : (i1 ? uy : uz);
+    const v4d cs = signed_of < 0 ? -l : l;
+    store(&r.ux[g], i0 ? cs : xl);
+    store(&r.uy[g], i1 ? cs : (i0 ? xl : yl));
+    store(&r.uz[g], i2 ? cs : yl);
+  }
+  return ok;
+}
 
 // For every group of rays and every box in order: ray_box_contact's answer, and the contact
 // kept when t <= length and t < the best so far (cast_one's rule: earlier boxes win ties).
@@ -148,26 +194,16 @@ bool box_targets(const World::Impl& m, std::uint8_t targets, std::vector<BoxTarg
   return true;
 }
 
-// Fills lane i with a ray from o along dir: check_ray's unit direction u = dir / |dir| (the
-// same arithmetic as Eigen's norm: sqrt((x x + y y) + z z)) into `unit_out` when given, and
-// u normalised as dGeomRaySet does into the lane. Returns false (lane unset) when dir is
-// zero or not finite, for the caller to raise check_ray's error.
-bool set_lane(RayLanes& r, std::size_t i, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
-              double length, Eigen::Vector3d* unit_out) {
-  const double n = std::sqrt(dir.x() * dir.x() + dir.y() * dir.y() + dir.z() * dir.z());
-  if (!(n > 0.0) || !std::isfinite(n)) return false;
-  const double u[3] = {dir.x() / n, dir.y() / n, dir.z() / n};
-  if (unit_out) *unit_out = Eigen::Vector3d(u[0], u[1], u[2]);
-  dReal unit[3] = {u[0], u[1], u[2]};
-  detail::safe_normalize3(unit);
+// Fills lane i with a ray from o along the raw direction dir (normalise_lanes finishes it).
+void set_raw_lane(RayLanes& r, std::size_t i, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
+                  double length) {
   r.sx[i] = o.x();
   r.sy[i] = o.y();
   r.sz[i] = o.z();
-  r.ux[i] = unit[0];
-  r.uy[i] = unit[1];
-  r.uz[i] = unit[2];
+  r.ux[i] = dir.x();
+  r.uy[i] = dir.y();
+  r.uz[i] = dir.z();
   r.length[i] = length;
-  return true;
 }
 
 // Runs the kernel on the first n lanes.
@@ -225,7 +261,6 @@ void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Ve
   thread_local std::vector<BoxTarget> box_list;
   thread_local std::vector<const detail::RayBox*> boxes;
   thread_local RayLanes lanes;
-  thread_local std::vector<Eigen::Vector3d> units;
   if (!box_targets(*impl_, targets, box_list)) {
     for (std::size_t i = 0; i < dirs.size(); ++i)
       hits[i] = cast_ray(origin_m, dirs[i], max_length_m, targets);
@@ -233,11 +268,10 @@ void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Ve
   }
   const std::size_t n = dirs.size();
   lanes.resize(n, padded(n));
-  units.resize(n);
   if (n > 0) detail::check_ray(origin_m, dirs[0], max_length_m);  // origin and length
-  for (std::size_t i = 0; i < n; ++i)
-    if (!set_lane(lanes, i, origin_m, dirs[i], max_length_m, &units[i]))
-      detail::check_ray(origin_m, dirs[i], max_length_m);  // throws its error
+  for (std::size_t i = 0; i < n; ++i) set_raw_lane(lanes, i, origin_m, dirs[i], max_length_m);
+  if (!normalise_lanes(lanes, padded(n)))
+    for (std::size_t i = 0; i < n; ++i) detail::check_ray(origin_m, dirs[i], max_length_m);
   run_lanes(lanes, n, box_list, boxes);
   thread_local std::vector<char> inside;  // per target: the common origin lies inside it
   inside.resize(box_list.size());
@@ -253,8 +287,9 @@ void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Ve
     const long axis = lanes.best_axis[i];
     dReal normal[3];
     for (int k = 0; k < 3; ++k) normal[k] = t.box->r[k * 4 + axis] * lanes.best_sign[i];
-    hits[i] = detail::finish_hit(*impl_, origin_m, units[i], lanes.best_t[i], t.part, t.link,
-                                 normal, inside[j] != 0);
+    const Eigen::Vector3d unit(lanes.cx[i], lanes.cy[i], lanes.cz[i]);
+    hits[i] = detail::finish_hit(*impl_, origin_m, unit, lanes.best_t[i], t.part, t.link, normal,
+                                 inside[j] != 0);
   }
 }
 
@@ -275,11 +310,12 @@ void World::rays_blocked(std::span<const Eigen::Vector3d> origins,
   }
   lanes.resize(n, padded(n));
   for (std::size_t i = 0; i < n; ++i) {
-    const bool finite_args =
-        origins[i].allFinite() && lengths_m[i] > 0.0 && std::isfinite(lengths_m[i]);
-    if (!finite_args || !set_lane(lanes, i, origins[i], dirs[i], lengths_m[i], nullptr))
+    if (!origins[i].allFinite() || !(lengths_m[i] > 0.0) || !std::isfinite(lengths_m[i]))
       detail::check_ray(origins[i], dirs[i], lengths_m[i]);  // throws its error
+    set_raw_lane(lanes, i, origins[i], dirs[i], lengths_m[i]);
   }
+  if (!normalise_lanes(lanes, padded(n)))
+    for (std::size_t i = 0; i < n; ++i) detail::check_ray(origins[i], dirs[i], lengths_m[i]);
   drop_boxes_away_from(*impl_, lanes, n, box_list);
   run_lanes(lanes, n, box_list, boxes);
   for (std::size_t i = 0; i < n; ++i) blocked[i] = lanes.best_box[i] >= 0 ? 1 : 0;

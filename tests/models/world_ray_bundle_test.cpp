@@ -128,6 +128,33 @@ TEST(WorldRayBundle, MixedWorldMatchesCastRay) {
   EXPECT_GT(compare_bundles(world, 2), 2000);
 }
 
+// Directions whose largest components tie (the normalisation picks the first of them),
+// with zero and negative-zero components, at tiny and huge scales, from inside and outside.
+TEST(WorldRayBundle, TiedComponentsAndScalesMatchCastRay) {
+  World world(box_world(), ArmGeometryParams{});
+  world.set_arm_pose({0.9, 0.4});
+  std::vector<Eigen::Vector3d> dirs;
+  const double comps[] = {1.0, -1.0, 0.0, -0.0, 0.5};
+  for (double x : comps)
+    for (double y : comps)
+      for (double z : comps)
+        for (double scale : {1e-150, 1e-3, 1.0, 7.0, 1e150})
+          if (x != 0.0 || y != 0.0 || z != 0.0) dirs.emplace_back(scale * x, scale * y, scale * z);
+  int hits = 0;
+  for (const Eigen::Vector3d& origin :
+       {Eigen::Vector3d(0.5, 0.58, 0.0), Eigen::Vector3d(0.4, 0.48, 0.0),
+        Eigen::Vector3d(0.3, 0.3, 0.02), Eigen::Vector3d(0.6, 0.7, -0.01)}) {
+    std::vector<std::optional<RayHit>> batch(dirs.size());
+    world.cast_rays(origin, dirs, 2.0, batch, kRayAll);
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
+      const auto one = world.cast_ray(origin, dirs[i], 2.0, kRayAll);
+      EXPECT_TRUE(same_hit(batch[i], one)) << "ray " << i;
+      hits += one.has_value();
+    }
+  }
+  EXPECT_GT(hits, 200);
+}
+
 TEST(WorldRayBundle, ChecksItsArguments) {
   World world(box_world(), ArmGeometryParams{});
   const std::vector<Eigen::Vector3d> dirs = {{1, 0, 0}, {0, 0, 0}};
