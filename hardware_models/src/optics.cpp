@@ -197,14 +197,6 @@ struct ObstaclePrisms {
   std::vector<Aabb> bounds;
 };
 
-// True when two link boxes are the same, bit for bit.
-bool same_box(const models::LinkBox& x, const models::LinkBox& y) {
-  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-  return bits(x.start.x()) == bits(y.start.x()) && bits(x.start.y()) == bits(y.start.y()) &&
-         bits(x.axis.x()) == bits(y.axis.x()) && bits(x.axis.y()) == bits(y.axis.y()) &&
-         bits(x.length_m) == bits(y.length_m) && bits(x.width_m) == bits(y.width_m);
-}
-
 // True when two convex parts are the same (every field, exactly).
 bool same_part(const models::WorldPart& x, const models::WorldPart& y) {
   return x.obstacle_index == y.obstacle_index && x.part_index == y.part_index &&
@@ -482,13 +474,13 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
       }
     }
   }
-  // The links' prisms are kept per thread while the link boxes stay the same (the modules
-  // are evaluated in turn at one pose).
+  // Links are tested in their own frame (x along the axis from the start, y across, z up),
+  // where their prism depends only on their size: kept per thread, the apex and axis moved
+  // into the frame instead (a rotation: lengths and angles kept to rounding, far inside the
+  // margin).
   struct KeptLink {
-    models::LinkBox box{};
-    bool valid = false;
+    double length_m = -1.0, width_m = -1.0;
     Prism prism;
-    Aabb bounds;
   };
   thread_local std::array<KeptLink, 2> kept;
   const std::uint8_t bits[2] = {models::kRayUpperArm, models::kRayForearm};
@@ -497,22 +489,23 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
     if (!(targets & bits[l])) continue;
     const models::LinkBox& box = links[l] = world.arm_link(ids[l]);
     KeptLink& k = kept[l];
-    if (!k.valid || !same_box(k.box, box)) {
-      const Eigen::Vector2d n(-box.axis.y(), box.axis.x());
-      const Eigen::Vector2d h = 0.5 * box.width_m * n, e = box.length_m * box.axis;
-      const Eigen::Vector2d rect[4] = {box.start - h, box.start + e - h, box.start + e + h,
-                                       box.start + h};  // ccw
+    if (k.length_m != box.length_m || k.width_m != box.width_m) {
+      const double w = 0.5 * box.width_m;
+      const Eigen::Vector2d rect[4] = {{0.0, -w}, {box.length_m, -w}, {box.length_m, w}, {0.0, w}};
       prism_from_outline(rect, 0.5 * models::kLinkThickness_m, k.prism);
-      k.bounds = link_bounds(box, kMargin_m);
-      k.box = box;
-      k.valid = true;
+      k.length_m = box.length_m;
+      k.width_m = box.width_m;
     }
-    if (ball_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
-        wedge_misses(origin, a, cos_theta, sin_theta, k.prism, kMargin_m))
+    const Eigen::Vector2d across(-box.axis.y(), box.axis.x()), r = origin.head<2>() - box.start;
+    const Eigen::Vector3d o_local(r.dot(box.axis), r.dot(across), origin.z());
+    const Eigen::Vector3d a_local(a.x() * box.axis.x() + a.y() * box.axis.y(),
+                                  a.x() * across.x() + a.y() * across.y(), a.z());
+    if (ball_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
+        wedge_misses(o_local, a_local, cos_theta, sin_theta, k.prism, kMargin_m))
       continue;
-    if (!cone_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m)) {
+    if (!cone_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m)) {
       out |= bits[l];
-      boxes.push_back(k.bounds);
+      boxes.push_back(link_bounds(box, kMargin_m));
     }
   }
   return out;
