@@ -59,16 +59,31 @@ Bracket bracket(const std::vector<double>& x, double xq) {
   return {i, (xq - x[i]) / (x[i + 1] - x[i])};
 }
 
-// Monotone cubic (Fritsch-Carlson) interpolation of y(x) at a bracketed point.
-double monotone_cubic(const std::vector<double>& x, const double* y, const Bracket& b) {
+// Monotone cubic (Fritsch-Carlson) interpolation of y(x) at a bracketed point; `slope`,
+// when given, holds node_slope(x, y, k) for every node k (the same numbers, computed once).
+double monotone_cubic(const std::vector<double>& x, const double* y, const Bracket& b,
+                      const double* slope = nullptr) {
   const std::size_t i = b.i;
   const double t = b.t, h = x[i + 1] - x[i];
   if (t == 0.0) return y[i];
   if (t == 1.0) return y[i + 1];
   const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t);
   const double h01 = t * t * (3 - 2 * t), h11 = t * t * (t - 1);
-  return h00 * y[i] + h10 * h * node_slope(x, y, i) + h01 * y[i + 1] +
-         h11 * h * node_slope(x, y, i + 1);
+  const double m0 = slope ? slope[i] : node_slope(x, y, i);
+  const double m1 = slope ? slope[i + 1] : node_slope(x, y, i + 1);
+  return h00 * y[i] + h10 * h * m0 + h01 * y[i + 1] + h11 * h * m1;
+}
+
+// node_slope at every pulse node of every ambient column of `table`.
+std::vector<double> pulse_slopes(const std::vector<double>& pulse_grid, std::size_t ambients,
+                                 const std::vector<double>& table) {
+  const std::size_t np = pulse_grid.size();
+  if (np < 2 || table.size() != ambients * np) return {};  // no cubic to interpolate
+  std::vector<double> slopes(table.size());
+  for (std::size_t a = 0; a < ambients; ++a)
+    for (std::size_t k = 0; k < np; ++k)
+      slopes[a * np + k] = node_slope(pulse_grid, table.data() + a * np, k);
+  return slopes;
 }
 
 // Reads a cached table; false when absent or for other parameters.
@@ -151,15 +166,24 @@ void EnvelopeTables::rises_at_ambients(double pulse_a, const double* ambient_a, 
     return;
   }
   const Bracket bp = bracket(pulse_grid_a, pulse_a);
+  const bool slopes =
+      v1_pulse_slope_v.size() == v1_rise_v.size() && v2_pulse_slope_v.size() == v2_rise_v.size();
   for (std::size_t a = 0; a < na; ++a) {
-    c1[a] = monotone_cubic(pulse_grid_a, v1_rise_v.data() + a * np, bp);
-    c2[a] = monotone_cubic(pulse_grid_a, v2_rise_v.data() + a * np, bp);
+    c1[a] = monotone_cubic(pulse_grid_a, v1_rise_v.data() + a * np, bp,
+                           slopes ? v1_pulse_slope_v.data() + a * np : nullptr);
+    c2[a] = monotone_cubic(pulse_grid_a, v2_rise_v.data() + a * np, bp,
+                           slopes ? v2_pulse_slope_v.data() + a * np : nullptr);
   }
   for (std::size_t k = 0; k < n; ++k) {
     const Bracket ba = bracket(ambient_grid_a, ambient_a[k]);
     v1_rise_out[k] = monotone_cubic(ambient_grid_a, c1, ba);
     v2_rise_out[k] = monotone_cubic(ambient_grid_a, c2, ba);
   }
+}
+
+void EnvelopeTables::prepare_slopes() {
+  v1_pulse_slope_v = pulse_slopes(pulse_grid_a, ambient_grid_a.size(), v1_rise_v);
+  v2_pulse_slope_v = pulse_slopes(pulse_grid_a, ambient_grid_a.size(), v2_rise_v);
 }
 
 std::shared_ptr<const EnvelopeTables> tables_for(const ReceiverParams& params,
@@ -193,6 +217,7 @@ std::shared_ptr<const EnvelopeTables> tables_for(const ReceiverParams& params,
     *tables = build(params, module);
     if (!file.empty()) write_disk(file, key, *tables);
   }
+  tables->prepare_slopes();
   cache[key] = tables;
   return tables;
 }

@@ -13,6 +13,11 @@ struct EnvelopeTables {
   double lock_threshold_a = 0.0;
   std::vector<double> pulse_grid_a, ambient_grid_a;
   std::vector<double> v1_rise_v, v2_rise_v;  // [ambient index * pulses + pulse index]
+  // The monotone cubic's node slopes in the pulse direction, laid out as the rises, filled
+  // by prepare_slopes() (tables_for does); rises_at_ambients uses them when their sizes
+  // match the tables, so call prepare_slopes() again after changing a table.
+  std::vector<double> v1_pulse_slope_v, v2_pulse_slope_v;
+  void prepare_slopes();
   // Monotone cubic in pulse photocurrent, then in ambient; flat outside the grid.
   double interpolate(const std::vector<double>& table, double pulse_a, double ambient_a) const;
   double v1_rise(double pulse_a, double ambient_a) const {
