@@ -100,16 +100,30 @@ class EnvelopeReceiver final : public Receiver {
                            "advance_to a time in the past: " + std::to_string(t_s));
     const double h = t_s - t_s_;
     if (h == 0.0) return;
-    const Propagator& g = propagator(h);
-    // The ripple phase at the start is the one computed at the end of the last step.
-    const std::complex<double> rot0 =
-        (rot_t_ == t_s_ && rot_omega_ == omega_) ? rot_ : rotation(t_s_);
-    const std::complex<double> rot1 = rotation(t_s);
-    rot_t_ = t_s;
-    rot_omega_ = omega_;
-    rot_ = rot1;
-    x_ = particular(rot1) + g.phi * (x_ - particular(rot0));
-    e2_ = target2(rot1) + g.decay2 * (e2_ - target2(rot0));
+    // The ripple phase at the start is the one computed at the end of the last step. Without
+    // a ripple term the particular solutions do not read it: it is not computed then.
+    std::complex<double> rot0(1.0, 0.0), rot1(1.0, 0.0);
+    if (e_ac_ != 0.0 || e2_ac_ != 0.0) {
+      rot0 = (rot_t_ == t_s_ && rot_omega_ == omega_) ? rot_ : rotation(t_s_);
+      rot1 = rotation(t_s);
+      rot_t_ = t_s;
+      rot_omega_ = omega_;
+      rot_ = rot1;
+    } else {
+      rot_t_ = -1.0;  // rot_ is no longer rotation(t_s_)
+    }
+    const Vec3 from = x_ - particular(rot0), to = particular(rot1);
+    const double from2 = e2_ - target2(rot0), to2 = target2(rot1);
+    if (settled_exactly(from, to) && settled_exactly(from2, to2)) {
+      // x_ = to + phi (+-0) and e2_ = to2 + decay2 (+-0) are to and to2 bit for bit (phi and
+      // decay2 are finite for a stable A and h > 0; no component of to is -0): skip them.
+      x_ = to;
+      e2_ = to2;
+    } else {
+      const Propagator& g = propagator(h);
+      x_ = to + g.phi * from;
+      e2_ = to2 + g.decay2 * from2;
+    }
     t_s_ = t_s;
     const double th = digital_threshold_v(p_);
     if (!digital_ && x_(0) > th) digital_ = true;
@@ -165,6 +179,21 @@ class EnvelopeReceiver final : public Receiver {
     v_ = scale.cwiseInverse().cast<std::complex<double>>().asDiagonal() * v_s;
     v_inv_ = v_s_inv * scale.cast<std::complex<double>>().asDiagonal();
     modal_ = std::isfinite(cond) && cond < 1e4;
+    stable_ = modal_ && (eig_.real().array() < 0.0).all() && v_.allFinite() && v_inv_.allFinite();
+  }
+
+  // True when a state that is exactly on its particular solution (`from` = state - particular
+  // at the start, all zeros) stays exactly on it: to + phi * from == to bit for bit. That
+  // needs a finite propagator (stable_: all eigenvalues in the open left half plane, so
+  // |e^{lambda h}| <= 1) and no -0 in `to` (-0 + +0 would be +0).
+  bool settled_exactly(const Vec3& from, const Vec3& to) const {
+    if (!stable_) return false;
+    for (int i = 0; i < 3; ++i)
+      if (from(i) != 0.0 || (to(i) == 0.0 && std::signbit(to(i)))) return false;
+    return true;
+  }
+  bool settled_exactly(double from, double to) const {
+    return tau2_s_ > 0.0 && from == 0.0 && !(to == 0.0 && std::signbit(to));
   }
 
   // e^{j omega t}: the ripple's phase at t.
@@ -187,7 +216,7 @@ class EnvelopeReceiver final : public Receiver {
   double tau3_s_ = 0.0, tau2_s_ = 0.0, omega_ = 0.0;
   Mat3 a_, a_inv_;
   std::array<Propagator, 8> cache_;
-  bool modal_ = false;
+  bool modal_ = false, stable_ = false;
   Eigen::Matrix3cd v_, v_inv_;
   CVec3 eig_;
   std::size_t next_slot_ = 0;

@@ -3,6 +3,7 @@
 // switch, sampled like the reference poll (end of each 1.25 ms dwell).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -113,6 +114,65 @@ TEST(EnvelopeReceiver, UnevenStepsComposeToOneStep) {
   EXPECT_NEAR(one->v1_v(), many->v1_v(), 1e-8);
   EXPECT_NEAR(one->v2_v(), many->v2_v(), 1e-8);
   EXPECT_LT(std::abs(one->analog_out_v() - 5.0), 5.0);  // it moved: the signal is on
+}
+
+// A state exactly on its particular solution is carried without the propagator: it must
+// still follow the ripple, and leave when the input changes just as a receiver that never
+// settled does (the same linear solution, to rounding).
+TEST(EnvelopeReceiver, ExactlySettledStateFollowsRippleAndNewInput) {
+  const hm::ModuleParams module;
+  const hm::ReceiverParams params = hm::with_calibrated_gain(hm::ReceiverParams{}, module);
+  for (const double ripple_a : {0.0, kRippleA}) {
+    hm::ReceiverInput in;
+    in.ambient_a = params.calibration_ambient_a;
+    in.ambient_ripple_a = ripple_a;
+    in.pulse_photocurrent_a = 2.0 * lock_a();
+    auto settled = hm::make_receiver(params, module, hm::Fidelity::kEnvelope, in);
+    auto moving = hm::make_receiver(params, module, hm::Fidelity::kEnvelope, in);
+    // `moving` is kicked and comes back only to rounding, in short steps.
+    hm::ReceiverInput kick = in;
+    kick.pulse_photocurrent_a = 6.0 * lock_a();
+    moving->set_input(kick);
+    moving->advance_to(0.2e-3);
+    moving->set_input(in);
+    for (double tm = 0.2e-3; tm < 1.0; tm += 0.7e-3) moving->advance_to(tm);
+    double t = 1.0;  // many time constants: `settled` is then exactly on its solution
+    settled->advance_to(t);
+    std::vector<double> outs;
+    for (int k = 0; k < 400; ++k) {  // 2 s more in uneven steps
+      t += 1e-3 * (1.0 + 0.37 * (k % 7));
+      settled->advance_to(t);
+      outs.push_back(settled->analog_out_v());
+    }
+    const auto [lo, hi] = std::minmax_element(outs.begin(), outs.end());
+    if (ripple_a > 0.0)
+      EXPECT_GT(*hi - *lo, 1e-6) << "the settled output must follow the ripple";
+    else
+      EXPECT_EQ(*hi, *lo) << "a settled output without ripple is constant";
+    moving->advance_to(t);
+    EXPECT_NEAR(moving->analog_out_v(), settled->analog_out_v(), 1e-9);
+    // A new input: both leave their settled state the same way.
+    in.pulse_photocurrent_a = 0.5 * lock_a();
+    settled->set_input(in);
+    moving->set_input(in);
+    const double before = settled->analog_out_v(), v1_before = settled->v1_v();
+    auto target = hm::make_receiver(params, module, hm::Fidelity::kEnvelope, in);
+    target->advance_to(1.0);  // v1 settled at the new input
+    const double tau3_s = params.r3_ohm * params.c3_f;
+    for (double dt : {1e-5, 3e-4, 1.25e-3, 5e-3}) {
+      settled->advance_to(t + dt);
+      moving->advance_to(t + dt);
+      if (ripple_a == 0.0) {  // v1 relaxes with tau3 to its new settled value (closed form)
+        const double v1_expected =
+            target->v1_v() + (v1_before - target->v1_v()) * std::exp(-dt / tau3_s);
+        EXPECT_NEAR(settled->v1_v(), v1_expected, 1e-9) << dt;
+      }
+      EXPECT_NEAR(moving->analog_out_v(), settled->analog_out_v(), 1e-9) << dt;
+      EXPECT_NEAR(moving->v1_v(), settled->v1_v(), 1e-9) << dt;
+      EXPECT_NEAR(moving->v2_v(), settled->v2_v(), 1e-9) << dt;
+    }
+    EXPECT_GT(std::abs(settled->analog_out_v() - before), 10 * kCountV) << "it moved";
+  }
 }
 
 }  // namespace
