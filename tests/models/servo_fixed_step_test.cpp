@@ -97,3 +97,30 @@ TEST(ServoFixedStep, ReadsBetweenGridPointsDoNotChangeTheTrajectory) {
   EXPECT_THROW(servo.advance_to(a, 0.0), skinsim::NumericalError);
   EXPECT_THROW(PumaServo::with_fixed_step(p, 0), skinsim::InputError);
 }
+
+// The first RK4 stage kept for the grid point must follow the torque and the grid state:
+// a changed torque (or state) between two reads from the same grid point is used, bit for
+// bit as by a state that never read before.
+TEST(ServoFixedStep, KeptFirstStageFollowsTorqueAndState) {
+  const ArmParams p;
+  const PumaServo servo = PumaServo::with_fixed_step(p, 4);
+  for (int change = 0; change < 2; ++change) {
+    PumaServoState a = servo.make_state({0.3, 0.5}, 0.0, {0.2, -0.1});
+    PumaServoState b = servo.make_state({0.3, 0.5}, 0.0, {0.2, -0.1});
+    a.ode->set_torque({5.0, -3.0});
+    b.ode->set_torque({5.0, -3.0});
+    servo.advance_to(a, 0.1e-3);  // a partial step from the grid point t = 0: kept stage
+    if (change == 0) {
+      a.ode->set_torque({-20.0, 11.0});
+      b.ode->set_torque({-20.0, 11.0});
+    } else {
+      a.grid_y[2] = b.grid_y[2] = -0.4;  // a new velocity at the same grid point
+    }
+    servo.advance_to(a, 0.2e-3);  // partial again, from the same grid point
+    servo.advance_to(b, 0.2e-3);
+    EXPECT_EQ(std::memcmp(a.view_y.data(), b.view_y.data(), sizeof(double) * 4), 0) << change;
+    servo.advance_to(a, 0.9e-3);  // whole steps, then partial
+    servo.advance_to(b, 0.9e-3);
+    EXPECT_EQ(std::memcmp(a.view_y.data(), b.view_y.data(), sizeof(double) * 4), 0) << change;
+  }
+}

@@ -54,8 +54,16 @@ struct PumaServoState {
   // at the time last advanced to (a partial step from the grid point, not committed).
   std::array<double, 4> grid_y{}, view_y{};
   double anchor_s = 0.0, view_s = 0.0;
-  std::int64_t grid_steps = 0;                          // grid point = anchor_s + grid_steps * step
-  Eigen::Vector2d torque_nm = Eigen::Vector2d::Zero();  // held joint torque
+  std::int64_t grid_steps = 0;  // grid point = anchor_s + grid_steps * step
+  // RK4's first stage rhs(y, torque), kept for the y and torque it was computed at (bit for
+  // bit): the partial steps of reads between grid points and the next whole step all start
+  // from the same grid point.
+  struct FirstStage {
+    bool valid = false;
+    std::array<double, 4> y{}, k1{};
+    Eigen::Vector2d torque_nm = Eigen::Vector2d::Zero();
+  } first_stage;
+  Eigen::Vector2d torque_nm = Eigen::Vector2d::Zero();           // held joint torque
   Eigen::Vector2d ref_start_rad = Eigen::Vector2d::Zero();       // r at the current cycle start
   Eigen::Vector2d ref_velocity_rad_s = Eigen::Vector2d::Zero();  // v of the current cycle
   double cycle_start_s = 0.0;
