@@ -31,6 +31,22 @@ Eigen::Vector2d coriolis_from(const ArmDynamicsParams& p, double cos_c2, double 
   const double h = p.m_cos_kgm2 * sin_c2 - p.m_sin_kgm2 * cos_c2;
   return {-h * (2.0 * w(0) * w(1) + w(1) * w(1)), h * w(0) * w(0)};
 }
+// g(q) (see gravity()); inlined into acceleration, which evaluates it at every rhs.
+[[gnu::always_inline]] inline Eigen::Vector2d gravity_at(const ArmDynamicsParams& p, double t1,
+                                                         double t12) {
+  const double g2 =
+      p.gravity_m_s2 * (p.g12_cos_kgm * std::cos(t12) + p.g12_sin_kgm * std::sin(t12));
+  const double g1 =
+      p.gravity_m_s2 * (p.g1_cos_kgm * std::cos(t1) + p.g1_sin_kgm * std::sin(t1)) + g2;
+  return {g1, g2};
+}
+// The joint friction (see friction()); inlined into acceleration.
+[[gnu::always_inline]] inline Eigen::Vector2d friction_at(const ArmDynamicsParams& p,
+                                                          const Eigen::Vector2d& w) {
+  const double eps = p.coulomb_smoothing_rad_s;
+  return {p.viscous1_nms * w(0) + coulomb(w(0), p.coulomb1_pos_nm, p.coulomb1_neg_nm, eps),
+          p.viscous2_nms * w(1) + coulomb(w(1), p.coulomb2_pos_nm, p.coulomb2_neg_nm, eps)};
+}
 }  // namespace
 
 ArmDynamics::ArmDynamics(const ArmDynamicsParams& p, const ArmGeometryParams& geometry)
@@ -63,12 +79,7 @@ Eigen::Vector2d ArmDynamics::coriolis(const JointAngles& q, const Eigen::Vector2
 }
 
 Eigen::Vector2d ArmDynamics::gravity(const JointAngles& q) const {
-  const double t1 = q.theta1_rad, t12 = q.theta1_rad + forearm_axis_angle_rad(q);
-  const double g2 =
-      p_.gravity_m_s2 * (p_.g12_cos_kgm * std::cos(t12) + p_.g12_sin_kgm * std::sin(t12));
-  const double g1 =
-      p_.gravity_m_s2 * (p_.g1_cos_kgm * std::cos(t1) + p_.g1_sin_kgm * std::sin(t1)) + g2;
-  return {g1, g2};
+  return gravity_at(p_, q.theta1_rad, q.theta1_rad + forearm_axis_angle_rad(q));
 }
 
 double ArmDynamics::potential_energy(const JointAngles& q) const {
@@ -81,11 +92,7 @@ double ArmDynamics::kinetic_energy(const JointAngles& q, const Eigen::Vector2d& 
   return 0.5 * w.dot(mass_matrix(q) * w);
 }
 
-Eigen::Vector2d ArmDynamics::friction(const Eigen::Vector2d& w) const {
-  const double eps = p_.coulomb_smoothing_rad_s;
-  return {p_.viscous1_nms * w(0) + coulomb(w(0), p_.coulomb1_pos_nm, p_.coulomb1_neg_nm, eps),
-          p_.viscous2_nms * w(1) + coulomb(w(1), p_.coulomb2_pos_nm, p_.coulomb2_neg_nm, eps)};
-}
+Eigen::Vector2d ArmDynamics::friction(const Eigen::Vector2d& w) const { return friction_at(p_, w); }
 
 Eigen::Vector2d ArmDynamics::saturate(const Eigen::Vector2d& tau) const {
   return tau.cwiseMax(-torque_limit_).cwiseMin(torque_limit_);
@@ -96,7 +103,9 @@ Eigen::Vector2d ArmDynamics::acceleration(const JointAngles& q, const Eigen::Vec
                                           const Eigen::Vector2d& tau) const {
   const double c2 = forearm_axis_angle_rad(q);
   const double cos_c2 = std::cos(c2), sin_c2 = std::sin(c2);
-  const Eigen::Vector2d rhs = tau - coriolis_from(p_, cos_c2, sin_c2, w) - gravity(q) - friction(w);
+  const double t1 = q.theta1_rad, t12 = q.theta1_rad + c2;  // as gravity(q) forms them
+  const Eigen::Vector2d rhs =
+      tau - coriolis_from(p_, cos_c2, sin_c2, w) - gravity_at(p_, t1, t12) - friction_at(p_, w);
   return mass_from(p_, rotor1_, rotor2_, cos_c2, sin_c2).inverse() *
          rhs;  // closed-form 2x2 inverse; M is SPD
 }

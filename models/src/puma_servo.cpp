@@ -102,8 +102,8 @@ void PumaServo::advance_to(PumaServoState& s, double t_s) const {
 
 namespace {
 // The first stage rhs(y) at the held torque, from `memo` when it was computed at the same y
-// and torque, compared bit for bit (rhs does not read t: the same numbers).
-const std::array<double, 4>& first_stage(ArmOde& ode, double t, const std::array<double, 4>& y,
+// and torque, compared bit for bit (the right-hand side does not depend on t).
+const std::array<double, 4>& first_stage(const ArmOde& ode, const std::array<double, 4>& y,
                                          PumaServoState::FirstStage& memo) {
   const Eigen::Vector2d& tau = ode.torque();
   if (memo.valid && std::memcmp(memo.y.data(), y.data(), sizeof(double) * 4) == 0 &&
@@ -111,22 +111,22 @@ const std::array<double, 4>& first_stage(ArmOde& ode, double t, const std::array
     return memo.k1;
   memo.y = y;
   memo.torque_nm = tau;
-  ode.rhs(t, memo.y, memo.k1);
+  ode.derivative(memo.y, memo.k1);
   memo.valid = true;
   return memo.k1;
 }
 
-// One classic RK4 step of length h with the ODE's held torque.
-void rk4_step(ArmOde& ode, double t, double h, const std::array<double, 4>& y,
+// One classic RK4 step of length h with the ODE's held torque (autonomous: no t).
+void rk4_step(const ArmOde& ode, double h, const std::array<double, 4>& y,
               std::array<double, 4>& out, PumaServoState::FirstStage& memo) {
   std::array<double, 4> k2, k3, k4, tmp;
-  const std::array<double, 4> k1 = first_stage(ode, t, y, memo);
+  const std::array<double, 4> k1 = first_stage(ode, y, memo);
   for (int i = 0; i < 4; ++i) tmp[i] = y[i] + 0.5 * h * k1[i];
-  ode.rhs(t + 0.5 * h, tmp, k2);
+  ode.derivative(tmp, k2);
   for (int i = 0; i < 4; ++i) tmp[i] = y[i] + 0.5 * h * k2[i];
-  ode.rhs(t + 0.5 * h, tmp, k3);
+  ode.derivative(tmp, k3);
   for (int i = 0; i < 4; ++i) tmp[i] = y[i] + h * k3[i];
-  ode.rhs(t + h, tmp, k4);
+  ode.derivative(tmp, k4);
   for (int i = 0; i < 4; ++i) out[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
 }
 }  // namespace
@@ -140,13 +140,13 @@ void PumaServo::advance_fixed(PumaServoState& s, double t_s) const {
   const double h = fixed_step_s_, slack = 1e-9 * h;
   double t_grid = s.anchor_s + static_cast<double>(s.grid_steps) * h;
   while (s.anchor_s + static_cast<double>(s.grid_steps + 1) * h <= t_s + slack) {
-    rk4_step(*s.ode, t_grid, h, s.grid_y, s.grid_y, s.first_stage);
+    rk4_step(*s.ode, h, s.grid_y, s.grid_y, s.first_stage);
     ++s.grid_steps;
     t_grid = s.anchor_s + static_cast<double>(s.grid_steps) * h;
   }
   const double rest = t_s - t_grid;
   if (rest > slack)
-    rk4_step(*s.ode, t_grid, rest, s.grid_y, s.view_y, s.first_stage);
+    rk4_step(*s.ode, rest, s.grid_y, s.view_y, s.first_stage);
   else
     s.view_y = s.grid_y;
   s.view_s = t_s;

@@ -12,14 +12,26 @@
 
 namespace skinsim::models {
 
-class ArmOde : public numerics::OdeSystem {
+class ArmOde final : public numerics::OdeSystem {
  public:
   // Keeps a reference: `dynamics` must outlive this object.
   explicit ArmOde(const ArmDynamics& dynamics) : dyn_(dynamics) {}
 
   std::size_t size() const override { return 4; }
   // dy/dt = (omega, M^-1 (tau - C omega - g - tau_f)).
-  void rhs(double t, std::span<const double> y, std::span<double> ydot) override;
+  void rhs(double /*t*/, std::span<const double> y, std::span<double> ydot) override {
+    derivative(y, ydot);
+  }
+  // The same, called directly (inline) by the fixed-step integrator.
+  void derivative(std::span<const double> y, std::span<double> ydot) const {
+    const JointAngles q{y[0], y[1]};
+    const Eigen::Vector2d w(y[2], y[3]);
+    const Eigen::Vector2d a = dyn_.acceleration(q, w, tau_);
+    ydot[0] = y[2];
+    ydot[1] = y[3];
+    ydot[2] = a(0);
+    ydot[3] = a(1);
+  }
 
   // Sets the held joint torque (N m), used as given (saturate before if needed).
   void set_torque(const Eigen::Vector2d& tau_nm) { tau_ = tau_nm; }
