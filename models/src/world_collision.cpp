@@ -15,12 +15,39 @@
 #include "world_internal.h"
 
 namespace skinsim::models {
+
+namespace detail {
+
+// True when a box at the link's pose with half sizes (half_length_m, half_width_m) certainly
+// misses the part: it is separated from the part's planar bounding box by more than
+// kBoundsMargin_m along a world axis or along one of the link's own axes.
+bool box_bounds_miss(const PlacedLink& l, double half_length_m, double half_width_m,
+                     const PartGeom& part) {
+  const Eigen::Vector2d part_centre = 0.5 * (part.lo2 + part.hi2);
+  const Eigen::Vector2d part_half = 0.5 * (part.hi2 - part.lo2);
+  const Eigen::Vector2d gap = l.centre - part_centre;
+  const double ax = std::abs(l.axis.x()), ay = std::abs(l.axis.y());
+  // World axes: the box's extent there against the part's half sizes.
+  if (std::abs(gap.x()) > ax * half_length_m + ay * half_width_m + part_half.x() + kBoundsMargin_m)
+    return true;
+  if (std::abs(gap.y()) > ay * half_length_m + ax * half_width_m + part_half.y() + kBoundsMargin_m)
+    return true;
+  // The link's axes (normal = axis turned +90 degrees): the part's extent there.
+  const double along = std::abs(gap.dot(l.axis)), across = std::abs(gap.dot(l.normal));
+  if (along > half_length_m + ax * part_half.x() + ay * part_half.y() + kBoundsMargin_m)
+    return true;
+  return across > half_width_m + ay * part_half.x() + ax * part_half.y() + kBoundsMargin_m;
+}
+
+}  // namespace detail
+
 namespace {
 
 constexpr int kMaxContacts = 8;
 // Width of the final bisection interval (m): the reported distance is within half of it.
 constexpr double kClearanceTolerance_m = 0.5e-3;
 
+using detail::box_bounds_miss;
 using detail::LinkProbe;
 using detail::PartGeom;
 using detail::PlacedLink;
@@ -52,12 +79,16 @@ int collide(dGeomID a, dGeomID b, dContactGeom* out, int n) {
 bool inflated_touches(LinkProbe& probe, const PlacedLink& l, const PartGeom& part, double d_m,
                       double corner_length_m) {
   dContactGeom c;
-  dGeomBoxSetLengths(probe.box_long.get(), 2.0 * (l.half_length + d_m), 2.0 * l.half_width,
-                     kLinkThickness_m);
-  if (collide(probe.box_long.get(), part.geom.get(), &c, 1) > 0) return true;
-  dGeomBoxSetLengths(probe.box_wide.get(), 2.0 * l.half_length, 2.0 * (l.half_width + d_m),
-                     kLinkThickness_m);
-  if (collide(probe.box_wide.get(), part.geom.get(), &c, 1) > 0) return true;
+  if (!box_bounds_miss(l, l.half_length + d_m, l.half_width, part)) {
+    dGeomBoxSetLengths(probe.box_long.get(), 2.0 * (l.half_length + d_m), 2.0 * l.half_width,
+                       kLinkThickness_m);
+    if (collide(probe.box_long.get(), part.geom.get(), &c, 1) > 0) return true;
+  }
+  if (!box_bounds_miss(l, l.half_length, l.half_width + d_m, part)) {
+    dGeomBoxSetLengths(probe.box_wide.get(), 2.0 * l.half_length, 2.0 * (l.half_width + d_m),
+                       kLinkThickness_m);
+    if (collide(probe.box_wide.get(), part.geom.get(), &c, 1) > 0) return true;
+  }
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2d& p = l.corners[k];
     if (p.x() + d_m < part.lo2.x() || p.x() - d_m > part.hi2.x() || p.y() + d_m < part.lo2.y() ||

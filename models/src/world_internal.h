@@ -126,6 +126,14 @@ struct PlacedLink {
   std::array<Eigen::Vector2d, 4> corners;
 };
 
+// Margin of box_bounds_miss (m): far above ODE's rounding at these sizes, so a box separated
+// from a part's bounding box by more cannot touch the part in dCollide either.
+constexpr double kBoundsMargin_m = 1e-4;
+// True when a box at the link's pose (centre, axis) with half sizes (half_length_m,
+// half_width_m) certainly misses the part (world_collision.cpp; tested against dCollide).
+bool box_bounds_miss(const PlacedLink& l, double half_length_m, double half_width_m,
+                     const PartGeom& part);
+
 // Places a LinkBox: centre, corners and bounding box.
 PlacedLink place_link(const LinkBox& box);
 // Sets an ODE geom's pose: planar position (z = 0) and rotation about z with unit axis a.
