@@ -1,6 +1,7 @@
 // The clearance's bounding-box filter (detail::box_bounds_miss) against dCollide: a box it
 // calls a miss never touches the part in ODE (so skipping dCollide cannot change the
-// clearance), over random link boxes near rotated boxes and capsules, many touching.
+// clearance), over random link boxes near the parts World builds (rotated boxes, capsules
+// for cylinders, convex prisms of a C-shaped polygon), many of them touching.
 #include <gtest/gtest.h>
 #include <ode/ode.h>
 
@@ -9,64 +10,70 @@
 #include "../../models/src/world_internal.h"
 #include "skinsim/core/rng.h"
 #include "skinsim/models/world.h"
+#include "world_analytic.h"
 
 namespace skinsim::models {
 namespace {
 
+WorldParams obstacles() {
+  WorldParams wp;
+  ObstacleParams box;
+  box.shape = "box";
+  box.x_m = 0.6;
+  box.y_m = 0.2;
+  box.size_x_m = 0.3;
+  box.size_y_m = 0.12;
+  box.angle_deg = 27.0;
+  wp.obstacles.push_back(box);
+  ObstacleParams cyl;
+  cyl.shape = "cylinder";
+  cyl.x_m = -0.4;
+  cyl.y_m = 0.5;
+  cyl.radius_m = 0.15;
+  wp.obstacles.push_back(cyl);
+  ObstacleParams poly;
+  poly.shape = "polygon";
+  poly.x_m = 0.1;
+  poly.y_m = -0.6;
+  poly.angle_deg = -35.0;
+  for (const auto& p : analytic::c_shape({0.0, 0.0}, 0.35, 0.5, 0.08))
+    poly.points_m.insert(poly.points_m.end(), {p.x(), p.y()});
+  wp.obstacles.push_back(poly);
+  return wp;
+}
+
 TEST(WorldBoundsMiss, AMissNeverTouchesInOde) {
   ensure_ode_thread();
+  const World::Impl world(obstacles(), ArmGeometryParams{});
+  ASSERT_GE(world.parts.size(), 4u);  // the C splits into convex parts
   Rng rng(11, "bounds-miss-test");
   auto u = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
   detail::GeomPtr link(dCreateBox(nullptr, 1.0, 1.0, kLinkThickness_m));
-  detail::GeomPtr box(dCreateBox(nullptr, 1.0, 1.0, 1.0));
-  detail::GeomPtr capsule(dCreateCapsule(nullptr, 0.1, 1.0));
-  int misses = 0, contacts = 0, near_misses = 0;
-  for (int trial = 0; trial < 40000; ++trial) {
-    // The part: a box at any angle or an upright capsule (as World builds cylinders).
-    detail::PartGeom part;
-    const Eigen::Vector2d pc(u(-0.5, 0.5), u(-0.5, 0.5));
-    const bool is_box = trial % 3 != 0;
-    dGeomID g = is_box ? box.get() : capsule.get();
-    if (is_box) {
-      const double sx = u(0.02, 0.5), sy = u(0.02, 0.5), a = u(-3.2, 3.2);
-      const Eigen::Vector2d ax(std::cos(a), std::sin(a)), ay(-ax.y(), ax.x());
-      dGeomBoxSetLengths(g, sx, sy, u(0.05, 1.0));
-      detail::set_planar_pose(g, pc, ax);
-      part.lo2 = part.hi2 = pc;
-      for (int sxs : {-1, 1})
-        for (int sys : {-1, 1}) {
-          const Eigen::Vector2d c = pc + 0.5 * sxs * sx * ax + 0.5 * sys * sy * ay;
-          part.lo2 = part.lo2.cwiseMin(c);
-          part.hi2 = part.hi2.cwiseMax(c);
-        }
-    } else {
-      const double r = u(0.02, 0.3);
-      dGeomCapsuleSetParams(g, r, 1.0);
-      dGeomSetPosition(g, pc.x(), pc.y(), 0.0);
-      part.lo2 = pc.array() - r;
-      part.hi2 = pc.array() + r;
-    }
-    // The link box somewhere around it, at any angle; sizes as the inflated probes.
+  int misses = 0, contacts = 0, kept = 0;
+  for (int trial = 0; trial < 60000; ++trial) {
+    const detail::PartGeom& part =
+        world.parts[static_cast<std::size_t>(trial) % world.parts.size()];
+    const Eigen::Vector2d pc = 0.5 * (part.lo2 + part.hi2);
+    // A link box around the part at any angle, grown as the inflated probes are.
     const double a = u(-3.2, 3.2);
-    LinkBox lb{pc + Eigen::Vector2d(u(-1.2, 1.2), u(-1.2, 1.2)),
-               Eigen::Vector2d(std::cos(a), std::sin(a)), u(0.05, 0.9), u(0.02, 0.2)};
+    const LinkBox lb{pc + Eigen::Vector2d(u(-0.9, 0.9), u(-0.9, 0.9)),
+                     Eigen::Vector2d(std::cos(a), std::sin(a)), u(0.05, 0.9), u(0.02, 0.2)};
     const detail::PlacedLink l = detail::place_link(lb);
     const double hl = l.half_length + (trial % 2 ? u(0.0, 0.1) : 0.0);
     const double hw = l.half_width + (trial % 2 ? 0.0 : u(0.0, 0.1));
     dGeomBoxSetLengths(link.get(), 2.0 * hl, 2.0 * hw, kLinkThickness_m);
     detail::set_planar_pose(link.get(), l.centre, l.axis);
     dContactGeom c;
-    const bool touches = dCollide(link.get(), g, 1, &c, sizeof(dContactGeom)) > 0;
+    const bool touches = dCollide(link.get(), part.geom.get(), 1, &c, sizeof(dContactGeom)) > 0;
     const bool miss = detail::box_bounds_miss(l, hl, hw, part);
     contacts += touches;
     misses += miss;
+    kept += !miss && !touches;  // not touching, not filtered: the filter is conservative
     ASSERT_FALSE(miss && touches) << "trial " << trial;
-    // Not touching, yet not filtered: the filter is conservative (margin, bounding box).
-    if (!miss && !touches) ++near_misses;
   }
-  EXPECT_GT(contacts, 2000);  // many touching cases, which must never be filtered
+  EXPECT_GT(contacts, 5000);  // many touching cases, which must never be filtered
   EXPECT_GT(misses, 10000);   // and the filter does filter
-  EXPECT_GT(near_misses, 100);
+  EXPECT_GT(kept, 1000);
 }
 
 }  // namespace
