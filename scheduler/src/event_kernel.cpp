@@ -197,12 +197,16 @@ namespace {
 
 SimTime Kernel::advance_models(SimTime horizon) {
   SimTime target = horizon;
+  bool reported = false;  // some model reported an internal event
   for (const std::size_t i : advance_order_) {
     current_model_ = static_cast<std::int64_t>(i);
     ContinuousModel& m = *models_[i];
     const SimTime before = m.time();
     reports_[i] = checked(m, before, target, m.advance_to(target));
-    if (reports_[i] && *reports_[i] < target) target = *reports_[i];
+    if (reports_[i]) {
+      reported = true;
+      if (*reports_[i] < target) target = *reports_[i];
+    }
   }
   // Models advanced before an earlier internal event was found are beyond it: rewind them
   // (none is when the target was never lowered: each stopped at or before it).
@@ -223,6 +227,7 @@ SimTime Kernel::advance_models(SimTime horizon) {
   }
   current_model_ = -1;
   internal_.clear();
+  if (!reported) return target;  // (a rewind only happens after a report)
   for (std::size_t i = 0; i < models_.size(); ++i)
     if (reports_[i] && *reports_[i] == target) internal_.push_back(i);
   return target;
