@@ -30,10 +30,19 @@ CostSampler::CostSampler(const hw::CostModel& model, const std::string& mode, Rn
 
 const hw::OpCost& CostSampler::cost(std::string_view op) {
   const auto addr = reinterpret_cast<std::uintptr_t>(op.data());
-  Known& k = known_[(addr >> 3) % known_.size()];
-  if (k.data == 0 || k.data != addr || std::string_view(k.name) != op)
-    k = {addr, std::string(op), model_.cost(op)};
-  return k.cost;
+  const std::size_t home = (addr >> 3) % known_.size();
+  // Open addressing: from the address's home slot on to the first empty one.
+  std::size_t slot = home;
+  for (std::size_t probe = 0; probe < known_.size(); ++probe) {
+    const Known& k = known_[slot];
+    if (k.data == 0) break;
+    if (k.data == addr && std::string_view(k.name) == op) return k.cost;
+    slot = (slot + 1) % known_.size();
+  }
+  // New: into that empty slot, or (all taken: not with a sampler's few literals) the home one.
+  if (known_[slot].data != 0) slot = home;
+  known_[slot] = {addr, std::string(op), model_.cost(op)};
+  return known_[slot].cost;
 }
 
 SimTime CostSampler::operator()(std::string_view op) {

@@ -49,7 +49,9 @@ class CostSampler {
 
  private:
   // The cost of `op` from the (immutable) model, remembered by the address of the op's
-  // characters (callers pass literals) and confirmed by comparing them.
+  // characters (callers pass literals) and confirmed by comparing them; two ops whose
+  // addresses share a slot are both kept (linear probing), so that the hits do not depend
+  // on where the linker put the literals.
   const hardware_models::OpCost& cost(std::string_view op);
 
   const hardware_models::CostModel& model_;
