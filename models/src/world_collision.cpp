@@ -48,6 +48,7 @@ constexpr int kMaxContacts = 8;
 constexpr double kClearanceTolerance_m = 0.5e-3;
 
 using detail::box_bounds_miss;
+using detail::GeomPtr;
 using detail::LinkProbe;
 using detail::PartGeom;
 using detail::PlacedLink;
@@ -60,14 +61,34 @@ double box_gap(const Eigen::Vector2d& lo_a, const Eigen::Vector2d& hi_a,
   return std::hypot(gx, gy);
 }
 
-// Puts a link probe's plain box at the link's pose and size.
-void place_probe(LinkProbe& probe, const PlacedLink& l) {
-  dGeomBoxSetLengths(probe.box.get(), 2.0 * l.half_length, 2.0 * l.half_width, kLinkThickness_m);
-  detail::set_planar_pose(probe.box.get(), l.centre, l.axis);
-  detail::set_planar_pose(probe.box_long.get(), l.centre, l.axis);
-  detail::set_planar_pose(probe.box_wide.get(), l.centre, l.axis);
-  for (int k = 0; k < 4; ++k)
+// Marks all of a link probe's geoms as not yet at the link's new pose.
+void place_probe(LinkProbe& probe) { probe.unplaced = (1u << 7) - 1; }
+
+// The probe's plain box, at the link's pose and size.
+dGeomID placed_box(LinkProbe& probe, const PlacedLink& l) {
+  if (probe.unplaced & 1u) {
+    dGeomBoxSetLengths(probe.box.get(), 2.0 * l.half_length, 2.0 * l.half_width, kLinkThickness_m);
+    detail::set_planar_pose(probe.box.get(), l.centre, l.axis);
+    probe.unplaced &= ~1u;
+  }
+  return probe.box.get();
+}
+// The probe's box `which` (1 long, 2 wide) at the link's pose (its size is set by the caller).
+dGeomID placed_inflated(LinkProbe& probe, const PlacedLink& l, int which) {
+  GeomPtr& g = which == 1 ? probe.box_long : probe.box_wide;
+  if (probe.unplaced & (1u << which)) {
+    detail::set_planar_pose(g.get(), l.centre, l.axis);
+    probe.unplaced &= ~(1u << which);
+  }
+  return g.get();
+}
+// The probe's corner capsule k at the link's corner k.
+dGeomID placed_corner(LinkProbe& probe, const PlacedLink& l, int k) {
+  if (probe.unplaced & (1u << (3 + k))) {
     dGeomSetPosition(probe.corners[k].get(), l.corners[k].x(), l.corners[k].y(), 0.0);
+    probe.unplaced &= ~(1u << (3 + k));
+  }
+  return probe.corners[k].get();
 }
 
 // Number of contacts between two geoms (at most `n` written to `out`).
@@ -80,22 +101,23 @@ bool inflated_touches(LinkProbe& probe, const PlacedLink& l, const PartGeom& par
                       double corner_length_m) {
   dContactGeom c;
   if (!box_bounds_miss(l, l.half_length + d_m, l.half_width, part)) {
-    dGeomBoxSetLengths(probe.box_long.get(), 2.0 * (l.half_length + d_m), 2.0 * l.half_width,
-                       kLinkThickness_m);
-    if (collide(probe.box_long.get(), part.geom.get(), &c, 1) > 0) return true;
+    dGeomID g = placed_inflated(probe, l, 1);
+    dGeomBoxSetLengths(g, 2.0 * (l.half_length + d_m), 2.0 * l.half_width, kLinkThickness_m);
+    if (collide(g, part.geom.get(), &c, 1) > 0) return true;
   }
   if (!box_bounds_miss(l, l.half_length, l.half_width + d_m, part)) {
-    dGeomBoxSetLengths(probe.box_wide.get(), 2.0 * l.half_length, 2.0 * (l.half_width + d_m),
-                       kLinkThickness_m);
-    if (collide(probe.box_wide.get(), part.geom.get(), &c, 1) > 0) return true;
+    dGeomID g = placed_inflated(probe, l, 2);
+    dGeomBoxSetLengths(g, 2.0 * l.half_length, 2.0 * (l.half_width + d_m), kLinkThickness_m);
+    if (collide(g, part.geom.get(), &c, 1) > 0) return true;
   }
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2d& p = l.corners[k];
     if (p.x() + d_m < part.lo2.x() || p.x() - d_m > part.hi2.x() || p.y() + d_m < part.lo2.y() ||
         p.y() - d_m > part.hi2.y())
       continue;
-    dGeomCapsuleSetParams(probe.corners[k].get(), d_m, corner_length_m);
-    if (collide(probe.corners[k].get(), part.geom.get(), &c, 1) > 0) return true;
+    dGeomID g = placed_corner(probe, l, k);
+    dGeomCapsuleSetParams(g, d_m, corner_length_m);
+    if (collide(g, part.geom.get(), &c, 1) > 0) return true;
   }
   return false;
 }
@@ -104,7 +126,7 @@ bool inflated_touches(LinkProbe& probe, const PlacedLink& l, const PartGeom& par
 std::array<PlacedLink, 2> place_arm(World::Impl& m, const JointAngles& q) {
   std::array<PlacedLink, 2> links = {detail::place_link(m.kin.upper_arm(q)),
                                      detail::place_link(m.kin.forearm(q))};
-  for (int l = 0; l < 2; ++l) place_probe(m.probes[l], links[l]);
+  for (int l = 0; l < 2; ++l) place_probe(m.probes[l]);
   return links;
 }
 
@@ -124,7 +146,7 @@ bool World::in_collision(const JointAngles& q) const {
   for (const PartGeom& part : m.parts) {
     for (int l = 0; l < 2; ++l) {
       if (!boxes_overlap(links[l], part)) continue;
-      if (collide(m.probes[l].box.get(), part.geom.get(), &c, 1) > 0) return true;
+      if (collide(placed_box(m.probes[l], links[l]), part.geom.get(), &c, 1) > 0) return true;
     }
   }
   return false;
@@ -144,7 +166,8 @@ Clearance World::clearance(const JointAngles& q) const {
   for (const PartGeom& part : m.parts) {
     for (int l = 0; l < 2; ++l) {
       if (!boxes_overlap(links[l], part)) continue;
-      const int n = collide(m.probes[l].box.get(), part.geom.get(), contacts, kMaxContacts);
+      const int n =
+          collide(placed_box(m.probes[l], links[l]), part.geom.get(), contacts, kMaxContacts);
       if (n == 0) continue;
       double depth_m = 0.0;
       for (int k = 0; k < n; ++k)

@@ -116,6 +116,9 @@ struct LinkProbe {
   GeomPtr box_long;  // (length + 2d) x width
   GeomPtr box_wide;  // length x (width + 2d)
   std::array<GeomPtr, 4> corners;
+  // The geoms above not yet put at the current query's link pose (each is placed when first
+  // collided: a query places only the ones it uses). Bits: 0 box, 1 long, 2 wide, 3.. corners.
+  unsigned unplaced = 0;
 };
 
 // A link placed in the plane: centre, axis, half sizes, bounding box.
