@@ -116,6 +116,9 @@ struct LinkProbe {
   GeomPtr box_long;  // (length + 2d) x width
   GeomPtr box_wide;  // length x (width + 2d)
   std::array<GeomPtr, 4> corners;
+  // The geoms above not yet put at the current query's link pose (each is placed when first
+  // collided: a query places only the ones it uses). Bits: 0 box, 1 long, 2 wide, 3.. corners.
+  unsigned unplaced = 0;
 };
 
 // A link placed in the plane: centre, axis, half sizes, bounding box.
@@ -125,6 +128,14 @@ struct PlacedLink {
   Eigen::Vector2d lo, hi;
   std::array<Eigen::Vector2d, 4> corners;
 };
+
+// Margin of box_bounds_miss (m): far above ODE's rounding at these sizes, so a box separated
+// from a part's bounding box by more cannot touch the part in dCollide either.
+constexpr double kBoundsMargin_m = 1e-4;
+// True when a box at the link's pose (centre, axis) with half sizes (half_length_m,
+// half_width_m) certainly misses the part (world_collision.cpp; tested against dCollide).
+bool box_bounds_miss(const PlacedLink& l, double half_length_m, double half_width_m,
+                     const PartGeom& part);
 
 // Places a LinkBox: centre, corners and bounding box.
 PlacedLink place_link(const LinkBox& box);
