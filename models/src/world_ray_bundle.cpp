@@ -5,6 +5,7 @@
 // each ray gets exactly cast_ray's answer. Otherwise each ray goes through cast_ray's path.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -25,12 +26,14 @@ namespace {
 using v4d = double __attribute__((vector_size(32)));
 using v4m = decltype(v4d{} < v4d{});  // lane masks: all bits set where true
 constexpr std::size_t kLanes = 4;
+using lane_int = std::int64_t;  // the masks' element type, stored in vectors of it
+static_assert(sizeof(v4m) == kLanes * sizeof(lane_int) && sizeof(v4d) == sizeof(v4m));
 
 // Loads and stores by reference (vector arguments by value would change the ABI by ISA).
 void load(v4d& v, const double* p) { std::memcpy(&v, p, sizeof v); }
 void store(double* p, const v4d& v) { std::memcpy(p, &v, sizeof v); }
-void load(v4m& v, const long* p) { std::memcpy(&v, p, sizeof v); }
-void store(long* p, const v4m& v) { std::memcpy(p, &v, sizeof v); }
+void load(v4m& v, const lane_int* p) { std::memcpy(&v, p, sizeof v); }
+void store(lane_int* p, const v4m& v) { std::memcpy(p, &v, sizeof v); }
 
 // True when every lane of the mask is set.
 bool all_set(const v4m& m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
@@ -41,7 +44,7 @@ struct RayLanes {
   std::vector<double> sx, sy, sz, ux, uy, uz, length;
   std::vector<double> cx, cy, cz;  // check_ray's unit direction (dir / |dir|)
   std::vector<double> best_t, best_sign;
-  std::vector<long> best_box, best_axis;
+  std::vector<lane_int> best_box, best_axis;
   // Sizes for n rays (padded); the padding lanes hold a harmless ray of length 0, far away.
   void resize(std::size_t n, std::size_t padded_n) {
     for (auto* v : {&sx, &sy, &sz, &ux, &uy, &uz, &length, &cx, &cy, &cz, &best_t, &best_sign})
@@ -163,7 +166,7 @@ SKINSIM_CLONES void nearest_box_contacts(const detail::RayBox* const* boxes, std
       const v4m take = ~reject & (alpha <= length) & (alpha < best_t);
       best_t = take ? alpha : best_t;
       best_sign = take ? sign_n : best_sign;
-      best_box = take ? v4m{} + static_cast<long>(j) : best_box;
+      best_box = take ? v4m{} + static_cast<lane_int>(j) : best_box;
       best_axis = take ? axis : best_axis;
     }
     store(&r.best_t[g], best_t);
@@ -284,7 +287,7 @@ void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Ve
     }
     const auto j = static_cast<std::size_t>(lanes.best_box[i]);
     const BoxTarget& t = box_list[j];
-    const long axis = lanes.best_axis[i];
+    const lane_int axis = lanes.best_axis[i];
     dReal normal[3];
     for (int k = 0; k < 3; ++k) normal[k] = t.box->r[k * 4 + axis] * lanes.best_sign[i];
     const Eigen::Vector3d unit(lanes.cx[i], lanes.cy[i], lanes.cz[i]);
