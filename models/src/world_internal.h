@@ -64,11 +64,6 @@ struct PartGeom {
 // attached to the geom with dGeomSetData. Installed once per process by ensure_ode_thread().
 int collide_ray_convex(dGeomID ray, dGeomID convex, int flags, dContactGeom* contact, int skip);
 
-// True when p lies strictly inside the convex part's prism (depth_m along z).
-bool inside_part(const WorldPart& info, double depth_m, const Eigen::Vector3d& p);
-// True when p lies strictly inside a placed link box.
-struct PlacedLink;
-bool inside_link(const PlacedLink& l, const Eigen::Vector3d& p);
 // Checks a ray's arguments (InputError); returns the unit direction dir / |dir|.
 Eigen::Vector3d check_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                           double max_length_m);

@@ -8,7 +8,7 @@
 #include "world_internal.h"
 
 namespace skinsim::models {
-namespace detail {
+namespace {
 
 // True when p lies strictly inside the convex part's prism.
 bool inside_part(const WorldPart& info, double depth_m, const Eigen::Vector3d& p) {
@@ -29,6 +29,10 @@ bool inside_link(const detail::PlacedLink& l, const Eigen::Vector3d& p) {
   return std::abs(r.dot(l.axis)) < l.half_length && std::abs(r.dot(l.normal)) < l.half_width &&
          std::abs(p.z()) < 0.5 * kLinkThickness_m;
 }
+
+}  // namespace
+
+namespace detail {
 
 bool starts_inside(const World::Impl& m, int part, int link, const Eigen::Vector3d& o) {
   if (part >= 0) {
