@@ -6,12 +6,17 @@
 // CosimOptions (CVODE arm, optics at every servo tick), for comparison.
 // Environment, for measurements: COSIM_BENCH_SIM_S overrides the simulated time of the
 // envelope runs (s); COSIM_BENCH_REUSE_M sets optics_reuse_below_m of the default runs;
-// COSIM_BENCH_CHECK (any value) turns on the optics check mode and reports its errors.
+// COSIM_BENCH_CHECK (any value) turns on the optics check mode and reports its errors;
+// COSIM_BENCH_SUBSTEPS sets arm_rk4_substeps of the default runs; COSIM_BENCH_SET adds
+// scenario overrides (key=value, separated by spaces) to every run.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/cosim.h"
@@ -30,7 +35,11 @@ void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s,
   if (const char* e = std::getenv("COSIM_BENCH_SIM_S"); e && std::string(fidelity) == "envelope")
     sim_s = std::atof(e);
   const std::string file = std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml";
-  const std::vector<std::string> sets = {"sim.max_time=" + std::to_string(sim_s)};
+  std::vector<std::string> sets = {"sim.max_time=" + std::to_string(sim_s)};
+  if (const char* e = std::getenv("COSIM_BENCH_SET")) {
+    std::istringstream words(e);
+    for (std::string w; words >> w;) sets.push_back(w);
+  }
   const skinsim::scenario::Scenario s = skinsim::scenario::load_scenario_or_throw(file, sets);
   skinsim::scheduler::CosimOptions o = base;
   o.fidelity = fidelity;
@@ -65,6 +74,7 @@ skinsim::scheduler::CosimOptions fast() {
   skinsim::scheduler::CosimOptions o;
   if (const char* e = std::getenv("COSIM_BENCH_REUSE_M")) o.optics_reuse_below_m = std::atof(e);
   if (std::getenv("COSIM_BENCH_CHECK")) o.optics_check = true;
+  if (const char* e = std::getenv("COSIM_BENCH_SUBSTEPS")) o.arm_rk4_substeps = std::atoi(e);
   return o;
 }
 // Without them: the exact reference computation.
