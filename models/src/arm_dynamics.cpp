@@ -31,13 +31,13 @@ Eigen::Vector2d coriolis_from(const ArmDynamicsParams& p, double cos_c2, double 
   const double h = p.m_cos_kgm2 * sin_c2 - p.m_sin_kgm2 * cos_c2;
   return {-h * (2.0 * w(0) * w(1) + w(1) * w(1)), h * w(0) * w(0)};
 }
-// g(q) (see gravity()); inlined into acceleration, which evaluates it at every rhs.
-[[gnu::always_inline]] inline Eigen::Vector2d gravity_at(const ArmDynamicsParams& p, double t1,
-                                                         double t12) {
-  const double g2 =
-      p.gravity_m_s2 * (p.g12_cos_kgm * std::cos(t12) + p.g12_sin_kgm * std::sin(t12));
-  const double g1 =
-      p.gravity_m_s2 * (p.g1_cos_kgm * std::cos(t1) + p.g1_sin_kgm * std::sin(t1)) + g2;
+// g(q) (see gravity()) from the cosines and sines of theta1 and theta1 + c2; inlined into
+// acceleration, which evaluates it at every rhs.
+[[gnu::always_inline]] inline Eigen::Vector2d gravity_from(const ArmDynamicsParams& p,
+                                                           double cos_t1, double sin_t1,
+                                                           double cos_t12, double sin_t12) {
+  const double g2 = p.gravity_m_s2 * (p.g12_cos_kgm * cos_t12 + p.g12_sin_kgm * sin_t12);
+  const double g1 = p.gravity_m_s2 * (p.g1_cos_kgm * cos_t1 + p.g1_sin_kgm * sin_t1) + g2;
   return {g1, g2};
 }
 // The joint friction (see friction()); inlined into acceleration.
@@ -79,7 +79,8 @@ Eigen::Vector2d ArmDynamics::coriolis(const JointAngles& q, const Eigen::Vector2
 }
 
 Eigen::Vector2d ArmDynamics::gravity(const JointAngles& q) const {
-  return gravity_at(p_, q.theta1_rad, q.theta1_rad + forearm_axis_angle_rad(q));
+  const double t1 = q.theta1_rad, t12 = q.theta1_rad + forearm_axis_angle_rad(q);
+  return gravity_from(p_, std::cos(t1), std::sin(t1), std::cos(t12), std::sin(t12));
 }
 
 double ArmDynamics::potential_energy(const JointAngles& q) const {
@@ -103,9 +104,14 @@ Eigen::Vector2d ArmDynamics::acceleration(const JointAngles& q, const Eigen::Vec
                                           const Eigen::Vector2d& tau) const {
   const double c2 = forearm_axis_angle_rad(q);
   const double cos_c2 = std::cos(c2), sin_c2 = std::sin(c2);
-  const double t1 = q.theta1_rad, t12 = q.theta1_rad + c2;  // as gravity(q) forms them
-  const Eigen::Vector2d rhs =
-      tau - coriolis_from(p_, cos_c2, sin_c2, w) - gravity_at(p_, t1, t12) - friction_at(p_, w);
+  const double cos_t1 = std::cos(q.theta1_rad), sin_t1 = std::sin(q.theta1_rad);
+  // cos and sin of theta1 + c2 by the sum formulas: two sincos per call instead of three
+  // (within a few ulp of gravity(q)'s direct ones).
+  const double cos_t12 = cos_t1 * cos_c2 - sin_t1 * sin_c2;
+  const double sin_t12 = sin_t1 * cos_c2 + cos_t1 * sin_c2;
+  const Eigen::Vector2d rhs = tau - coriolis_from(p_, cos_c2, sin_c2, w) -
+                              gravity_from(p_, cos_t1, sin_t1, cos_t12, sin_t12) -
+                              friction_at(p_, w);
   return mass_from(p_, rotor1_, rotor2_, cos_c2, sin_c2).inverse() *
          rhs;  // closed-form 2x2 inverse; M is SPD
 }

@@ -101,38 +101,50 @@ void PumaServo::advance_to(PumaServoState& s, double t_s) const {
 }
 
 namespace {
-// The first stage rhs(y) at the held torque, from `memo` when it was computed at the same y
-// and torque, compared bit for bit (the right-hand side does not depend on t).
-const std::array<double, 4>& first_stage(const ArmOde& ode, const std::array<double, 4>& y,
-                                         PumaServoState::FirstStage& memo) {
-  const Eigen::Vector2d& tau = ode.torque();
-  if (memo.valid && std::memcmp(memo.y.data(), y.data(), sizeof(double) * 4) == 0 &&
-      std::memcmp(memo.torque_nm.data(), tau.data(), sizeof(double) * 2) == 0)
-    return memo.k1;
-  memo.y = y;
-  memo.torque_nm = tau;
-  ode.derivative(memo.y, memo.k1);
-  memo.valid = true;
-  return memo.k1;
+// One classic RK4 step of length h with the ODE's held torque (autonomous: no t), keeping
+// its stages in `st` (st.y = y, st.y_next = the result).
+void rk4_step(const ArmOde& ode, double h, const std::array<double, 4>& y,
+              PumaServoState::AheadStep& st) {
+  std::array<double, 4> tmp;
+  st.y = y;
+  ode.derivative(st.y, st.k1);
+  for (int i = 0; i < 4; ++i) tmp[i] = y[i] + 0.5 * h * st.k1[i];
+  ode.derivative(tmp, st.k2);
+  for (int i = 0; i < 4; ++i) tmp[i] = y[i] + 0.5 * h * st.k2[i];
+  ode.derivative(tmp, st.k3);
+  for (int i = 0; i < 4; ++i) tmp[i] = y[i] + h * st.k3[i];
+  ode.derivative(tmp, st.k4);
+  for (int i = 0; i < 4; ++i)
+    st.y_next[i] = y[i] + h / 6.0 * (st.k1[i] + 2.0 * (st.k2[i] + st.k3[i]) + st.k4[i]);
+  st.torque_nm = ode.torque();
+  st.h_s = h;
+  st.valid = true;
 }
 
-// One classic RK4 step of length h with the ODE's held torque (autonomous: no t).
-void rk4_step(const ArmOde& ode, double h, const std::array<double, 4>& y,
-              std::array<double, 4>& out, PumaServoState::FirstStage& memo) {
-  std::array<double, 4> k2, k3, k4, tmp;
-  const std::array<double, 4> k1 = first_stage(ode, y, memo);
-  for (int i = 0; i < 4; ++i) tmp[i] = y[i] + 0.5 * h * k1[i];
-  ode.derivative(tmp, k2);
-  for (int i = 0; i < 4; ++i) tmp[i] = y[i] + 0.5 * h * k2[i];
-  ode.derivative(tmp, k3);
-  for (int i = 0; i < 4; ++i) tmp[i] = y[i] + h * k3[i];
-  ode.derivative(tmp, k4);
-  for (int i = 0; i < 4; ++i) out[i] = y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+// True when `st` is the step of length h from y at the ODE's held torque (bit for bit).
+bool is_step_from(const PumaServoState::AheadStep& st, const ArmOde& ode, double h,
+                  const std::array<double, 4>& y) {
+  return st.valid && std::memcmp(&st.h_s, &h, sizeof h) == 0 &&
+         std::memcmp(st.y.data(), y.data(), sizeof(double) * 4) == 0 &&
+         std::memcmp(st.torque_nm.data(), ode.torque().data(), sizeof(double) * 2) == 0;
+}
+
+// RK4's continuous extension (order 3) at theta = (t - t_n) / h in (0, 1) of step `st`:
+// y + h (b1 k1 + b2 (k2 + k3) + b4 k4), b1 = th - 3 th^2/2 + 2 th^3/3,
+// b2 = th^2 - 2 th^3/3, b4 = -th^2/2 + 2 th^3/3 (equal to the step's weights at th = 1).
+void dense_output(const PumaServoState::AheadStep& st, double theta, std::array<double, 4>& out) {
+  const double t2 = theta * theta, t3 = t2 * theta;
+  const double b1 = theta - 1.5 * t2 + (2.0 / 3.0) * t3;
+  const double b2 = t2 - (2.0 / 3.0) * t3;
+  const double b4 = -0.5 * t2 + (2.0 / 3.0) * t3;
+  for (int i = 0; i < 4; ++i)
+    out[i] = st.y[i] + st.h_s * (b1 * st.k1[i] + b2 * (st.k2[i] + st.k3[i]) + b4 * st.k4[i]);
 }
 }  // namespace
 
-// Whole steps on the grid up to t_s, then one uncommitted partial step to t_s, so a read
-// between two grid points does not change the trajectory.
+// Whole steps on the grid up to t_s, then the dense output of the next whole step at t_s
+// (that step is kept and taken when the grid gets there), so a read between two grid
+// points costs no right-hand side of its own and does not change the trajectory.
 void PumaServo::advance_fixed(PumaServoState& s, double t_s) const {
   if (t_s == s.view_s) return;
   if (t_s < s.view_s)
@@ -140,15 +152,19 @@ void PumaServo::advance_fixed(PumaServoState& s, double t_s) const {
   const double h = fixed_step_s_, slack = 1e-9 * h;
   double t_grid = s.anchor_s + static_cast<double>(s.grid_steps) * h;
   while (s.anchor_s + static_cast<double>(s.grid_steps + 1) * h <= t_s + slack) {
-    rk4_step(*s.ode, h, s.grid_y, s.grid_y, s.first_stage);
+    if (!is_step_from(s.ahead, *s.ode, h, s.grid_y)) rk4_step(*s.ode, h, s.grid_y, s.ahead);
+    s.grid_y = s.ahead.y_next;
+    s.ahead.valid = false;
     ++s.grid_steps;
     t_grid = s.anchor_s + static_cast<double>(s.grid_steps) * h;
   }
   const double rest = t_s - t_grid;
-  if (rest > slack)
-    rk4_step(*s.ode, rest, s.grid_y, s.view_y, s.first_stage);
-  else
+  if (rest > slack) {
+    if (!is_step_from(s.ahead, *s.ode, h, s.grid_y)) rk4_step(*s.ode, h, s.grid_y, s.ahead);
+    dense_output(s.ahead, rest / h, s.view_y);
+  } else {
     s.view_y = s.grid_y;
+  }
   s.view_s = t_s;
 }
 

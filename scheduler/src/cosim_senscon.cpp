@@ -129,6 +129,7 @@ void Run::check_optics(int module, double settled_v) {
   auto& st = result_.samples;
   st.optics_max_error_counts = std::max(st.optics_max_error_counts, err);
   st.optics_mean_error_counts += err;  // divided by the sample count at the end
+  if (err > 2.0) ++st.optics_samples_over_2_counts;
 }
 
 }  // namespace skinsim::scheduler::cosim

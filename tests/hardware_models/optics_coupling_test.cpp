@@ -64,7 +64,10 @@ double bench(const hw::Optics& o, double d, double size, double rho, double tilt
 }  // namespace
 
 TEST(Optics, BundleIsAnEqualSolidAngleSampleOfTheCone) {
-  const hw::Optics o(hw::OpticsParams{}, hw::SkinLayoutParams{});
+  hw::OpticsParams p;
+  p.bundle = "spiral";
+  p.rays_per_beam = 64;
+  const hw::Optics o(p, hw::SkinLayoutParams{});
   ASSERT_EQ(o.bundle_dirs().size(), 64u);
   double w = 0;
   for (std::size_t i = 0; i < 64; ++i) {

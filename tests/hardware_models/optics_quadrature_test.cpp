@@ -148,6 +148,27 @@ TEST(OpticsProfileSpiral, PlaneAndPartlyLitFaceMatchReferences) {
   EXPECT_NEAR(got / ref, 1.0, 1e-2);
 }
 
+// The default bundle (docs/optics.md: 48 rays of the profile spiral, as accurate as the
+// 64-ray spiral on the rectangle study and cheaper): the perpendicular plane within 1 % of
+// the analytic value, the half-lit face within 5 % of the 4096-ray reference.
+TEST(OpticsProfileSpiral, DefaultBundleIsTheProfileSpiralOf48) {
+  const hw::OpticsParams defaults;
+  EXPECT_EQ(defaults.bundle, "profile_spiral");
+  EXPECT_EQ(defaults.rays_per_beam, 48);
+  const hw::Optics o(defaults, hw::SkinLayoutParams{});
+  const double d = 0.05, rho = 0.8;
+  const hw::OrientedPoint p{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
+  const double exact =
+      rho * profile_mean([](double u) { return u * u * u * u; }) / (skinsim::units::kPi * d * d);
+  EXPECT_NEAR(o.coupling(face_world(d), p, p, models::kRayAll, false).total() / exact, 1.0, 1e-2);
+  const double gap = hw::SkinLayoutParams{}.led_detector_gap_m;
+  const hw::OrientedPoint led{{0.0, -0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
+  const hw::OrientedPoint det{{0.0, 0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
+  const models::World w = face_world(0.0635, 0.0);
+  const double ref = make("spiral", 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
+  EXPECT_NEAR(o.coupling(w, led, det, models::kRayAll, false).total() / ref, 1.0, 5e-2);
+}
+
 TEST(OpticsRings, RejectsBadSettings) {
   EXPECT_THROW(make("grid", 64, 3), skinsim::InputError);
   EXPECT_THROW(make("rings", 8, 3), skinsim::InputError);  // fewer than 3 rays per ring

@@ -2,13 +2,15 @@
 // the CVODE servo at rel 1e-8 (the reference): over each 1 ms servo interval, from the
 // reference's state with its torque, the angles agree within 1e-7 rad at 4 substeps and
 // the error falls with the step; a closed-loop run of full-speed velocity commands stays
-// within 1e-6 rad of the reference; reading the state between grid points does not change
-// the trajectory.
+// within 2e-6 rad of the reference at 2 substeps (1e-6 at 4); a read inside a step (RK4's
+// dense output) is within 2e-7 rad at 2 substeps; reading the state between grid points
+// does not change the trajectory.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 #include "skinsim/core/error.h"
 #include "skinsim/models/servo_simulate.h"
@@ -43,6 +45,27 @@ double interval_error(const PumaServo& servo, const ServoRun& ref) {
   return worst;
 }
 
+// Largest error (rad) of a read at `frac` of each servo interval: from each of ref's
+// inner-tick states with that tick's torque, `servo` and the CVODE servo are both advanced
+// to the same instant inside the interval and their angles compared.
+double read_error(const PumaServo& servo, const ServoRun& ref, double frac) {
+  const PumaServo exact(ArmParams{});
+  double worst = 0.0;
+  for (std::size_t i = 0; i + 1 < ref.samples.size(); ++i) {
+    const ServoSample& a = ref.samples[i];
+    const double t = a.t_s + frac * (ref.samples[i + 1].t_s - a.t_s);
+    PumaServoState s = servo.make_state(a.q, a.t_s, a.omega_rad_s);
+    PumaServoState e = exact.make_state(a.q, a.t_s, a.omega_rad_s);
+    s.ode->set_torque(a.torque_nm);
+    e.ode->set_torque(a.torque_nm);
+    servo.advance_to(s, t);
+    exact.advance_to(e, t);
+    worst = std::max({worst, std::abs(s.angles().theta1_rad - e.angles().theta1_rad),
+                      std::abs(s.angles().theta2_rad - e.angles().theta2_rad)});
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST(ServoFixedStep, EachIntervalWithinATenthOfAMicroradian) {
@@ -63,17 +86,20 @@ TEST(ServoFixedStep, EachIntervalWithinATenthOfAMicroradian) {
 TEST(ServoFixedStep, ClosedLoopWithinAMicroradian) {
   const ArmParams p;
   const ServoRun ref = simulate(PumaServo(p), {0.0, 0.0}, SimTime::ms(1500), profile);
-  const ServoRun fix =
-      simulate(PumaServo::with_fixed_step(p, 4), {0.0, 0.0}, SimTime::ms(1500), profile);
-  ASSERT_EQ(ref.samples.size(), fix.samples.size());
   const double count_rad = p.servo.encoder_resolution_deg * 3.141592653589793 / 180.0;
-  double worst = 0.0;
-  for (std::size_t i = 0; i < ref.samples.size(); ++i)
-    worst = std::max({worst, std::abs(ref.samples[i].q.theta1_rad - fix.samples[i].q.theta1_rad),
-                      std::abs(ref.samples[i].q.theta2_rad - fix.samples[i].q.theta2_rad)});
-  std::printf("closed loop, worst difference: %.3g rad = %.2f encoder counts\n", worst,
-              worst / count_rad);
-  EXPECT_LT(worst, 1e-6) << worst / count_rad << " counts";
+  // 2 substeps is the co-simulation's default (CosimOptions::arm_rk4_substeps).
+  for (const auto& [substeps, limit_rad] : {std::pair{2, 2e-6}, std::pair{4, 1e-6}}) {
+    const ServoRun fix =
+        simulate(PumaServo::with_fixed_step(p, substeps), {0.0, 0.0}, SimTime::ms(1500), profile);
+    ASSERT_EQ(ref.samples.size(), fix.samples.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < ref.samples.size(); ++i)
+      worst = std::max({worst, std::abs(ref.samples[i].q.theta1_rad - fix.samples[i].q.theta1_rad),
+                        std::abs(ref.samples[i].q.theta2_rad - fix.samples[i].q.theta2_rad)});
+    std::printf("closed loop, %d substeps, worst difference: %.3g rad = %.2f encoder counts\n",
+                substeps, worst, worst / count_rad);
+    EXPECT_LT(worst, limit_rad) << substeps << " substeps: " << worst / count_rad << " counts";
+  }
 }
 
 TEST(ServoFixedStep, ReadsBetweenGridPointsDoNotChangeTheTrajectory) {
@@ -98,10 +124,10 @@ TEST(ServoFixedStep, ReadsBetweenGridPointsDoNotChangeTheTrajectory) {
   EXPECT_THROW(PumaServo::with_fixed_step(p, 0), skinsim::InputError);
 }
 
-// The first RK4 stage kept for the grid point must follow the torque and the grid state:
-// a changed torque (or state) between two reads from the same grid point is used, bit for
-// bit as by a state that never read before.
-TEST(ServoFixedStep, KeptFirstStageFollowsTorqueAndState) {
+// The whole step kept ahead for reads inside it must follow the torque and the grid state:
+// a changed torque (or state) between two reads inside the same step is used, bit for bit
+// as by a state that never read before.
+TEST(ServoFixedStep, KeptStepFollowsTorqueAndState) {
   const ArmParams p;
   const PumaServo servo = PumaServo::with_fixed_step(p, 4);
   for (int change = 0; change < 2; ++change) {
@@ -109,18 +135,36 @@ TEST(ServoFixedStep, KeptFirstStageFollowsTorqueAndState) {
     PumaServoState b = servo.make_state({0.3, 0.5}, 0.0, {0.2, -0.1});
     a.ode->set_torque({5.0, -3.0});
     b.ode->set_torque({5.0, -3.0});
-    servo.advance_to(a, 0.1e-3);  // a partial step from the grid point t = 0: kept stage
+    servo.advance_to(a, 0.1e-3);  // inside the step from the grid point t = 0: kept step
     if (change == 0) {
       a.ode->set_torque({-20.0, 11.0});
       b.ode->set_torque({-20.0, 11.0});
     } else {
       a.grid_y[2] = b.grid_y[2] = -0.4;  // a new velocity at the same grid point
     }
-    servo.advance_to(a, 0.2e-3);  // partial again, from the same grid point
+    servo.advance_to(a, 0.2e-3);  // inside the same step again
     servo.advance_to(b, 0.2e-3);
     EXPECT_EQ(std::memcmp(a.view_y.data(), b.view_y.data(), sizeof(double) * 4), 0) << change;
-    servo.advance_to(a, 0.9e-3);  // whole steps, then partial
+    servo.advance_to(a, 0.9e-3);  // whole steps, then inside one
     servo.advance_to(b, 0.9e-3);
     EXPECT_EQ(std::memcmp(a.view_y.data(), b.view_y.data(), sizeof(double) * 4), 0) << change;
+  }
+}
+
+// Reads between grid points come from RK4's dense output of the step they fall in (order
+// 3): within 0.2 microradian of CVODE at 2 substeps, anywhere inside a step, and falling
+// with the step.
+TEST(ServoFixedStep, ReadsInsideAStepFollowTheReference) {
+  const ArmParams p;
+  const ServoRun ref = simulate(PumaServo(p), {0.0, 0.0}, SimTime::ms(1500), profile);
+  for (const double frac : {0.13, 0.37, 0.5, 0.81}) {
+    const double e1 = read_error(PumaServo::with_fixed_step(p, 1), ref, frac);
+    const double e2 = read_error(PumaServo::with_fixed_step(p, 2), ref, frac);
+    const double e4 = read_error(PumaServo::with_fixed_step(p, 4), ref, frac);
+    std::printf(
+        "read at %.2f of the interval, error rad: 1 step %.3g, 2 steps %.3g, 4 steps %.3g\n", frac,
+        e1, e2, e4);
+    EXPECT_LT(e2, 2e-7) << frac;
+    EXPECT_GT(e1 / e4, frac < 0.25 ? 1.5 : 3.0) << frac;  // near the grid point all are small
   }
 }

@@ -21,11 +21,11 @@ struct SkinLayoutParams {
 
 // Section 4.
 struct OpticsParams {
-  int rays_per_beam = 64;  // bundle sampled over the emitter cone
+  int rays_per_beam = 48;  // bundle sampled over the emitter cone (docs/optics.md: why 48)
   // Bundle layout: "spiral" (equal solid angle, profile-weighted), "profile_spiral" (ray
   // density follows the profile, equal weights) or "rings" (Gauss nodes in cos(theta) for
   // the profile-weighted measure, bundle_rings rings, evenly spaced azimuths); optics.h.
-  std::string bundle = "spiral";
+  std::string bundle = "profile_spiral";
   int bundle_rings = 3;
   double beam_profile_sigma_deg = 7.5;    // Gaussian profile of LED intensity off axis
   double specular_tolerance_deg = 2.0;    // a mirror returns light only this close to normal

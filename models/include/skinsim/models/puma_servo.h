@@ -51,18 +51,19 @@ struct PumaServoState {
   std::unique_ptr<numerics::Cvode> cvode;
   // Fixed-step RK4 (PumaServo::fixed_substeps() > 0): the state at the last grid point
   // (grid anchored at the last inner tick, spacing inner period / substeps) and the state
-  // at the time last advanced to (a partial step from the grid point, not committed).
+  // at the time last advanced to (RK4's dense output within the next step, not committed).
   std::array<double, 4> grid_y{}, view_y{};
   double anchor_s = 0.0, view_s = 0.0;
   std::int64_t grid_steps = 0;  // grid point = anchor_s + grid_steps * step
-  // RK4's first stage rhs(y, torque), kept for the y and torque it was computed at (bit for
-  // bit): the partial steps of reads between grid points and the next whole step all start
-  // from the same grid point.
-  struct FirstStage {
+  // The whole step from the current grid point, computed ahead for a read inside it (its
+  // stages give the dense output there), kept for the y, torque and length it was computed
+  // at (bit for bit) so the grid takes it when it gets there.
+  struct AheadStep {
     bool valid = false;
-    std::array<double, 4> y{}, k1{};
+    std::array<double, 4> y{}, k1{}, k2{}, k3{}, k4{}, y_next{};
     Eigen::Vector2d torque_nm = Eigen::Vector2d::Zero();
-  } first_stage;
+    double h_s = 0.0;
+  } ahead;
   Eigen::Vector2d torque_nm = Eigen::Vector2d::Zero();           // held joint torque
   Eigen::Vector2d ref_start_rad = Eigen::Vector2d::Zero();       // r at the current cycle start
   Eigen::Vector2d ref_velocity_rad_s = Eigen::Vector2d::Zero();  // v of the current cycle

@@ -49,12 +49,12 @@ struct CosimOptions {
   // --- Approximations for speed (docs/cosim.md gives each one's measured error) ---
   // The arm's integrator: fixed-step RK4 with this many steps per 1 ms servo interval
   // (the torque is constant over it); 0 = CVODE Adams at rel 1e-8 (the reference).
-  int arm_rk4_substeps = 4;
+  int arm_rk4_substeps = 2;
   // At a 1 kHz servo tick, a module's coupling is re-evaluated only when its addressed pair
   // has moved at least this far since its last evaluation (LED or detector displacement +
   // 5 in x the LED's turn); 0 = at every tick (the reference). Pair-address changes always
   // re-evaluate.
-  double optics_reuse_below_m = 1e-4;
+  double optics_reuse_below_m = 1.5e-4;
   // Check mode: at every ADC sample, also evaluate the exact coupling of the sampled pair at
   // the true pose and record how far (ADC counts) the settled value of the receiver's input
   // is from the settled value of the exact input (SampleStats::optics_*). Slow.
@@ -92,6 +92,7 @@ struct SampleStats {
   std::int64_t optics_evaluations = 0, optics_reuses = 0;
   // With CosimOptions::optics_check: |settled(input) - settled(exact input)|, ADC counts.
   double optics_max_error_counts = 0, optics_mean_error_counts = 0;
+  std::int64_t optics_samples_over_2_counts = 0;  // samples with that error > 2 counts
   // With CosimOptions::held_reference: |held - settled(held input)| in ADC counts, worst,
   // and the samples whose input changed during their dwell (after the address latch).
   bool held_reference = false;  // whether the run kept held-input references
