@@ -280,18 +280,28 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
   Rng rng(seed, "optics");
   const double r0 = rng.uniform();
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-  const int N = p_.rays_per_beam;
-  if (p_.bundle == "rings") {
+  if (p_.bundle == "rings")
     build_rings(r0, golden);
-    return;
-  }
-  if (p_.bundle == "profile_spiral") {
+  else if (p_.bundle == "profile_spiral")
     build_profile_spiral(r0, golden);
-    return;
-  }
-  if (p_.bundle != "spiral")
+  else if (p_.bundle == "spiral")
+    build_spiral(r0, golden);
+  else
     throw InputError("optics.bundle must be spiral, profile_spiral or rings, got '" + p_.bundle +
                      "'");
+  // The bundle's components in structure-of-arrays form, zero-padded to whole groups of 4.
+  const std::size_t n4 = (dirs_.size() + 3) / 4 * 4;
+  for (auto* v : {&bundle_x_, &bundle_y_, &bundle_z_}) v->assign(n4, 0.0);
+  for (std::size_t i = 0; i < dirs_.size(); ++i) {
+    bundle_x_[i] = dirs_[i].x();
+    bundle_y_[i] = dirs_[i].y();
+    bundle_z_[i] = dirs_[i].z();
+  }
+}
+
+// The equal solid-angle spiral over the cap (optics.bundle = spiral).
+void Optics::build_spiral(double r0, double golden) {
+  const int N = p_.rays_per_beam;
   const double one_minus_cos = 1.0 - std::cos(half_angle_);
   double wsum = 0.0;
   for (int i = 0; i < N; ++i) {
@@ -601,15 +611,12 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   thread_local std::vector<std::uint8_t> may_meet;
   thread_local std::vector<detail::FilterBox> filter_boxes;
   const std::size_t n = dirs_.size(), n4 = (n + 3) / 4 * 4;  // the filter takes groups of 4
-  dx.assign(n4, 0.0);
-  dy.assign(n4, 0.0);
-  dz.assign(n4, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {  // dirs_[i].x() e1 + dirs_[i].y() e2 + dirs_[i].z() a
-    const Eigen::Vector3d& b = dirs_[i];
-    dx[i] = b.x() * e1.x() + b.y() * e2.x() + b.z() * a.x();
-    dy[i] = b.x() * e1.y() + b.y() * e2.y() + b.z() * a.y();
-    dz[i] = b.x() * e1.z() + b.y() * e2.z() + b.z() * a.z();
-  }
+  dx.resize(n4);
+  dy.resize(n4);
+  dz.resize(n4);
+  // dirs_[i].x() e1 + dirs_[i].y() e2 + dirs_[i].z() a (the padding lanes: unused)
+  detail::rotate_bundle(bundle_x_.data(), bundle_y_.data(), bundle_z_.data(), n4, e1.data(),
+                        e2.data(), a.data(), dx.data(), dy.data(), dz.data());
   may_meet.assign(n4, 1);
   if (cone_culling_) {
     filter_boxes.clear();

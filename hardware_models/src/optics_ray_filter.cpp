@@ -22,6 +22,8 @@ constexpr std::size_t kLanes = 4;
 
 // Loads four values, by reference (vector arguments would change the ABI by ISA).
 void load(v4d& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+// Stores four values.
+void store(double* p, const v4d& v) { std::memcpy(p, &v, sizeof v); }
 
 }  // namespace
 
@@ -55,6 +57,20 @@ SKINSIM_CLONES void rays_meeting_boxes(const FilterBox* boxes, std::size_t n_box
       any |= ~out & (t0 <= t1);
     }
     for (std::size_t i = 0; i < kLanes; ++i) mask[g + i] = any[i] != 0 ? 1 : 0;
+  }
+}
+
+SKINSIM_CLONES void rotate_bundle(const double* bx, const double* by, const double* bz,
+                                  std::size_t n, const double e1[3], const double e2[3],
+                                  const double a[3], double* dx, double* dy, double* dz) {
+  for (std::size_t g = 0; g < n; g += kLanes) {
+    v4d x, y, z;
+    load(x, bx + g);
+    load(y, by + g);
+    load(z, bz + g);
+    store(dx + g, x * e1[0] + y * e2[0] + z * a[0]);
+    store(dy + g, x * e1[1] + y * e2[1] + z * a[1]);
+    store(dz + g, x * e1[2] + y * e2[2] + z * a[2]);
   }
 }
 

@@ -22,4 +22,11 @@ void rays_meeting_boxes(const FilterBox* boxes, std::size_t n_boxes, const doubl
                         const double* dy, const double* dz, std::size_t n, double length_m,
                         std::uint8_t* mask);
 
+// The bundle turned into the beam's frame, four rays at a time: dx[i] = (bx[i] e1[0] +
+// by[i] e2[0]) + bz[i] a[0], likewise dy (index 1) and dz (index 2): the scalar loop's
+// operations in its order. n must be a multiple of 4.
+void rotate_bundle(const double* bx, const double* by, const double* bz, std::size_t n,
+                   const double e1[3], const double e2[3], const double a[3], double* dx,
+                   double* dy, double* dz);
+
 }  // namespace skinsim::hardware_models::detail

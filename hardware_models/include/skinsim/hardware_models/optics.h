@@ -111,6 +111,8 @@ class Optics {
               const Eigen::Vector3d& detector, std::uint8_t targets,
               const std::array<models::LinkBox, 2>& links) const;
 
+  // The spiral bundle (optics.bundle = spiral) into dirs_ and weights_.
+  void build_spiral(double r0, double golden);
   // The rings bundle (optics.bundle = rings) into dirs_ and weights_.
   void build_rings(double r0, double golden);
   // The profile spiral (optics.bundle = profile_spiral) into dirs_ and weights_.
@@ -122,6 +124,8 @@ class Optics {
   double cos_half_, sin_half_, cos_det_, cos_spec_;
   std::vector<Eigen::Vector3d> dirs_;
   std::vector<double> weights_;
+  // dirs_ by component, zero-padded to a multiple of 4 (for the four-lane rotation).
+  std::vector<double> bundle_x_, bundle_y_, bundle_z_;
   bool cone_culling_ = true;
 };
 
