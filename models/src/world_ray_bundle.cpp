@@ -32,7 +32,6 @@ static_assert(sizeof(v4m) == kLanes * sizeof(lane_int) && sizeof(v4d) == sizeof(
 // Loads and stores by reference (vector arguments by value would change the ABI by ISA).
 void load(v4d& v, const double* p) { std::memcpy(&v, p, sizeof v); }
 void store(double* p, const v4d& v) { std::memcpy(p, &v, sizeof v); }
-void load(v4m& v, const lane_int* p) { std::memcpy(&v, p, sizeof v); }
 void store(lane_int* p, const v4m& v) { std::memcpy(p, &v, sizeof v); }
 
 // True when every lane of the mask is set.
@@ -42,17 +41,18 @@ bool all_set(const v4m& m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
 // dGeomRaySet normalises them, lengths; and per ray the nearest box contact so far.
 struct RayLanes {
   std::vector<double> sx, sy, sz, ux, uy, uz, length;
-  std::vector<double> cx, cy, cz;  // check_ray's unit direction (dir / |dir|)
-  std::vector<double> best_t, best_sign;
+  std::vector<double> cx, cy, cz;         // check_ray's unit direction (dir / |dir|)
+  std::vector<double> best_t, best_sign;  // written by nearest_box_contacts
   std::vector<lane_int> best_box, best_axis;
-  // Sizes for n rays (padded); the padding lanes hold a harmless ray of length 0, far away.
+  // Sizes for n rays (padded; capacity kept between batches); the padding lanes hold a
+  // harmless ray of length 0, far away.
   void resize(std::size_t n, std::size_t padded_n) {
-    for (auto* v : {&sx, &sy, &sz, &ux, &uy, &uz, &length, &cx, &cy, &cz, &best_t, &best_sign})
-      v->resize(padded_n);
-    best_box.resize(padded_n);
-    best_axis.resize(padded_n);
-    std::fill(best_t.begin(), best_t.end(), std::numeric_limits<double>::infinity());
-    std::fill(best_box.begin(), best_box.end(), -1);
+    if (sx.size() < padded_n) {  // the lanes past padded_n are never read
+      for (auto* v : {&sx, &sy, &sz, &ux, &uy, &uz, &length, &cx, &cy, &cz, &best_t, &best_sign})
+        v->resize(padded_n);
+      best_box.resize(padded_n);
+      best_axis.resize(padded_n);
+    }
     for (std::size_t i = n; i < padded_n; ++i) {
       sx[i] = sy[i] = sz[i] = 1e9;  // far from everything: rejected at once
       uy[i] = uz[i] = length[i] = 0.0;
@@ -75,10 +75,8 @@ SKINSIM_CLONES bool normalise_lanes(RayLanes& r, std::size_t n_padded) {
     load(z, &r.uz[g]);
     const v4d n2 = x * x + y * y + z * z;
     v4d n;
-    for (std::size_t k = 0; k < kLanes; ++k) {
-      n[k] = std::sqrt(n2[k]);
-      ok = ok && n[k] > 0.0 && std::isfinite(n[k]);
-    }
+    for (std::size_t k = 0; k < kLanes; ++k) n[k] = std::sqrt(n2[k]);
+    ok = ok && all_set((n > 0.0) & (n < std::numeric_limits<double>::infinity()));  // finite
     const v4d ux = x / n, uy = y / n, uz = z / n;
     store(&r.cx[g], ux);
     store(&r.cy[g], uy);
@@ -107,7 +105,8 @@ SKINSIM_CLONES bool normalise_lanes(RayLanes& r, std::size_t n_padded) {
 }
 
 // For every group of rays and every box in order: ray_box_contact's answer, and the contact
-// kept when t <= length and t < the best so far (cast_one's rule: earlier boxes win ties).
+// kept when t <= length and t < the best so far (cast_one's rule: earlier boxes win ties);
+// best_box -1 (best_t infinite) where no box is met.
 SKINSIM_CLONES void nearest_box_contacts(const detail::RayBox* const* boxes, std::size_t n_boxes,
                                          RayLanes& r, std::size_t n_rays) {
   const v4d inf = v4d{} + std::numeric_limits<double>::infinity();
@@ -121,10 +120,10 @@ SKINSIM_CLONES void nearest_box_contacts(const detail::RayBox* const* boxes, std
     load(uy, &r.uy[g]);
     load(uz, &r.uz[g]);
     load(length, &r.length[g]);
-    load(best_t, &r.best_t[g]);
-    load(best_sign, &r.best_sign[g]);
-    load(best_box, &r.best_box[g]);
-    load(best_axis, &r.best_axis[g]);
+    best_t = inf;
+    best_sign = v4d{};
+    best_box = v4m{} - 1;
+    best_axis = v4m{};
     for (std::size_t j = 0; j < n_boxes; ++j) {
       const detail::RayBox& b = *boxes[j];
       const double* rot = b.r;
@@ -197,18 +196,6 @@ bool box_targets(const World::Impl& m, std::uint8_t targets, std::vector<BoxTarg
   return true;
 }
 
-// Fills lane i with a ray from o along the raw direction dir (normalise_lanes finishes it).
-void set_raw_lane(RayLanes& r, std::size_t i, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
-                  double length) {
-  r.sx[i] = o.x();
-  r.sy[i] = o.y();
-  r.sz[i] = o.z();
-  r.ux[i] = dir.x();
-  r.uy[i] = dir.y();
-  r.uz[i] = dir.z();
-  r.length[i] = length;
-}
-
 // Runs the kernel on the first n lanes.
 void run_lanes(RayLanes& r, std::size_t n, const std::vector<BoxTarget>& targets,
                std::vector<const detail::RayBox*>& boxes) {
@@ -272,7 +259,15 @@ void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Ve
   const std::size_t n = dirs.size();
   lanes.resize(n, padded(n));
   if (n > 0) detail::check_ray(origin_m, dirs[0], max_length_m);  // origin and length
-  for (std::size_t i = 0; i < n; ++i) set_raw_lane(lanes, i, origin_m, dirs[i], max_length_m);
+  std::fill_n(lanes.sx.begin(), n, origin_m.x());
+  std::fill_n(lanes.sy.begin(), n, origin_m.y());
+  std::fill_n(lanes.sz.begin(), n, origin_m.z());
+  std::fill_n(lanes.length.begin(), n, max_length_m);
+  for (std::size_t i = 0; i < n; ++i) {
+    lanes.ux[i] = dirs[i].x();
+    lanes.uy[i] = dirs[i].y();
+    lanes.uz[i] = dirs[i].z();
+  }
   if (!normalise_lanes(lanes, padded(n)))
     for (std::size_t i = 0; i < n; ++i) detail::check_ray(origin_m, dirs[i], max_length_m);
   run_lanes(lanes, n, box_list, boxes);
@@ -315,7 +310,13 @@ void World::rays_blocked(std::span<const Eigen::Vector3d> origins,
   for (std::size_t i = 0; i < n; ++i) {
     if (!origins[i].allFinite() || !(lengths_m[i] > 0.0) || !std::isfinite(lengths_m[i]))
       detail::check_ray(origins[i], dirs[i], lengths_m[i]);  // throws its error
-    set_raw_lane(lanes, i, origins[i], dirs[i], lengths_m[i]);
+    lanes.sx[i] = origins[i].x();
+    lanes.sy[i] = origins[i].y();
+    lanes.sz[i] = origins[i].z();
+    lanes.ux[i] = dirs[i].x();
+    lanes.uy[i] = dirs[i].y();
+    lanes.uz[i] = dirs[i].z();
+    lanes.length[i] = lengths_m[i];
   }
   if (!normalise_lanes(lanes, padded(n)))
     for (std::size_t i = 0; i < n; ++i) detail::check_ray(origins[i], dirs[i], lengths_m[i]);
