@@ -47,13 +47,42 @@ struct Prism {
   std::vector<Eigen::Vector2d> outline;  // the planar outline (every corner's x, y)
   Eigen::Vector3d ball_centre = Eigen::Vector3d::Zero();  // a ball holding every corner
   double ball_radius_m = 0.0;
+  bool is_box = false;  // the corners are every combination of lo and hi per axis
+  double lo[3] = {0.0, 0.0, 0.0}, hi[3] = {0.0, 0.0, 0.0};
 };
 
-// Max over the prism's corners of n . corner.
+// Max over the prism's corners of n . corner (an axis-aligned box: the same value from
+// the per-axis maxima, see detail::box_support).
 double support(const Prism& p, const Eigen::Vector3d& n) {
+  if (p.is_box) return detail::box_support(p.lo, p.hi, n.data());
   double m = -std::numeric_limits<double>::infinity();
   for (const auto& c : p.corners) m = std::max(m, n.x() * c.x() + n.y() * c.y() + n.z() * c.z());
   return m;
+}
+
+// True when the outline is an axis-aligned rectangle given by its four distinct corners
+// (then the prism's corners are every lo / hi combination); sets lo and hi.
+bool outline_is_box(std::span<const Eigen::Vector2d> outline, double half_depth, Prism& p) {
+  if (outline.size() != 4) return false;
+  double lo[2] = {outline[0].x(), outline[0].y()}, hi[2] = {lo[0], lo[1]};
+  for (const Eigen::Vector2d& v : outline)
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], v[k]);
+      hi[k] = std::max(hi[k], v[k]);
+    }
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (int k = 0; k < 2; ++k)
+      if (outline[i][k] != lo[k] && outline[i][k] != hi[k]) return false;
+    for (std::size_t j = 0; j < i; ++j)
+      if (outline[i] == outline[j]) return false;
+  }
+  for (int k = 0; k < 2; ++k) {
+    p.lo[k] = lo[k];
+    p.hi[k] = hi[k];
+  }
+  p.lo[2] = -half_depth;
+  p.hi[2] = half_depth;
+  return true;
 }
 
 // The prism over a planar convex outline (ccw), z in [-half_depth, half_depth].
@@ -84,6 +113,7 @@ void prism_from_outline(std::span<const Eigen::Vector2d> outline, double half_de
   p.ball_radius_m = 0.0;
   for (const auto& c : p.corners)
     p.ball_radius_m = std::max(p.ball_radius_m, (c - p.ball_centre).norm());
+  p.is_box = outline_is_box(outline, half_depth, p);
 }
 
 // True when the prism's ball lies outside the cone {o + t u : angle(u, a) <= theta,

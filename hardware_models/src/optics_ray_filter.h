@@ -3,6 +3,7 @@
 // hardware_models (optics.cpp).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -28,5 +29,15 @@ void rays_meeting_boxes(const FilterBox* boxes, std::size_t n_boxes, const doubl
 void rotate_bundle(const double* bx, const double* by, const double* bz, std::size_t n,
                    const double e1[3], const double e2[3], const double a[3], double* dx,
                    double* dy, double* dz);
+
+// Max over the 8 corners c of the box [lo, hi] of (n0 c0 + n1 c1) + n2 c2, computed as
+// (m0 + m1) + m2 with mk = max(nk lo[k], nk hi[k]): rounded addition is monotone in each
+// term and the corners take every combination, so this is the corner loop's maximum.
+inline double box_support(const double lo[3], const double hi[3], const double n[3]) {
+  const double m0 = std::max(n[0] * lo[0], n[0] * hi[0]);
+  const double m1 = std::max(n[1] * lo[1], n[1] * hi[1]);
+  const double m2 = std::max(n[2] * lo[2], n[2] * hi[2]);
+  return m0 + m1 + m2;
+}
 
 }  // namespace skinsim::hardware_models::detail
