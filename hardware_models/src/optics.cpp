@@ -633,21 +633,36 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   bis = bis.norm() > 1e-12 ? bis.normalized() : Eigen::Vector3d(-a);
   const double cos_spec = cos_spec_;
   // The rays that may meet something (with the culling: those meeting a reachable target's
-  // bounding box; the others meet nothing), cast as one batch.
+  // bounding box; the others meet nothing), cast as one batch. The scratch arrays keep one
+  // slot per bundle ray (never shrunk) and are filled by counters.
   thread_local std::vector<Eigen::Vector3d> ray_dirs;
   thread_local std::vector<std::size_t> ray_index;
   thread_local std::vector<std::optional<models::RayHit>> hits;
   thread_local std::vector<double> dx, dy, dz;
   thread_local std::vector<std::uint8_t> may_meet;
   thread_local std::vector<detail::FilterBox> filter_boxes;
+  thread_local std::vector<double> light;
+  thread_local std::vector<int> shadow_of;  // per light: its shadow ray, or -1 (none needed)
+  thread_local std::vector<Eigen::Vector3d> shadow_from, shadow_dir;
+  thread_local std::vector<double> shadow_len;
+  thread_local std::vector<std::uint8_t> blocked;
   const std::size_t n = dirs_.size(), n4 = (n + 3) / 4 * 4;  // the filter takes groups of 4
-  dx.resize(n4);
-  dy.resize(n4);
-  dz.resize(n4);
+  if (dx.size() < n4) {
+    for (auto* v : {&dx, &dy, &dz}) v->resize(n4);
+    may_meet.resize(n4);
+    ray_dirs.resize(n4);
+    ray_index.resize(n4);
+    hits.resize(n4);
+    light.resize(n4);
+    shadow_of.resize(n4);
+    shadow_from.resize(n4);
+    shadow_dir.resize(n4);
+    shadow_len.resize(n4);
+    blocked.resize(n4);
+  }
   // dirs_[i].x() e1 + dirs_[i].y() e2 + dirs_[i].z() a (the padding lanes: unused)
   detail::rotate_bundle(bundle_x_.data(), bundle_y_.data(), bundle_z_.data(), n4, e1.data(),
                         e2.data(), a.data(), dx.data(), dy.data(), dz.data());
-  may_meet.assign(n4, 1);
   if (cone_culling_) {
     filter_boxes.clear();
     for (const PlacedBox& pb : placed) {
@@ -661,30 +676,22 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
     }
     detail::rays_meeting_boxes(filter_boxes.data(), filter_boxes.size(), dx.data(), dy.data(),
                                dz.data(), n4, kMaxRange_m, may_meet.data());
+  } else {
+    std::fill_n(may_meet.begin(), n, std::uint8_t{1});
   }
-  ray_dirs.clear();
-  ray_index.clear();
+  std::size_t n_cast = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!may_meet[i]) continue;
-    ray_dirs.emplace_back(dx[i], dy[i], dz[i]);
-    ray_index.push_back(i);
+    ray_dirs[n_cast] = Eigen::Vector3d(dx[i], dy[i], dz[i]);
+    ray_index[n_cast++] = i;
   }
-  hits.resize(ray_dirs.size());
-  world.cast_rays(origin, ray_dirs, kMaxRange_m, hits, targets);
+  world.cast_rays(origin, std::span(ray_dirs.data(), n_cast), kMaxRange_m,
+                  std::span(hits.data(), n_cast), targets);
 
   // Light of each hit towards the detector and the shadow ray it still needs (cast as
   // line_of_sight casts it), all shadow rays as one batch; then the sum in bundle order.
-  thread_local std::vector<double> light;
-  thread_local std::vector<int> shadow_of;  // per light: its shadow ray, or -1 (none needed)
-  thread_local std::vector<Eigen::Vector3d> shadow_from, shadow_dir;
-  thread_local std::vector<double> shadow_len;
-  thread_local std::vector<std::uint8_t> blocked;
-  light.clear();
-  shadow_of.clear();
-  shadow_from.clear();
-  shadow_dir.clear();
-  shadow_len.clear();
-  for (std::size_t k = 0; k < hits.size(); ++k) {
+  std::size_t n_light = 0, n_shadow = 0;
+  for (std::size_t k = 0; k < n_cast; ++k) {
     if (!hits[k]) continue;
     ++hit;
     const models::RayHit& h = *hits[k];
@@ -697,25 +704,26 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
     const double cos_gamma = h.normal.dot(u);
     const double cos_beta = -dn.dot(u);
     if (cos_gamma <= 0.0 || cos_beta < cos_det) continue;
-    light.push_back(h.albedo * weights_[ray_index[k]] * cos_gamma * cos_beta /
-                    (units::kPi * r * r));
+    light[n_light] =
+        h.albedo * weights_[ray_index[k]] * cos_gamma * cos_beta / (units::kPi * r * r);
     const Eigen::Vector3d from = h.point_m + kSurfaceEps_m * h.normal;
     const Eigen::Vector3d v = det.position - from;
     const double len = v.norm();
     if (len <= 2.0 * kSurfaceEps_m) {  // nothing can lie between
-      shadow_of.push_back(-1);
+      shadow_of[n_light++] = -1;
       continue;
     }
     const Eigen::Vector3d w = v / len;
-    shadow_of.push_back(static_cast<int>(shadow_from.size()));
-    shadow_from.push_back(from + kSurfaceEps_m * w);
-    shadow_dir.push_back(w);
-    shadow_len.push_back(len - 2.0 * kSurfaceEps_m);
+    shadow_of[n_light++] = static_cast<int>(n_shadow);
+    shadow_from[n_shadow] = from + kSurfaceEps_m * w;
+    shadow_dir[n_shadow] = w;
+    shadow_len[n_shadow++] = len - 2.0 * kSurfaceEps_m;
   }
-  blocked.assign(shadow_from.size(), 0);
-  world.rays_blocked(shadow_from, shadow_dir, shadow_len, blocked, models::kRayAll);
+  world.rays_blocked(std::span(shadow_from.data(), n_shadow),
+                     std::span(shadow_dir.data(), n_shadow), std::span(shadow_len.data(), n_shadow),
+                     std::span(blocked.data(), n_shadow), models::kRayAll);
   double sum = 0.0;
-  for (std::size_t k = 0; k < light.size(); ++k) {
+  for (std::size_t k = 0; k < n_light; ++k) {
     if (shadow_of[k] >= 0 && blocked[static_cast<std::size_t>(shadow_of[k])]) continue;
     ++counted;
     sum += light[k];
