@@ -219,6 +219,7 @@ PlacedBox place(const Aabb& b, const Eigen::Vector3d& o) {
 // The obstacles' culling prisms and padded bounds: fixed for a world, so built once and
 // kept (per thread) while the world's parts and depths stay the same.
 struct ObstaclePrisms {
+  std::uint64_t world_serial = 0;        // the world last found to match (0: none)
   std::vector<models::WorldPart> parts;  // what they were built from (the cache key)
   std::vector<double> depths_m;
   double pad_m = 0.0;
@@ -234,9 +235,12 @@ bool same_part(const models::WorldPart& x, const models::WorldPart& y) {
 }
 
 // The culling prisms of `world`'s obstacle parts (a circle: its circumscribed square), and
-// their bounds grown by pad_m; rebuilt only when the world's parts or depths differ.
+// their bounds grown by pad_m; rebuilt only when the world's parts or depths differ. The
+// world last matched is known by its serial (its parts and params never change), so only
+// another world's parts are compared.
 const ObstaclePrisms& obstacle_prisms(const models::World& world, double pad_m) {
   thread_local ObstaclePrisms cache;
+  if (cache.world_serial == world.serial() && cache.pad_m == pad_m) return cache;
   const auto& parts = world.parts();
   const auto& obstacles = world.params().obstacles;
   auto depth_of = [&](const models::WorldPart& part) {
@@ -245,6 +249,7 @@ const ObstaclePrisms& obstacle_prisms(const models::World& world, double pad_m) 
   bool same = cache.pad_m == pad_m && cache.parts.size() == parts.size();
   for (std::size_t i = 0; same && i < parts.size(); ++i)
     same = cache.depths_m[i] == depth_of(parts[i]) && same_part(cache.parts[i], parts[i]);
+  cache.world_serial = world.serial();
   if (same) return cache;
   cache.parts = parts;
   cache.pad_m = pad_m;

@@ -128,6 +128,9 @@ class World {
   std::size_t obstacle_count() const;
   // All convex parts, ordered by obstacle then part.
   const std::vector<WorldPart>& parts() const;
+  // A number no other world built in this process has (each copy gets its own), fixed for
+  // the world's life, as are its parts and params: a cheap key for caches derived from them.
+  std::uint64_t serial() const;
 
   struct Impl;
 
