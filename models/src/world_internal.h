@@ -170,4 +170,31 @@ struct World::Impl {
   Impl(const WorldParams& world, const ArmGeometryParams& arm);
 };
 
+namespace detail {
+// finish_hit's answer written into `hit` (every field set; inline so the batched casts
+// fill their hits in place instead of copying a returned one).
+inline void fill_hit(const World::Impl& m, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
+                     double t, int part, int link, const dReal normal[3], bool inside,
+                     RayHit& hit) {
+  hit.distance_m = t;
+  hit.point_m = o + t * dir;
+  hit.normal = Eigen::Vector3d(normal[0], normal[1], normal[2]);
+  if (part >= 0) {
+    const auto& p = m.parts[static_cast<std::size_t>(part)];
+    hit.obstacle_index = p.obstacle_index;
+    hit.link.reset();
+    hit.albedo = p.albedo;
+    hit.specular = p.specular;
+  } else {
+    hit.obstacle_index = -1;
+    hit.link = static_cast<ArmLink>(link);
+    hit.albedo = m.params.arm_albedo;
+    hit.specular = m.params.arm_specular;
+  }
+  // Outward normal: against the ray where it enters a solid, along it where it leaves
+  // (ODE's ray colliders report the normal facing the ray).
+  if ((hit.normal.dot(dir) > 0.0) != inside) hit.normal = -hit.normal;
+}
+}  // namespace detail
+
 }  // namespace skinsim::models

@@ -45,22 +45,7 @@ bool starts_inside(const World::Impl& m, int part, int link, const Eigen::Vector
 RayHit finish_hit(const World::Impl& m, const Eigen::Vector3d& o, const Eigen::Vector3d& dir,
                   double t, int part, int link, const dReal normal[3], bool inside) {
   RayHit hit;
-  hit.distance_m = t;
-  hit.point_m = o + t * dir;
-  hit.normal = Eigen::Vector3d(normal[0], normal[1], normal[2]);
-  if (part >= 0) {
-    const auto& p = m.parts[static_cast<std::size_t>(part)];
-    hit.obstacle_index = p.obstacle_index;
-    hit.albedo = p.albedo;
-    hit.specular = p.specular;
-  } else {
-    hit.link = static_cast<ArmLink>(link);
-    hit.albedo = m.params.arm_albedo;
-    hit.specular = m.params.arm_specular;
-  }
-  // Outward normal: against the ray where it enters a solid, along it where it leaves
-  // (ODE's ray colliders report the normal facing the ray).
-  if ((hit.normal.dot(dir) > 0.0) != inside) hit.normal = -hit.normal;
+  fill_hit(m, o, dir, t, part, link, normal, inside, hit);
   return hit;
 }
 

@@ -286,8 +286,8 @@ void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Ve
     dReal normal[3];
     for (int k = 0; k < 3; ++k) normal[k] = t.box->r[k * 4 + axis] * lanes.best_sign[i];
     const Eigen::Vector3d unit(lanes.cx[i], lanes.cy[i], lanes.cz[i]);
-    hits[i] = detail::finish_hit(*impl_, origin_m, unit, lanes.best_t[i], t.part, t.link, normal,
-                                 inside[j] != 0);
+    detail::fill_hit(*impl_, origin_m, unit, lanes.best_t[i], t.part, t.link, normal,
+                     inside[j] != 0, hits[i] ? *hits[i] : hits[i].emplace());
   }
 }
 

@@ -1,8 +1,8 @@
 // The batched casts (World::cast_rays, World::rays_blocked) against one cast_ray per ray:
 // the same answer, bit for bit, on worlds of boxes (the four-lane path: obstacles tilted and
 // touching, the links at random poses, rays grazing edges and corners, starting inside
-// boxes, with zero direction components, odd bundle sizes) and on a world with a cylinder
-// and a polygon (the per-ray path).
+// boxes, with zero direction components, odd bundle sizes, hits written over old ones) and
+// on a world with a cylinder and a polygon (the per-ray path).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,6 +82,9 @@ int compare_bundles(World& world, std::uint64_t seed) {
                                              {0.43, 0.51, 0.25}, {0.2, 0.75, 0.05},
                                              {0.64, 0.58, 0.0},  {0.3, 0.2, 0.0}};
   int hits = 0;
+  // Reused across trials (as the optics reuse theirs): hits are written over old ones, of
+  // obstacles and links alike.
+  std::vector<std::optional<RayHit>> batch;
   for (int trial = 0; trial < 400; ++trial) {
     world.set_arm_pose({u(-1.5, 2.0), u(-2.3, 2.3)});
     Eigen::Vector3d origin(u(-0.2, 1.0), u(-0.2, 1.0), u(-0.1, 0.1));
@@ -100,7 +103,7 @@ int compare_bundles(World& world, std::uint64_t seed) {
     }
     const double length = trial % 3 == 0 ? u(0.05, 0.6) : 2.0;
     const std::uint8_t targets = target_sets[trial % 4];
-    std::vector<std::optional<RayHit>> batch(n);
+    batch.resize(n);
     world.cast_rays(origin, dirs, length, batch, targets);
     std::vector<Eigen::Vector3d> origins(n, origin);
     std::vector<double> lengths(n);
