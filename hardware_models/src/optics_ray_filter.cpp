@@ -3,6 +3,7 @@
 // and the cast decides; every ray that can meet a box passes (the boxes are padded).
 #include "optics_ray_filter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -31,32 +32,40 @@ SKINSIM_CLONES void rays_meeting_boxes(const FilterBox* boxes, std::size_t n_box
                                        const double* dx, const double* dy, const double* dz,
                                        std::size_t n, double length_m, std::uint8_t* mask) {
   const double inf = std::numeric_limits<double>::infinity();
-  for (std::size_t g = 0; g < n; g += kLanes) {
-    v4d x, y, z;
-    load(x, dx + g);
-    load(y, dy + g);
-    load(z, dz + g);
-    v4m any = v4m{};
+  // Chunks of groups, each box's constants set up once per chunk.
+  constexpr std::size_t kChunk = 16;
+  for (std::size_t c = 0; c < n; c += kChunk * kLanes) {
+    const std::size_t groups = std::min(kChunk, (n - c) / kLanes);
+    v4m any[kChunk];
+    for (std::size_t q = 0; q < groups; ++q) any[q] = v4m{};
     for (std::size_t b = 0; b < n_boxes; ++b) {
       const FilterBox& box = boxes[b];
-      v4d t0 = v4d{}, t1 = v4d{} + length_m;
-      v4m out = v4m{};
-      for (int k = 0; k < 3; ++k) {
-        const double* r = box.axes + 3 * k;
-        const v4d d = r[0] * x + r[1] * y + r[2] * z;
-        const double o = box.origin_local[k], h = box.half[k];
-        const v4m flat = d == 0.0;
-        if (std::abs(o) > h) out |= flat;  // parallel to the slab and outside it
-        const v4d inv = 1.0 / d;
-        const v4d ta = (-h - o) * inv, tb = (h - o) * inv;
-        const v4d lo = flat ? v4d{} - inf : (ta < tb ? ta : tb);
-        const v4d hi = flat ? v4d{} + inf : (ta < tb ? tb : ta);
-        t0 = lo > t0 ? lo : t0;
-        t1 = hi < t1 ? hi : t1;
+      for (std::size_t q = 0; q < groups; ++q) {
+        const std::size_t g = c + q * kLanes;
+        v4d x, y, z;
+        load(x, dx + g);
+        load(y, dy + g);
+        load(z, dz + g);
+        v4d t0 = v4d{}, t1 = v4d{} + length_m;
+        v4m out = v4m{};
+        for (int k = 0; k < 3; ++k) {
+          const double* r = box.axes + 3 * k;
+          const v4d d = r[0] * x + r[1] * y + r[2] * z;
+          const double o = box.origin_local[k], h = box.half[k];
+          const v4m flat = d == 0.0;
+          if (std::abs(o) > h) out |= flat;  // parallel to the slab and outside it
+          const v4d inv = 1.0 / d;
+          const v4d ta = (-h - o) * inv, tb = (h - o) * inv;
+          const v4d lo = flat ? v4d{} - inf : (ta < tb ? ta : tb);
+          const v4d hi = flat ? v4d{} + inf : (ta < tb ? tb : ta);
+          t0 = lo > t0 ? lo : t0;
+          t1 = hi < t1 ? hi : t1;
+        }
+        any[q] |= ~out & (t0 <= t1);
       }
-      any |= ~out & (t0 <= t1);
     }
-    for (std::size_t i = 0; i < kLanes; ++i) mask[g + i] = any[i] != 0 ? 1 : 0;
+    for (std::size_t q = 0; q < groups; ++q)
+      for (std::size_t i = 0; i < kLanes; ++i) mask[c + q * kLanes + i] = any[q][i] != 0 ? 1 : 0;
   }
 }
 
