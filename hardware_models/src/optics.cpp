@@ -567,6 +567,19 @@ bool deep_inside(const models::LinkBox& box, const Eigen::Vector3d& p, double ma
          std::abs(p.z()) < 0.5 * models::kLinkThickness_m - margin;
 }
 
+// How far the link's box reaches in front of the plane through p with unit normal n (max
+// over the box of n . (x - p): from its centre, the half-extents along its three axes).
+double link_front_m(const models::LinkBox& box, const Eigen::Vector3d& p,
+                    const Eigen::Vector3d& n) {
+  const Eigen::Vector2d across(-box.axis.y(), box.axis.x());
+  const Eigen::Vector2d c = box.start + 0.5 * box.length_m * box.axis;
+  const double n_axis = n.x() * box.axis.x() + n.y() * box.axis.y();
+  const double n_across = n.x() * across.x() + n.y() * across.y();
+  return n.x() * (c.x() - p.x()) + n.y() * (c.y() - p.y()) - n.z() * p.z() +
+         0.5 * (std::abs(n_axis) * box.length_m + std::abs(n_across) * box.width_m +
+                std::abs(n.z()) * models::kLinkThickness_m);
+}
+
 // True when the link box (planar rectangle) and the axis-aligned box b overlap in the plane.
 bool overlaps(const models::LinkBox& box, const Aabb& b) {
   const Eigen::Vector2d n(-box.axis.y(), box.axis.x());
@@ -696,6 +709,10 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   // Light of each hit towards the detector and the shadow ray it still needs (cast as
   // line_of_sight casts it), all shadow rays as one batch; then the sum in bundle order.
   std::size_t n_light = 0, n_shadow = 0;
+  // The largest dn . w of the shadow rays (a segment from `from` towards the detector,
+  // started and ended 10 um inside, has both ends at least 10 um (-dn . w) in front of the
+  // detector's plane: the start (len - 10 um)(-dn . w), the end 10 um (-dn . w)).
+  double shadow_dn_w = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < n_cast; ++k) {
     if (!hits[k]) continue;
     ++hit;
@@ -723,10 +740,24 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
     shadow_from[n_shadow] = from + kSurfaceEps_m * w;
     shadow_dir[n_shadow] = w;
     shadow_len[n_shadow++] = len - 2.0 * kSurfaceEps_m;
+    shadow_dn_w = std::max(shadow_dn_w, dn.dot(w));
+  }
+  // A link lying behind the detector's plane cannot meet a segment in front of it: with a
+  // gap far beyond rounding (each segment ends 10 um short of the detector, arriving within
+  // its cone, so its ends lie at least 10 um cos(beta) in front; the link's box reaches at
+  // most 1e-9 m past the plane), the ray-box arithmetic reports no hit on it for any shadow
+  // ray, and leaving it out of the shadow casts changes no answer.
+  std::uint8_t shadow_targets = models::kRayAll;
+  if (cone_culling_ && n_shadow > 0 && -kSurfaceEps_m * shadow_dn_w > 1e-7) {
+    const std::uint8_t bits[2] = {models::kRayUpperArm, models::kRayForearm};
+    const models::ArmLink ids[2] = {models::ArmLink::kUpperArm, models::ArmLink::kForearm};
+    for (std::size_t l = 0; l < 2; ++l)
+      if (link_front_m(world.arm_link(ids[l]), det.position, dn) <= 1e-9)
+        shadow_targets = static_cast<std::uint8_t>(shadow_targets & ~bits[l]);
   }
   world.rays_blocked(std::span(shadow_from.data(), n_shadow),
                      std::span(shadow_dir.data(), n_shadow), std::span(shadow_len.data(), n_shadow),
-                     std::span(blocked.data(), n_shadow), models::kRayAll);
+                     std::span(blocked.data(), n_shadow), shadow_targets);
   double sum = 0.0;
   for (std::size_t k = 0; k < n_light; ++k) {
     if (shadow_of[k] >= 0 && blocked[static_cast<std::size_t>(shadow_of[k])]) continue;
