@@ -155,8 +155,11 @@ bool wedge_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos
 // separated from the convex hull of `p` by at least `margin`: some plane with normal n (a
 // face normal of the prism, the reversed axis, or the direction to the prism) has the cone
 // on one side and every corner farther than margin on the other.
+// The plane behind the apex (n = a) is tested only with `apex_plane` (else the caller has
+// tested it with behind_apex).
 bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
-                 double sin_theta, double range, const Prism& p, double margin) {
+                 double sin_theta, double range, const Prism& p, double margin,
+                 bool apex_plane = true) {
   // Support of the cone along unit n: max over the cone of n.(x - o) = range max(0, n.u*),
   // n.u* = cos(max(0, psi - theta)) with psi the angle between n and the axis.
   auto cone_support = [&](const Eigen::Vector3d& n) {
@@ -172,12 +175,26 @@ bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_
     return prism_support - n.dot(o) + margin < -cone_support(-n);
   };
   auto separated = [&](const Eigen::Vector3d& n) { return separated_by(n, support(p, n)); };
-  if (separated(a) || separated(-a)) return true;  // behind the apex plane / beyond
-  const Eigen::Vector3d to = p.ball_centre - o;    // towards the corners' mean
+  if ((apex_plane && separated(a)) || separated(-a)) return true;  // behind the apex / beyond
+  const Eigen::Vector3d to = p.ball_centre - o;                    // towards the corners' mean
   if (to.norm() > 0.0 && separated(-to.normalized())) return true;
   for (std::size_t k = 0; k < p.normals.size(); ++k)
     if (separated_by(p.normals[k], p.normal_support[k])) return true;
   return false;
+}
+
+// cone_misses' first plane alone: the prism lies behind the plane through the apex normal
+// to the axis (the same arithmetic). Cheap, and true for the link a bundle leaves.
+bool behind_apex(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
+                 double sin_theta, double range, const Prism& p, double margin) {
+  const Eigen::Vector3d n = -a;  // cone_support(-a) as cone_misses computes it
+  const double c = std::clamp(n.dot(a), -1.0, 1.0);
+  double cone_support = range;
+  if (!(c >= cos_theta)) {
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    cone_support = range * std::max(0.0, c * cos_theta + s * sin_theta);
+  }
+  return support(p, a) - a.dot(o) + margin < -cone_support;
 }
 
 using Aabb = detail::OpticsAabb;
@@ -544,10 +561,13 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
     const Eigen::Vector3d o_local(r.dot(box.axis), r.dot(across), origin.z());
     const Eigen::Vector3d a_local(a.x() * box.axis.x() + a.y() * box.axis.y(),
                                   a.x() * across.x() + a.y() * across.y(), a.z());
-    if (ball_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
+    // Any of the tests may decide (each alone is exact); the cheapest likely one first.
+    if (behind_apex(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
+        ball_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
         wedge_misses(o_local, a_local, cos_theta, sin_theta, k.prism, kMargin_m))
       continue;
-    if (!cone_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m)) {
+    if (!cone_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m,
+                     false)) {
       out |= bits[l];
       boxes.push_back(link_bounds(box, kMargin_m));
     }
