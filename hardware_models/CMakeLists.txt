@@ -4,3 +4,7 @@ file(GLOB hw_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 skinsim_library(hardware_models SOURCES ${hw_sources}
   PUBLIC_DEPS skinsim::core skinsim::numerics skinsim::models Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::ODE)
+# The optics take square roots only of non-negative values (norms, 1 - c^2 clamped): without
+# errno the compiler emits bare (correctly rounded, so identical) square-root instructions.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/optics.cpp
+  PROPERTIES COMPILE_OPTIONS -fno-math-errno)
