@@ -47,13 +47,42 @@ struct Prism {
   std::vector<Eigen::Vector2d> outline;  // the planar outline (every corner's x, y)
   Eigen::Vector3d ball_centre = Eigen::Vector3d::Zero();  // a ball holding every corner
   double ball_radius_m = 0.0;
+  bool is_box = false;  // the corners are every combination of lo and hi per axis
+  double lo[3] = {0.0, 0.0, 0.0}, hi[3] = {0.0, 0.0, 0.0};
 };
 
-// Max over the prism's corners of n . corner.
+// Max over the prism's corners of n . corner (an axis-aligned box: the same value from
+// the per-axis maxima, see detail::box_support).
 double support(const Prism& p, const Eigen::Vector3d& n) {
+  if (p.is_box) return detail::box_support(p.lo, p.hi, n.data());
   double m = -std::numeric_limits<double>::infinity();
   for (const auto& c : p.corners) m = std::max(m, n.x() * c.x() + n.y() * c.y() + n.z() * c.z());
   return m;
+}
+
+// True when the outline is an axis-aligned rectangle given by its four distinct corners
+// (then the prism's corners are every lo / hi combination); sets lo and hi.
+bool outline_is_box(std::span<const Eigen::Vector2d> outline, double half_depth, Prism& p) {
+  if (outline.size() != 4) return false;
+  double lo[2] = {outline[0].x(), outline[0].y()}, hi[2] = {lo[0], lo[1]};
+  for (const Eigen::Vector2d& v : outline)
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], v[k]);
+      hi[k] = std::max(hi[k], v[k]);
+    }
+  for (std::size_t i = 0; i < 4; ++i) {
+    for (int k = 0; k < 2; ++k)
+      if (outline[i][k] != lo[k] && outline[i][k] != hi[k]) return false;
+    for (std::size_t j = 0; j < i; ++j)
+      if (outline[i] == outline[j]) return false;
+  }
+  for (int k = 0; k < 2; ++k) {
+    p.lo[k] = lo[k];
+    p.hi[k] = hi[k];
+  }
+  p.lo[2] = -half_depth;
+  p.hi[2] = half_depth;
+  return true;
 }
 
 // The prism over a planar convex outline (ccw), z in [-half_depth, half_depth].
@@ -84,6 +113,7 @@ void prism_from_outline(std::span<const Eigen::Vector2d> outline, double half_de
   p.ball_radius_m = 0.0;
   for (const auto& c : p.corners)
     p.ball_radius_m = std::max(p.ball_radius_m, (c - p.ball_centre).norm());
+  p.is_box = outline_is_box(outline, half_depth, p);
 }
 
 // True when the prism's ball lies outside the cone {o + t u : angle(u, a) <= theta,
@@ -125,8 +155,11 @@ bool wedge_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos
 // separated from the convex hull of `p` by at least `margin`: some plane with normal n (a
 // face normal of the prism, the reversed axis, or the direction to the prism) has the cone
 // on one side and every corner farther than margin on the other.
+// The plane behind the apex (n = a) is tested only with `apex_plane` (else the caller has
+// tested it with behind_apex).
 bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
-                 double sin_theta, double range, const Prism& p, double margin) {
+                 double sin_theta, double range, const Prism& p, double margin,
+                 bool apex_plane = true) {
   // Support of the cone along unit n: max over the cone of n.(x - o) = range max(0, n.u*),
   // n.u* = cos(max(0, psi - theta)) with psi the angle between n and the axis.
   auto cone_support = [&](const Eigen::Vector3d& n) {
@@ -142,12 +175,26 @@ bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_
     return prism_support - n.dot(o) + margin < -cone_support(-n);
   };
   auto separated = [&](const Eigen::Vector3d& n) { return separated_by(n, support(p, n)); };
-  if (separated(a) || separated(-a)) return true;  // behind the apex plane / beyond
-  const Eigen::Vector3d to = p.ball_centre - o;    // towards the corners' mean
+  if ((apex_plane && separated(a)) || separated(-a)) return true;  // behind the apex / beyond
+  const Eigen::Vector3d to = p.ball_centre - o;                    // towards the corners' mean
   if (to.norm() > 0.0 && separated(-to.normalized())) return true;
   for (std::size_t k = 0; k < p.normals.size(); ++k)
     if (separated_by(p.normals[k], p.normal_support[k])) return true;
   return false;
+}
+
+// cone_misses' first plane alone: the prism lies behind the plane through the apex normal
+// to the axis (the same arithmetic). Cheap, and true for the link a bundle leaves.
+bool behind_apex(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
+                 double sin_theta, double range, const Prism& p, double margin) {
+  const Eigen::Vector3d n = -a;  // cone_support(-a) as cone_misses computes it
+  const double c = std::clamp(n.dot(a), -1.0, 1.0);
+  double cone_support = range;
+  if (!(c >= cos_theta)) {
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    cone_support = range * std::max(0.0, c * cos_theta + s * sin_theta);
+  }
+  return support(p, a) - a.dot(o) + margin < -cone_support;
 }
 
 using Aabb = detail::OpticsAabb;
@@ -189,6 +236,7 @@ PlacedBox place(const Aabb& b, const Eigen::Vector3d& o) {
 // The obstacles' culling prisms and padded bounds: fixed for a world, so built once and
 // kept (per thread) while the world's parts and depths stay the same.
 struct ObstaclePrisms {
+  std::uint64_t world_serial = 0;        // the world last found to match (0: none)
   std::vector<models::WorldPart> parts;  // what they were built from (the cache key)
   std::vector<double> depths_m;
   double pad_m = 0.0;
@@ -204,9 +252,12 @@ bool same_part(const models::WorldPart& x, const models::WorldPart& y) {
 }
 
 // The culling prisms of `world`'s obstacle parts (a circle: its circumscribed square), and
-// their bounds grown by pad_m; rebuilt only when the world's parts or depths differ.
+// their bounds grown by pad_m; rebuilt only when the world's parts or depths differ. The
+// world last matched is known by its serial (its parts and params never change), so only
+// another world's parts are compared.
 const ObstaclePrisms& obstacle_prisms(const models::World& world, double pad_m) {
   thread_local ObstaclePrisms cache;
+  if (cache.world_serial == world.serial() && cache.pad_m == pad_m) return cache;
   const auto& parts = world.parts();
   const auto& obstacles = world.params().obstacles;
   auto depth_of = [&](const models::WorldPart& part) {
@@ -215,6 +266,7 @@ const ObstaclePrisms& obstacle_prisms(const models::World& world, double pad_m) 
   bool same = cache.pad_m == pad_m && cache.parts.size() == parts.size();
   for (std::size_t i = 0; same && i < parts.size(); ++i)
     same = cache.depths_m[i] == depth_of(parts[i]) && same_part(cache.parts[i], parts[i]);
+  cache.world_serial = world.serial();
   if (same) return cache;
   cache.parts = parts;
   cache.pad_m = pad_m;
@@ -280,18 +332,28 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
   Rng rng(seed, "optics");
   const double r0 = rng.uniform();
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-  const int N = p_.rays_per_beam;
-  if (p_.bundle == "rings") {
+  if (p_.bundle == "rings")
     build_rings(r0, golden);
-    return;
-  }
-  if (p_.bundle == "profile_spiral") {
+  else if (p_.bundle == "profile_spiral")
     build_profile_spiral(r0, golden);
-    return;
-  }
-  if (p_.bundle != "spiral")
+  else if (p_.bundle == "spiral")
+    build_spiral(r0, golden);
+  else
     throw InputError("optics.bundle must be spiral, profile_spiral or rings, got '" + p_.bundle +
                      "'");
+  // The bundle's components in structure-of-arrays form, zero-padded to whole groups of 4.
+  const std::size_t n4 = (dirs_.size() + 3) / 4 * 4;
+  for (auto* v : {&bundle_x_, &bundle_y_, &bundle_z_}) v->assign(n4, 0.0);
+  for (std::size_t i = 0; i < dirs_.size(); ++i) {
+    bundle_x_[i] = dirs_[i].x();
+    bundle_y_[i] = dirs_[i].y();
+    bundle_z_[i] = dirs_[i].z();
+  }
+}
+
+// The equal solid-angle spiral over the cap (optics.bundle = spiral).
+void Optics::build_spiral(double r0, double golden) {
+  const int N = p_.rays_per_beam;
   const double one_minus_cos = 1.0 - std::cos(half_angle_);
   double wsum = 0.0;
   for (int i = 0; i < N; ++i) {
@@ -499,10 +561,13 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
     const Eigen::Vector3d o_local(r.dot(box.axis), r.dot(across), origin.z());
     const Eigen::Vector3d a_local(a.x() * box.axis.x() + a.y() * box.axis.y(),
                                   a.x() * across.x() + a.y() * across.y(), a.z());
-    if (ball_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
+    // Any of the tests may decide (each alone is exact); the cheapest likely one first.
+    if (behind_apex(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
+        ball_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
         wedge_misses(o_local, a_local, cos_theta, sin_theta, k.prism, kMargin_m))
       continue;
-    if (!cone_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m)) {
+    if (!cone_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m,
+                     false)) {
       out |= bits[l];
       boxes.push_back(link_bounds(box, kMargin_m));
     }
@@ -520,6 +585,19 @@ bool deep_inside(const models::LinkBox& box, const Eigen::Vector3d& p, double ma
   return along > margin && along < box.length_m - margin &&
          std::abs(across) < 0.5 * box.width_m - margin &&
          std::abs(p.z()) < 0.5 * models::kLinkThickness_m - margin;
+}
+
+// How far the link's box reaches in front of the plane through p with unit normal n (max
+// over the box of n . (x - p): from its centre, the half-extents along its three axes).
+double link_front_m(const models::LinkBox& box, const Eigen::Vector3d& p,
+                    const Eigen::Vector3d& n) {
+  const Eigen::Vector2d across(-box.axis.y(), box.axis.x());
+  const Eigen::Vector2d c = box.start + 0.5 * box.length_m * box.axis;
+  const double n_axis = n.x() * box.axis.x() + n.y() * box.axis.y();
+  const double n_across = n.x() * across.x() + n.y() * across.y();
+  return n.x() * (c.x() - p.x()) + n.y() * (c.y() - p.y()) - n.z() * p.z() +
+         0.5 * (std::abs(n_axis) * box.length_m + std::abs(n_across) * box.width_m +
+                std::abs(n.z()) * models::kLinkThickness_m);
 }
 
 // True when the link box (planar rectangle) and the axis-aligned box b overlap in the plane.
@@ -593,24 +671,36 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   bis = bis.norm() > 1e-12 ? bis.normalized() : Eigen::Vector3d(-a);
   const double cos_spec = cos_spec_;
   // The rays that may meet something (with the culling: those meeting a reachable target's
-  // bounding box; the others meet nothing), cast as one batch.
+  // bounding box; the others meet nothing), cast as one batch. The scratch arrays keep one
+  // slot per bundle ray (never shrunk) and are filled by counters.
   thread_local std::vector<Eigen::Vector3d> ray_dirs;
   thread_local std::vector<std::size_t> ray_index;
   thread_local std::vector<std::optional<models::RayHit>> hits;
   thread_local std::vector<double> dx, dy, dz;
   thread_local std::vector<std::uint8_t> may_meet;
   thread_local std::vector<detail::FilterBox> filter_boxes;
+  thread_local std::vector<double> light;
+  thread_local std::vector<int> shadow_of;  // per light: its shadow ray, or -1 (none needed)
+  thread_local std::vector<Eigen::Vector3d> shadow_from, shadow_dir;
+  thread_local std::vector<double> shadow_len;
+  thread_local std::vector<std::uint8_t> blocked;
   const std::size_t n = dirs_.size(), n4 = (n + 3) / 4 * 4;  // the filter takes groups of 4
-  dx.assign(n4, 0.0);
-  dy.assign(n4, 0.0);
-  dz.assign(n4, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {  // dirs_[i].x() e1 + dirs_[i].y() e2 + dirs_[i].z() a
-    const Eigen::Vector3d& b = dirs_[i];
-    dx[i] = b.x() * e1.x() + b.y() * e2.x() + b.z() * a.x();
-    dy[i] = b.x() * e1.y() + b.y() * e2.y() + b.z() * a.y();
-    dz[i] = b.x() * e1.z() + b.y() * e2.z() + b.z() * a.z();
+  if (dx.size() < n4) {
+    for (auto* v : {&dx, &dy, &dz}) v->resize(n4);
+    may_meet.resize(n4);
+    ray_dirs.resize(n4);
+    ray_index.resize(n4);
+    hits.resize(n4);
+    light.resize(n4);
+    shadow_of.resize(n4);
+    shadow_from.resize(n4);
+    shadow_dir.resize(n4);
+    shadow_len.resize(n4);
+    blocked.resize(n4);
   }
-  may_meet.assign(n4, 1);
+  // dirs_[i].x() e1 + dirs_[i].y() e2 + dirs_[i].z() a (the padding lanes: unused)
+  detail::rotate_bundle(bundle_x_.data(), bundle_y_.data(), bundle_z_.data(), n4, e1.data(),
+                        e2.data(), a.data(), dx.data(), dy.data(), dz.data());
   if (cone_culling_) {
     filter_boxes.clear();
     for (const PlacedBox& pb : placed) {
@@ -624,30 +714,26 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
     }
     detail::rays_meeting_boxes(filter_boxes.data(), filter_boxes.size(), dx.data(), dy.data(),
                                dz.data(), n4, kMaxRange_m, may_meet.data());
+  } else {
+    std::fill_n(may_meet.begin(), n, std::uint8_t{1});
   }
-  ray_dirs.clear();
-  ray_index.clear();
+  std::size_t n_cast = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!may_meet[i]) continue;
-    ray_dirs.emplace_back(dx[i], dy[i], dz[i]);
-    ray_index.push_back(i);
+    ray_dirs[n_cast] = Eigen::Vector3d(dx[i], dy[i], dz[i]);
+    ray_index[n_cast++] = i;
   }
-  hits.resize(ray_dirs.size());
-  world.cast_rays(origin, ray_dirs, kMaxRange_m, hits, targets);
+  world.cast_rays(origin, std::span(ray_dirs.data(), n_cast), kMaxRange_m,
+                  std::span(hits.data(), n_cast), targets);
 
   // Light of each hit towards the detector and the shadow ray it still needs (cast as
   // line_of_sight casts it), all shadow rays as one batch; then the sum in bundle order.
-  thread_local std::vector<double> light;
-  thread_local std::vector<int> shadow_of;  // per light: its shadow ray, or -1 (none needed)
-  thread_local std::vector<Eigen::Vector3d> shadow_from, shadow_dir;
-  thread_local std::vector<double> shadow_len;
-  thread_local std::vector<std::uint8_t> blocked;
-  light.clear();
-  shadow_of.clear();
-  shadow_from.clear();
-  shadow_dir.clear();
-  shadow_len.clear();
-  for (std::size_t k = 0; k < hits.size(); ++k) {
+  std::size_t n_light = 0, n_shadow = 0;
+  // The largest dn . w of the shadow rays (a segment from `from` towards the detector,
+  // started and ended 10 um inside, has both ends at least 10 um (-dn . w) in front of the
+  // detector's plane: the start (len - 10 um)(-dn . w), the end 10 um (-dn . w)).
+  double shadow_dn_w = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < n_cast; ++k) {
     if (!hits[k]) continue;
     ++hit;
     const models::RayHit& h = *hits[k];
@@ -660,25 +746,40 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
     const double cos_gamma = h.normal.dot(u);
     const double cos_beta = -dn.dot(u);
     if (cos_gamma <= 0.0 || cos_beta < cos_det) continue;
-    light.push_back(h.albedo * weights_[ray_index[k]] * cos_gamma * cos_beta /
-                    (units::kPi * r * r));
+    light[n_light] =
+        h.albedo * weights_[ray_index[k]] * cos_gamma * cos_beta / (units::kPi * r * r);
     const Eigen::Vector3d from = h.point_m + kSurfaceEps_m * h.normal;
     const Eigen::Vector3d v = det.position - from;
     const double len = v.norm();
     if (len <= 2.0 * kSurfaceEps_m) {  // nothing can lie between
-      shadow_of.push_back(-1);
+      shadow_of[n_light++] = -1;
       continue;
     }
     const Eigen::Vector3d w = v / len;
-    shadow_of.push_back(static_cast<int>(shadow_from.size()));
-    shadow_from.push_back(from + kSurfaceEps_m * w);
-    shadow_dir.push_back(w);
-    shadow_len.push_back(len - 2.0 * kSurfaceEps_m);
+    shadow_of[n_light++] = static_cast<int>(n_shadow);
+    shadow_from[n_shadow] = from + kSurfaceEps_m * w;
+    shadow_dir[n_shadow] = w;
+    shadow_len[n_shadow++] = len - 2.0 * kSurfaceEps_m;
+    shadow_dn_w = std::max(shadow_dn_w, dn.dot(w));
   }
-  blocked.assign(shadow_from.size(), 0);
-  world.rays_blocked(shadow_from, shadow_dir, shadow_len, blocked, models::kRayAll);
+  // A link lying behind the detector's plane cannot meet a segment in front of it: with a
+  // gap far beyond rounding (each segment ends 10 um short of the detector, arriving within
+  // its cone, so its ends lie at least 10 um cos(beta) in front; the link's box reaches at
+  // most 1e-9 m past the plane), the ray-box arithmetic reports no hit on it for any shadow
+  // ray, and leaving it out of the shadow casts changes no answer.
+  std::uint8_t shadow_targets = models::kRayAll;
+  if (cone_culling_ && n_shadow > 0 && -kSurfaceEps_m * shadow_dn_w > 1e-7) {
+    const std::uint8_t bits[2] = {models::kRayUpperArm, models::kRayForearm};
+    const models::ArmLink ids[2] = {models::ArmLink::kUpperArm, models::ArmLink::kForearm};
+    for (std::size_t l = 0; l < 2; ++l)
+      if (link_front_m(world.arm_link(ids[l]), det.position, dn) <= 1e-9)
+        shadow_targets = static_cast<std::uint8_t>(shadow_targets & ~bits[l]);
+  }
+  world.rays_blocked(std::span(shadow_from.data(), n_shadow),
+                     std::span(shadow_dir.data(), n_shadow), std::span(shadow_len.data(), n_shadow),
+                     std::span(blocked.data(), n_shadow), shadow_targets);
   double sum = 0.0;
-  for (std::size_t k = 0; k < light.size(); ++k) {
+  for (std::size_t k = 0; k < n_light; ++k) {
     if (shadow_of[k] >= 0 && blocked[static_cast<std::size_t>(shadow_of[k])]) continue;
     ++counted;
     sum += light[k];
