@@ -169,6 +169,11 @@ World::Impl::Impl(const WorldParams& world, const ArmGeometryParams& arm)
       p.interior_point = centre;
       p.geom.reset(dCreateBox(nullptr, o.size_x_m, o.size_y_m, o.depth_m));
       detail::set_planar_pose(p.geom.get(), centre, axis);
+      p.is_box = true;
+      p.box_centre = centre;
+      p.box_axis = axis;
+      p.box_half_x_m = 0.5 * o.size_x_m;
+      p.box_half_y_m = 0.5 * o.size_y_m;
       p.ray_geom = p.geom.get();
       part_info.push_back({p.obstacle_index, 0, false, centre, 0.0, outline});
     } else if (o.shape == "cylinder") {

@@ -39,6 +39,31 @@ bool box_bounds_miss(const PlacedLink& l, double half_length_m, double half_widt
   return across > half_width_m + ay * part_half.x() + ax * part_half.y() + kBoundsMargin_m;
 }
 
+// The planar separating-axis gaps of two rectangles along the four face normals decide
+// dBoxBox (whose 2D-relevant axes are these normals, the others coincide with them or with
+// z, where the prisms always overlap) unless the largest gap is within the margin of 0.
+int box_box_known(const PlacedLink& l, double half_length_m, double half_width_m,
+                  const PartGeom& part) {
+  if (!part.is_box) return -1;
+  const Eigen::Vector2d& ua = l.axis;
+  const Eigen::Vector2d& na = l.normal;
+  const Eigen::Vector2d ub = part.box_axis;
+  const Eigen::Vector2d nb(-ub.y(), ub.x());
+  const Eigen::Vector2d gap = l.centre - part.box_centre;
+  const double c_uu = std::abs(ua.dot(ub)), c_un = std::abs(ua.dot(nb));
+  const double c_nu = std::abs(na.dot(ub)), c_nn = std::abs(na.dot(nb));
+  const double hb_x = part.box_half_x_m, hb_y = part.box_half_y_m;
+  // Gap along each normal: |centre offset| minus both half extents there.
+  const double g_ua = std::abs(gap.dot(ua)) - (half_length_m + hb_x * c_uu + hb_y * c_un);
+  const double g_na = std::abs(gap.dot(na)) - (half_width_m + hb_x * c_nu + hb_y * c_nn);
+  const double g_ub = std::abs(gap.dot(ub)) - (hb_x + half_length_m * c_uu + half_width_m * c_nu);
+  const double g_nb = std::abs(gap.dot(nb)) - (hb_y + half_length_m * c_un + half_width_m * c_nn);
+  const double g = std::max({g_ua, g_na, g_ub, g_nb});
+  if (g > kBoxBoxMargin_m) return 0;
+  if (g < -kBoxBoxMargin_m) return 1;
+  return -1;
+}
+
 }  // namespace detail
 
 namespace {
@@ -100,15 +125,24 @@ int collide(dGeomID a, dGeomID b, dContactGeom* out, int n) {
 bool inflated_touches(LinkProbe& probe, const PlacedLink& l, const PartGeom& part, double d_m,
                       double corner_length_m) {
   dContactGeom c;
+  // The two boxes: a box part's answer from the planar test when it is clear, else dCollide.
   if (!box_bounds_miss(l, l.half_length + d_m, l.half_width, part)) {
-    dGeomID g = placed_inflated(probe, l, 1);
-    dGeomBoxSetLengths(g, 2.0 * (l.half_length + d_m), 2.0 * l.half_width, kLinkThickness_m);
-    if (collide(g, part.geom.get(), &c, 1) > 0) return true;
+    const int known = detail::box_box_known(l, l.half_length + d_m, l.half_width, part);
+    if (known == 1) return true;
+    if (known < 0) {
+      dGeomID g = placed_inflated(probe, l, 1);
+      dGeomBoxSetLengths(g, 2.0 * (l.half_length + d_m), 2.0 * l.half_width, kLinkThickness_m);
+      if (collide(g, part.geom.get(), &c, 1) > 0) return true;
+    }
   }
   if (!box_bounds_miss(l, l.half_length, l.half_width + d_m, part)) {
-    dGeomID g = placed_inflated(probe, l, 2);
-    dGeomBoxSetLengths(g, 2.0 * l.half_length, 2.0 * (l.half_width + d_m), kLinkThickness_m);
-    if (collide(g, part.geom.get(), &c, 1) > 0) return true;
+    const int known = detail::box_box_known(l, l.half_length, l.half_width + d_m, part);
+    if (known == 1) return true;
+    if (known < 0) {
+      dGeomID g = placed_inflated(probe, l, 2);
+      dGeomBoxSetLengths(g, 2.0 * l.half_length, 2.0 * (l.half_width + d_m), kLinkThickness_m);
+      if (collide(g, part.geom.get(), &c, 1) > 0) return true;
+    }
   }
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2d& p = l.corners[k];

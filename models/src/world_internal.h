@@ -53,6 +53,10 @@ struct PartGeom {
   Eigen::Vector2d lo2, hi2;        // planar bounding box
   Eigen::Vector3d lo3, hi3;        // 3D bounding box (rays)
   Eigen::Vector2d interior_point;  // a point inside the part (upper bound of distances)
+  // Box parts only (is_box): the planar rectangle the dBox is, for box_box_known.
+  bool is_box = false;
+  Eigen::Vector2d box_centre = Eigen::Vector2d::Zero(), box_axis = Eigen::Vector2d::UnitX();
+  double box_half_x_m = 0.0, box_half_y_m = 0.0;
   double depth_m = 0.0;
   double albedo = 0.0;
   bool specular = false;
@@ -131,6 +135,17 @@ constexpr double kBoundsMargin_m = 1e-4;
 // half_width_m) certainly misses the part (world_collision.cpp; tested against dCollide).
 bool box_bounds_miss(const PlacedLink& l, double half_length_m, double half_width_m,
                      const PartGeom& part);
+
+// Margin of box_box_known (m): far above the rounding of a planar separating-axis test at
+// these sizes (~1e-15 m), far below the clearance's bisection tolerance.
+constexpr double kBoxBoxMargin_m = 1e-9;
+// dCollide's answer for a box at the link's pose with half sizes (half_length_m,
+// half_width_m) against a box part, when the planar separating-axis gap proves it: 0 when
+// the boxes are separated by more than kBoxBoxMargin_m along a face normal (no contact), 1
+// when they overlap by more than it along every face normal (contact), -1 otherwise or for
+// a part that is not a box (ask dCollide). Tested against dCollide.
+int box_box_known(const PlacedLink& l, double half_length_m, double half_width_m,
+                  const PartGeom& part);
 
 // Places a LinkBox: centre, corners and bounding box.
 PlacedLink place_link(const LinkBox& box);
