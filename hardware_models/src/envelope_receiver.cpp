@@ -15,6 +15,7 @@
 #include <numbers>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "envelope_modal.h"
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/envelope_model.h"
 #include "skinsim/hardware_models/envelope_tables.h"
@@ -153,7 +154,7 @@ class EnvelopeReceiver final : public Receiver {
     next_slot_ = (next_slot_ + 1) % cache_.size();
     g.h = h;
     if (modal_) {  // V e^{D h} V^-1: three exponentials instead of a Pade approximant
-      const CVec3 e = (eig_ * h).array().exp();
+      const CVec3 e = detail::modal_exponentials(eig_, h);  // (eig_ * h).array().exp()
       g.phi = (v_ * e.asDiagonal() * v_inv_).real();
     } else {
       g.phi = (a_ * h).exp();
