@@ -64,6 +64,21 @@ int box_box_known(const PlacedLink& l, double half_length_m, double half_width_m
   return -1;
 }
 
+// The distance from the corner to the rectangle in the box's own frame decides the disk the
+// capsule is in the plane unless it is within the margin of the radius.
+int corner_box_known(const Eigen::Vector2d& p, double radius_m, const PartGeom& part) {
+  if (!part.is_box) return -1;
+  const Eigen::Vector2d r = p - part.box_centre;
+  const Eigen::Vector2d ub = part.box_axis;
+  const double along = r.dot(ub), across = r.x() * -ub.y() + r.y() * ub.x();
+  const double dx = std::max(std::abs(along) - part.box_half_x_m, 0.0);
+  const double dy = std::max(std::abs(across) - part.box_half_y_m, 0.0);
+  const double dist = std::sqrt(dx * dx + dy * dy);
+  if (dist > radius_m + kBoxBoxMargin_m) return 0;
+  if (dist < radius_m - kBoxBoxMargin_m) return 1;
+  return -1;
+}
+
 }  // namespace detail
 
 namespace {
@@ -149,6 +164,9 @@ bool inflated_touches(LinkProbe& probe, const PlacedLink& l, const PartGeom& par
     if (p.x() + d_m < part.lo2.x() || p.x() - d_m > part.hi2.x() || p.y() + d_m < part.lo2.y() ||
         p.y() - d_m > part.hi2.y())
       continue;
+    const int known = detail::corner_box_known(p, d_m, part);
+    if (known == 1) return true;
+    if (known == 0) continue;
     dGeomID g = placed_corner(probe, l, k);
     dGeomCapsuleSetParams(g, d_m, corner_length_m);
     if (collide(g, part.geom.get(), &c, 1) > 0) return true;

@@ -147,6 +147,12 @@ constexpr double kBoxBoxMargin_m = 1e-9;
 int box_box_known(const PlacedLink& l, double half_length_m, double half_width_m,
                   const PartGeom& part);
 
+// dCollide's answer for a corner capsule (radius radius_m, axis z through p, longer than the
+// part is deep) against a box part when the planar point-rectangle distance proves it: 0
+// when the distance exceeds the radius by more than kBoxBoxMargin_m, 1 when it is below the
+// radius by more, -1 otherwise or for a part that is not a box. Tested against dCollide.
+int corner_box_known(const Eigen::Vector2d& p, double radius_m, const PartGeom& part);
+
 // Places a LinkBox: centre, corners and bounding box.
 PlacedLink place_link(const LinkBox& box);
 // Sets an ODE geom's pose: planar position (z = 0) and rotation about z with unit axis a.

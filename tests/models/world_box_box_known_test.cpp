@@ -2,7 +2,8 @@
 // answers (0 no contact, 1 contact) dCollide gives that answer too, so using it instead of
 // dBoxBox cannot change the clearance. Random link boxes around rotated, aligned and
 // quarter-turned box parts, and boxes placed at dCollide's own touching boundary (found by
-// bisection on dCollide) and moved off it by 1e-12 .. 1e-6 m.
+// bisection on dCollide) and moved off it by 1e-12 .. 1e-6 m; likewise the corner capsules
+// (detail::corner_box_known).
 #include <gtest/gtest.h>
 #include <ode/ode.h>
 
@@ -100,6 +101,54 @@ TEST(WorldBoxBoxKnown, AgreesWithDCollideWhereItAnswers) {
   EXPECT_GT(answered[0], 20000);  // many clear misses and contacts are answered
   EXPECT_GT(answered[1], 20000);
   EXPECT_GT(unknown, 10000);  // the near-boundary ones are left to dCollide
+}
+
+TEST(WorldBoxBoxKnown, CornerAgreesWithDCollideWhereItAnswers) {
+  ensure_ode_thread();
+  const World::Impl world(boxes(), ArmGeometryParams{});
+  Rng rng(29, "corner-box-known-test");
+  auto u = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform(); };
+  detail::GeomPtr cap(dCreateCapsule(nullptr, 0.01, world.corner_length_m));
+  int answered[2] = {0, 0}, unknown = 0;
+  auto ode_touches = [&](const Eigen::Vector2d& p, double r, const detail::PartGeom& part) {
+    dGeomCapsuleSetParams(cap.get(), r, world.corner_length_m);
+    dGeomSetPosition(cap.get(), p.x(), p.y(), 0.0);
+    dContactGeom c;
+    return dCollide(cap.get(), part.geom.get(), 1, &c, sizeof(dContactGeom)) > 0;
+  };
+  for (int trial = 0; trial < 20000; ++trial) {
+    const detail::PartGeom& part = world.parts[static_cast<std::size_t>(trial) % 5];
+    const double a = u(-3.2, 3.2), r = u(1e-6, 0.3);
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    auto check = [&](double s) {
+      const Eigen::Vector2d p = part.box_centre + s * dir;
+      const int known = detail::corner_box_known(p, r, part);
+      if (known < 0) {
+        ++unknown;
+        return;
+      }
+      ++answered[known];
+      ASSERT_EQ(known == 1, ode_touches(p, r, part)) << "trial " << trial << " s " << s;
+    };
+    if (trial % 3 == 0) {
+      check(u(0.0, 1.0));
+      continue;
+    }
+    // dCollide's boundary along dir (touching at the centre, not 2 m away), and off it.
+    double lo = 0.0, hi = 2.0;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid == lo || mid == hi) break;
+      (ode_touches(part.box_centre + mid * dir, r, part) ? lo : hi) = mid;
+    }
+    for (const double off : {0.0, 1e-12, 1e-10, 5e-10, 1e-9, 1.5e-9, 3e-9, 1e-8, 1e-7, 1e-6}) {
+      check(lo - off);
+      check(hi + off);
+    }
+  }
+  EXPECT_GT(answered[0], 20000);
+  EXPECT_GT(answered[1], 20000);
+  EXPECT_GT(unknown, 5000);
 }
 
 }  // namespace
