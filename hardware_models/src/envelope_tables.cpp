@@ -199,8 +199,9 @@ std::shared_ptr<const EnvelopeTables> tables_for(const ReceiverParams& params,
   p.out_order = 2;
   p.digital_hysteresis = 0.0;
   // The version names the circuit model and table construction: bump it whenever either
-  // changes, so a disk cache written by an older build is never read as current.
-  const std::string key = "tables-v5;" + receiver_params_key(p, module);
+  // changes, so a disk cache written by an older build is never read as current (v6: caches
+  // of v5 were found written with an older lock threshold, hence another photocurrent grid).
+  const std::string key = "tables-v6;" + receiver_params_key(p, module);
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const EnvelopeTables>> cache;
   std::lock_guard<std::mutex> lock(mutex);
