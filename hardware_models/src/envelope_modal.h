@@ -22,11 +22,10 @@ inline Eigen::Vector3cd modal_exponentials(const Eigen::Vector3cd& eig, double h
       e(i) = std::complex<double>(x, x * im);
       continue;
     }
-    int partner = -1;
-    for (int j = 0; j < i; ++j)
-      if (im != 0.0 && z(j).real() == re && z(j).imag() == -im && std::isfinite(re) &&
-          std::isfinite(im))
-        partner = j;
+    int partner = -1;  // an earlier, finite, conjugate eigenvalue
+    if (im != 0.0 && std::isfinite(re) && std::isfinite(im))
+      for (int j = 0; j < i; ++j)
+        if (z(j).real() == re && z(j).imag() == -im) partner = j;
     e(i) = partner >= 0 ? std::conj(e(partner)) : std::exp(z(i));
   }
   return e;
