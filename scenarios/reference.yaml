@@ -216,6 +216,7 @@ host:
   targets: []
   leg_timeout: 120 s                    # give up a leg after this
   abort_at: 0 s                         # host abort time; 0 = never
+  allow_target_in_obstacle: false       # a target pose may touch an obstacle (else a scenario error)
 timing:
   tasks: []
   chains: []

@@ -4,6 +4,7 @@
 #include <set>
 #include <string>
 
+#include "pose_checks.h"
 #include "skinsim/scenario/keys.h"
 
 namespace skinsim::scenario {
@@ -37,6 +38,8 @@ void visit(ParamVisitor& v, HostParams& p) {
   v.list("targets", p.targets, [&](TargetParams& t) { visit(v, t); });
   v.duration("leg_timeout", p.leg_timeout, Range::positive(), "give up a leg after this");
   v.duration("abort_at", p.abort_at, Range::non_negative(), "host abort time; 0 = never");
+  v.boolean("allow_target_in_obstacle", p.allow_target_in_obstacle,
+            "a target pose may touch an obstacle (else a scenario error)");
 }
 
 // A task of the timing model (SYSTEM.md section 10).
@@ -188,6 +191,7 @@ void visit(ParamVisitor& v, Scenario& s) {
     v.error("expect.leg_results", "expected one result per host target (" +
                                       std::to_string(s.host.targets.size()) + "), got " +
                                       std::to_string(s.expect.leg_results.size()));
+  check_host_poses(v, s);
 }
 
 }  // namespace skinsim::scenario

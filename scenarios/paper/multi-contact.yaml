@@ -28,6 +28,7 @@ host:
   start_theta2_deg: 0
   targets:
     - {theta1_deg: 40, theta2_deg: 0}
+  allow_target_in_obstacle: true   # the target lies inside the C-space obstacle on purpose
   leg_timeout: 60
 expect:
   leg_results: ["unreachable"]

@@ -18,6 +18,7 @@ host:
   start_theta2_deg: 0
   targets:
     - {theta1_deg: 31, theta2_deg: 18}
+  allow_target_in_obstacle: true   # the target lies inside the C-space obstacle on purpose
 expect:
   leg_results: ["unreachable"]
   min_clearance_m: 0

@@ -34,6 +34,9 @@ struct HostParams {
   std::vector<TargetParams> targets;
   SimTime leg_timeout = SimTime::s(120);
   SimTime abort_at = SimTime::ns(0);  // 0 = never
+  // A target pose that touches an obstacle is a scenario error unless this is set (the
+  // paper's unreachable experiments put the target inside the C-space obstacle on purpose).
+  bool allow_target_in_obstacle = false;
 };
 
 // Section 10. A task runs on a resource; it is activated periodically, in a free-running
