@@ -97,11 +97,12 @@ void Dpp::begin_pattern(DppState& s, const Eigen::Vector2d& from) const {
   s.mline_from = from;
   if (!p_.torus) {
     s.mline_to = s.target;
-    return;
+  } else {
+    const Eigen::Vector2d d = s.target - from;
+    s.mline_to = from + Eigen::Vector2d(sense_delta(d.x(), s.pattern & 1),
+                                        sense_delta(d.y(), (s.pattern & 2) != 0));
   }
-  const Eigen::Vector2d d = s.target - from;
-  s.mline_to = from + Eigen::Vector2d(sense_delta(d.x(), s.pattern & 1),
-                                      sense_delta(d.y(), (s.pattern & 2) != 0));
+  s.stretch_dist = (s.mline_to - s.mline_from).norm();
 }
 
 DppState Dpp::start(const Eigen::Vector2d& s_rad, const Eigen::Vector2d& t_rad) const {
@@ -300,6 +301,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
           s.mline_from += pr.shift;
           s.mline_to += pr.shift;
           s.mode = DppMode::kMoveToTarget;
+          s.stretch_dist = pr.dist_to_goal;
           ++s.leaves;
           out.leave = true;
           continue;  // move towards T this step
@@ -316,7 +318,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
         if (dh.norm() <= return_tol_ || crosses_gate(s, prev, pos)) {
           back = true;
         } else if (pr.on && pr.dist_to_goal >= s.hit_dist - mline_tol_ &&
-                   pr.dist_to_goal <= s.hit_dist + return_window_ &&
+                   pr.dist_to_goal <= s.stretch_dist + mline_tol_ &&
                    pr.crossing == (s.dir == LocalDirection::kLeft ? 1 : -1) &&
                    s.path_rad - s.path_at_hit >= 4 * return_window_) {
           back = true;

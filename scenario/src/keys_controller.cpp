@@ -82,7 +82,7 @@ void visit(ParamVisitor& v, PlannerParams& p) {
   v.number("max_record_age_s", p.max_record_age_s, Range::positive(), "s",
            "older shared-memory records are ignored");
   v.number("hit_return_window_deg", p.hit_return_window_deg, Range::non_negative(), "deg",
-           "meeting the M-line this far behind H = back at H");
+           "returns to H count after 4 of these of path since H");
   v.number("upper_width_m", p.upper_width_m, Range::positive(), "m", "assumed upper-arm width");
   v.number("fore_width_m", p.fore_width_m, Range::positive(), "m", "assumed forearm width");
   v.number("beam_half_angle_deg", p.beam_half_angle_deg, {0.0, 90.0, true, false}, "deg",

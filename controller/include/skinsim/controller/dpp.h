@@ -16,11 +16,13 @@
 //     within hit_return_tolerance of H, or crossing the gate through H along the hit
 //     contact's normal (H +- 2 hit_return_tolerance N_H), so that a contour that comes
 //     back at a slightly different distance from the obstacle is still recognised; or
-//     crossing the M-line at most hit_return_window_deg farther from T than H, from the
-//     obstacle's side to the side the point turned to at H (right to left for "left"),
-//     after a path of at least 4 windows since H (the segment behind H was free when the
-//     point came along it, so only the closing contour meets it there; the window absorbs
-//     a contour that cuts across a narrow inlet H lies in).
+//     crossing the M-line anywhere on the stretch behind H (between H and where the point
+//     last joined the M-line: S or the last leave point), from the obstacle's side to the
+//     side the point turned to at H (right to left for "left"), after a path of at least 4
+//     hit_return_window_deg since H. The stretch behind H was free when the point came
+//     along it, so only the closing contour meets it there; a follower regulated on Vs
+//     under a sampled, lagging servo keeps a slightly different distance on the way back
+//     and may close its loop several degrees behind H (a crossing, not a proximity test).
 //     With no contact at all while following, the heading turns towards the obstacle side
 //     (cw for left) at lost_contact_turn_rate rad per rad travelled.
 //   Reached: within target_tolerance of T.
@@ -67,6 +69,7 @@ struct DppState {
   Eigen::Vector2d hit = Eigen::Vector2d::Zero();
   Eigen::Vector2d hit_normal = Eigen::Vector2d::Zero();  // normal of the contact hit at H
   double hit_dist = 0;                                   // H's distance to T along the M-line, rad
+  double stretch_dist = 0;  // distance to T where this M-line stretch began (S or the last L)
   LocalDirection dir = LocalDirection::kLeft;
   bool away_from_hit = false;
   bool reversed = false;  // torus: direction reversed after a non-contractible loop
