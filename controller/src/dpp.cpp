@@ -50,6 +50,8 @@ const char* dpp_mode_name(DppMode m) {
       return "reached";
     case DppMode::kUnreachable:
       return "unreachable";
+    case DppMode::kLost:
+      return "lost";
   }
   return "?";
 }
@@ -239,6 +241,44 @@ bool Dpp::fail_arc(DppState& s, const Eigen::Vector2d& pos) const {
   return true;
 }
 
+// Records the follow path and tells whether the point is back on its own path of at least
+// 6 return windows ago, far from H, after going 4 windows away from it (a loop that does
+// not pass H), or has dithered for 30 windows of path within 2 windows (rectangle only).
+bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
+  if (p_.torus) return false;
+  const double since_hit = s.path_rad - s.path_at_hit;
+  const double skip = 6 * return_window_;  // the start of the follow is near H
+  const double trail_step = 0.5 * return_tol_;
+  if (since_hit < skip) return false;
+  if (!s.trail.empty() && (pos - s.trail.back()).norm() < trail_step) return false;
+  if ((pos - s.hit).norm() > 4 * return_window_) {
+    for (std::size_t i = 0; i < s.trail.size(); ++i) {
+      if (s.path_rad - s.trail_path[i] < skip) break;
+      if ((pos - s.trail[i]).norm() > return_tol_) continue;
+      // A loop, not a dither: the path since went well away from the point.
+      double reach = 0;
+      for (std::size_t j = i; j < s.trail.size(); ++j)
+        reach = std::max(reach, (s.trail[j] - s.trail[i]).norm());
+      if (reach >= 4 * return_window_) return true;
+    }
+  }
+  // Stuck: 30 windows of path without leaving a 2-window disc.
+  double spread = 0;
+  bool long_enough = false;
+  for (std::size_t i = s.trail.size(); i-- > 0;) {
+    spread = std::max(spread, (pos - s.trail[i]).norm());
+    if (spread > 2 * return_window_) break;
+    if (s.path_rad - s.trail_path[i] >= 30 * return_window_) {
+      long_enough = true;
+      break;
+    }
+  }
+  if (long_enough) return true;
+  s.trail.push_back(pos);
+  s.trail_path.push_back(s.path_rad);
+  return false;
+}
+
 DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
                       std::span<const Contact> sensed) const {
   if (!pos.allFinite()) throw InputError("dpp: non-finite position");
@@ -248,7 +288,8 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
   s.path_rad += moved;
   s.prev = pos;
   s.has_prev = true;
-  if (s.mode == DppMode::kReached || s.mode == DppMode::kUnreachable) {
+  if (s.mode == DppMode::kReached || s.mode == DppMode::kUnreachable ||
+      s.mode == DppMode::kLost) {
     out.mode = s.mode;
     return out;
   }
@@ -285,6 +326,8 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
         }
       s.hit_dist = along_distance(s, pos);
       s.path_at_hit = s.path_rad;
+      s.trail.clear();
+      s.trail_path.clear();
       s.away_from_hit = false;
       s.reversed = false;
       ++s.hits;
@@ -345,6 +388,12 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
           s.away_from_hit = false;  // reversed, passing back through H in its own lift
         }
       }
+    }
+    if (closed_own_loop(s, pos)) {
+      s.mode = DppMode::kLost;
+      s.reason = "following closed a loop that does not pass the hit point";
+      out.mode = s.mode;
+      return out;
     }
     // Follow the boundary.
     out.step = choose_step(contacts, s.dir, p_);

@@ -25,6 +25,14 @@
 //     and may close its loop several degrees behind H (a crossing, not a proximity test).
 //     With no contact at all while following, the heading turns towards the obstacle side
 //     (cw for left) at lost_contact_turn_rate rad per rad travelled.
+//   Lost (rectangle only): while following, the point comes back within
+//     hit_return_tolerance of its own path of at least 6 hit_return_window_deg ago, far
+//     from H, after having gone at least 4 windows away from it, with no return to H
+//     recognised: it is going round a closed loop that does not pass H (it entered a
+//     pocket through a passage it cannot leave at its following distance); or it has
+//     travelled 30 windows of path without leaving a disc of 2 windows (it dithers in
+//     place). Bug2 can no longer decide; the leg ends "lost" instead of circling until the
+//     host's timeout.
 //   Reached: within target_tolerance of T.
 // Joint limits (rectangle C-space) are known obstacles: each limit within limit_sense_deg
 // is added as a contact with normal towards the limit and a Vs that equals reference_v at
@@ -58,7 +66,7 @@
 
 namespace skinsim::controller {
 
-enum class DppMode { kMoveToTarget, kFollow, kReached, kUnreachable };
+enum class DppMode { kMoveToTarget, kFollow, kReached, kUnreachable, kLost };
 const char* dpp_mode_name(DppMode m);
 
 struct DppState {
@@ -81,6 +89,9 @@ struct DppState {
   double path_rad = 0;         // C-space path length so far
   double path_at_hit = 0;      // path_rad when H was recorded
   double path_at_reverse = 0;  // path_rad when the local direction was reversed
+  // Rectangle: the follow path since H, a point per trail_step of path (for loop closing).
+  std::vector<Eigen::Vector2d> trail;
+  std::vector<double> trail_path;  // path_rad at each trail point
   int hits = 0, leaves = 0, blocked_steps = 0;
   const char* reason = "";  // why reached/unreachable
 };
@@ -123,6 +134,7 @@ class Dpp {
   bool blocked(const Eigen::Vector2d& d, std::span<const Contact> contacts) const;
   void begin_pattern(DppState& s, const Eigen::Vector2d& from) const;
   bool fail_arc(DppState& s, const Eigen::Vector2d& pos) const;
+  bool closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const;
   double along_distance(const DppState& s, const Eigen::Vector2d& pos) const;
 
   PlannerParams p_;
