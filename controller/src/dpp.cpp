@@ -288,8 +288,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
   s.path_rad += moved;
   s.prev = pos;
   s.has_prev = true;
-  if (s.mode == DppMode::kReached || s.mode == DppMode::kUnreachable ||
-      s.mode == DppMode::kLost) {
+  if (s.mode == DppMode::kReached || s.mode == DppMode::kUnreachable || s.mode == DppMode::kLost) {
     out.mode = s.mode;
     return out;
   }

@@ -4,7 +4,6 @@
 #include <set>
 #include <string>
 
-#include "pose_checks.h"
 #include "skinsim/scenario/keys.h"
 
 namespace skinsim::scenario {
@@ -191,7 +190,6 @@ void visit(ParamVisitor& v, Scenario& s) {
     v.error("expect.leg_results", "expected one result per host target (" +
                                       std::to_string(s.host.targets.size()) + "), got " +
                                       std::to_string(s.expect.leg_results.size()));
-  check_host_poses(v, s);
 }
 
 }  // namespace skinsim::scenario

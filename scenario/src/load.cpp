@@ -13,6 +13,7 @@
 #include <system_error>
 #include <tuple>
 
+#include "pose_checks.h"
 #include "skinsim/core/error.h"
 #include "skinsim/scenario/keys.h"
 #include "skinsim/scenario/yaml_documents.h"
@@ -209,6 +210,23 @@ void apply_sets(LoadResult& result, const std::vector<std::string>& sets,
   }
 }
 
+// A pose check whose pose a --set changed is reported at that --set (the last one that
+// names the start, the targets, or the whole host section).
+void attribute_to_sets(std::vector<Diagnostic>& ds, const std::vector<std::string>& sets) {
+  for (Diagnostic& d : ds) {
+    const bool start = d.key_path.rfind("host.start", 0) == 0;
+    for (auto it = sets.rbegin(); it != sets.rend(); ++it) {
+      const std::string& t = *it;
+      const bool names = t.rfind("host=", 0) == 0 || (start ? t.rfind("host.start_theta", 0) == 0
+                                                            : t.rfind("host.targets", 0) == 0);
+      if (!names) continue;
+      d.file = "--set " + t;
+      d.line = d.col = 0;
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 std::string format(const Diagnostic& d) {
@@ -237,6 +255,15 @@ LoadResult load_scenario_from_string(std::string_view yaml_text, const std::stri
     return result;
   }
   apply_sets(result, sets, std::move(checks));
+  // The poses against the world only for an otherwise clean scenario (no cascades from
+  // obstacles or limits that are themselves in error).
+  if (result.diagnostics.empty()) {
+    std::vector<Diagnostic> unused, poses;
+    YamlReader r(*root, Origin{file_name, true, false}, unused, poses);
+    check_host_poses(r, result.scenario);
+    attribute_to_sets(poses, sets);
+    result.diagnostics = std::move(poses);
+  }
   return result;
 }
 
@@ -271,6 +298,16 @@ LoadResult load_defaults(const std::vector<std::string>& sets) {
   read_into(result.scenario, YAML::Node(YAML::NodeType::Map), Origin{"(defaults)", false, false},
             result.diagnostics, checks);
   apply_sets(result, sets, std::move(checks));
+  // The poses against the world only for an otherwise clean scenario (no cascades from
+  // obstacles or limits that are themselves in error).
+  if (result.diagnostics.empty()) {
+    std::vector<Diagnostic> unused, poses;
+    YamlReader r(YAML::Node(YAML::NodeType::Map), Origin{"(defaults)", false, false}, unused,
+                 poses);
+    check_host_poses(r, result.scenario);
+    attribute_to_sets(poses, sets);
+    result.diagnostics = std::move(poses);
+  }
   return result;
 }
 

@@ -50,8 +50,8 @@ bool out_of_reach(const models::ObstacleParams& o, double reach_m) {
 // The pose's problem, or "" when it is inside the limits and touches nothing.
 std::string pose_problem(const models::ArmGeometryParams& arm, const models::World* world,
                          bool limited, double t1_deg, double t2_deg) {
-  if (limited && (t1_deg < arm.theta1_min_deg || t1_deg > arm.theta1_max_deg || t2_deg < arm.theta2_min_deg ||
-      t2_deg > arm.theta2_max_deg))
+  if (limited && (t1_deg < arm.theta1_min_deg || t1_deg > arm.theta1_max_deg ||
+                  t2_deg < arm.theta2_min_deg || t2_deg > arm.theta2_max_deg))
     return "outside the joint limits (theta1 in [" + num(arm.theta1_min_deg) + ", " +
            num(arm.theta1_max_deg) + "], theta2 in [" + num(arm.theta2_min_deg) + ", " +
            num(arm.theta2_max_deg) + "] deg)";

@@ -20,6 +20,8 @@ world:
     - {name: post, shape: cylinder, x_m: -0.4, y_m: 0.5, radius_m: 0.03, specular: true}
     - name: "C"
       shape: polygon
+      x_m: -0.6
+      y_m: -0.9
       points_m: [0, 0, 0.3, 0, 0.3, 0.1, 0.1, 0.1, 0.1, 0.3, 0, 0.3]
       albedo: 0.05
 host:
