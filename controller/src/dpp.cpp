@@ -246,7 +246,7 @@ bool Dpp::fail_arc(DppState& s, const Eigen::Vector2d& pos) const {
 // not pass H), or has dithered for 30 windows of path within 2 windows (rectangle only).
 bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
   if (p_.torus) return false;
-  const double since_hit = s.path_rad - s.path_at_hit;
+  const double since_hit = s.path_rad - std::max(s.path_at_hit, s.path_at_turn);
   const double skip = 6 * return_window_;  // the start of the follow is near H
   const double trail_step = 0.5 * return_tol_;
   if (since_hit < skip) return false;
@@ -325,6 +325,8 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
         }
       s.hit_dist = along_distance(s, pos);
       s.path_at_hit = s.path_rad;
+      if (s.turned_back) s.dir = dir_;  // each obstacle starts in the local direction
+      s.turned_back = s.near_hit = s.passed_hit = false;
       s.trail.clear();
       s.trail_path.clear();
       s.away_from_hit = false;
@@ -356,7 +358,13 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
       bool back = false;
       Eigen::Vector2d shift = lifted - dh;
       const bool settled = !s.reversed || s.path_rad - s.path_at_reverse >= 4 * return_window_;
-      if (s.away_from_hit && settled) {
+      // Turned back: the retrace passes H once on its way round the other side.
+      if (s.turned_back && !s.passed_hit) {
+        if (dh.norm() <= 4 * return_window_) s.near_hit = true;
+        if (s.near_hit && dh.norm() > 4 * return_window_) s.passed_hit = true;
+      }
+      const bool retracing = s.turned_back && !s.passed_hit;
+      if (s.away_from_hit && settled && !retracing) {
         if (dh.norm() <= return_tol_ || crosses_gate(s, prev, pos)) {
           back = true;
         } else if (pr.on && pr.dist_to_goal >= s.hit_dist - mline_tol_ &&
@@ -389,10 +397,20 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
       }
     }
     if (closed_own_loop(s, pos)) {
-      s.mode = DppMode::kLost;
-      s.reason = "following closed a loop that does not pass the hit point";
-      out.mode = s.mode;
-      return out;
+      if (s.turned_back) {
+        s.mode = DppMode::kLost;
+        s.reason = "following closed a loop that does not pass the hit point, both ways round";
+        out.mode = s.mode;
+        return out;
+      }
+      // Trapped in a pocket (or dithering): retrace in the other local direction, back out
+      // the way it came, past H and round the other side of the obstacle.
+      s.turned_back = true;
+      s.near_hit = s.passed_hit = false;
+      s.dir = opposite(s.dir);
+      s.path_at_turn = s.path_rad;
+      s.trail.clear();
+      s.trail_path.clear();
     }
     // Follow the boundary.
     out.step = choose_step(contacts, s.dir, p_);

@@ -31,8 +31,12 @@
 //     recognised: it is going round a closed loop that does not pass H (it entered a
 //     pocket through a passage it cannot leave at its following distance); or it has
 //     travelled 30 windows of path without leaving a disc of 2 windows (it dithers in
-//     place). Bug2 can no longer decide; the leg ends "lost" instead of circling until the
-//     host's timeout.
+//     place). The first time, the point turns back: it follows in the other local
+//     direction, retraces its way out, passes H (returns are not tested until it has been
+//     within 4 windows of H and left that disc again) and goes round the other side of the
+//     obstacle, where a leave point or the return to H decides as before. A second closed
+//     loop ends the leg "lost" (Bug2 cannot decide) instead of circling until the host's
+//     timeout.
 //   Reached: within target_tolerance of T.
 // Joint limits (rectangle C-space) are known obstacles: each limit within limit_sense_deg
 // is added as a contact with normal towards the limit and a Vs that equals reference_v at
@@ -92,6 +96,9 @@ struct DppState {
   // Rectangle: the follow path since H, a point per trail_step of path (for loop closing).
   std::vector<Eigen::Vector2d> trail;
   std::vector<double> trail_path;  // path_rad at each trail point
+  bool turned_back = false;        // rectangle: direction reversed after a closed loop
+  bool near_hit = false, passed_hit = false;  // the retrace came near H / went past it
+  double path_at_turn = 0;                    // path_rad when it turned back
   int hits = 0, leaves = 0, blocked_steps = 0;
   const char* reason = "";  // why reached/unreachable
 };
