@@ -62,6 +62,7 @@ Dpp::Dpp(const PlannerParams& p) : p_(p), dir_(parse_local_direction(p.local_dir
       !positive(p.hit_return_tolerance_deg) || !positive(p.max_speed_deg_s) ||
       !positive(p.stop_radius_deg) || !positive(p.hit_return_window_deg) ||
       !std::isfinite(p.lost_contact_turn_rate) || !std::isfinite(p.crossing_tolerance) ||
+      !std::isfinite(p.target_capture_deg) || p.target_capture_deg < 0 ||
       p.crossing_tolerance < 0)
     throw InputError("dpp: tolerances, speeds and rates must be finite and positive");
   if (!p.torus &&
@@ -350,6 +351,19 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
           out.leave = true;
           continue;  // move towards T this step
         }
+      }
+      // Passing close by T (the M-line's end, where a crossing may fall just beyond it):
+      // leave straight for T when nothing near blocks the way.
+      const double capture = p_.target_capture_deg * kDeg;
+      if (to_target.norm() <= capture && to_target.norm() < s.hit_dist &&
+          !blocked(to_target.normalized(), contacts)) {
+        s.mline_from = pos;
+        s.mline_to = pos + to_target;
+        s.mode = DppMode::kMoveToTarget;
+        s.stretch_dist = to_target.norm();
+        ++s.leaves;
+        out.leave = true;
+        continue;
       }
       // Back at H?
       const Eigen::Vector2d lifted = pos - s.hit;

@@ -81,6 +81,8 @@ void visit(ParamVisitor& v, PlannerParams& p) {
            "heading turn per rad travelled without contact");
   v.number("max_record_age_s", p.max_record_age_s, Range::positive(), "s",
            "older shared-memory records are ignored");
+  v.number("target_capture_deg", p.target_capture_deg, Range::non_negative(), "deg",
+           "following within this of T with the way free: leave for T");
   v.number("hit_return_window_deg", p.hit_return_window_deg, Range::non_negative(), "deg",
            "returns to H count after 4 of these of path since H");
   v.number("upper_width_m", p.upper_width_m, Range::positive(), "m", "assumed upper-arm width");

@@ -42,6 +42,7 @@ struct PlannerParams {
   double limit_follow_deg = 2.0;         // ... and followed at this distance (Vs = reference)
   double lost_contact_turn_rate = 15.0;  // heading turn (rad) per rad travelled, no contact
   double max_record_age_s = 0.1;         // older shared-memory records are ignored
+  double target_capture_deg = 5.0;       // following within this of T, with the way free: go to T
   double hit_return_window_deg = 3.0;    // returns to H count after 4 of these of path since H
   // Self view (Senscon): a pair whose beam meets the arm's own other link within
   // self_view_range_m at the reported pose is ignored (it sees the arm, not an obstacle).

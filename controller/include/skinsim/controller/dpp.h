@@ -11,7 +11,10 @@
 //   Follow: step along the tangent in the local direction (step_planner.h). The point
 //     leaves at L when it meets the M-line (within mline_tolerance, or crossing it between
 //     two steps) at a point closer to T than H by more than mline_tolerance and the motion
-//     towards T there crosses no near contact's tangent. Back at H with no leave point:
+//     towards T there crosses no near contact's tangent; or when it passes within
+//     target_capture_deg of T itself, closer than H, with the way to T free (the M-line
+//     ends at T; a follower that keeps more than its nominal distance passes T beside the
+//     M-line's end without crossing it). Back at H with no leave point:
 //     unreachable. "Back at H" (after having been more than 2 hit_return_tolerance away):
 //     within hit_return_tolerance of H, or crossing the gate through H along the hit
 //     contact's normal (H +- 2 hit_return_tolerance N_H), so that a contour that comes
