@@ -5,7 +5,8 @@ project(skinsim VERSION 0.1.0 LANGUAGES C CXX)
 # One library target per code folder; dependencies point one way:
 #   core <- models <- hardware_models      controller <- core only
 #   scenario <- {models, hardware_models, controller}
-#   traces <- core      scheduler <- everything above      apps <- everything
+#   traces <- core      worlds <- {models, scenario, traces}
+#   scheduler <- everything above but worlds      sweep <- scheduler, worlds      apps <- everything
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -98,7 +99,7 @@ function(skinsim_test name)
 endfunction()
 
 # Code folders, in dependency order; tests/ and bench/ mirror them.
-set(SKINSIM_FOLDERS core numerics models hardware_models controller scenario traces scheduler sweep apps)
+set(SKINSIM_FOLDERS core numerics models hardware_models controller scenario traces worlds scheduler sweep apps)
 # Adds every folder of SKINSIM_FOLDERS below the current source dir that has a CMakeLists.txt.
 macro(skinsim_add_folders)
   foreach(dir ${SKINSIM_FOLDERS})

@@ -2,7 +2,7 @@
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(skinsim ${app_sources})
 set(skinsim_app_libs CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-foreach(lib core numerics models hardware_models controller scenario traces scheduler sweep)
+foreach(lib core numerics models hardware_models controller scenario traces worlds scheduler sweep)
   if(TARGET skinsim::${lib})
     list(APPEND skinsim_app_libs skinsim::${lib})
   endif()

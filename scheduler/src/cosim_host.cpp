@@ -44,6 +44,7 @@ void Run::host_end_leg(const std::string& result, const std::string& reason) {
   r.hits = dpp_state_.hits;
   r.leaves = dpp_state_.leaves;
   if (r.follow_cycles > 0) r.follow_turn_deg_mean /= r.follow_cycles;
+  if (options_.record_path) record_path_point();
   last_follow_cmd_ = Eigen::Vector2d::Zero();
   command_register_ = {0, 0};  // the host stops the arm
   if (result == "collision" || result == "timeout" || result == "aborted") {

@@ -31,6 +31,8 @@ void Run::planner_activation(std::int64_t /*k*/) {
     bytes = step.bytes;
     mode = step.dpp.mode;
     record_planner(step, reported_);
+    if (options_.record_path && (step.dpp.hit || step.dpp.leave))
+      result_.path_events.push_back({now, reported_.x(), reported_.y(), step.dpp.hit});
   }
   const SimTime done = now + (*planner_cost_)("planner_step");
   const std::uint64_t leg = leg_generation_;
@@ -55,9 +57,17 @@ void Run::planner_write_bytes(controller::VelocityBytes bytes, controller::DppMo
 void Run::puma_command_tick() {
   const models::PumaServo& servo = plant_->servo();
   note_follow_smoothness();
+  if (options_.record_path && leg_active_) record_path_point();
   servo.on_command_tick(plant_->state(), kernel_.now(), command_register_);
   const models::JointAngles r = servo.reported_position(plant_->state());
   reported_ = {r.theta1_rad, r.theta2_rad};
+}
+
+// Appends the true pose and the DPP mode to the path record (CosimOptions::record_path).
+void Run::record_path_point() {
+  const models::JointAngles q = true_angles();
+  result_.path.push_back(
+      {kernel_.now(), q.theta1_rad, q.theta2_rad, controller::dpp_mode_name(dpp_state_.mode)});
 }
 
 // Accumulates the turn of the commanded direction between consecutive following cycles.

@@ -53,6 +53,7 @@ class Run {
   void puma_command_tick();
   void servo_inner_tick();
   void note_follow_smoothness();
+  void record_path_point();
   // --- Host (cosim_host.cpp) ---
   void host_start_leg(std::size_t leg);
   void host_end_leg(const std::string& result, const std::string& reason);

@@ -66,6 +66,11 @@ struct CosimOptions {
   // input_changed). An envelope copy continues bit for bit; a circuit copy restarts its
   // integrator (within its tolerance). Off by default; `skinsim timing` turns it on.
   bool held_reference = false;
+  // Path record (studies of generated worlds, docs/studies.md): CosimResult::path gets the
+  // true joint angles at every PUMA command tick of a leg and at each leg's end, and
+  // CosimResult::path_events the planner's hit and leave points. Adds no event and changes
+  // no trace; off by default.
+  bool record_path = false;
 };
 
 struct LegResult {
@@ -100,6 +105,20 @@ struct SampleStats {
   std::int64_t input_changed_samples = 0;
 };
 
+// One point of the path record (CosimOptions::record_path).
+struct PathPoint {
+  SimTime t;
+  double theta1_rad = 0, theta2_rad = 0;  // the true joint angles
+  std::string mode;                       // controller::dpp_mode_name of the DPP mode
+};
+
+// A hit or leave point of the planner, at its reported position (CosimOptions::record_path).
+struct PathEvent {
+  SimTime t;
+  double theta1_rad = 0, theta2_rad = 0;
+  bool hit = true;  // false: a leave point
+};
+
 struct CosimResult {
   std::string result;  // overall: collision > timeout > aborted > unreachable > reached
   std::vector<LegResult> legs;
@@ -112,6 +131,8 @@ struct CosimResult {
   std::int64_t planner_steps = 0, planner_overruns = 0, polls = 0;
   SimTime max_poll_time;  // longest full poll observed
   std::string fidelity;
+  std::vector<PathPoint> path;         // with CosimOptions::record_path
+  std::vector<PathEvent> path_events;  // with CosimOptions::record_path
 };
 
 // Runs the scenario. With `out`, the traces go into it (signals.csv, adc_samples.csv,

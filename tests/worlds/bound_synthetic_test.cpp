@@ -1,0 +1,165 @@
+// Bug2's bound and the oracle on synthetic clearance maps whose obstacles are known shapes
+// in (theta1, theta2): discs and squares with analytic perimeters and connectivity.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "skinsim/core/units.h"
+#include "skinsim/worlds/bug2_bound.h"
+#include "skinsim/worlds/grid_components.h"
+#include "skinsim/worlds/oracle.h"
+
+namespace skinsim::worlds {
+namespace {
+
+using units::deg_to_rad;
+constexpr double kF = 0.0635;          // following distance used by the maps
+constexpr double kPerDeg = 0.001;      // clearance slope: 1 mm per degree from the shape
+
+// A map over [-110, 110] x [-135, 135] deg with the clearance (m) `c` of (theta1, theta2) deg.
+models::CspaceMap map_of(double step, const std::function<double(double, double)>& c) {
+  models::CspaceMap m;
+  m.grid = {-110, 110, -135, 135, step};
+  m.n1 = models::cspace_cells(-110, 110, step);
+  m.n2 = models::cspace_cells(-135, 135, step);
+  for (int i2 = 0; i2 < m.n2; ++i2)
+    for (int i1 = 0; i1 < m.n1; ++i1) {
+      m.clearance_m.push_back(c(m.theta1_deg(i1), m.theta2_deg(i2)));
+      m.in_limits.push_back(1);
+    }
+  return m;
+}
+
+// A map whose clearance is f + slope * the signed distance (deg) from the shape `sd`
+// (negative inside): the obstacle at clearance < f is exactly the shape.
+models::CspaceMap synthetic(double step, const std::function<double(double, double)>& sd) {
+  return map_of(step, [&](double a, double b) { return kF + kPerDeg * sd(a, b); });
+}
+
+models::JointAngles deg(double a, double b) { return models::from_degrees(a, b); }
+
+TEST(MarchingSquare, StraightAndDiagonalCuts) {
+  EXPECT_DOUBLE_EQ(marching_square_length(-1, 1, 1, -1), 1.0);  // vertical line x = 0.5
+  EXPECT_DOUBLE_EQ(marching_square_length(-1, -1, 1, 1), 1.0);  // horizontal
+  EXPECT_NEAR(marching_square_length(-1, 1, 3, 1), std::hypot(0.5, 0.5), 1e-12);  // corner
+  EXPECT_DOUBLE_EQ(marching_square_length(1, 1, 1, 1), 0.0);
+  EXPECT_DOUBLE_EQ(marching_square_length(-1, -1, -1, -1), 0.0);
+  // Saddle with 00 and 11 negative: the two positive corners are cut off.
+  EXPECT_NEAR(marching_square_length(-1, 1, -1, 1), 2 * std::hypot(0.5, 0.5), 1e-12);
+}
+
+TEST(Bug2Bound, EmptyMapIsTheStraightLine) {
+  const auto m = synthetic(1.0, [](double, double) { return 1e3; });
+  const Bug2Bound b = bug2_bound(m, deg(-50, -20), deg(40, 60), kF);
+  EXPECT_NEAR(b.distance_rad, std::hypot(deg_to_rad(90), deg_to_rad(80)), 1e-12);
+  EXPECT_DOUBLE_EQ(b.bound_rad, b.distance_rad);
+  EXPECT_FALSE(b.mline_blocked);
+  ASSERT_EQ(b.obstacles.size(), 1u);  // the joint-limit region alone
+  // Its perimeter is the limit rectangle's: 2 (220 + 270) deg.
+  EXPECT_NEAR(b.obstacles[0].perimeter_rad, deg_to_rad(980), 1e-9);
+  EXPECT_TRUE(b.obstacles[0].joint_limits);
+}
+
+TEST(Bug2Bound, DiscAcrossTheMLineAddsItsPerimeter) {
+  const double r = 30;  // deg
+  for (double step : {1.0, 0.5}) {
+    const auto m = synthetic(step, [&](double a, double b) { return std::hypot(a - 10, b) - r; });
+    const Bug2Bound b = bug2_bound(m, deg(-60, 0.3), deg(80, 0.3), kF);
+    ASSERT_EQ(b.obstacles.size(), 2u);
+    EXPECT_EQ(b.obstacles[0].crossings, 2);
+    EXPECT_EQ(b.obstacles[1].crossings, 0);
+    EXPECT_TRUE(b.mline_blocked);
+    const double p = deg_to_rad(2 * units::kPi * r);
+    EXPECT_NEAR(b.obstacles[0].perimeter_rad, p, 0.005 * p) << "step " << step;
+    EXPECT_NEAR(b.bound_rad, b.distance_rad + b.obstacles[0].perimeter_rad, 1e-12);
+  }
+}
+
+TEST(Bug2Bound, TwoSquaresCrossedTwiceEach) {
+  // Squares of side 20 deg (L-infinity distance) at theta1 = -40 and 30 on the line theta2 = 5;
+  // a non-convex M-line crossing: the segment passes through both.
+  auto sd = [](double a, double b) {
+    const double s1 = std::max(std::abs(a + 40), std::abs(b - 5)) - 10;
+    const double s2 = std::max(std::abs(a - 30), std::abs(b - 5)) - 10;
+    return std::min(s1, s2);
+  };
+  const auto m = synthetic(0.5, sd);
+  const Bug2Bound b = bug2_bound(m, deg(-90, 5.2), deg(90, 5.2), kF);
+  ASSERT_EQ(b.obstacles.size(), 3u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(b.obstacles[k].crossings, 2);
+    // 80 deg of outline; marching squares cut each corner by at most half a cell.
+    EXPECT_NEAR(b.obstacles[k].perimeter_rad, deg_to_rad(80), deg_to_rad(4 * 0.5));
+  }
+  EXPECT_NEAR(b.bound_rad,
+              b.distance_rad + b.obstacles[0].perimeter_rad + b.obstacles[1].perimeter_rad, 1e-12);
+}
+
+TEST(Bug2Bound, ObstacleTouchingALimitJoinsTheLimitRegion) {
+  // A band theta1 in [0, 20] over all theta2 touches both theta2 limits: it merges with the
+  // outside; its perimeter is the limit rectangle's free outline (two rectangles).
+  const auto m = synthetic(1.0, [](double a, double) { return std::abs(a - 10) - 10; });
+  const Bug2Bound b = bug2_bound(m, deg(-50, 0), deg(60, 0), kF);
+  ASSERT_EQ(b.obstacles.size(), 1u);
+  EXPECT_TRUE(b.obstacles[0].joint_limits);
+  EXPECT_EQ(b.obstacles[0].crossings, 2);
+  // Free part: [-110, 0] and [20, 110] by 270: 2 (110 + 270) + 2 (90 + 270) deg.
+  EXPECT_NEAR(b.obstacles[0].perimeter_rad, deg_to_rad(1480), deg_to_rad(2));
+}
+
+// Synthetic maps have no world: their solid cells are those at clearance <= -margin.
+std::vector<std::uint8_t> solid(const models::CspaceMap& m, const OracleInput& in) {
+  std::vector<std::uint8_t> out;
+  for (double c : m.clearance_m) out.push_back(c <= -in.margin_m);
+  return out;
+}
+
+TEST(Oracle, BandSeparatesDiscDoesNot) {
+  // Clearance 1 cm per degree of signed distance from the shape (collision inside it).
+  OracleInput in;
+  in.following_distance_m = kF;
+  in.margin_m = 0.005;  // half a degree of this slope
+  in.limit_margin_deg = 2;
+  auto steep = [](std::function<double(double, double)> sd) {
+    return map_of(1.0, [sd](double a, double b) { return 0.01 * sd(a, b); });
+  };
+  const auto band = steep([](double a, double) { return std::abs(a - 10) - 10; });
+  EXPECT_EQ(label_world(band, solid(band, in), deg(-50, 0), deg(60, 0), in).label, Label::kUnreachable);
+  EXPECT_EQ(label_world(band, solid(band, in), deg(-50, 0), deg(-20, 100), in).label, Label::kReached);
+  const auto disc = steep([](double a, double b) { return std::hypot(a - 10, b) - 30; });
+  EXPECT_EQ(label_world(disc, solid(disc, in), deg(-60, 0), deg(80, 0), in).label, Label::kReached);
+  // A band of clearance between -margin and f + margin: neither label is certain.
+  const auto thin = map_of(1.0, [](double a, double) {
+    return std::abs(a - 10) < 10 ? kF - 0.002 : 1.0;
+  });
+  EXPECT_EQ(label_world(thin, solid(thin, in), deg(-50, 0), deg(60, 0), in).label, Label::kAmbiguous);
+  // The same band a hair deeper than -margin separates; a hair above f + margin joins.
+  const auto deep = map_of(1.0, [](double a, double) { return std::abs(a - 10) < 10 ? -0.0051 : 1.0; });
+  EXPECT_EQ(label_world(deep, solid(deep, in), deg(-50, 0), deg(60, 0), in).label, Label::kUnreachable);
+  const auto open = map_of(1.0, [](double a, double) {
+    return std::abs(a - 10) < 10 ? kF + 0.0051 : 1.0;
+  });
+  EXPECT_EQ(label_world(open, solid(open, in), deg(-50, 0), deg(60, 0), in).label, Label::kReached);
+  // A target within the limit margin is not certain to be reached.
+  EXPECT_EQ(label_world(disc, solid(disc, in), deg(-60, 0), deg(109, 0), in).label, Label::kAmbiguous);
+  // S in collision: ambiguous, never unreachable.
+  EXPECT_EQ(label_world(disc, solid(disc, in), deg(10, 0), deg(80, 0), in).label, Label::kAmbiguous);
+}
+
+TEST(GridComponents, CountsAgainstAHandDrawnGrid) {
+  // row 0: 0 1 0 0 1
+  // row 1: 0 1 0 1 0
+  // row 2: 0 0 0 0 1
+  const std::vector<std::uint8_t> g = {0, 1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 0, 0, 0, 1};
+  const GridComponents c8 = grid_components(g, 5, 3, true);
+  const GridComponents c4 = grid_components(g, 5, 3, false);
+  EXPECT_EQ(c8.count(), 2);  // column 1; the zigzag (4,0)-(3,1)-(4,2)
+  EXPECT_EQ(c4.count(), 4);
+  EXPECT_EQ(c8.at(4, 0), c8.at(4, 2));
+  EXPECT_NE(c4.at(4, 0), c4.at(3, 1));
+  EXPECT_EQ(c8.size[static_cast<std::size_t>(c8.at(1, 0))], 2u);
+}
+
+}  // namespace
+}  // namespace skinsim::worlds
