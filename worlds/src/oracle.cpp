@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "skinsim/core/units.h"
 #include "skinsim/worlds/grid_components.h"
@@ -116,11 +118,12 @@ OracleLabel label_world(const models::CspaceMap& map, const std::vector<std::uin
   const GridComponents reach = grid_components(reach_cells(map, in), map.n1, map.n2, true);
   const int rs = reach.at(s1, s2), rt = reach.at(t1, t2);
   if (rs >= 0) r.reach_component_cells = reach.size[static_cast<std::size_t>(rs)];
-  const std::string f_text = std::to_string(in.following_distance_m + in.margin_m);
+  char f_text[32];
+  std::snprintf(f_text, sizeof f_text, "%.4f", in.following_distance_m + in.margin_m);
   if (rs >= 0 && rs == rt && s_limit >= in.limit_margin_deg && t_limit >= in.limit_margin_deg) {
     r.label = Label::kReached;
     r.why = "S and T connect over " + std::to_string(r.reach_component_cells) +
-            " cells with clearance >= " + f_text + " m (following distance + margin)";
+            " cells with clearance >= " + std::string(f_text) + " m (following distance + margin)";
     return r;
   }
   const GridComponents free = grid_components(free_cells(map, solid), map.n1, map.n2, true);

@@ -1,12 +1,21 @@
 // Scenario text and table rows of a generated world (see world_file.h).
 #include "skinsim/worlds/world_file.h"
 
+#include <cstdio>
+
 #include "skinsim/traces/number_format.h"
 
 namespace skinsim::worlds {
 namespace {
 
 using traces::format_double;
+
+// A number for the comment header: 5 significant digits.
+std::string brief(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.5g", x);
+  return buf;
+}
 
 std::string joined(const std::vector<std::string>& v, const char* sep) {
   std::string out;
@@ -43,14 +52,12 @@ std::string world_scenario_yaml(const GeneratedWorld& w) {
        ", accepted at attempt " + std::to_string(w.attempts) + "\n";
   s += "# label " + label + (w.enclosed ? " (T drawn outside S's free region)" : "") + ": " +
        w.why + "\n";
-  s += "# oracle: " + format_double(w.grid_step_deg) + " deg grid over the joint limits, " +
-       "following distance " + format_double(w.following_distance_m) + " m, margin " +
-       format_double(w.margin_m) + " m, reached paths " + format_double(w.limit_margin_deg) +
-       " deg inside the limits\n";
-  s += "# S clearance " + format_double(w.start_clearance_m) + " m, T clearance " +
-       format_double(w.target_clearance_m) + " m; S-T line " +
-       (w.bound.mline_blocked ? "blocked" : "free") + "; Bug2 bound " +
-       format_double(w.bound.bound_rad) + " rad (|ST| " + format_double(w.bound.distance_rad) +
+  s += "# oracle: " + brief(w.grid_step_deg) + " deg grid over the joint limits, following " +
+       "distance " + brief(w.following_distance_m) + " m, margin " + brief(w.margin_m) +
+       " m, reached paths " + brief(w.limit_margin_deg) + " deg inside the limits\n";
+  s += "# S clearance " + brief(w.start_clearance_m) + " m, T clearance " +
+       brief(w.target_clearance_m) + " m; S-T line " + (w.bound.mline_blocked ? "blocked" : "free") +
+       "; Bug2 bound " + brief(w.bound.bound_rad) + " rad (|ST| " + brief(w.bound.distance_rad) +
        " rad)\n";
   s += "# obstacles: " + joined(w.shapes, ", ") + " (placed: " + joined(w.placements, ", ") +
        ")\n";
