@@ -38,6 +38,12 @@ std::string record_text(const CaseRecord& r) {
   for (const auto& [k, v] : r.metrics.values) j["values"].push_back({k, number_json(v)});
   j["labels"] = nlohmann::json::array();
   for (const auto& [k, v] : r.metrics.labels) j["labels"].push_back({k, v});
+  // Written only when present, so the case files of the other kinds keep their bytes.
+  if (r.c.world) j["world"] = *r.c.world;
+  if (!r.metrics.series.empty()) {
+    j["series"] = nlohmann::json::array();
+    for (const auto& [k, v] : r.metrics.series) j["series"].push_back({k, v});
+  }
   return traces::json_text(j);
 }
 
@@ -58,6 +64,10 @@ std::optional<CaseRecord> parse_record(const std::string& text) {
     }
     for (const auto& l : j.at("labels"))
       r.metrics.labels.emplace_back(l.at(0).get<std::string>(), l.at(1).get<std::string>());
+    if (j.contains("world")) r.c.world = j.at("world").get<std::size_t>();
+    if (j.contains("series"))
+      for (const auto& v : j.at("series"))
+        r.metrics.series.emplace_back(v.at(0).get<std::string>(), v.at(1).get<std::vector<double>>());
     return r;
   } catch (const std::exception&) {
     return std::nullopt;

@@ -37,17 +37,23 @@ void field(std::string& out, const std::string& text) {
   out += std::to_string(text.size()) + ":" + text + ";";
 }
 
+// Worlds of a kind "worlds" study (1 for the other kinds).
+std::size_t world_count(const Study& s) { return s.worlds ? s.worlds->params.count : 1; }
+
 }  // namespace
 
-std::size_t case_count(const Study& s) { return grid_size(s) * (s.samples > 0 ? s.samples : 1); }
+std::size_t case_count(const Study& s) {
+  return world_count(s) * grid_size(s) * (s.samples > 0 ? s.samples : 1);
+}
 
 std::vector<Case> enumerate_cases(const Study& s) {
   const std::size_t grid = grid_size(s), samples = s.samples > 0 ? s.samples : 1;
   const std::string hash = study_hash(s);
   Rng random(s.seed, "sweep.random");
   std::vector<Case> cases;
-  cases.reserve(grid * samples);
-  for (std::size_t g = 0; g < grid; ++g) {
+  cases.reserve(world_count(s) * grid * samples);
+  for (std::size_t wg = 0; wg < world_count(s) * grid; ++wg) {
+    const std::size_t w = wg / grid, g = wg % grid;  // the world varies slowest
     // Mixed-radix digits of g, the last grid parameter varying fastest.
     std::vector<std::size_t> digit(s.parameters.size(), 0);
     std::size_t rest = g;
@@ -67,7 +73,8 @@ std::vector<Case> enumerate_cases(const Study& s) {
                                        ? random_value_text(p, random.uniform(p.min, p.max))
                                        : p.values[digit[k]]);
       }
-      c.id = case_id(hash, c.index, c.sets);
+      if (s.worlds) c.world = s.worlds->params.first + w;
+      c.id = case_id(hash, c.index, c.sets, c.world);
       cases.push_back(std::move(c));
     }
   }
@@ -93,15 +100,26 @@ std::string study_hash(const Study& s) {
     for (const std::string& v : p.values) field(text, v);
     text += "|";
   }
+  if (s.worlds) {  // only kind "worlds" has the section, so other studies keep their hash
+    const worlds::WorldGenParams& w = s.worlds->params;
+    text += "worlds;";
+    for (const std::string& f :
+         {std::to_string(s.worlds->seed), std::to_string(w.count), std::to_string(w.first),
+          std::to_string(w.min_obstacles), std::to_string(w.max_obstacles),
+          number_text(w.grid_step_deg), std::to_string(w.attempts)})
+      field(text, f);
+  }
   return traces::sha256_hex(text);
 }
 
 std::string case_id(const std::string& study_hash, std::size_t index,
-                    const std::vector<std::pair<std::string, std::string>>& sets) {
+                    const std::vector<std::pair<std::string, std::string>>& sets,
+                    std::optional<std::size_t> world) {
   std::string text;
   field(text, study_hash);
   field(text, std::to_string(index));
   for (const auto& [k, v] : sets) field(text, k), field(text, v);
+  if (world) field(text, "world=" + std::to_string(*world));
   return traces::sha256_hex(text);
 }
 

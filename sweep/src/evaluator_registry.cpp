@@ -9,10 +9,13 @@ CaseEvaluator evaluator_for(const std::string& kind) {
   if (kind == "interference") return &evaluate_interference_case;
   if (kind == "selftest") return &evaluate_selftest_case;
   if (kind == "timing") return &evaluate_timing_case;
+  if (kind == "worlds") return &evaluate_worlds_case;
   throw InputError("unknown study kind '" + kind + "'");
 }
 
-std::vector<std::string> evaluator_kinds() { return {"interference", "run", "selftest", "timing"}; }
+std::vector<std::string> evaluator_kinds() {
+  return {"interference", "run", "selftest", "timing", "worlds"};
+}
 
 const std::vector<std::string>* known_metrics(const std::string& kind) {
   static const std::vector<std::string> run = {
@@ -20,7 +23,15 @@ const std::vector<std::string>* known_metrics(const std::string& kind) {
       "planner_steps",    "planner_overruns",  "polls",      "max_poll_time_s", "adc_samples",
       "max_error_counts", "mean_error_counts", "result",     "status"};
   static const std::vector<std::string> selftest = {"sum", "product", "wave", "noise", "sign"};
+  static const std::vector<std::string> worlds = {
+      "correct",       "wrong_verdict",    "timeout",          "contact",
+      "min_clearance_m", "time_to_verdict_s", "path_length_rad", "bound_rad",
+      "path_bound_ratio", "distance_rad",    "mline_blocked",    "obstacles",
+      "hits",          "leaves",           "contact_count",    "sim_time_s",
+      "planner_overruns", "world_id",      "expected",         "got",
+      "outcome",       "reason",           "status"};
   if (kind == "run") return &run;
+  if (kind == "worlds") return &worlds;
   if (kind == "selftest") return &selftest;
   if (kind == "interference") return &interference_metric_names();
   return nullptr;

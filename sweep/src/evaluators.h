@@ -13,6 +13,9 @@ CaseMetrics evaluate_interference_case(const CaseInput& input);
 const std::vector<std::string>& interference_metric_names();
 // kind "timing": the timing verification of the case (one run, phases as given).
 CaseMetrics evaluate_timing_case(const CaseInput& input);
+// kind "worlds": a generated world (the case's WorldCase) through the co-simulation,
+// judged against its oracle label (eval_worlds.cpp).
+CaseMetrics evaluate_worlds_case(const CaseInput& input);
 // kind "selftest": a cheap analytic function of the case (eval_selftest.cpp), for testing
 // the runner.
 CaseMetrics evaluate_selftest_case(const CaseInput& input);

@@ -24,6 +24,18 @@ nlohmann::json summary_json(const Study& study, const std::string& study_hash,
 std::vector<std::string> write_plots(const Study& study, const std::vector<CaseRecord>& records,
                                      const std::filesystem::path& dir);
 
+// Kind "worlds": the C-space plot of every case whose outcome is not "correct" (the path
+// over the true C-space map, S, T, hit and leave points; title: world id, expected, got),
+// as dir/<world id>.png, or <world id>-case<index>.png when a world has several cases;
+// drawn on `jobs` threads (0 = the hardware threads). Returns the files, relative to the
+// study folder ("gallery/world-0007.png"), in case order.
+std::vector<std::string> write_gallery(const Study& study, const std::vector<CaseRecord>& records,
+                                       const std::filesystem::path& dir, unsigned jobs, bool quiet);
+// Kind "worlds": summary.json's "tally": counts of the outcomes, the worst path/bound
+// ratio and the longest time to a verdict (over cases with a verdict), the smallest
+// clearance, and the failures (index, world, expected, got, outcome).
+nlohmann::json worlds_tally(const std::vector<CaseRecord>& records);
+
 // The unit a metric's name ends with ("min_clearance_m" -> "m"), "" when none is known.
 std::string unit_of_metric(const std::string& name);
 

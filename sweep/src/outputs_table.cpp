@@ -81,12 +81,14 @@ std::string unit_of_metric(const std::string& name) {
 std::string results_csv(const Study& study, const std::vector<CaseRecord>& records) {
   const Columns cols = columns_of(records);
   std::string out = "index";
+  if (study.worlds) out += ",world";
   for (const Parameter& p : study.parameters) out += "," + csv_field(with_unit(p.key, p.unit));
   for (const auto& n : cols.values) out += "," + csv_field(with_unit(n, unit_of_metric(n)));
   for (const auto& n : cols.labels) out += "," + csv_field(n);
   out += "\n";
   for (const CaseRecord& r : records) {
     out += std::to_string(r.c.index);
+    if (study.worlds) out += "," + (r.c.world ? std::to_string(*r.c.world) : std::string());
     for (std::size_t k = 0; k < study.parameters.size(); ++k)
       out += "," + csv_field(parameter_cell(study.parameters[k], r.c.sets[k].second));
     for (const auto& n : cols.values) {
@@ -179,6 +181,17 @@ nlohmann::json summary_json(const Study& study, const std::string& study_hash,
     labels[n] = counts;
   }
   j["labels"] = labels;
+  if (study.worlds) {
+    const worlds::WorldGenParams& w = study.worlds->params;
+    j["worlds"] = {{"seed", study.worlds->seed},
+                   {"count", w.count},
+                   {"first", w.first},
+                   {"obstacles", std::to_string(w.min_obstacles) + ".." +
+                                     std::to_string(w.max_obstacles)},
+                   {"step_deg", w.grid_step_deg},
+                   {"attempts", w.attempts}};
+    j["tally"] = worlds_tally(records);
+  }
   return j;
 }
 

@@ -171,6 +171,15 @@ std::string write_outputs(const Study& s, const std::string& hash,
   const std::string csv = detail::results_csv(s, records);
   out.write("results.csv", csv);
   nlohmann::json summary = detail::summary_json(s, hash, records, csv, o.software_version);
+  if (s.worlds) {
+    std::vector<std::string> gallery;
+    if (o.plots && traces::gnuplot_available()) {
+      gallery = detail::write_gallery(s, records, out.path("gallery"), o.jobs, o.quiet);
+    } else if (o.plots && !o.quiet) {
+      std::fprintf(stderr, "skinsim study: gnuplot not found; gallery skipped\n");
+    }
+    summary["gallery"] = gallery;
+  }
   summary["plots"] = nlohmann::json::array();
   if (o.plots && !s.plots.empty()) {
     if (traces::gnuplot_available()) {
@@ -264,6 +273,7 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
     in.seed = c.seed;
     in.sets = c.sets;
     in.fidelity = s.fidelity;
+    if (c.world) in.world = WorldCase{s.worlds->params, s.worlds->seed, *c.world};
     in.scenario = scenario::load_scenario_from_string(s.base_scenario_text,
                                                       s.base_scenario.string(), set_strings(c.sets))
                       .scenario;

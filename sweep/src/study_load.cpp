@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
 #include <tuple>
 
 #include "evaluators.h"
@@ -17,6 +18,7 @@
 #include "skinsim/scenario/duration.h"
 #include "skinsim/scenario/yaml_documents.h"
 #include "skinsim/sweep/study.h"
+#include "skinsim/worlds/params.h"
 #include "suggest.h"
 #include "yaml_map.h"
 
@@ -97,7 +99,14 @@ class StudyReader {
   void read(const YAML::Node& root) {
     MapReader top(sink_, root, "", YAML::Mark());
     read_header(top.take("study"), top.mark());
-    read_parameters(top.take("parameters"), top.mark());
+    const YAML::Node worlds = top.take("worlds");
+    if (s_.kind == "worlds") {
+      read_worlds(worlds, top.mark());
+    } else if (worlds.IsDefined()) {
+      sink_.error(mark_of(top.key_node("worlds"), top.mark()), "worlds", "only with kind 'worlds'");
+    }
+    const YAML::Node parameters = top.take("parameters");
+    if (s_.kind != "worlds" || parameters.IsDefined()) read_parameters(parameters, top.mark());
     read_plots(top.take("plots"));
     top.finish();
     if (!base_ok_) return;
@@ -190,6 +199,67 @@ class StudyReader {
     }
     header_mark_ = m.mark();
     m.finish();
+  }
+
+  // The worlds section of kind "worlds": seed and count required; obstacles (MIN..MAX),
+  // first, step_deg and attempts optional (worlds::WorldGenParams defaults).
+  void read_worlds(const YAML::Node& node, const YAML::Mark& fallback) {
+    if (!node.IsDefined()) {
+      sink_.error(fallback, "worlds", "missing required section (kind worlds: {seed, count})");
+      return;
+    }
+    MapReader m(sink_, node, "worlds", fallback);
+    if (!m.is_map()) return;
+    WorldsSpec w;
+    bool ok = true;
+    if (auto v = m.take("seed"); v.IsDefined()) {
+      auto x = integer(v, "worlds.seed", m.mark(), 0);
+      ok = ok && x;
+      if (x) w.seed = static_cast<std::uint64_t>(*x);
+    } else {
+      missing(m, "seed"), ok = false;
+    }
+    if (auto v = m.take("count"); v.IsDefined()) {
+      auto x = integer(v, "worlds.count", m.mark(), 1);
+      ok = ok && x;
+      if (x) w.params.count = static_cast<std::size_t>(*x);
+    } else {
+      missing(m, "count"), ok = false;
+    }
+    if (auto v = m.take("first"); v.IsDefined()) {
+      auto x = integer(v, "worlds.first", m.mark(), 0);
+      ok = ok && x;
+      if (x) w.params.first = static_cast<std::size_t>(*x);
+    }
+    if (auto v = m.take("obstacles"); v.IsDefined()) {
+      try {
+        if (!v.IsScalar()) throw InputError("expected MIN..MAX, got " + describe(v));
+        std::tie(w.params.min_obstacles, w.params.max_obstacles) =
+            worlds::parse_obstacle_range(v.Scalar());
+      } catch (const InputError& e) {
+        sink_.error(v.Mark(), "worlds.obstacles", e.what());
+        ok = false;
+      }
+    }
+    if (auto v = m.take("step_deg"); v.IsDefined()) {
+      auto x = number(v, "worlds.step_deg", m.mark());
+      ok = ok && x;
+      if (x) w.params.grid_step_deg = *x;
+    }
+    if (auto v = m.take("attempts"); v.IsDefined()) {
+      auto x = integer(v, "worlds.attempts", m.mark(), 1);
+      ok = ok && x;
+      if (x) w.params.attempts = static_cast<int>(std::min<std::int64_t>(*x, 1 << 30));
+    }
+    m.finish();
+    if (!ok) return;
+    try {
+      worlds::check_params(w.params);
+    } catch (const InputError& e) {
+      sink_.error(m.mark(), "worlds", e.what());
+      return;
+    }
+    s_.worlds = w;
   }
 
   void load_base(const std::string& as_written, const YAML::Node& node) {
@@ -442,6 +512,14 @@ class StudyReader {
     return ds.empty();
   }
 
+  // Keys each generated world overwrites (worlds::apply_world).
+  static bool set_by_world(const std::string& key) {
+    for (const char* prefix : {"world.obstacles", "host.start_theta", "host.targets", "expect.",
+                               "name", "description"})
+      if (key.rfind(prefix, 0) == 0) return true;
+    return false;
+  }
+
   void check_parameters() {
     std::vector<std::string> all_keys;
     for (const auto& [k, info] : keys_.leaves) all_keys.push_back(k);
@@ -466,6 +544,11 @@ class StudyReader {
           if (!near.empty()) message += " (did you mean '" + near + "'?)";
         }
         sink_.error(key_mark, path + ".key", message);
+        continue;
+      }
+      if (s_.kind == "worlds" && set_by_world(p.key)) {
+        sink_.error(key_mark, path + ".key",
+                    "'" + p.key + "' is set by each generated world (kind worlds)");
         continue;
       }
       if (!seen.insert(p.key).second) {

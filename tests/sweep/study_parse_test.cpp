@@ -107,7 +107,7 @@ TEST(StudyParse, UnknownStudyKeysAndBadChoices) {
             "study.yaml:2:3: error: study.name: missing required key\n"
             "study.yaml:2:3: error: study.nmae: unknown key; did you mean 'name'?\n"
             "study.yaml:3:9: error: study.kind: expected one of 'interference', 'run', "
-            "'selftest', 'timing', got 'rnu'; did you mean 'run'?\n"
+            "'selftest', 'timing', 'worlds', got 'rnu'; did you mean 'run'?\n"
             "study.yaml:6:34: error: parameters[0].stesp: unknown key; did you mean 'steps'?\n"
             "study.yaml:7:1: error: plot: unknown key; did you mean 'plots'?");
 }

@@ -9,13 +9,22 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "skinsim/scenario/scenario.h"
+#include "skinsim/worlds/params.h"
 
 namespace skinsim::sweep {
+
+// Kind "worlds": which generated world the case runs (docs/studies.md).
+struct WorldCase {
+  worlds::WorldGenParams params;  // the study's worlds section
+  std::uint64_t seed = 0;         // worlds.seed
+  std::size_t index = 0;          // the world's index in the set
+};
 
 struct CaseInput {
   std::size_t index = 0;   // 0-based position of the case in the study's case list
@@ -23,6 +32,7 @@ struct CaseInput {
   std::vector<std::pair<std::string, std::string>> sets;  // key path -> value, study order
   scenario::Scenario scenario;  // the base scenario with `sets` applied and checked
   std::string fidelity;         // "circuit" | "envelope" (the study's choice)
+  std::optional<WorldCase> world;  // kind "worlds" only
 };
 
 struct CaseMetrics {
@@ -30,6 +40,9 @@ struct CaseMetrics {
   std::vector<std::pair<std::string, double>> values;
   // Text results, e.g. {"result", "reached"}.
   std::vector<std::pair<std::string, std::string>> labels;
+  // Numeric series kept in the case file but not in the table, e.g. the path of a failed
+  // world for the gallery (kind "worlds"). Finite values only.
+  std::vector<std::pair<std::string, std::vector<double>>> series;
 };
 
 using CaseEvaluator = std::function<CaseMetrics(const CaseInput&)>;

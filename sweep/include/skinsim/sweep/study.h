@@ -7,11 +7,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "skinsim/scenario/load.h"
+#include "skinsim/worlds/params.h"
 
 namespace skinsim::sweep {
 
@@ -32,6 +34,12 @@ struct Plot {
       series;  // line: x param, y metric, series param ("" = none); map: x, y params, z metric
 };
 
+// Kind "worlds": the set of generated worlds the cases run (worlds x the parameter grid).
+struct WorldsSpec {
+  std::uint64_t seed = 0;
+  worlds::WorldGenParams params;  // count, first, obstacles, step_deg, attempts
+};
+
 struct Study {
   std::string file;  // the study file as named (diagnostics)
   std::string name, kind;
@@ -44,6 +52,7 @@ struct Study {
   std::size_t samples = 0;  // random samples per grid point (needed with random parameters)
   std::vector<Parameter> parameters;
   std::vector<Plot> plots;
+  std::optional<WorldsSpec> worlds;  // kind "worlds" only
   std::string source_text;  // the study file's bytes (copied into the output folder)
 };
 

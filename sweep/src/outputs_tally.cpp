@@ -1,0 +1,52 @@
+// summary.json's "tally" of a kind "worlds" study (see outputs.h).
+#include <algorithm>
+#include <cmath>
+
+#include "outputs.h"
+#include "worlds_case.h"
+
+namespace skinsim::sweep::detail {
+
+// Counts by outcome; extremes over the cases that have the quantity.
+nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
+  std::size_t correct = 0, wrong = 0, timeout = 0, contact = 0, error = 0;
+  double worst_ratio = NAN, min_clearance = NAN, max_time = NAN;
+  auto take_max = [](double& acc, double x) {
+    if (std::isfinite(x)) acc = std::isnan(acc) ? x : std::max(acc, x);
+  };
+  nlohmann::json failures = nlohmann::json::array();
+  for (const CaseRecord& r : records) {
+    const std::string outcome = label_of(r.metrics, "outcome");
+    correct += outcome == "correct";
+    wrong += outcome == "wrong";
+    timeout += outcome == "timeout";
+    contact += outcome == "contact";
+    error += outcome != "correct" && outcome != "wrong" && outcome != "timeout" &&
+             outcome != "contact";
+    if (outcome == "correct" || outcome == "wrong") {
+      take_max(worst_ratio, value_of(r.metrics, "path_bound_ratio"));
+      take_max(max_time, value_of(r.metrics, "time_to_verdict_s"));
+    }
+    const double c = value_of(r.metrics, "min_clearance_m");
+    if (std::isfinite(c)) min_clearance = std::isnan(min_clearance) ? c : std::min(min_clearance, c);
+    if (outcome != "correct")
+      failures.push_back({{"index", r.c.index},
+                          {"world", label_of(r.metrics, "world_id")},
+                          {"expected", label_of(r.metrics, "expected")},
+                          {"got", label_of(r.metrics, "got")},
+                          {"outcome", outcome}});
+  }
+  auto number_or_null = [](double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); };
+  return {{"cases", records.size()},
+          {"correct", correct},
+          {"wrong", wrong},
+          {"timeout", timeout},
+          {"contact", contact},
+          {"error", error},
+          {"worst_path_bound_ratio", number_or_null(worst_ratio)},
+          {"min_clearance_m", number_or_null(min_clearance)},
+          {"max_time_to_verdict_s", number_or_null(max_time)},
+          {"failures", failures}};
+}
+
+}  // namespace skinsim::sweep::detail
