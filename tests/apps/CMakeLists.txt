@@ -30,3 +30,6 @@ endif()
 add_test(NAME interference_study_ci
   COMMAND bash ${apps_dir}/interference_study_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(interference_study_ci PROPERTIES TIMEOUT 300)
+add_test(NAME worlds_generate_and_study
+  COMMAND bash ${apps_dir}/worlds_study_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(worlds_generate_and_study PROPERTIES TIMEOUT 300)

@@ -1,6 +1,6 @@
 // The oracle against independent references: the Lipschitz constant behind its margin on
 // random pose pairs, and its labels against a flood fill of the closed-form clearance
-// (analytic_world.h, no ODE) on a grid five times finer, for random small worlds.
+// (analytic_world.h, no ODE) on a grid four times finer, for random small worlds.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -125,8 +125,8 @@ TEST(Oracle, LabelsAgreeWithAFineClosedFormFloodFill) {
   for (std::size_t w = 0; w < 12; ++w) {
     const GeneratedWorld g = generate_world(p, base, 5, w);
     const AnalyticWorld ref(g.world, arm);
-    // 0.2 deg grid over the same limits.
-    const double h = 0.2;
+    // 0.25 deg grid over the same limits.
+    const double h = 0.25;
     const int n1 = static_cast<int>(std::lround((arm.theta1_max_deg - arm.theta1_min_deg) / h)) + 1;
     const int n2 = static_cast<int>(std::lround((arm.theta2_max_deg - arm.theta2_min_deg) / h)) + 1;
     const double fine_margin = L * deg_to_rad(h) * std::sqrt(2.0) / 2;

@@ -1,0 +1,153 @@
+// Study kind "worlds": the worlds section and its diagnostics, cases = worlds x grid with
+// the world varying slowest, hashes and ids that see the worlds, and the runner's outputs
+// (world column, series kept in the case files across a resume, tally, gallery) with an
+// evaluator that fakes the co-simulation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "skinsim/sweep/cases.h"
+#include "skinsim/sweep/runner.h"
+#include "skinsim/traces/gnuplot.h"
+#include "skinsim/traces/output_dir.h"
+#include "sweep_test_util.h"
+
+namespace skinsim::sweep {
+namespace {
+
+using testing::slurp;
+using testing::TempDir;
+
+std::string errors_of(const TempDir& dir, const std::string& text) {
+  dir.write("base.yaml", "name: base\n");
+  const auto file = dir.write("study.yaml", text);
+  std::string out = scenario::format(load_study(file).diagnostics);
+  for (std::size_t at; (at = out.find(file.string())) != std::string::npos;)
+    out.replace(at, file.string().size(), "study.yaml");
+  return out;
+}
+
+Study worlds_study(const TempDir& dir, const std::string& worlds, const std::string& params) {
+  dir.write("base.yaml", "name: base\n");
+  return load_study_or_throw(
+      dir.write("study.yaml", "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
+                              "worlds: " + worlds + "\n" + params));
+}
+
+TEST(WorldsKind, CasesAreWorldsTimesTheGridWorldSlowest) {
+  TempDir dir;
+  const Study s = worlds_study(dir, "{seed: 4, count: 3, first: 10, obstacles: 2..3}",
+                               "parameters:\n  - {key: sim.seed, values: [1, 2]}\n");
+  ASSERT_TRUE(s.worlds);
+  EXPECT_EQ(s.worlds->seed, 4u);
+  EXPECT_EQ(s.worlds->params.min_obstacles, 2);
+  EXPECT_EQ(s.worlds->params.max_obstacles, 3);
+  const auto cases = enumerate_cases(s);
+  ASSERT_EQ(cases.size(), 6u);
+  EXPECT_EQ(case_count(s), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(cases[i].world, 10 + i / 2);
+    EXPECT_EQ(cases[i].sets.at(0).second, i % 2 ? "2" : "1");
+  }
+  EXPECT_NE(cases[0].id, cases[2].id);  // same sets, other world
+  // The worlds section is part of the study hash; without parameters one case per world.
+  const Study other = worlds_study(dir, "{seed: 5, count: 3, first: 10, obstacles: 2..3}",
+                                   "parameters:\n  - {key: sim.seed, values: [1, 2]}\n");
+  EXPECT_NE(study_hash(s), study_hash(other));
+  const Study bare = worlds_study(dir, "{seed: 4, count: 2}", "");
+  EXPECT_EQ(case_count(bare), 2u);
+  EXPECT_EQ(bare.worlds->params.min_obstacles, 1);
+  EXPECT_EQ(bare.worlds->params.max_obstacles, 4);
+}
+
+TEST(WorldsKind, WorldsSectionDiagnostics) {
+  TempDir dir;
+  EXPECT_EQ(errors_of(dir, "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"),
+            "study.yaml:1:1: error: worlds: missing required section (kind worlds: {seed, count})");
+  EXPECT_EQ(errors_of(dir, "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
+                           "worlds: {seed: 1, count: 2, obstacles: 0..0}\n"),
+            "study.yaml:2:9: error: worlds: worlds: obstacles 0..0: every world needs at least "
+            "1 obstacle (MIN >= 1)");
+  EXPECT_EQ(errors_of(dir, "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
+                           "worlds: {seed: 1, count: 0, obstacles: 1-4}\n"),
+            "study.yaml:2:26: error: worlds.count: expected an integer >= 1, got '0'\n"
+            "study.yaml:2:40: error: worlds.obstacles: worlds: obstacles: expected MIN..MAX or "
+            "N (whole numbers), got '1-4'");
+  EXPECT_EQ(errors_of(dir, "study: {name: w, kind: run, base_scenario: base.yaml}\n"
+                           "worlds: {seed: 1, count: 2}\n"
+                           "parameters:\n  - {key: sim.seed, values: [1]}\n"),
+            "study.yaml:2:1: error: worlds: only with kind 'worlds'");
+  EXPECT_EQ(errors_of(dir, "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
+                           "worlds: {seed: 1, count: 2, cuont: 3}\n"
+                           "parameters:\n  - {key: host.start_theta1_deg, values: [1]}\n"),
+            "study.yaml:2:29: error: worlds.cuont: unknown key; did you mean 'count'?\n"
+            "study.yaml:4:11: error: parameters[0].key: 'host.start_theta1_deg' is set by each "
+            "generated world (kind worlds)");
+}
+
+// Fakes a world's run: world 1 fails (a timeout with a short path), world 0 is correct.
+CaseMetrics fake_world(const CaseInput& in) {
+  CaseMetrics m;
+  const bool fail = in.world->index == 1;
+  m.values = {{"correct", fail ? 0.0 : 1.0},
+              {"min_clearance_m", fail ? 0.03 : 0.05},
+              {"time_to_verdict_s", fail ? std::nan("") : 12.5},
+              {"path_bound_ratio", fail ? 9.0 : 0.4}};
+  m.labels = {{"world_id", "world-000" + std::to_string(in.world->index)},
+              {"expected", "reached"},
+              {"got", fail ? "timeout" : "reached"},
+              {"outcome", fail ? "timeout" : "correct"}};
+  if (fail)
+    m.series = {{"path_theta1_deg", {0, 10, 20}}, {"path_theta2_deg", {0, 5, 5}},
+                {"path_mode", {0, 1, 1}},        {"hit_theta1_deg", {10}},
+                {"hit_theta2_deg", {5}}};
+  return m;
+}
+
+TEST(WorldsKind, RunnerWritesWorldColumnTallyAndGallery) {
+  TempDir dir;
+  const Study s = worlds_study(dir, "{seed: 3, count: 2}", "");
+  RunnerOptions o;
+  o.out_dir = dir.path() / "out";
+  o.jobs = 2;
+  o.quiet = true;
+  o.evaluator = &fake_world;
+  run_study(s, o);
+  const std::string csv = slurp(o.out_dir / "results.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "index,world,correct,min_clearance_m [m],time_to_verdict_s [s],path_bound_ratio,"
+            "world_id,expected,got,outcome");
+  EXPECT_NE(csv.find("\n1,1,0,0.03,nan,9,world-0001,reached,timeout,timeout\n"),
+            std::string::npos)
+      << csv;
+  const auto summary = nlohmann::json::parse(slurp(o.out_dir / "summary.json"));
+  const auto& t = summary.at("tally");
+  EXPECT_EQ(t.at("correct"), 1);
+  EXPECT_EQ(t.at("timeout"), 1);
+  EXPECT_EQ(t.at("wrong"), 0);
+  EXPECT_EQ(t.at("worst_path_bound_ratio"), 0.4);  // the timeout has no verdict
+  EXPECT_EQ(t.at("min_clearance_m"), 0.03);
+  EXPECT_EQ(t.at("max_time_to_verdict_s"), 12.5);
+  ASSERT_EQ(t.at("failures").size(), 1u);
+  EXPECT_EQ(t.at("failures")[0].at("world"), "world-0001");
+  EXPECT_EQ(summary.at("worlds").at("obstacles"), "1..4");
+  // The path stays in the failed case's file (and only there).
+  const auto case1 = nlohmann::json::parse(slurp(o.out_dir / "cases" / "1.json"));
+  EXPECT_EQ(case1.at("world"), 1);
+  EXPECT_EQ(case1.at("series").at(0).at(1), nlohmann::json({0, 10, 20}));
+  EXPECT_FALSE(nlohmann::json::parse(slurp(o.out_dir / "cases" / "0.json")).contains("series"));
+  if (traces::gnuplot_available()) {
+    EXPECT_EQ(summary.at("gallery"), nlohmann::json({"gallery/world-0001.png"}));
+    EXPECT_TRUE(std::filesystem::exists(o.out_dir / "gallery" / "world-0001.png"));
+    EXPECT_EQ(traces::list_files(o.out_dir / "gallery").size(), 1u);  // no data left behind
+  }
+  // A resume loads both cases (series included) and gives the same table.
+  o.evaluator = [](const CaseInput&) -> CaseMetrics { throw std::runtime_error("recomputed"); };
+  const StudyRunResult again = run_study(s, o);
+  EXPECT_EQ(again.resumed, 2u);
+  EXPECT_EQ(slurp(o.out_dir / "results.csv"), csv);
+}
+
+}  // namespace
+}  // namespace skinsim::sweep
