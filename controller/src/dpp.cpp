@@ -355,7 +355,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
       // Passing close by T (the M-line's end, where a crossing may fall just beyond it):
       // leave straight for T when nothing near blocks the way.
       const double capture = p_.target_capture_deg * kDeg;
-      if (to_target.norm() <= capture && to_target.norm() < s.hit_dist &&
+      if (to_target.norm() <= capture && to_target.norm() < s.hit_dist - mline_tol_ &&
           !blocked(to_target.normalized(), contacts)) {
         s.mline_from = pos;
         s.mline_to = pos + to_target;
