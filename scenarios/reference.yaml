@@ -223,7 +223,7 @@ timing:
   chains: []
   constraints: []
 expect:
-  leg_results: []                       # expected result per leg; empty = not checked; one of reached | unreachable | lost | collision | aborted | timeout
+  leg_results: []                       # expected result per leg; empty = not checked; one of reached | unreachable | collision | aborted | timeout
   min_clearance_m: 0                    # [m] the run must stay strictly above this clearance
   timing_pass: true                     # timing verification must pass
 sim:

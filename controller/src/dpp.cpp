@@ -50,8 +50,6 @@ const char* dpp_mode_name(DppMode m) {
       return "reached";
     case DppMode::kUnreachable:
       return "unreachable";
-    case DppMode::kLost:
-      return "lost";
   }
   return "?";
 }
@@ -289,7 +287,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
   s.path_rad += moved;
   s.prev = pos;
   s.has_prev = true;
-  if (s.mode == DppMode::kReached || s.mode == DppMode::kUnreachable || s.mode == DppMode::kLost) {
+  if (s.mode == DppMode::kReached || s.mode == DppMode::kUnreachable) {
     out.mode = s.mode;
     return out;
   }
@@ -412,8 +410,9 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
     }
     if (closed_own_loop(s, pos)) {
       if (s.turned_back) {
-        s.mode = DppMode::kLost;
-        s.reason = "following closed a loop that does not pass the hit point, both ways round";
+        // Both ways round from H, the boundary closed on itself with no leave point.
+        s.mode = DppMode::kUnreachable;
+        s.reason = "no leave point either way round from the hit point (both ways closed)";
         out.mode = s.mode;
         return out;
       }

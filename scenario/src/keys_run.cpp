@@ -114,7 +114,7 @@ void visit(ParamVisitor& v, TimingModelParams& p) {
 
 void visit(ParamVisitor& v, ExpectParams& p) {
   v.texts("leg_results", p.leg_results,
-          {"reached", "unreachable", "lost", "collision", "aborted", "timeout"},
+          {"reached", "unreachable", "collision", "aborted", "timeout"},
           "expected result per leg; empty = not checked");
   v.number("min_clearance_m", p.min_clearance_m, Range::non_negative(), "m",
            "the run must stay strictly above this clearance");

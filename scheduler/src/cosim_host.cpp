@@ -111,9 +111,7 @@ void Run::host_finish(const std::string& forced, const std::string& why) {
   if (overall.empty()) {
     overall = "reached";
     for (const LegResult& l : result_.legs)
-      if (l.result == "unreachable" && overall == "reached") overall = "unreachable";
-    for (const LegResult& l : result_.legs)
-      if (l.result == "lost") overall = "lost";
+      if (l.result == "unreachable") overall = "unreachable";
   }
   result_.result = overall;
   kernel_.request_stop(why);

@@ -52,8 +52,6 @@ void Run::planner_write_bytes(controller::VelocityBytes bytes, controller::DppMo
     host_end_leg("reached", dpp_state_.reason);
   else if (mode == controller::DppMode::kUnreachable)
     host_end_leg("unreachable", dpp_state_.reason);
-  else if (mode == controller::DppMode::kLost)
-    host_end_leg("lost", dpp_state_.reason);
 }
 
 void Run::puma_command_tick() {

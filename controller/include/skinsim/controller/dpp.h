@@ -28,7 +28,7 @@
 //     and may close its loop several degrees behind H (a crossing, not a proximity test).
 //     With no contact at all while following, the heading turns towards the obstacle side
 //     (cw for left) at lost_contact_turn_rate rad per rad travelled.
-//   Lost (rectangle only): while following, the point comes back within
+//   Closed loops (rectangle only): while following, the point comes back within
 //     hit_return_tolerance of its own path of at least 6 hit_return_window_deg ago, far
 //     from H, after having gone at least 4 windows away from it, with no return to H
 //     recognised: it is going round a closed loop that does not pass H (it entered a
@@ -38,8 +38,9 @@
 //     direction, retraces its way out, passes H (returns are not tested until it has been
 //     within 4 windows of H and left that disc again) and goes round the other side of the
 //     obstacle, where a leave point or the return to H decides as before. A second closed
-//     loop ends the leg "lost" (Bug2 cannot decide) instead of circling until the host's
-//     timeout.
+//     loop means the boundary met from H, followed both ways round at the follower's
+//     distance, has no leave point: unreachable (in finite time, not at the host's leg
+//     timeout).
 //   Reached: within target_tolerance of T.
 // Joint limits (rectangle C-space) are known obstacles: each limit within limit_sense_deg
 // is added as a contact with normal towards the limit and a Vs that equals reference_v at
@@ -73,7 +74,7 @@
 
 namespace skinsim::controller {
 
-enum class DppMode { kMoveToTarget, kFollow, kReached, kUnreachable, kLost };
+enum class DppMode { kMoveToTarget, kFollow, kReached, kUnreachable };
 const char* dpp_mode_name(DppMode m);
 
 struct DppState {

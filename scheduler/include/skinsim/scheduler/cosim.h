@@ -74,7 +74,7 @@ struct CosimOptions {
 };
 
 struct LegResult {
-  std::string result;  // reached | unreachable | lost | collision | aborted | timeout
+  std::string result;  // reached | unreachable | collision | aborted | timeout
   double target_theta1_deg = 0, target_theta2_deg = 0;
   double kp_deg_per_v = 0;
   SimTime start, end;
@@ -120,7 +120,7 @@ struct PathEvent {
 };
 
 struct CosimResult {
-  std::string result;  // overall: collision > timeout > aborted > lost > unreachable > reached
+  std::string result;  // overall: collision > timeout > aborted > unreachable > reached
   std::vector<LegResult> legs;
   double min_clearance_m = 0;  // over the whole run, from the true geometry
   int contact_count = 0;       // watchdog checks that found the arm touching an obstacle
