@@ -40,11 +40,11 @@ add_test(NAME worlds_regressions
 set_tests_properties(worlds_regressions PROPERTIES TIMEOUT 300)
 add_test(NAME worlds_ci_planning
   COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
-    ${PROJECT_SOURCE_DIR}/studies/worlds-ci.yaml 25 0 0)
+    ${PROJECT_SOURCE_DIR}/studies/worlds-ci.yaml 27 0 0)
 set_tests_properties(worlds_ci_planning PROPERTIES TIMEOUT 600)
 add_test(NAME worlds_long_planning
   COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
-    ${PROJECT_SOURCE_DIR}/studies/worlds.yaml 280 1 1)
+    ${PROJECT_SOURCE_DIR}/studies/worlds.yaml 298 1 1)
 set_tests_properties(worlds_long_planning PROPERTIES TIMEOUT 3600 LABELS long)
 add_test(NAME worlds_variants_planning
   COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
