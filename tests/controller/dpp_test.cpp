@@ -55,6 +55,10 @@ PlannerParams grid_params(const Setup& s, const char* dir = "left") {
   p.limit_sense_deg = kRange * s.cell_deg;
   p.stop_radius_deg = s.cell_deg;
   p.hit_return_window_deg = 4 * s.cell_deg;
+  // Pure Bug2, whose bound is asserted: the capture leave near T (a new M-line from where
+  // the follower passes T) is a physical-loop measure outside Bug2's accounting; it is
+  // checked through the co-simulation on generated worlds (worlds_ci_planning).
+  p.target_capture_deg = 0;
   return p;
 }
 
