@@ -49,5 +49,5 @@ add_test(NAME worlds_long_planning
 set_tests_properties(worlds_long_planning PROPERTIES TIMEOUT 3600 LABELS long)
 add_test(NAME worlds_variants_planning
   COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
-    ${PROJECT_SOURCE_DIR}/studies/worlds-variants.yaml 0 0 0)
+    ${PROJECT_SOURCE_DIR}/studies/worlds-variants.yaml 108 0 0)
 set_tests_properties(worlds_variants_planning PROPERTIES TIMEOUT 3600 LABELS long)
