@@ -60,8 +60,7 @@ Dpp::Dpp(const PlannerParams& p) : p_(p), dir_(parse_local_direction(p.local_dir
       !positive(p.hit_return_tolerance_deg) || !positive(p.max_speed_deg_s) ||
       !positive(p.stop_radius_deg) || !positive(p.hit_return_window_deg) ||
       !std::isfinite(p.lost_contact_turn_rate) || !std::isfinite(p.crossing_tolerance) ||
-      !std::isfinite(p.target_capture_deg) || p.target_capture_deg < 0 ||
-      p.crossing_tolerance < 0)
+      !std::isfinite(p.target_capture_deg) || p.target_capture_deg < 0 || p.crossing_tolerance < 0)
     throw InputError("dpp: tolerances, speeds and rates must be finite and positive");
   if (!p.torus &&
       (!positive(p.limit_follow_deg) || !(p.limit_sense_deg > p.limit_follow_deg) ||

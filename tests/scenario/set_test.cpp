@@ -41,8 +41,9 @@ TEST(Set, PatchesOneListElementAndKeepsTheOthers) {
 }
 
 TEST(Set, PatchOfAnElementFromTheFileKeepsItsOtherFields) {
-  const Scenario s = loaded("world:\n  obstacles:\n    - {shape: box, x_m: 0.5, y_m: -0.5, albedo: 0.3}\n",
-                            {"world.obstacles[0].x_m=0.6"});
+  const Scenario s =
+      loaded("world:\n  obstacles:\n    - {shape: box, x_m: 0.5, y_m: -0.5, albedo: 0.3}\n",
+             {"world.obstacles[0].x_m=0.6"});
   ASSERT_EQ(s.world.obstacles.size(), 1u);
   EXPECT_EQ(s.world.obstacles[0].x_m, 0.6);
   EXPECT_EQ(s.world.obstacles[0].albedo, 0.3);

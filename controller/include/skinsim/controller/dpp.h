@@ -99,8 +99,8 @@ struct DppState {
   double path_at_reverse = 0;  // path_rad when the local direction was reversed
   // Rectangle: the follow path since H, a point per trail_step of path (for loop closing).
   std::vector<Eigen::Vector2d> trail;
-  std::vector<double> trail_path;  // path_rad at each trail point
-  bool turned_back = false;        // rectangle: direction reversed after a closed loop
+  std::vector<double> trail_path;             // path_rad at each trail point
+  bool turned_back = false;                   // rectangle: direction reversed after a closed loop
   bool near_hit = false, passed_hit = false;  // the retrace came near H / went past it
   double path_at_turn = 0;                    // path_rad when it turned back
   int hits = 0, leaves = 0, blocked_steps = 0;
