@@ -89,6 +89,7 @@ std::string study_hash(const Study& s) {
   std::string text = "skinsim-study-v1;";
   field(text, s.kind);
   field(text, s.fidelity);
+  if (s.shuffle) field(text, "shuffle");  // absent when off: older studies keep their hash
   field(text, std::to_string(s.seed));
   field(text, std::to_string(s.samples));
   field(text, s.base_scenario_hash);

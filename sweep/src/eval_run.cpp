@@ -7,6 +7,7 @@ namespace skinsim::sweep {
 CaseMetrics evaluate_run_case(const CaseInput& input) {
   scheduler::CosimOptions options;
   if (!input.fidelity.empty()) options.fidelity = input.fidelity;
+  if (input.shuffle) options.shuffle_seed = input.seed;
   const scheduler::CosimResult r = scheduler::run_cosimulation(input.scenario, options, nullptr);
   int reached = 0;
   for (const auto& leg : r.legs) reached += leg.result == "reached";

@@ -22,6 +22,7 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input) {
   worlds::apply_world(w, sc);
   scheduler::CosimOptions options;
   if (!input.fidelity.empty()) options.fidelity = input.fidelity;
+  if (input.shuffle) options.shuffle_seed = input.seed;
   options.record_path = true;
   const scheduler::CosimResult r = scheduler::run_cosimulation(sc, options, nullptr);
 

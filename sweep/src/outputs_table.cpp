@@ -121,6 +121,7 @@ nlohmann::json summary_json(const Study& study, const std::string& study_hash,
   j["kind"] = study.kind;
   j["fidelity"] = study.fidelity.empty() ? "scenario" : study.fidelity;
   j["seed"] = study.seed;
+  j["shuffle"] = study.shuffle;
   j["samples"] = study.samples;
   j["base_scenario"] = study.base_scenario_as_written;
   j["base_scenario_hash"] = study.base_scenario_hash;

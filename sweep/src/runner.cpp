@@ -273,6 +273,7 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
     in.seed = c.seed;
     in.sets = c.sets;
     in.fidelity = s.fidelity;
+    in.shuffle = s.shuffle;
     if (c.world) in.world = WorldCase{s.worlds->params, s.worlds->seed, *c.world};
     in.scenario = scenario::load_scenario_from_string(s.base_scenario_text,
                                                       s.base_scenario.string(), set_strings(c.sets))

@@ -184,6 +184,10 @@ class StudyReader {
     if (auto v = m.take("fidelity"); v.IsDefined()) {
       if (auto s = choice(v, "study.fidelity", m.mark(), {"circuit", "envelope"})) s_.fidelity = *s;
     }
+    if (auto v = m.take("shuffle"); v.IsDefined()) {
+      if (auto s = choice(v, "study.shuffle", m.mark(), {"false", "true"}))
+        s_.shuffle = *s == "true";
+    }
     if (auto v = m.take("seed"); v.IsDefined()) {
       if (auto x = integer(v, "study.seed", m.mark(), 0)) s_.seed = static_cast<std::uint64_t>(*x);
     }
@@ -514,8 +518,8 @@ class StudyReader {
 
   // Keys each generated world overwrites (worlds::apply_world).
   static bool set_by_world(const std::string& key) {
-    for (const char* prefix : {"world.obstacles", "host.start_theta", "host.targets", "expect.",
-                               "name", "description"})
+    for (const char* prefix :
+         {"world.obstacles", "host.start_theta", "host.targets", "expect.", "name", "description"})
       if (key.rfind(prefix, 0) == 0) return true;
     return false;
   }

@@ -183,3 +183,26 @@ TEST(StudyParse, BaseScenarioErrorsCarryTheirOwnPositions) {
 
 }  // namespace
 }  // namespace skinsim::sweep
+
+namespace skinsim::sweep {
+namespace {
+
+TEST(StudyParse, ShuffleIsAFlagOfTheStudy) {
+  testing::TempDir dir;
+  dir.write("base.yaml", "name: base\n");
+  const auto file = dir.write("study.yaml",
+                              "study: {name: s, kind: run, base_scenario: base.yaml, shuffle: "
+                              "true}\nparameters:\n  - {key: sim.seed, values: [1]}\n");
+  const StudyLoadResult r = load_study(file);
+  ASSERT_TRUE(r.ok()) << scenario::format(r.diagnostics);
+  EXPECT_TRUE(r.study.shuffle);
+  const auto bad = dir.write("bad.yaml",
+                             "study: {name: s, kind: run, base_scenario: base.yaml, shuffle: "
+                             "yes}\nparameters:\n  - {key: sim.seed, values: [1]}\n");
+  const std::string e = scenario::format(load_study(bad).diagnostics);
+  EXPECT_NE(e.find("study.shuffle: expected one of 'false', 'true', got 'yes'"), std::string::npos)
+      << e;
+}
+
+}  // namespace
+}  // namespace skinsim::sweep

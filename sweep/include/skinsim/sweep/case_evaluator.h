@@ -32,6 +32,7 @@ struct CaseInput {
   std::vector<std::pair<std::string, std::string>> sets;  // key path -> value, study order
   scenario::Scenario scenario;  // the base scenario with `sets` applied and checked
   std::string fidelity;         // "circuit" | "envelope" (the study's choice)
+  bool shuffle = false;         // run and worlds: --shuffle with the case's seed
   std::optional<WorldCase> world;  // kind "worlds" only
 };
 

@@ -44,6 +44,9 @@ struct Study {
   std::string file;  // the study file as named (diagnostics)
   std::string name, kind;
   std::string fidelity;                  // "" = each case's scenario sim.fidelity
+  // Kinds run and worlds: each case's co-simulation permutes its simultaneous events of
+  // equal priority (`skinsim run --shuffle`) with the case's seed.
+  bool shuffle = false;
   std::filesystem::path base_scenario;   // resolved against the study file's folder
   std::string base_scenario_as_written;  // as in the study file
   std::string base_scenario_text;        // the base scenario file's bytes
