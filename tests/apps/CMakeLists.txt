@@ -33,9 +33,9 @@ set_tests_properties(interference_study_ci PROPERTIES TIMEOUT 300)
 add_test(NAME worlds_generate_and_study
   COMMAND bash ${apps_dir}/worlds_study_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(worlds_generate_and_study PROPERTIES TIMEOUT 300)
-# Issue 15: planning on generated worlds, default suite (30 worlds) and long (320 worlds;
-# Kp 25 and another servo phase); floors in docs/experiments.md. studies/worlds-circuit.yaml
-# (circuit fidelity) has no floor yet: not measured.
+# Issue 15: planning on generated worlds, default suite (30 worlds, and the same with
+# --shuffle) and long (320 worlds; Kp 25 and another servo phase; 20 at circuit fidelity);
+# floors in docs/experiments.md.
 add_test(NAME worlds_regressions
   COMMAND bash ${apps_dir}/worlds_regressions_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(worlds_regressions PROPERTIES TIMEOUT 300)
@@ -51,3 +51,11 @@ add_test(NAME worlds_variants_planning
   COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
     ${PROJECT_SOURCE_DIR}/studies/worlds-variants.yaml 108 0 0)
 set_tests_properties(worlds_variants_planning PROPERTIES TIMEOUT 3600 LABELS long)
+add_test(NAME worlds_shuffle_planning
+  COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
+    ${PROJECT_SOURCE_DIR}/studies/worlds-shuffle.yaml 27 0 0)
+set_tests_properties(worlds_shuffle_planning PROPERTIES TIMEOUT 600)
+add_test(NAME worlds_circuit_planning
+  COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
+    ${PROJECT_SOURCE_DIR}/studies/worlds-circuit.yaml 19 0 0)
+set_tests_properties(worlds_circuit_planning PROPERTIES TIMEOUT 7200 LABELS long)
