@@ -16,6 +16,9 @@
 namespace skinsim::scenario {
 namespace {
 
+// Polygon vertices in reach beyond which the loader skips the obstacle check.
+constexpr std::size_t kMaxCheckedVertices = 512;
+
 // A number as short text (%g).
 std::string num(double x) {
   std::ostringstream o;
@@ -74,8 +77,13 @@ void check_host_poses(ParamVisitor& v, const Scenario& s) {
   const double reach = arm_reach_m(arm);
   for (const auto& o : s.world.obstacles)
     if (!out_of_reach(o, reach)) near.obstacles.push_back(o);
+  // Splitting a polygon of very many vertices into convex parts grows steeply (3000
+  // vertices: 14 s); the loader does not pay that: such worlds get no obstacle check here
+  // (the run's watchdog still reports a start in contact at once).
+  std::size_t vertices = 0;
+  for (const auto& o : near.obstacles) vertices += o.points_m.size() / 2;
   std::unique_ptr<models::World> world;
-  if (!near.obstacles.empty()) {
+  if (!near.obstacles.empty() && vertices <= kMaxCheckedVertices) {
     try {
       world = std::make_unique<models::World>(near, arm);
     } catch (const std::exception&) {
