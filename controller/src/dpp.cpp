@@ -260,12 +260,15 @@ bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
       if (reach >= 4 * return_window_) return true;
     }
   }
-  // Stuck: 30 windows of path without leaving a 2-window disc.
+  // Stuck: 30 windows of path without leaving a small disc: 3 windows, or the circle that a
+  // follower with no contact turns on (diameter 2 / lost_contact_turn_rate), with a margin.
+  const double disc =
+      std::max(3 * return_window_, 3.0 / std::max(std::abs(p_.lost_contact_turn_rate), 1e-9));
   double spread = 0;
   bool long_enough = false;
   for (std::size_t i = s.trail.size(); i-- > 0;) {
     spread = std::max(spread, (pos - s.trail[i]).norm());
-    if (spread > 2 * return_window_) break;
+    if (spread > disc) break;
     if (s.path_rad - s.trail_path[i] >= 30 * return_window_) {
       long_enough = true;
       break;

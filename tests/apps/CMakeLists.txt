@@ -45,7 +45,7 @@ add_test(NAME worlds_ci_planning
 set_tests_properties(worlds_ci_planning PROPERTIES TIMEOUT 600)
 add_test(NAME worlds_long_planning
   COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
-    ${PROJECT_SOURCE_DIR}/studies/worlds.yaml 298 1 1)
+    ${PROJECT_SOURCE_DIR}/studies/worlds.yaml 298 1 0)
 set_tests_properties(worlds_long_planning PROPERTIES TIMEOUT 3600 LABELS long)
 add_test(NAME worlds_variants_planning
   COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>

@@ -33,8 +33,9 @@
 //     from H, after having gone at least 4 windows away from it, with no return to H
 //     recognised: it is going round a closed loop that does not pass H (it entered a
 //     pocket through a passage it cannot leave at its following distance); or it has
-//     travelled 30 windows of path without leaving a disc of 2 windows (it dithers in
-//     place). The first time, the point turns back: it follows in the other local
+//     travelled 30 windows of path without leaving a disc of 3 windows, or of 3 /
+//     lost_contact_turn_rate (the circle a follower with no contact turns on; it dithers
+//     or circles in place). The first time, the point turns back: it follows in the other local
 //     direction, retraces its way out, passes H (returns are not tested until it has been
 //     within 4 windows of H and left that disc again) and goes round the other side of the
 //     obstacle, where a leave point or the return to H decides as before. A second closed
