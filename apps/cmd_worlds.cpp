@@ -92,7 +92,8 @@ void setup_worlds(CLI::App& sub, CommandContext& ctx) {
       ->required();
   gen->add_option("--count", o->count, "Number of worlds (>= 1)")->required();
   gen->add_option("-o,--out", o->out_dir, "Output folder")->required();
-  gen->add_option("--obstacles", o->obstacles, "Obstacles per world, MIN..MAX (1..8; default 1..4)");
+  gen->add_option("--obstacles", o->obstacles,
+                  "Obstacles per world, MIN..MAX (1..8; default 1..4)");
   gen->add_option("--first", o->first, "Index of the first world (default 0)");
   gen->add_option("--step-deg", o->step_deg, "Oracle grid step, deg (0.1..2; default 1)");
   gen->add_option("--attempts", o->attempts, "Obstacle sets tried per world (default 200)");

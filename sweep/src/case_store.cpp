@@ -67,7 +67,8 @@ std::optional<CaseRecord> parse_record(const std::string& text) {
     if (j.contains("world")) r.c.world = j.at("world").get<std::size_t>();
     if (j.contains("series"))
       for (const auto& v : j.at("series"))
-        r.metrics.series.emplace_back(v.at(0).get<std::string>(), v.at(1).get<std::vector<double>>());
+        r.metrics.series.emplace_back(v.at(0).get<std::string>(),
+                                      v.at(1).get<std::vector<double>>());
     return r;
   } catch (const std::exception&) {
     return std::nullopt;

@@ -24,12 +24,11 @@ const std::vector<std::string>* known_metrics(const std::string& kind) {
       "max_error_counts", "mean_error_counts", "result",     "status"};
   static const std::vector<std::string> selftest = {"sum", "product", "wave", "noise", "sign"};
   static const std::vector<std::string> worlds = {
-      "correct",       "wrong_verdict",    "timeout",          "contact",
-      "min_clearance_m", "time_to_verdict_s", "path_length_rad", "bound_rad",
-      "path_bound_ratio", "distance_rad",    "mline_blocked",    "obstacles",
-      "hits",          "leaves",           "contact_count",    "sim_time_s",
-      "planner_overruns", "world_id",      "expected",         "got",
-      "outcome",       "reason",           "status"};
+      "correct",           "wrong_verdict",    "timeout",   "contact",          "min_clearance_m",
+      "time_to_verdict_s", "path_length_rad",  "bound_rad", "path_bound_ratio", "distance_rad",
+      "mline_blocked",     "obstacles",        "hits",      "leaves",           "contact_count",
+      "sim_time_s",        "planner_overruns", "world_id",  "expected",         "got",
+      "outcome",           "reason",           "status"};
   if (kind == "run") return &run;
   if (kind == "worlds") return &worlds;
   if (kind == "selftest") return &selftest;

@@ -32,7 +32,9 @@ Rows map_rows(const worlds::GeneratedWorld& w) {
     for (int i1 = 0; i1 < m.n1; ++i1) {
       const double c = m.clearance_at(i1, i2);
       rows.push_back({m.theta1_deg(i1), m.theta2_deg(i2),
-                      c <= 0 ? 2.0 : c < w.following_distance_m ? 1.0 : 0.0});
+                      c <= 0                       ? 2.0
+                      : c < w.following_distance_m ? 1.0
+                                                   : 0.0});
     }
   return rows;
 }
@@ -90,16 +92,20 @@ void draw(const Study& s, const CaseRecord& r, const fs::path& dir, const std::s
   gp += "unset colorbox\nset key outside below horizontal\nset grid front lc rgb '#cccccc'\n";
   gp += "plot " + file("map") + " using 1:2:3 with image notitle, \\\n";
   gp += "  keyentry with boxes fs solid 1.0 fc rgb '#505050' title 'C-space obstacle', \\\n";
-  gp += "  keyentry with boxes fs solid 1.0 fc rgb '#d0d0d0' title 'closer than following "
-        "distance', \\\n";
+  gp +=
+      "  keyentry with boxes fs solid 1.0 fc rgb '#d0d0d0' title 'closer than following "
+      "distance', \\\n";
   gp += "  " + file("path") + " using 1:2 with lines lw 1.2 lc rgb '#1f4fbf' title 'path', \\\n";
   gp += "  " + file("follow") +
         " using 1:2 with points pt 7 ps 0.3 lc rgb '#d62728' title 'following', \\\n";
-  gp += "  " + file("hits") + " using 1:2 with points pt 9 ps 1.6 lc rgb '#ff7f0e' title 'hit', \\\n";
+  gp +=
+      "  " + file("hits") + " using 1:2 with points pt 9 ps 1.6 lc rgb '#ff7f0e' title 'hit', \\\n";
   gp += "  " + file("leaves") +
         " using 1:2 with points pt 5 ps 1.3 lc rgb '#2ca02c' title 'leave', \\\n";
-  gp += "  " + file("start") + " using 1:2 with points pt 6 ps 2.2 lw 2 lc rgb 'black' title 'S', \\\n";
-  gp += "  " + file("target") + " using 1:2 with points pt 3 ps 2.2 lw 2 lc rgb 'black' title 'T'\n";
+  gp += "  " + file("start") +
+        " using 1:2 with points pt 6 ps 2.2 lw 2 lc rgb 'black' title 'S', \\\n";
+  gp +=
+      "  " + file("target") + " using 1:2 with points pt 3 ps 2.2 lw 2 lc rgb 'black' title 'T'\n";
   tr::run_gnuplot(dir, stem + ".gp", gp);
   temporary.push_back(dir / (stem + ".gp"));
   std::error_code ec;

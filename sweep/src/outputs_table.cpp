@@ -184,13 +184,13 @@ nlohmann::json summary_json(const Study& study, const std::string& study_hash,
   j["labels"] = labels;
   if (study.worlds) {
     const worlds::WorldGenParams& w = study.worlds->params;
-    j["worlds"] = {{"seed", study.worlds->seed},
-                   {"count", w.count},
-                   {"first", w.first},
-                   {"obstacles", std::to_string(w.min_obstacles) + ".." +
-                                     std::to_string(w.max_obstacles)},
-                   {"step_deg", w.grid_step_deg},
-                   {"attempts", w.attempts}};
+    j["worlds"] = {
+        {"seed", study.worlds->seed},
+        {"count", w.count},
+        {"first", w.first},
+        {"obstacles", std::to_string(w.min_obstacles) + ".." + std::to_string(w.max_obstacles)},
+        {"step_deg", w.grid_step_deg},
+        {"attempts", w.attempts}};
     j["tally"] = worlds_tally(records);
   }
   return j;

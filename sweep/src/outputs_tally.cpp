@@ -21,14 +21,15 @@ nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
     wrong += outcome == "wrong";
     timeout += outcome == "timeout";
     contact += outcome == "contact";
-    error += outcome != "correct" && outcome != "wrong" && outcome != "timeout" &&
-             outcome != "contact";
+    error +=
+        outcome != "correct" && outcome != "wrong" && outcome != "timeout" && outcome != "contact";
     if (outcome == "correct" || outcome == "wrong") {
       take_max(worst_ratio, value_of(r.metrics, "path_bound_ratio"));
       take_max(max_time, value_of(r.metrics, "time_to_verdict_s"));
     }
     const double c = value_of(r.metrics, "min_clearance_m");
-    if (std::isfinite(c)) min_clearance = std::isnan(min_clearance) ? c : std::min(min_clearance, c);
+    if (std::isfinite(c))
+      min_clearance = std::isnan(min_clearance) ? c : std::min(min_clearance, c);
     if (outcome != "correct")
       failures.push_back({{"index", r.c.index},
                           {"world", label_of(r.metrics, "world_id")},
@@ -36,7 +37,9 @@ nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
                           {"got", label_of(r.metrics, "got")},
                           {"outcome", outcome}});
   }
-  auto number_or_null = [](double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); };
+  auto number_or_null = [](double x) {
+    return std::isnan(x) ? nlohmann::json() : nlohmann::json(x);
+  };
   return {{"cases", records.size()},
           {"correct", correct},
           {"wrong", wrong},

@@ -36,7 +36,8 @@ std::vector<std::pair<std::string, std::vector<double>>> path_series(
     const auto& p = r.path[i];
     if (!keep.empty() && i + 1 < r.path.size()) {
       const auto& q = r.path[keep.back()];
-      const double moved = rad_to_deg(std::hypot(p.theta1_rad - q.theta1_rad, p.theta2_rad - q.theta2_rad));
+      const double moved =
+          rad_to_deg(std::hypot(p.theta1_rad - q.theta1_rad, p.theta2_rad - q.theta2_rad));
       if (moved < 0.2 && p.mode == q.mode) continue;
     }
     keep.push_back(i);
@@ -59,7 +60,7 @@ std::vector<std::pair<std::string, std::vector<double>>> path_series(
     (e.hit ? h1 : l1).push_back(rounded(rad_to_deg(e.theta1_rad), 1e3));
     (e.hit ? h2 : l2).push_back(rounded(rad_to_deg(e.theta2_rad), 1e3));
   }
-  return {{kPathT, t},     {kPathTheta1, a},  {kPathTheta2, b},  {kPathMode, m},
+  return {{kPathT, t},      {kPathTheta1, a}, {kPathTheta2, b},   {kPathMode, m},
           {kHitTheta1, h1}, {kHitTheta2, h2}, {kLeaveTheta1, l1}, {kLeaveTheta2, l2}};
 }
 

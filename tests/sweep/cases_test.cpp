@@ -103,8 +103,7 @@ TEST(Cases, IdsAndHashesChangeWithWhatDeterminesResults) {
   for (auto change : std::vector<std::function<void(Study&)>>{
            [](Study& x) { x.seed = 1; }, [](Study& x) { x.fidelity = "circuit"; },
            [](Study& x) { x.base_scenario_hash = "abd"; }, [](Study& x) { x.kind = "run"; },
-           [](Study& x) { x.shuffle = true; },
-           [](Study& x) { x.parameters[0].values[1] = "3"; }}) {
+           [](Study& x) { x.shuffle = true; }, [](Study& x) { x.parameters[0].values[1] = "3"; }}) {
     Study u = s;
     change(u);
     EXPECT_NE(study_hash(u), h);

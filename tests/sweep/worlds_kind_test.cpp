@@ -30,9 +30,10 @@ std::string errors_of(const TempDir& dir, const std::string& text) {
 
 Study worlds_study(const TempDir& dir, const std::string& worlds, const std::string& params) {
   dir.write("base.yaml", "name: base\n");
-  return load_study_or_throw(
-      dir.write("study.yaml", "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
-                              "worlds: " + worlds + "\n" + params));
+  return load_study_or_throw(dir.write("study.yaml",
+                                       "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
+                                       "worlds: " +
+                                           worlds + "\n" + params));
 }
 
 TEST(WorldsKind, CasesAreWorldsTimesTheGridWorldSlowest) {
@@ -65,22 +66,26 @@ TEST(WorldsKind, WorldsSectionDiagnostics) {
   TempDir dir;
   EXPECT_EQ(errors_of(dir, "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"),
             "study.yaml:1:1: error: worlds: missing required section (kind worlds: {seed, count})");
-  EXPECT_EQ(errors_of(dir, "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
-                           "worlds: {seed: 1, count: 2, obstacles: 0..0}\n"),
+  EXPECT_EQ(errors_of(dir,
+                      "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
+                      "worlds: {seed: 1, count: 2, obstacles: 0..0}\n"),
             "study.yaml:2:9: error: worlds: worlds: obstacles 0..0: every world needs at least "
             "1 obstacle (MIN >= 1)");
-  EXPECT_EQ(errors_of(dir, "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
-                           "worlds: {seed: 1, count: 0, obstacles: 1-4}\n"),
+  EXPECT_EQ(errors_of(dir,
+                      "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
+                      "worlds: {seed: 1, count: 0, obstacles: 1-4}\n"),
             "study.yaml:2:26: error: worlds.count: expected an integer >= 1, got '0'\n"
             "study.yaml:2:40: error: worlds.obstacles: worlds: obstacles: expected MIN..MAX or "
             "N (whole numbers), got '1-4'");
-  EXPECT_EQ(errors_of(dir, "study: {name: w, kind: run, base_scenario: base.yaml}\n"
-                           "worlds: {seed: 1, count: 2}\n"
-                           "parameters:\n  - {key: sim.seed, values: [1]}\n"),
+  EXPECT_EQ(errors_of(dir,
+                      "study: {name: w, kind: run, base_scenario: base.yaml}\n"
+                      "worlds: {seed: 1, count: 2}\n"
+                      "parameters:\n  - {key: sim.seed, values: [1]}\n"),
             "study.yaml:2:1: error: worlds: only with kind 'worlds'");
-  EXPECT_EQ(errors_of(dir, "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
-                           "worlds: {seed: 1, count: 2, cuont: 3}\n"
-                           "parameters:\n  - {key: host.start_theta1_deg, values: [1]}\n"),
+  EXPECT_EQ(errors_of(dir,
+                      "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
+                      "worlds: {seed: 1, count: 2, cuont: 3}\n"
+                      "parameters:\n  - {key: host.start_theta1_deg, values: [1]}\n"),
             "study.yaml:2:29: error: worlds.cuont: unknown key; did you mean 'count'?\n"
             "study.yaml:4:11: error: parameters[0].key: 'host.start_theta1_deg' is set by each "
             "generated world (kind worlds)");
@@ -99,8 +104,10 @@ CaseMetrics fake_world(const CaseInput& in) {
               {"got", fail ? "timeout" : "reached"},
               {"outcome", fail ? "timeout" : "correct"}};
   if (fail)
-    m.series = {{"path_theta1_deg", {0, 10, 20}}, {"path_theta2_deg", {0, 5, 5}},
-                {"path_mode", {0, 1, 1}},        {"hit_theta1_deg", {10}},
+    m.series = {{"path_theta1_deg", {0, 10, 20}},
+                {"path_theta2_deg", {0, 5, 5}},
+                {"path_mode", {0, 1, 1}},
+                {"hit_theta1_deg", {10}},
                 {"hit_theta2_deg", {5}}};
   return m;
 }
@@ -118,8 +125,7 @@ TEST(WorldsKind, RunnerWritesWorldColumnTallyAndGallery) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "index,world,correct,min_clearance_m [m],time_to_verdict_s [s],path_bound_ratio,"
             "world_id,expected,got,outcome");
-  EXPECT_NE(csv.find("\n1,1,0,0.03,nan,9,world-0001,reached,timeout,timeout\n"),
-            std::string::npos)
+  EXPECT_NE(csv.find("\n1,1,0,0.03,nan,9,world-0001,reached,timeout,timeout\n"), std::string::npos)
       << csv;
   const auto summary = nlohmann::json::parse(slurp(o.out_dir / "summary.json"));
   const auto& t = summary.at("tally");

@@ -14,8 +14,8 @@ namespace skinsim::worlds {
 namespace {
 
 using units::deg_to_rad;
-constexpr double kF = 0.0635;          // following distance used by the maps
-constexpr double kPerDeg = 0.001;      // clearance slope: 1 mm per degree from the shape
+constexpr double kF = 0.0635;      // following distance used by the maps
+constexpr double kPerDeg = 0.001;  // clearance slope: 1 mm per degree from the shape
 
 // A map over [-110, 110] x [-135, 135] deg with the clearance (m) `c` of (theta1, theta2) deg.
 models::CspaceMap map_of(double step, const std::function<double(double, double)>& c) {
@@ -125,26 +125,31 @@ TEST(Oracle, BandSeparatesDiscDoesNot) {
     return map_of(1.0, [sd](double a, double b) { return 0.01 * sd(a, b); });
   };
   const auto band = steep([](double a, double) { return std::abs(a - 10) - 10; });
-  EXPECT_EQ(label_world(band, solid(band, in), deg(-50, 0), deg(60, 0), in).label, Label::kUnreachable);
-  EXPECT_EQ(label_world(band, solid(band, in), deg(-50, 0), deg(-20, 100), in).label, Label::kReached);
+  EXPECT_EQ(label_world(band, solid(band, in), deg(-50, 0), deg(60, 0), in).label,
+            Label::kUnreachable);
+  EXPECT_EQ(label_world(band, solid(band, in), deg(-50, 0), deg(-20, 100), in).label,
+            Label::kReached);
   const auto disc = steep([](double a, double b) { return std::hypot(a - 10, b) - 30; });
   EXPECT_EQ(label_world(disc, solid(disc, in), deg(-60, 0), deg(80, 0), in).label, Label::kReached);
   // A band of clearance between -margin and f + margin: neither label is certain.
-  const auto thin = map_of(1.0, [](double a, double) {
-    return std::abs(a - 10) < 10 ? kF - 0.002 : 1.0;
-  });
-  EXPECT_EQ(label_world(thin, solid(thin, in), deg(-50, 0), deg(60, 0), in).label, Label::kAmbiguous);
+  const auto thin =
+      map_of(1.0, [](double a, double) { return std::abs(a - 10) < 10 ? kF - 0.002 : 1.0; });
+  EXPECT_EQ(label_world(thin, solid(thin, in), deg(-50, 0), deg(60, 0), in).label,
+            Label::kAmbiguous);
   // The same band a hair deeper than -margin separates; a hair above f + margin joins.
-  const auto deep = map_of(1.0, [](double a, double) { return std::abs(a - 10) < 10 ? -0.0051 : 1.0; });
-  EXPECT_EQ(label_world(deep, solid(deep, in), deg(-50, 0), deg(60, 0), in).label, Label::kUnreachable);
-  const auto open = map_of(1.0, [](double a, double) {
-    return std::abs(a - 10) < 10 ? kF + 0.0051 : 1.0;
-  });
+  const auto deep =
+      map_of(1.0, [](double a, double) { return std::abs(a - 10) < 10 ? -0.0051 : 1.0; });
+  EXPECT_EQ(label_world(deep, solid(deep, in), deg(-50, 0), deg(60, 0), in).label,
+            Label::kUnreachable);
+  const auto open =
+      map_of(1.0, [](double a, double) { return std::abs(a - 10) < 10 ? kF + 0.0051 : 1.0; });
   EXPECT_EQ(label_world(open, solid(open, in), deg(-50, 0), deg(60, 0), in).label, Label::kReached);
   // A target within the limit margin is not certain to be reached.
-  EXPECT_EQ(label_world(disc, solid(disc, in), deg(-60, 0), deg(109, 0), in).label, Label::kAmbiguous);
+  EXPECT_EQ(label_world(disc, solid(disc, in), deg(-60, 0), deg(109, 0), in).label,
+            Label::kAmbiguous);
   // S in collision: ambiguous, never unreachable.
-  EXPECT_EQ(label_world(disc, solid(disc, in), deg(10, 0), deg(80, 0), in).label, Label::kAmbiguous);
+  EXPECT_EQ(label_world(disc, solid(disc, in), deg(10, 0), deg(80, 0), in).label,
+            Label::kAmbiguous);
 }
 
 TEST(GridComponents, CountsAgainstAHandDrawnGrid) {

@@ -60,8 +60,8 @@ TEST(Generate, FilesLoadAsTheSameWorldWithTheStatedClearance) {
     EXPECT_NE(text.find("seed 3, index " + std::to_string(i)), std::string::npos);
     // S and T inside the limits, at least f + margin from every obstacle (the file's world).
     const models::World world(r.scenario.world, r.scenario.arm.geometry);
-    const auto s = models::from_degrees(r.scenario.host.start_theta1_deg,
-                                        r.scenario.host.start_theta2_deg);
+    const auto s =
+        models::from_degrees(r.scenario.host.start_theta1_deg, r.scenario.host.start_theta2_deg);
     const auto t = models::from_degrees(r.scenario.host.targets.at(0).theta1_deg,
                                         r.scenario.host.targets.at(0).theta2_deg);
     EXPECT_TRUE(world.kinematics().within_limits(s));

@@ -48,10 +48,9 @@ std::vector<int> roots(const std::vector<std::uint8_t>& ok, int n1, int n2) {
 }
 
 scenario::Scenario small_range_base() {
-  return scenario::load_defaults({"arm.geometry.theta1_min_deg=-20",
-                                  "arm.geometry.theta1_max_deg=55",
-                                  "arm.geometry.theta2_min_deg=-45",
-                                  "arm.geometry.theta2_max_deg=40"})
+  return scenario::load_defaults(
+             {"arm.geometry.theta1_min_deg=-20", "arm.geometry.theta1_max_deg=55",
+              "arm.geometry.theta2_min_deg=-45", "arm.geometry.theta2_max_deg=40"})
       .scenario;
 }
 
@@ -87,8 +86,8 @@ TEST(Lipschitz, ClearanceChangesByAtMostLTimesTheJointMotion) {
       worst_ratio = std::max(worst_ratio, std::abs(ra - rb) / len);
     }
   }
-  EXPECT_GT(colliding, 10);           // penetration depths were exercised
-  EXPECT_GT(worst_ratio, 0.5 * L);    // and the bound is not vacuous
+  EXPECT_GT(colliding, 10);         // penetration depths were exercised
+  EXPECT_GT(worst_ratio, 0.5 * L);  // and the bound is not vacuous
 }
 
 TEST(Oracle, EveryPoseNearASolidCellCollides) {
@@ -141,9 +140,11 @@ TEST(Oracle, SegmentsBetweenReachCellsKeepTheFollowingDistance) {
     const auto& m = g.map;
     for (int i2 = 0; i2 < m.n2; ++i2)
       for (int i1 = 0; i1 < m.n1; ++i1) {
-        if (!reach[m.index(i1, i2)] || m.clearance_at(i1, i2) > in.following_distance_m + in.margin_m + 0.005)
+        if (!reach[m.index(i1, i2)] ||
+            m.clearance_at(i1, i2) > in.following_distance_m + in.margin_m + 0.005)
           continue;
-        for (const auto& [d1, d2] : {std::pair{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, -1}, {-1, -1}}) {
+        for (const auto& [d1, d2] :
+             {std::pair{1, 0}, {0, 1}, {1, 1}, {-1, 1}, {-1, 0}, {0, -1}, {1, -1}, {-1, -1}}) {
           const int j1 = i1 + d1, j2 = i2 + d2;
           if (j1 < 0 || j2 < 0 || j1 >= m.n1 || j2 >= m.n2 || !reach[m.index(j1, j2)]) continue;
           const double u = rng.uniform();

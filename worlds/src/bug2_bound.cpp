@@ -70,7 +70,7 @@ double marching_square_length(double g00, double g10, double g11, double g01) {
       if (has[e]) q[k++] = cut[e];
     return dist(q[0], q[1]);
   }
-  if (n == 4) {  // saddle: cut off the two non-negative corners
+  if (n == 4) {   // saddle: cut off the two non-negative corners
     if (g00 < 0)  // 00 and 11 negative: corners 10 (edges 0, 1) and 01 (edges 2, 3) cut off
       return dist(cut[0], cut[1]) + dist(cut[2], cut[3]);
     return dist(cut[3], cut[0]) + dist(cut[1], cut[2]);  // corners 00 and 11 cut off
@@ -100,8 +100,8 @@ Bug2Bound bug2_bound(const models::CspaceMap& map, const models::JointAngles& s,
     for (int i1 = 0; i1 < map.n1; ++i1) {
       const int c = comp.at(i1, i2);
       if (c < 0) continue;
-      const bool border = !inside(i1 - 1, i2) || !inside(i1 + 1, i2) || !inside(i1, i2 - 1) ||
-                          !inside(i1, i2 + 1);
+      const bool border =
+          !inside(i1 - 1, i2) || !inside(i1 + 1, i2) || !inside(i1, i2 - 1) || !inside(i1, i2 + 1);
       if (border) group[static_cast<std::size_t>(c)] = limits;
     }
   std::vector<int> index_of(static_cast<std::size_t>(limits) + 1, -1);
@@ -125,8 +125,7 @@ Bug2Bound bug2_bound(const models::CspaceMap& map, const models::JointAngles& s,
   // Interior contours: every square of four in-limit cells with an obstacle corner.
   for (int i2 = box.a2; i2 < box.b2; ++i2)
     for (int i1 = box.a1; i1 < box.b1; ++i1) {
-      if (!inside(i1, i2) || !inside(i1 + 1, i2) || !inside(i1 + 1, i2 + 1) ||
-          !inside(i1, i2 + 1))
+      if (!inside(i1, i2) || !inside(i1 + 1, i2) || !inside(i1 + 1, i2 + 1) || !inside(i1, i2 + 1))
         continue;
       int owner = -1;
       for (const auto& [j1, j2] : {std::pair{i1, i2}, {i1 + 1, i2}, {i1 + 1, i2 + 1}, {i1, i2 + 1}})

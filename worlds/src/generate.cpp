@@ -93,7 +93,9 @@ GeneratedWorld generate_world(const WorldGenParams& p, const scenario::Scenario&
                    "): no valid world within " + std::to_string(p.attempts) +
                    " attempts (obstacles " + std::to_string(p.min_obstacles) + ".." +
                    std::to_string(p.max_obstacles) + ", " +
-                   (enclosed ? "T enclosed" : want_blocked ? "S-T line blocked" : "S-T line free") +
+                   (enclosed       ? "T enclosed"
+                    : want_blocked ? "S-T line blocked"
+                                   : "S-T line free") +
                    "); the arm's free space may be too small for S and T at the following "
                    "distance + margin");
 }

@@ -58,9 +58,12 @@ double oracle_margin_m(const models::ArmGeometryParams& arm, double step_deg) {
 
 const char* label_name(Label l) {
   switch (l) {
-    case Label::kReached: return "reached";
-    case Label::kUnreachable: return "unreachable";
-    case Label::kAmbiguous: break;
+    case Label::kReached:
+      return "reached";
+    case Label::kUnreachable:
+      return "unreachable";
+    case Label::kAmbiguous:
+      break;
   }
   return "ambiguous";
 }
@@ -85,8 +88,7 @@ std::vector<std::uint8_t> reach_cells(const models::CspaceMap& map, const Oracle
     for (int i1 = 0; i1 < map.n1; ++i1) {
       const std::size_t k = map.index(i1, i2);
       out[k] = map.limits_ok(i1, i2) && map.clearance_m[k] >= need &&
-               box_distance_deg(box, map.theta1_deg(i1), map.theta2_deg(i2)) >=
-                   in.limit_margin_deg;
+               box_distance_deg(box, map.theta1_deg(i1), map.theta2_deg(i2)) >= in.limit_margin_deg;
     }
   return out;
 }
@@ -111,10 +113,10 @@ OracleLabel label_world(const models::CspaceMap& map, const std::vector<std::uin
     return r;
   }
   const LimitBox box = limit_box(map);
-  const double s_limit = box_distance_deg(box, units::rad_to_deg(s.theta1_rad),
-                                          units::rad_to_deg(s.theta2_rad));
-  const double t_limit = box_distance_deg(box, units::rad_to_deg(t.theta1_rad),
-                                          units::rad_to_deg(t.theta2_rad));
+  const double s_limit =
+      box_distance_deg(box, units::rad_to_deg(s.theta1_rad), units::rad_to_deg(s.theta2_rad));
+  const double t_limit =
+      box_distance_deg(box, units::rad_to_deg(t.theta1_rad), units::rad_to_deg(t.theta2_rad));
   const GridComponents reach = grid_components(reach_cells(map, in), map.n1, map.n2, true);
   const int rs = reach.at(s1, s2), rt = reach.at(t1, t2);
   if (rs >= 0) r.reach_component_cells = reach.size[static_cast<std::size_t>(rs)];
@@ -132,9 +134,10 @@ OracleLabel label_world(const models::CspaceMap& map, const std::vector<std::uin
   if (ft >= 0) r.t_free_cells = free.size[static_cast<std::size_t>(ft)];
   if (fs >= 0 && ft >= 0 && fs != ft) {
     r.label = Label::kUnreachable;
-    r.why = "S and T do not connect over the cells that are not solid (solid: the shrunk arm "
-            "still collides, so every pose near the cell does); S's region " +
-            std::to_string(r.s_free_cells) + " cells, T's " + std::to_string(r.t_free_cells);
+    r.why =
+        "S and T do not connect over the cells that are not solid (solid: the shrunk arm "
+        "still collides, so every pose near the cell does); S's region " +
+        std::to_string(r.s_free_cells) + " cells, T's " + std::to_string(r.t_free_cells);
     return r;
   }
   r.why = fs < 0 || ft < 0 ? "S or T is in collision"

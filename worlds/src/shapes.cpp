@@ -94,7 +94,9 @@ Shape draw_shape(Rng& rng) {
       s.kind = kind == 0 ? "box" : "rotated-box";
       break;
     }
-    case 2: convex_polygon(rng, s); break;
+    case 2:
+      convex_polygon(rng, s);
+      break;
     case 3: {
       const int which = static_cast<int>(rng.below(3));
       if (which == 0)

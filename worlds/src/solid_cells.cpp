@@ -88,8 +88,8 @@ std::vector<std::uint8_t> solid_cells(const models::World& world, const models::
     for (int i1 = 0; i1 < map.n1; ++i1) {
       const std::size_t k = map.index(i1, i2);
       if (map.clearance_m[k] > 0) continue;
-      out[k] = shrunk_arm_meets(
-          world, models::from_degrees(map.theta1_deg(i1), map.theta2_deg(i2)), e);
+      out[k] =
+          shrunk_arm_meets(world, models::from_degrees(map.theta1_deg(i1), map.theta2_deg(i2)), e);
     }
   return out;
 }

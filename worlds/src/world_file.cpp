@@ -25,11 +25,11 @@ std::string joined(const std::vector<std::string>& v, const char* sep) {
 
 // One obstacle as a flow map with the keys its shape uses.
 std::string obstacle_yaml(const models::ObstacleParams& o) {
-  std::string s = "    - {name: \"" + o.name + "\", shape: \"" + o.shape + "\", x_m: " +
-                  format_double(o.x_m) + ", y_m: " + format_double(o.y_m);
+  std::string s = "    - {name: \"" + o.name + "\", shape: \"" + o.shape +
+                  "\", x_m: " + format_double(o.x_m) + ", y_m: " + format_double(o.y_m);
   if (o.shape == "box") {
-    s += ", angle_deg: " + format_double(o.angle_deg) + ", size_x_m: " +
-         format_double(o.size_x_m) + ", size_y_m: " + format_double(o.size_y_m);
+    s += ", angle_deg: " + format_double(o.angle_deg) + ", size_x_m: " + format_double(o.size_x_m) +
+         ", size_y_m: " + format_double(o.size_y_m);
   } else if (o.shape == "cylinder") {
     s += ", radius_m: " + format_double(o.radius_m);
   } else {
@@ -56,11 +56,10 @@ std::string world_scenario_yaml(const GeneratedWorld& w) {
        "distance " + brief(w.following_distance_m) + " m, margin " + brief(w.margin_m) +
        " m, reached paths " + brief(w.limit_margin_deg) + " deg inside the limits\n";
   s += "# S clearance " + brief(w.start_clearance_m) + " m, T clearance " +
-       brief(w.target_clearance_m) + " m; S-T line " + (w.bound.mline_blocked ? "blocked" : "free") +
-       "; Bug2 bound " + brief(w.bound.bound_rad) + " rad (|ST| " + brief(w.bound.distance_rad) +
-       " rad)\n";
-  s += "# obstacles: " + joined(w.shapes, ", ") + " (placed: " + joined(w.placements, ", ") +
-       ")\n";
+       brief(w.target_clearance_m) + " m; S-T line " +
+       (w.bound.mline_blocked ? "blocked" : "free") + "; Bug2 bound " + brief(w.bound.bound_rad) +
+       " rad (|ST| " + brief(w.bound.distance_rad) + " rad)\n";
+  s += "# obstacles: " + joined(w.shapes, ", ") + " (placed: " + joined(w.placements, ", ") + ")\n";
   s += "name: \"" + w.id + "\"\n";
   s += "description: \"generated world: seed " + std::to_string(w.seed) + ", index " +
        std::to_string(w.index) + ", expected " + label + "\"\n";

@@ -21,7 +21,7 @@ struct Case {
   std::uint64_t seed = 0;
   std::vector<std::pair<std::string, std::string>> sets;  // key -> value, parameter order
   std::optional<std::size_t> world;  // kind "worlds": the world's index in the set
-  std::string id;  // case_id(study hash, index, sets, world)
+  std::string id;                    // case_id(study hash, index, sets, world)
 };
 
 // Every case of the study, in index order. Kind "worlds": the worlds vary slowest (case

@@ -43,7 +43,7 @@ struct WorldsSpec {
 struct Study {
   std::string file;  // the study file as named (diagnostics)
   std::string name, kind;
-  std::string fidelity;                  // "" = each case's scenario sim.fidelity
+  std::string fidelity;  // "" = each case's scenario sim.fidelity
   // Kinds run and worlds: each case's co-simulation permutes its simultaneous events of
   // equal priority (`skinsim run --shuffle`) with the case's seed.
   bool shuffle = false;
@@ -56,7 +56,7 @@ struct Study {
   std::vector<Parameter> parameters;
   std::vector<Plot> plots;
   std::optional<WorldsSpec> worlds;  // kind "worlds" only
-  std::string source_text;  // the study file's bytes (copied into the output folder)
+  std::string source_text;           // the study file's bytes (copied into the output folder)
 };
 
 struct StudyLoadResult {

@@ -26,9 +26,9 @@ struct Bug2Obstacle {
 };
 
 struct Bug2Bound {
-  double distance_rad = 0;  // D
-  double bound_rad = 0;     // D + sum n_i p_i / 2
-  bool mline_blocked = false;  // the segment S-T meets an obstacle (some n_i > 0)
+  double distance_rad = 0;              // D
+  double bound_rad = 0;                 // D + sum n_i p_i / 2
+  bool mline_blocked = false;           // the segment S-T meets an obstacle (some n_i > 0)
   std::vector<Bug2Obstacle> obstacles;  // components in order of first cell; limits last
 };
 

@@ -22,8 +22,8 @@ namespace skinsim::worlds {
 struct GeneratedWorld {
   std::uint64_t seed = 0;
   std::size_t index = 0;
-  std::string id;  // "world-0007" (index, at least 4 digits)
-  int attempts = 0;  // obstacle sets drawn until this one was accepted (>= 1)
+  std::string id;             // "world-0007" (index, at least 4 digits)
+  int attempts = 0;           // obstacle sets drawn until this one was accepted (>= 1)
   models::WorldParams world;  // the obstacles (coordinates rounded to 0.1 mm, 0.01 deg)
   // Per obstacle: its shape ("box", "rotated-box", "convex-polygon", "star-polygon",
   // "u-polygon", "l-polygon", "cylinder") and where it was put ("reach", "base", "limits",
@@ -31,7 +31,7 @@ struct GeneratedWorld {
   std::vector<std::string> shapes, placements;
   double start_theta1_deg = 0, start_theta2_deg = 0;
   double target_theta1_deg = 0, target_theta2_deg = 0;
-  bool enclosed = false;  // T was drawn outside S's collision-free region
+  bool enclosed = false;            // T was drawn outside S's collision-free region
   Label label = Label::kAmbiguous;  // kReached or kUnreachable
   std::string why;                  // the oracle's sentence
   double start_clearance_m = 0, target_clearance_m = 0;

@@ -10,8 +10,8 @@ namespace skinsim::worlds {
 
 struct GridComponents {
   int n1 = 0, n2 = 0;
-  std::vector<int> id;               // per cell (index i2 * n1 + i1): component, -1 outside
-  std::vector<std::size_t> size;     // cells per component
+  std::vector<int> id;            // per cell (index i2 * n1 + i1): component, -1 outside
+  std::vector<std::size_t> size;  // cells per component
   int count() const { return static_cast<int>(size.size()); }
   int at(int i1, int i2) const { return id[static_cast<std::size_t>(i2) * n1 + i1]; }
 };

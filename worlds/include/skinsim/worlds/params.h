@@ -21,12 +21,12 @@ inline constexpr int kMaxAttempts = 100000;
 inline constexpr double kMinStepDeg = 0.1, kMaxStepDeg = 2.0;
 
 struct WorldGenParams {
-  std::size_t count = 1;           // worlds in a set (generate_world itself makes one)
-  std::size_t first = 0;           // index of the set's first world
+  std::size_t count = 1;  // worlds in a set (generate_world itself makes one)
+  std::size_t first = 0;  // index of the set's first world
   int min_obstacles = 1, max_obstacles = 4;
-  double grid_step_deg = 1.0;      // the oracle's C-space grid (both joints)
+  double grid_step_deg = 1.0;       // the oracle's C-space grid (both joints)
   int attempts = kDefaultAttempts;  // obstacle sets tried per world before giving up
-  int threads = 1;  // threads of compute_cspace; the worlds do not depend on it
+  int threads = 1;                  // threads of compute_cspace; the worlds do not depend on it
 };
 
 // Throws skinsim::InputError naming the first impossible request: count 0 or above
