@@ -241,7 +241,7 @@ bool Dpp::fail_arc(DppState& s, const Eigen::Vector2d& pos) const {
 
 // Records the follow path and tells whether the point is back on its own path of at least
 // 6 return windows ago, far from H, after going 4 windows away from it (a loop that does
-// not pass H), or has dithered for 30 windows of path within 2 windows (rectangle only).
+// not pass H), or has travelled 30 windows of path within a small disc (rectangle only).
 bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
   if (p_.torus) return false;
   const double since_hit = s.path_rad - std::max(s.path_at_hit, s.path_at_turn);

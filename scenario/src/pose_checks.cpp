@@ -7,24 +7,17 @@
 #include <cmath>
 #include <exception>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "skinsim/core/units.h"
 #include "skinsim/models/world.h"
+#include "text_util.h"
 
 namespace skinsim::scenario {
 namespace {
 
 // Polygon vertices in reach beyond which the loader skips the obstacle check.
 constexpr std::size_t kMaxCheckedVertices = 512;
-
-// A number as short text (%g).
-std::string num(double x) {
-  std::ostringstream o;
-  o << x;
-  return o.str();
-}
 
 // A radius about the origin outside which no part of the arm ever is (m): both links'
 // lengths, the elbow tail and both widths, with a metre to spare.
@@ -55,9 +48,10 @@ std::string pose_problem(const models::ArmGeometryParams& arm, const models::Wor
                          bool limited, double t1_deg, double t2_deg) {
   if (limited && (t1_deg < arm.theta1_min_deg || t1_deg > arm.theta1_max_deg ||
                   t2_deg < arm.theta2_min_deg || t2_deg > arm.theta2_max_deg))
-    return "outside the joint limits (theta1 in [" + num(arm.theta1_min_deg) + ", " +
-           num(arm.theta1_max_deg) + "], theta2 in [" + num(arm.theta2_min_deg) + ", " +
-           num(arm.theta2_max_deg) + "] deg)";
+    return "outside the joint limits (theta1 in [" + detail::format_number(arm.theta1_min_deg) +
+           ", " + detail::format_number(arm.theta1_max_deg) + "], theta2 in [" +
+           detail::format_number(arm.theta2_min_deg) + ", " +
+           detail::format_number(arm.theta2_max_deg) + "] deg)";
   if (!world) return "";
   const models::JointAngles q{units::deg_to_rad(t1_deg), units::deg_to_rad(t2_deg)};
   if (!world->in_collision(q)) return "";
@@ -98,7 +92,8 @@ void check_host_poses(ParamVisitor& v, const Scenario& s) {
         pose_problem(arm, obstacles ? world.get() : nullptr, limited, t1, t2);
     if (problem.empty()) return;
     const bool touch = problem.rfind("the arm touches", 0) == 0;
-    v.error(key, what + " (" + num(t1) + ", " + num(t2) + ") deg: " + problem +
+    v.error(key, what + " (" + detail::format_number(t1) + ", " + detail::format_number(t2) +
+                     ") deg: " + problem +
                      (touch && what != "start pose"
                           ? " (set host.allow_target_in_obstacle: true to ask for it on purpose)"
                           : ""));

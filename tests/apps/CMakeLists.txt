@@ -39,23 +39,15 @@ set_tests_properties(worlds_generate_and_study PROPERTIES TIMEOUT 300)
 add_test(NAME worlds_regressions
   COMMAND bash ${apps_dir}/worlds_regressions_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(worlds_regressions PROPERTIES TIMEOUT 300)
-add_test(NAME worlds_ci_planning
-  COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
-    ${PROJECT_SOURCE_DIR}/studies/worlds-ci.yaml 27 0 0)
-set_tests_properties(worlds_ci_planning PROPERTIES TIMEOUT 600)
-add_test(NAME worlds_long_planning
-  COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
-    ${PROJECT_SOURCE_DIR}/studies/worlds.yaml 298 1 0)
-set_tests_properties(worlds_long_planning PROPERTIES TIMEOUT 3600 LABELS long)
-add_test(NAME worlds_variants_planning
-  COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
-    ${PROJECT_SOURCE_DIR}/studies/worlds-variants.yaml 108 0 0)
-set_tests_properties(worlds_variants_planning PROPERTIES TIMEOUT 3600 LABELS long)
-add_test(NAME worlds_shuffle_planning
-  COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
-    ${PROJECT_SOURCE_DIR}/studies/worlds-shuffle.yaml 27 0 0)
-set_tests_properties(worlds_shuffle_planning PROPERTIES TIMEOUT 600)
-add_test(NAME worlds_circuit_planning
-  COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
-    ${PROJECT_SOURCE_DIR}/studies/worlds-circuit.yaml 19 0 0)
-set_tests_properties(worlds_circuit_planning PROPERTIES TIMEOUT 7200 LABELS long)
+# A study of kind worlds and its floors: MIN_CORRECT MAX_CONTACT MAX_TIMEOUT (ratchets).
+function(worlds_planning_test name study min_correct max_contact max_timeout timeout)
+  add_test(NAME ${name}
+    COMMAND bash ${apps_dir}/worlds_planning_check.sh $<TARGET_FILE:skinsim>
+      ${PROJECT_SOURCE_DIR}/studies/${study} ${min_correct} ${max_contact} ${max_timeout})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ${ARGN})
+endfunction()
+worlds_planning_test(worlds_ci_planning worlds-ci.yaml 27 0 0 600)
+worlds_planning_test(worlds_shuffle_planning worlds-shuffle.yaml 27 0 0 600)
+worlds_planning_test(worlds_long_planning worlds.yaml 298 1 0 3600 LABELS long)
+worlds_planning_test(worlds_variants_planning worlds-variants.yaml 108 0 0 3600 LABELS long)
+worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 19 0 0 7200 LABELS long)

@@ -227,7 +227,9 @@ TEST(Oracle, LabelsAgreeWithAFineClosedFormFloodFill) {
         EXPECT_FALSE(free_root[a] >= 0 && free_root[a] == free_root[b])
             << g.id << ": (" << s1 << ", " << s2 << ") -> (" << t1 << ", " << t2 << ") unreachable";
       }
-      if (k < 0) EXPECT_EQ(l, g.label) << g.id;
+      if (k < 0) {
+        EXPECT_EQ(l, g.label) << g.id;
+      }
     }
     EXPECT_GE(ref.clearance(deg_to_rad(g.start_theta1_deg), deg_to_rad(g.start_theta2_deg)),
               g.following_distance_m + g.margin_m - kClearanceAccuracy_m);
