@@ -143,6 +143,13 @@ bool Dpp::blocked(const Eigen::Vector2d& d, std::span<const Contact> contacts) c
   return false;
 }
 
+// A contact that vetoes the move d (step_planner.h): near, or in the way at that rate.
+bool Dpp::vetoed(const Eigen::Vector2d& d, std::span<const Contact> contacts) const {
+  for (const Contact& c : contacts)
+    if (vetoes(d, c, p_)) return true;
+  return false;
+}
+
 // Distance to T along the current M-line from the projection of pos.
 double Dpp::along_distance(const DppState& s, const Eigen::Vector2d& pos) const {
   const Eigen::Vector2d ab = s.mline_to - s.mline_from;
@@ -342,7 +349,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
       if (pr.on && pr.dist_to_goal < s.hit_dist - mline_tol_) {
         const Eigen::Vector2d goal = s.mline_to + pr.shift;
         const Eigen::Vector2d dir = (goal - pos).normalized();
-        if (!blocked(dir, contacts)) {
+        if (!vetoed(dir, contacts)) {
           s.mline_from += pr.shift;
           s.mline_to += pr.shift;
           s.mode = DppMode::kMoveToTarget;
@@ -356,7 +363,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
       // leave straight for T when nothing near blocks the way.
       const double capture = p_.target_capture_deg * kDeg;
       if (to_target.norm() <= capture && to_target.norm() < s.hit_dist - mline_tol_ &&
-          !blocked(to_target.normalized(), contacts)) {
+          !vetoed(to_target.normalized(), contacts)) {
         s.mline_from = pos;
         s.mline_to = pos + to_target;
         s.mode = DppMode::kMoveToTarget;
@@ -382,7 +389,8 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
         if (dh.norm() <= return_tol_ || crosses_gate(s, prev, pos)) {
           back = true;
         } else if (pr.on && pr.dist_to_goal >= s.hit_dist - mline_tol_ &&
-                   pr.dist_to_goal <= s.stretch_dist + mline_tol_ &&
+                   pr.dist_to_goal <=
+                       std::min(s.stretch_dist, s.hit_dist + 5 * return_window_) + mline_tol_ &&
                    pr.crossing == (s.dir == LocalDirection::kLeft ? 1 : -1) &&
                    s.path_rad - s.path_at_hit >= 4 * return_window_) {
           back = true;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "skinsim/core/error.h"
 
@@ -34,6 +35,11 @@ bool crosses(const Eigen::Vector2d& d, const Contact& c, double tolerance) {
   return d.dot(c.normal) > tolerance;
 }
 
+bool vetoes(const Eigen::Vector2d& d, const Contact& c, const PlannerParams& p) {
+  const double rate = d.dot(c.normal);
+  return rate > p.crossing_tolerance && c.vs_v - p.reference_v <= p.veto_lookahead_v * rate;
+}
+
 bool is_twin(const Contact& a, const Contact& b, double tolerance) {
   const Eigen::Vector2d t(-a.normal.y(), a.normal.x());
   return a.normal.dot(b.normal) > 0 && std::abs(t.dot(b.normal)) <= tolerance;
@@ -55,12 +61,23 @@ StepChoice choose_step(std::span<const Contact> contacts, LocalDirection dir,
   out.has_contact = true;
   const double tol = p.crossing_tolerance;
   double best_violation = 1e300;
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
+  // Candidates nearest first (lowest Vs; ties in contact order): in a passage both walls'
+  // tangents may cross nothing, and the wall the arm keeps its distance to is the near one.
+  std::vector<std::size_t> order(contacts.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return contacts[a].vs_v < contacts[b].vs_v;
+  });
+  for (const std::size_t i : order) {
     const Eigen::Vector2d t = oriented_tangent(contacts[i].normal, dir);
-    double worst = -1e300;  // largest crossing of another contact's tangent
+    double worst = -1e300;  // largest crossing of a vetoing contact's tangent
+    bool vetoed = false;
     for (std::size_t j = 0; j < contacts.size(); ++j)
-      if (j != i) worst = std::max(worst, t.dot(contacts[j].normal));
-    if (worst <= tol) {  // crosses nothing: the paper's choice
+      if (j != i && vetoes(t, contacts[j], p)) {
+        worst = std::max(worst, t.dot(contacts[j].normal));
+        vetoed = true;
+      }
+    if (!vetoed) {  // crosses nothing in the way: the paper's choice
       out.chosen = static_cast<int>(i);
       out.blocked = false;
       break;
@@ -86,7 +103,7 @@ StepChoice choose_step(std::span<const Contact> contacts, LocalDirection dir,
   if (!out.blocked)
     for (std::size_t j = 0; j < contacts.size(); ++j)
       if (static_cast<int>(j) != out.chosen && !twin(contacts[j]) &&
-          crosses(out.direction, contacts[j], tol)) {
+          vetoes(out.direction, contacts[j], p)) {
         out.direction = out.tangent;
         out.rotation_dropped = true;
         break;

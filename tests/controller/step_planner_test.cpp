@@ -176,19 +176,75 @@ TEST(StepPlanner, TwinContactsSettleAtTheFollowingDistance) {
       EXPECT_GE(min_d, std::min(d0, f) - 0.02) << "start " << d0;  // never closer than needed
     }
   // A contact that is not a twin (its tangent line differs by more than the crossing
-  // tolerance) still vetoes a rotation that would cross its tangent.
+  // tolerance) still vetoes a rotation that would cross its tangent, when it is near
+  // enough for the crossing rate (0.087 here): with a look-ahead of 20 V the 4.5 V pair
+  // (margin 1.5 V <= 20 x 0.087) vetoes; with the default 1 V it does not.
   const double g = -5 * kPi / 180;
   const Contact pair[2] = {{Vector2d(1, 0), 4.0, 0}, {Vector2d(std::cos(g), std::sin(g)), 4.5, 1}};
   EXPECT_FALSE(is_twin(pair[0], pair[1], p.crossing_tolerance));
-  const StepChoice ch = choose_step(pair, LocalDirection::kLeft, p);
+  PlannerParams wide = p;
+  wide.veto_lookahead_v = 20;
+  const StepChoice ch = choose_step(pair, LocalDirection::kLeft, wide);
   EXPECT_EQ(ch.chosen, 0);
   EXPECT_TRUE(ch.rotation_dropped);
   EXPECT_LE(ch.direction.dot(pair[1].normal), p.crossing_tolerance);
+  EXPECT_FALSE(choose_step(pair, LocalDirection::kLeft, p).rotation_dropped);
   // Twin geometry: same line within the tolerance, pointing the same way.
   const Contact a{Vector2d(0, 1), 3, 0};
   EXPECT_TRUE(is_twin(a, Contact{Vector2d(0.015, 1).normalized(), 4, 1}, 0.02));
   EXPECT_FALSE(is_twin(a, Contact{Vector2d(0.03, 1).normalized(), 4, 1}, 0.02));
   EXPECT_FALSE(is_twin(a, Contact{Vector2d(0, -1), 4, 1}, 0.02));
+}
+
+// A passage: the wall followed is below (N = -y, at the reference), the far wall above
+// converges on the way ahead (its normal tilted towards the motion). The far wall vetoes
+// the move along the near wall only once its margin to the reference is within
+// veto_lookahead_v times the rate at which that move approaches it; with an unbounded
+// look-ahead (the paper's rule, every sensed contact vetoes) the follower turns back.
+TEST(StepPlanner, FarWallOfAPassageVetoesOnlyWhenNearForItsSlant) {
+  PlannerParams p;  // veto_lookahead_v = 1 V
+  const Contact near_wall{Vector2d(0, -1), 3.0, 0};
+  for (double slant_deg : {5.0, 17.0, 30.0, 60.0})
+    for (double far_vs : {3.1, 3.4, 3.8, 4.3, 4.9}) {
+      const double a = slant_deg * kPi / 180;
+      const Contact far_wall{Vector2d(std::sin(a), std::cos(a)), far_vs, 1};
+      const Contact list[2] = {far_wall, near_wall};
+      // Moving along the near wall (+x) approaches the far one at rate sin(a) per unit.
+      const double rate = std::sin(a);
+      // The far wall's Vs, extrapolated over the look-ahead at that rate, reaches the
+      // reference: it is in the way.
+      const bool expect_veto =
+          rate > p.crossing_tolerance && far_vs - p.veto_lookahead_v * rate <= 3.0;
+      const StepChoice ch = choose_step(list, LocalDirection::kLeft, p);
+      ASSERT_TRUE(ch.has_contact);
+      if (expect_veto) {
+        EXPECT_EQ(ch.chosen, 0) << slant_deg << " deg, " << far_vs
+                                << " V";  // turns with the far wall
+        EXPECT_LT(ch.tangent.x(), 0.9);
+      } else {
+        EXPECT_EQ(ch.chosen, 1) << slant_deg << " deg, " << far_vs
+                                << " V";  // on along the near wall
+        EXPECT_NEAR(ch.tangent.x(), 1.0, 1e-12);
+      }
+      PlannerParams paper = p;
+      paper.veto_lookahead_v = 1e9;
+      EXPECT_EQ(choose_step(list, LocalDirection::kLeft, paper).chosen, 0);
+    }
+}
+
+// A parallel corridor: both walls' tangents cross nothing; the nearer wall (lower Vs) is
+// the one followed, whatever the contact order.
+TEST(StepPlanner, NearerWallOfAParallelCorridorIsFollowed) {
+  const PlannerParams p;
+  const Contact below{Vector2d(0, -1), 3.0, 0}, above{Vector2d(0, 1), 4.0, 1};
+  for (bool above_first : {true, false}) {
+    const Contact list[2] = {above_first ? above : below, above_first ? below : above};
+    const StepChoice ch = choose_step(list, LocalDirection::kLeft, p);
+    EXPECT_FALSE(ch.blocked);
+    EXPECT_NEAR(ch.tangent.x(), 1.0, 1e-12) << above_first;  // along the lower wall, +x
+    const Contact swapped[2] = {Contact{below.normal, 4.0, 0}, Contact{above.normal, 3.0, 1}};
+    EXPECT_NEAR(choose_step(swapped, LocalDirection::kLeft, p).tangent.x(), -1.0, 1e-12);
+  }
 }
 
 }  // namespace

@@ -43,7 +43,11 @@ struct PlannerParams {
   double lost_contact_turn_rate = 15.0;  // heading turn (rad) per rad travelled, no contact
   double max_record_age_s = 0.1;         // older shared-memory records are ignored
   double target_capture_deg = 5.0;       // following within this of T, with the way free: go to T
-  double hit_return_window_deg = 3.0;    // returns to H count after 4 of these of path since H
+  // A sensed contact vetoes a move that crosses its tangent only when its margin beyond
+  // the reference, Vs - reference_v, is within veto_lookahead_v times the crossing rate
+  // d . N (a far surface met at a slant is not yet in the way). 1e9: every crossing vetoes.
+  double veto_lookahead_v = 1.0;
+  double hit_return_window_deg = 3.0;  // returns to H count after 4 of these of path since H
   // Self view (Senscon): a pair whose beam meets the arm's own other link within
   // self_view_range_m at the reported pose is ignored (it sees the arm, not an obstacle).
   double upper_width_m = 0.15, fore_width_m = 0.12;  // link widths from the drawings

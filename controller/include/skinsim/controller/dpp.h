@@ -11,7 +11,9 @@
 //   Follow: step along the tangent in the local direction (step_planner.h). The point
 //     leaves at L when it meets the M-line (within mline_tolerance, or crossing it between
 //     two steps) at a point closer to T than H by more than mline_tolerance and the motion
-//     towards T there crosses no near contact's tangent; or when it passes within
+//     towards T there is vetoed by no contact (step_planner.h: a near one, or a far one
+//     in the way at that crossing rate, so that it does not leave towards a surface just
+//     beyond the following distance and hit it again at once); or when it passes within
 //     target_capture_deg of T itself, closer than H, with the way to T free (the M-line
 //     ends at T; a follower that keeps more than its nominal distance passes T beside the
 //     M-line's end without crossing it). Back at H with no leave point:
@@ -19,9 +21,10 @@
 //     within hit_return_tolerance of H, or crossing the gate through H along the hit
 //     contact's normal (H +- 2 hit_return_tolerance N_H), so that a contour that comes
 //     back at a slightly different distance from the obstacle is still recognised; or
-//     crossing the M-line anywhere on the stretch behind H (between H and where the point
-//     last joined the M-line: S or the last leave point), from the obstacle's side to the
-//     side the point turned to at H (right to left for "left"), after a path of at least 4
+//     crossing the M-line on the stretch behind H (between H and where the point last
+//     joined the M-line: S or the last leave point, and at most 5 hit_return_window_deg
+//     behind H: a boundary met far behind H is not the closing loop), from the obstacle's side to
+//     the side the point turned to at H (right to left for "left"), after a path of at least 4
 //     hit_return_window_deg since H. The stretch behind H was free when the point came
 //     along it, so only the closing contour meets it there; a follower regulated on Vs
 //     under a sampled, lagging servo keeps a slightly different distance on the way back
@@ -144,6 +147,7 @@ class Dpp {
   bool crosses_gate(const DppState& s, const Eigen::Vector2d& prev,
                     const Eigen::Vector2d& pos) const;
   bool blocked(const Eigen::Vector2d& d, std::span<const Contact> contacts) const;
+  bool vetoed(const Eigen::Vector2d& d, std::span<const Contact> contacts) const;
   void begin_pattern(DppState& s, const Eigen::Vector2d& from) const;
   bool fail_arc(DppState& s, const Eigen::Vector2d& pos) const;
   bool closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const;

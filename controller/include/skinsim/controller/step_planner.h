@@ -15,8 +15,8 @@
 // of the chosen contact's Vs, clipped to +-max_rotation_deg; ccw for "left", cw for
 // "right", so Rot > 0 (too close, Vs < 3 V) always turns away from the obstacle. Contacts
 // on the chosen tangent line (twins, is_twin: other pairs seeing the same surface) count as
-// one: Rot uses the lowest Vs among them. If the rotated move would cross the tangent of
-// another contact that is not a twin, the rotation is dropped (a twin's tangent is the line
+// one: Rot uses the lowest Vs among them. If another contact that is not a twin vetoes
+// the rotated move, the rotation is dropped (a twin's tangent is the line
 // that Rot deliberately crosses).
 #pragma once
 
@@ -46,6 +46,9 @@ Eigen::Vector2d rotate(const Eigen::Vector2d& v, double angle_rad);
 Eigen::Vector2d oriented_tangent(const Eigen::Vector2d& normal, LocalDirection dir);
 // Whether the move d enters contact c's obstacle half-plane.
 bool crosses(const Eigen::Vector2d& d, const Contact& c, double tolerance);
+// Whether the move d is vetoed by contact c: it crosses c's tangent and c is near enough
+// for that crossing rate (Vs - reference_v <= veto_lookahead_v * d . N).
+bool vetoes(const Eigen::Vector2d& d, const Contact& c, const PlannerParams& p);
 // Whether b lies on a's tangent line (its normal points the same way, within `tolerance`
 // of a's tangent on either side): another pair seeing the same surface. a is its own twin.
 bool is_twin(const Contact& a, const Contact& b, double tolerance);
