@@ -8,6 +8,7 @@
 
 #include "command.h"
 #include "scenario_options.h"
+#include "skinsim/traces/json_io.h"
 #include "skinsim/core/units.h"
 #include "skinsim/models/arm_dynamics.h"
 #include "skinsim/models/arm_kinematics.h"
@@ -60,7 +61,7 @@ void setup_arm(CLI::App& sub, CommandContext& ctx) {
       ->required();
   sub.callback([&ctx, opts] {
     const scenario::Scenario s = load_from_options(opts->scenario);
-    std::cout << arm_report(s.arm, opts->theta1_deg, opts->theta2_deg).dump(2) << "\n";
+    std::cout << traces::json_text(arm_report(s.arm, opts->theta1_deg, opts->theta2_deg));
     ctx.exit_code = kOk;
   });
 }

@@ -8,6 +8,7 @@
 
 #include "command.h"
 #include "scenario_options.h"
+#include "skinsim/traces/json_io.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/skin_layout_coverage.h"
 
@@ -56,7 +57,7 @@ int run_coverage(const CoverageOptions& o) {
   const double d_in = o.distance_in > 0 ? o.distance_in : s.hardware.optics.nominal_distance_in;
   const hw::CoverageReport r = hw::compute_coverage(layout, units::in_to_m(d_in));
   if (o.json) {
-    std::cout << to_json(r).dump(2) << "\n";
+    std::cout << traces::json_text(to_json(r));
   } else {
     std::cout << "coverage at " << d_in << " in (" << r.distance_m << " m), beam half-angle "
               << r.beam_half_angle_deg << " deg\n";

@@ -4,8 +4,10 @@
 // theta2 then theta1; clearance <= 0 means collision, in_limits 0 marks cells outside the
 // joint limits) and DIR/cspace.png + DIR/cspace.svg in the style of the paper's Fig. 16
 // (theta1 horizontal, theta2 vertical, degrees; obstacles black, joint-limit regions
-// hatched). Everything is produced in a staging folder inside DIR and renamed into place
-// only when all of it succeeded, so DIR never holds a partial set.
+// hatched), with cspace_plot.dat and cspace.gp (the plot's data and script). DIR follows
+// the output folder rule of traces/output_dir.h (--force: also replace a folder made by
+// another skinsim command); everything is produced in a staging folder published in one
+// rename when all of it succeeded, so DIR never holds a partial set.
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -15,9 +17,10 @@
 #include "command.h"
 #include "scenario_options.h"
 #include "skinsim/models/cspace.h"
-#include "skinsim/traces/atomic_file.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/traces/gnuplot.h"
 #include "skinsim/traces/number_format.h"
+#include "skinsim/traces/output_dir.h"
 
 namespace skinsim::apps {
 namespace {
@@ -32,6 +35,7 @@ struct CspaceOptions {
   int threads = 2;
   bool joint_range = false;
   bool no_plot = false;
+  bool force = false;
 };
 
 // An angle on the grid as text without accumulated binary noise (nanodegree rounding).
@@ -111,62 +115,49 @@ std::string plot_body(const models::CspaceMap& map, const models::ArmGeometryPar
   return s;
 }
 
-// Removes the staging folder unless released (the outputs were moved out of it).
-struct StagingGuard {
-  fs::path dir;
-  ~StagingGuard() {
-    std::error_code ec;
-    if (!dir.empty()) fs::remove_all(dir, ec);
-  }
-};
-
 // Computes the map and writes all outputs; returns the exit code.
 int run_cspace(const CspaceOptions& opts) {
   const scenario::Scenario s = load_from_options(opts.scenario);
-  if (!(opts.step_deg > 0.0)) throw InputError("--step-deg must be > 0");
+  // Below 0.05 deg the map (7200^2 cells and more) no longer fits in memory and time.
+  if (!(opts.step_deg >= 0.05 && opts.step_deg <= 90.0))
+    throw InputError("--step-deg must be in [0.05, 90] deg, got " +
+                     tr::format_double(opts.step_deg));
   if (opts.threads < 1) throw InputError("--threads must be >= 1");
+  tr::OutputDir out(opts.out_dir, tr::cspace_output_rule(opts.force));
   const models::World world(s.world, s.arm.geometry);
   const models::CspaceGrid grid = opts.joint_range
                                       ? models::joint_range_grid(s.arm.geometry, opts.step_deg)
                                       : models::CspaceGrid{-180, 180, -180, 180, opts.step_deg};
   const models::CspaceMap map = models::compute_cspace(world, grid, opts.threads);
+  throw_if_interrupted();
 
-  const fs::path out(opts.out_dir);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw InputError("cannot create " + out.string() + ": " + ec.message());
-  StagingGuard staging{tr::unique_temp_sibling(out / ".cspace-staging")};
-  fs::create_directory(staging.dir, ec);
-  if (ec) throw InputError("cannot create " + staging.dir.string() + ": " + ec.message());
-
-  tr::write_file_atomic(staging.dir / "cspace.csv", cspace_csv(map));
+  out.write("cspace.csv", cspace_csv(map));
   std::vector<std::string> produced = {"cspace.csv"};
   if (!opts.no_plot) {
-    tr::write_file_atomic(staging.dir / "cspace_plot.dat", plot_data(map));
+    out.write("cspace_plot.dat", plot_data(map));
     const std::string title =
         "Configuration space: " + s.name + " (" + tr::format_double(opts.step_deg) + " deg grid)";
     const std::string body = plot_body(map, s.arm.geometry, title);
     std::string script = tr::gnuplot_terminal(tr::PlotFormat::kPng, 900, 900, "cspace.png") + body;
     script += tr::gnuplot_terminal(tr::PlotFormat::kSvg, 900, 900, "cspace.svg") + "replot\n";
     try {
-      tr::run_gnuplot(staging.dir, "cspace.gp", script);
+      tr::run_gnuplot(out.staging(), "cspace.gp", script);
     } catch (const tr::GnuplotError& e) {
-      std::cerr << "skinsim cspace: plotting failed, nothing written to " << out.string() << ": "
+      throw_if_interrupted();
+      std::cerr << "skinsim cspace: plotting failed, nothing written to " << opts.out_dir << ": "
                 << e.what() << "\n";
       return kInternal;
     }
     for (const char* f : {"cspace.png", "cspace.svg"}) {
-      if (!fs::exists(staging.dir / f)) {
+      if (!fs::exists(out.staging() / f)) {
         std::cerr << "skinsim cspace: gnuplot did not produce " << f << ", nothing written\n";
         return kInternal;
       }
       produced.push_back(f);
     }
   }
-  for (const auto& f : produced) {
-    fs::rename(staging.dir / f, out / f, ec);
-    if (ec) throw InputError("cannot move " + f + " into " + out.string() + ": " + ec.message());
-  }
+  throw_if_interrupted();
+  out.commit();
   std::size_t in_limits = 0, colliding = 0;
   for (std::size_t k = 0; k < map.clearance_m.size(); ++k) {
     if (!map.in_limits[k]) continue;
@@ -176,7 +167,7 @@ int run_cspace(const CspaceOptions& opts) {
   std::cout << "cspace: " << map.n1 << " x " << map.n2 << " cells, step " << opts.step_deg
             << " deg; inside the joint limits " << colliding << " of " << in_limits
             << " cells collide; wrote";
-  for (const auto& f : produced) std::cout << " " << (out / f).string();
+  for (const auto& f : produced) std::cout << " " << (fs::path(opts.out_dir) / f).string();
   std::cout << "\n";
   return kOk;
 }
@@ -186,12 +177,14 @@ void setup_cspace(CLI::App& sub, CommandContext& ctx) {
   auto opts = std::make_shared<CspaceOptions>();
   add_scenario_options(sub, opts->scenario);
   sub.add_option("-o,--out", opts->out_dir, "Output folder")->required();
-  sub.add_option("--step-deg", opts->step_deg, "Grid step in both joint angles, deg (> 0)");
+  sub.add_option("--step-deg", opts->step_deg, "Grid step in both joint angles, deg (0.05..90)");
   sub.add_option("--threads", opts->threads, "Worker threads (result is identical for any)")
       ->check(CLI::Range(1, 64));
   sub.add_flag("--joint-range", opts->joint_range,
                "Grid over the joint limits only (default: -180..180 deg in both joints)");
   sub.add_flag("--no-plot", opts->no_plot, "Write only cspace.csv (no gnuplot)");
+  sub.add_flag("--force", opts->force,
+               "Also replace an output folder made by another skinsim command");
   sub.callback([&ctx, opts] { ctx.exit_code = run_cspace(*opts); });
 }
 

@@ -3,7 +3,7 @@
 // module's LED); writes FILE.csv (time_s,vout_v,v1_v,v2_v,vco_hz,digital), FILE.params.json
 // (every effective parameter) and optionally an ngspice deck of the same bench (the train
 // as a PULSE source). Outputs are written completely (temporary file, then rename) or not
-// at all.
+// at all, and only to new paths or regular files (checked before the bench runs).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
@@ -15,9 +15,12 @@
 
 #include "command.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_fields.h"
 #include "skinsim/hardware_models/spice_deck.h"
+#include "skinsim/traces/atomic_file.h"
+#include "skinsim/traces/json_io.h"
 #if __has_include("skinsim/scenario/load.h")
 #include "skinsim/scenario/load.h"
 #define SKINSIM_RECEIVER_HAS_SCENARIO 1
@@ -39,20 +42,6 @@ struct ReceiverOptions {
   std::string spice_deck;
 };
 
-// Writes text to path atomically: a temporary file in the same folder, then rename.
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) throw InputError("receiver: cannot write " + path);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError("receiver: cannot write " + path + ": " + ec.message());
-}
-
 // The sibling file FILE.params.json of FILE.csv.
 std::string params_path(const std::string& csv) {
   std::filesystem::path p(csv);
@@ -72,6 +61,8 @@ int run_receiver(const ReceiverOptions& o) {
   } else if (!o.sets.empty()) {
     throw InputError("receiver: --set needs --scenario");
   }
+  for (const std::string& f : {o.output, params_path(o.output), o.spice_deck})
+    if (!f.empty()) traces::check_output_file(f);
   if (o.module < 0 || o.module >= static_cast<int>(hw.modules.size()))
     throw InputError("receiver: --module must be in [0, " + std::to_string(hw.modules.size()) +
                      ")");
@@ -109,6 +100,7 @@ int run_receiver(const ReceiverOptions& o) {
   csv << "time_s,vout_v,v1_v,v2_v,vco_hz,digital\n";
   const long n = static_cast<long>(samples);
   for (long k = 0; k <= n; ++k) {
+    if ((k & 4095) == 0) throw_if_interrupted();
     const double t = static_cast<double>(k) * o.sample_period_s;
     rx->advance_to(t);
     csv << t << "," << rx->analog_out_v() << "," << rx->v1_v() << "," << rx->v2_v() << ","
@@ -153,9 +145,11 @@ int run_receiver(const ReceiverOptions& o) {
     deck = hardware_models::spice_deck(params, module, bench);
   }
   // Everything is computed: now write, so a failure above leaves no output behind.
-  write_atomically(o.output, csv.str());
-  write_atomically(params_path(o.output), j.dump(2) + "\n");
-  if (!deck.empty()) write_atomically(o.spice_deck, deck);
+  const std::string params_text = traces::json_text(j);
+  throw_if_interrupted();
+  traces::write_file_atomic(o.output, csv.str());
+  traces::write_file_atomic(params_path(o.output), params_text);
+  if (!deck.empty()) traces::write_file_atomic(o.spice_deck, deck);
   return kOk;
 }
 

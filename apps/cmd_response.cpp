@@ -3,7 +3,9 @@
 // 8 in; for each distance the pulse photocurrent, the settled analog out of the module's
 // receiver at the scenario's fidelity, and the ADC code. Writes DIR/response.csv
 // (distance_m,distance_in,photocurrent_a,vout_v,code), DIR/calibration.json (the optical
-// calibration and the measured detection distance) and DIR/response.png (gnuplot).
+// calibration and the measured detection distance) and DIR/response.png (gnuplot), in one
+// rename when all of it is made; DIR follows the output folder rule of
+// traces/output_dir.h (--force: also replace a folder made by another skinsim command).
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -14,9 +16,11 @@
 #include "scenario_options.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/optics_calibration.h"
-#include "skinsim/traces/atomic_file.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/traces/gnuplot.h"
+#include "skinsim/traces/json_io.h"
 #include "skinsim/traces/number_format.h"
+#include "skinsim/traces/output_dir.h"
 
 namespace skinsim::apps {
 namespace {
@@ -31,6 +35,7 @@ struct ResponseOptions {
   int module = 0;
   std::string out_dir;
   bool no_plot = false;
+  bool force = false;
 };
 
 // Largest distance (m) at which the photocurrent still reaches `threshold_a`, linearly
@@ -57,20 +62,19 @@ int run_response(const ResponseOptions& o) {
   const double size =
       o.target_size_m > 0 ? o.target_size_m : units::in_to_m(hwp.optics.calibration_size_in);
   if (albedo > 1.0) throw InputError("--albedo must be in [0, 1]");
+  tr::OutputDir out(o.out_dir, tr::response_output_rule(o.force));
   const hw::OpticsCalibration cal = hw::calibrate_optics(hwp, o.module, fid, s.sim.seed);
   std::vector<hw::BenchTarget> targets;
   for (double d : hw::range_table_distances_m()) targets.push_back({d, size, albedo, 0.0, false});
   const auto rows = hw::response_curve(hwp, cal, o.module, fid, targets, s.sim.seed);
 
-  const std::filesystem::path dir(o.out_dir);
-  std::filesystem::create_directories(dir);
   std::string csv = "distance_m,distance_in,photocurrent_a,vout_v,code\n";
   for (const auto& r : rows) {
     csv += tr::format_double(r.distance_m) + "," + tr::format_double(units::m_to_in(r.distance_m)) +
            "," + tr::format_double(r.photocurrent_a) + "," + tr::format_double(r.vout_v) + "," +
            tr::format_int(r.code) + "\n";
   }
-  tr::write_file_atomic(dir / "response.csv", csv);
+  out.write("response.csv", csv);
 
   nlohmann::json j;
   j["scenario"] = s.name;
@@ -88,7 +92,8 @@ int run_response(const ResponseOptions& o) {
   const double det = detection_distance_m(rows, cal.lock_threshold_a);
   j["detection_distance_m"] = det;
   j["detection_distance_in"] = units::m_to_in(det);
-  tr::write_file_atomic(dir / "calibration.json", j.dump(2) + "\n");
+  const std::string calibration = tr::json_text(j);
+  out.write("calibration.json", calibration);
 
   if (!o.no_plot) {
     std::vector<std::vector<double>> data;
@@ -105,9 +110,11 @@ int run_response(const ResponseOptions& o) {
     gp +=
         "plot $resp using 1:2 with lines lw 2 title 'analog out (settled)', "
         "$resp using 1:3 axes x1y2 with steps title 'ADC code'\n";
-    tr::run_gnuplot(dir, "response.gp", gp);
+    tr::run_gnuplot(out.staging(), "response.gp", gp);
   }
-  std::cout << j.dump(2) << "\n";
+  throw_if_interrupted();
+  out.commit();
+  std::cout << calibration;
   return kOk;
 }
 
@@ -124,6 +131,8 @@ void setup_response(CLI::App& sub, CommandContext& ctx) {
       ->check(CLI::Range(0, 7));
   sub.add_option("-o,--output", opts->out_dir, "Output folder")->required();
   sub.add_flag("--no-plot", opts->no_plot, "Skip the gnuplot figure");
+  sub.add_flag("--force", opts->force,
+               "Also replace an output folder made by another skinsim command");
   sub.callback([&ctx, opts] { ctx.exit_code = run_response(*opts); });
 }
 

@@ -1,10 +1,13 @@
-// `skinsim run SCENARIO -o DIR [--fidelity circuit|envelope] [--shuffle SEED] [--no-plot]`:
-// the whole system in co-simulation (issue 6). Writes into DIR, completely or not at all:
+// `skinsim run SCENARIO -o DIR [--fidelity circuit|envelope] [--shuffle SEED] [--no-plot]
+// [--force]`: the whole system in co-simulation (issue 6). Writes into DIR (the output
+// folder rule of traces/output_dir.h), completely or not at all:
 // the traces (signals.csv, adc_samples.csv, planner.csv, trace.events, digital.vcd), the
 // effective scenario (scenario.yaml), summary.json and the plots (cspace_path.png/.svg,
 // workspace.png). Exit status: 0 the run met the scenario's expect block, 1 it did not,
-// 2 bad input, 3 a numerical or internal failure.
+// 2 bad input, 3 a numerical or internal failure, 130/143 stopped by SIGINT/SIGTERM
+// (nothing written, DIR as it was).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -13,6 +16,7 @@
 #include "run_plots.h"
 #include "run_summary.h"
 #include "scenario_options.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/traces/gnuplot.h"
@@ -31,6 +35,7 @@ struct RunOptions {
   bool no_plot = false;
   bool quiet = false;
   bool held_reference = false;
+  bool force = false;
 };
 
 int run_run(const RunOptions& o) {
@@ -46,9 +51,16 @@ int run_run(const RunOptions& o) {
       std::fflush(stderr);
     };
   }
-  traces::OutputDir out(o.out_dir);
+  traces::OutputDir out(o.out_dir, traces::run_output_rule(o.force));
   const auto wall0 = std::chrono::steady_clock::now();
-  const scheduler::CosimResult r = scheduler::run_cosimulation(s, co, &out);
+  scheduler::CosimResult r;
+  try {
+    r = scheduler::run_cosimulation(s, co, &out);
+  } catch (const Interrupted& e) {
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    throw Interrupted(e.signal_number(), "nothing written to " + o.out_dir +
+                                             " (staging folder removed, earlier contents intact)");
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!o.quiet) std::fprintf(stderr, "\n");
@@ -69,7 +81,12 @@ int run_run(const RunOptions& o) {
   std::cout << s.name << ": " << r.result << " (";
   for (std::size_t i = 0; i < r.legs.size(); ++i)
     std::cout << (i ? ", " : "") << "leg " << i << " " << r.legs[i].result;
-  std::cout << "), min clearance " << r.min_clearance_m * 1000 << " mm, " << r.sim_time.seconds()
+  std::cout << "), ";
+  if (std::isfinite(r.min_clearance_m))
+    std::cout << "min clearance " << r.min_clearance_m * 1000 << " mm, ";
+  else
+    std::cout << "no obstacle, ";
+  std::cout << r.sim_time.seconds()
             << " s simulated in " << wall_s << " s; outputs in " << o.out_dir << "\n";
   for (const auto& f : e.failures) std::cout << "  expectation not met: " << f << "\n";
   return e.met ? kOk : kFailed;
@@ -89,6 +106,7 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
                "Also record each ADC sample's held-input reference (settling after the address "
                "step alone)");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  sub.add_flag("--force", o->force, "Also replace an output folder made by another skinsim command");
   sub.callback([&ctx, o] { ctx.exit_code = run_run(*o); });
 }
 

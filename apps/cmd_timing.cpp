@@ -1,9 +1,11 @@
-// `skinsim timing SCENARIO -o DIR [--runs N] [--sim-time T] [--drift-ppm D] [--threads K]`:
+// `skinsim timing SCENARIO -o DIR [--runs N] [--sim-time T] [--drift-ppm D] [--threads K]
+// [--force]`:
 // the formal timing model's analysis and the co-simulation's monitors side by side
 // (SYSTEM.md section 10, docs/timing.md). Writes into DIR, completely or not at all:
 // timing.json, timing_report.md, gantt.png/.svg, digital.vcd (the run with the worst case).
 // Exit status: 0 every constraint passes, 1 one fails (or an analysis error / a failed run),
-// 2 bad input, 3 internal failure.
+// 2 bad input, 3 internal failure, 130/143 stopped by SIGINT/SIGTERM (nothing written).
+// DIR follows the output folder rule of traces/output_dir.h.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,6 +13,7 @@
 #include "command.h"
 #include "scenario_options.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/scenario/duration.h"
 #include "skinsim/scheduler/timing_report.h"
 #include "skinsim/scheduler/timing_verify.h"
@@ -29,6 +32,7 @@ struct TimingOptions {
   std::uint64_t seed = 1;
   bool no_plot = false;
   bool quiet = false;
+  bool force = false;
 };
 
 int run_timing(const TimingOptions& o) {
@@ -48,8 +52,14 @@ int run_timing(const TimingOptions& o) {
     vo.progress = [](const std::string& line) {
       std::fprintf(stderr, "skinsim timing: %s\n", line.c_str());
     };
-  traces::OutputDir out(o.out_dir);
-  const auto v = scheduler::timing::verify_timing(s, vo);
+  traces::OutputDir out(o.out_dir, traces::timing_output_rule(o.force));
+  scheduler::timing::Verification v;
+  try {
+    v = scheduler::timing::verify_timing(s, vo);
+  } catch (const Interrupted& e) {
+    throw Interrupted(e.signal_number(), "nothing written to " + o.out_dir +
+                                             " (staging folder removed, earlier contents intact)");
+  }
   scheduler::timing::write_timing_outputs(s, v, out, !o.no_plot);
   out.commit();
   std::cout << s.name << ": timing " << (v.pass ? "PASS" : "FAIL")
@@ -77,6 +87,7 @@ void setup_timing(CLI::App& sub, CommandContext& ctx) {
   sub.add_option("--seed", o->seed, "Seed of the sweep");
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the Gantt chart");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  sub.add_flag("--force", o->force, "Also replace an output folder made by another skinsim command");
   sub.callback([&ctx, o] { ctx.exit_code = run_timing(*o); });
 }
 

@@ -1,7 +1,8 @@
 // `skinsim trace diff GOLDEN_DIR RUN_DIR [--tolerances FILE] [-o REPORT.json] [--quiet]`:
 // compares a run's traces with golden ones (traces/diff.h) and exits 0 same, 1 different,
 // 2 bad input. `skinsim trace hash DIR`: the trace files of a run folder and their
-// trace_sha256 (what summary.json records).
+// trace_sha256 (what summary.json records). A folder without any trace file (*.csv,
+// *.events, *.vcd) is bad input for both (exit 2): nothing to compare or hash.
 #include <iostream>
 #include <memory>
 
@@ -20,8 +21,21 @@ struct DiffOptions {
   bool quiet = false;
 };
 
+// Throws unless `dir` is a folder holding at least one trace file.
+void require_traces(const std::string& dir, const char* role) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw skinsim::InputError(std::string(role) + " folder " + dir + " does not exist or is not a folder");
+  if (tr::trace_files(dir).empty())
+    throw skinsim::InputError(std::string(role) + " folder " + dir +
+                              " holds no trace file (*.csv, *.events, *.vcd)");
+}
+
 // Runs the comparison; prints the text report, writes the JSON one; returns the exit code.
 int run_diff(const DiffOptions& o) {
+  if (!o.report_file.empty()) tr::check_output_file(o.report_file);
+  require_traces(o.golden_dir, "golden");
+  require_traces(o.run_dir, "run");
   const tr::Tolerances tol =
       o.tolerances_file.empty() ? tr::Tolerances{} : tr::read_tolerances(o.tolerances_file);
   const tr::DiffReport report = tr::diff_dirs(o.golden_dir, o.run_dir, tol);
@@ -32,8 +46,7 @@ int run_diff(const DiffOptions& o) {
 
 // Prints "<sha256>  <file>" per trace file and the combined trace_sha256.
 int run_hash(const std::string& dir) {
-  if (!std::filesystem::is_directory(dir))
-    throw skinsim::InputError("folder " + dir + " does not exist");
+  require_traces(dir, "run");
   for (const auto& f : tr::trace_files(dir))
     std::cout << tr::sha256_file(std::filesystem::path(dir) / f) << "  " << f << "\n";
   std::cout << "trace_sha256 " << tr::trace_sha256(dir) << "\n";

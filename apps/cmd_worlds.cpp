@@ -3,7 +3,9 @@
 // a set of random worlds labelled by their own oracle (docs/worlds.md). Writes
 // DIR/world-0000.yaml ... (scenario files) and DIR/worlds.csv, staged in a sibling folder
 // and published in one rename when every world is made: DIR has all of them or none.
-// DIR must not exist, be empty, or hold an earlier set (a worlds.csv), which is replaced.
+// DIR follows the output folder rule of traces/output_dir.h: it must not exist, be empty,
+// or hold an earlier set of worlds, which is replaced (--force: also a folder made by
+// another skinsim command).
 // Impossible requests (no obstacles, MIN > MAX, MAX above the cap, count 0, no valid world
 // within the attempt budget) exit 2 and write nothing.
 #include <cstdio>
@@ -14,6 +16,7 @@
 
 #include "command.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/traces/output_dir.h"
 #include "skinsim/worlds/generate.h"
@@ -32,17 +35,8 @@ struct GenerateOptions {
   double step_deg = 1.0;
   int attempts = worlds::kDefaultAttempts, threads = 2;
   bool quiet = false;
+  bool force = false;
 };
-
-// Refuses an output folder that holds something other than an earlier set of worlds.
-void check_out_dir(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": exists and is not a folder");
-  if (fs::is_empty(dir, ec) || fs::exists(dir / "worlds.csv", ec)) return;
-  throw InputError(dir.string() +
-                   " exists and does not hold a set of worlds (no worlds.csv); choose another -o");
-}
 
 // Makes every world, then publishes the folder; returns the exit code.
 int run_generate(const GenerateOptions& o) {
@@ -59,12 +53,12 @@ int run_generate(const GenerateOptions& o) {
   if (!loaded.ok()) throw InputError(scenario::format(loaded.diagnostics));
   const scenario::Scenario& base = loaded.scenario;
   const fs::path dir(o.out_dir);
-  check_out_dir(dir);
-  traces::OutputDir out(dir);
+  traces::OutputDir out(dir, traces::worlds_output_rule(o.force));
   std::string csv = worlds::worlds_csv_header();
   std::size_t reached = 0;
   for (std::size_t k = 0; k < p.count; ++k) {
     const std::size_t index = p.first + k;
+    throw_if_interrupted();
     const worlds::GeneratedWorld w = worlds::generate_world(p, base, o.seed, index);
     const std::string file = w.id + ".yaml";
     out.write(file, worlds::world_scenario_yaml(w));
@@ -106,6 +100,8 @@ void setup_worlds(CLI::App& sub, CommandContext& ctx) {
   gen->add_option("--threads", o->threads, "Threads of the C-space maps (worlds do not change)")
       ->check(CLI::Range(1, 64));
   gen->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  gen->add_flag("--force", o->force,
+                "Also replace an output folder made by another skinsim command");
   gen->callback([&ctx, o] { ctx.exit_code = run_generate(*o); });
 }
 

@@ -11,6 +11,10 @@
 // Exit codes: 0 success, 1 the result did not meet expectations (or differs),
 // 2 bad input (scenario, options), 3 numerical or internal failure. Callbacks may throw
 // skinsim::InputError (exit 2) or skinsim::NumericalError (exit 3); main() reports them.
+// SIGINT/SIGTERM: the long loops throw skinsim::Interrupted (core/interrupt.h), staging
+// folders are removed on the way out, exit 130/143. Every numeric option is checked by
+// number_checks.h (finite reals, decimal integers in range). Output folders follow
+// traces/output_dir.h (OutputRule), single output files traces::check_output_file.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "command.h"
+#include "number_checks.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 
 namespace skinsim::apps {
 namespace {
@@ -29,19 +31,34 @@ std::vector<CommandSpec> registered_commands() {
 
 }  // namespace skinsim::apps
 
+namespace {
+// After SIGINT/SIGTERM whatever was thrown: one line, exit 128 + signal (130, 143).
+int report_interrupt(const std::string& detail) {
+  const skinsim::Interrupted e(skinsim::interrupt_signal(), detail);
+  std::cerr << "skinsim: " << e.what() << "\n";
+  return e.exit_code();
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace skinsim::apps;
+  skinsim::install_interrupt_handlers();
   CLI::App app{"skinsim: co-simulation of the Cheung & Lumelsky sensor-skin arm"};
   app.require_subcommand(1);
   CommandContext ctx;
   for (const auto& spec : registered_commands())
     spec.setup(*app.add_subcommand(spec.name, spec.help), ctx);
+  add_number_checks(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? kOk : kBadInput;
+  } catch (const skinsim::Interrupted& e) {
+    std::cerr << "skinsim: " << e.what() << "\n";
+    return e.exit_code();
   } catch (const skinsim::InputError& e) {
+    if (skinsim::interrupt_signal()) return report_interrupt("nothing written");
     // Diagnostics already read "FILE:LINE:COL: error: ..."; other messages get a prefix.
     const std::string what = e.what();
     const std::string first_line = what.substr(0, what.find('\n'));
@@ -49,11 +66,15 @@ int main(int argc, char** argv) {
     std::cerr << what << "\n";
     return kBadInput;
   } catch (const skinsim::NumericalError& e) {
+    if (skinsim::interrupt_signal()) return report_interrupt("nothing written");
     std::cerr << "skinsim: numerical failure: " << e.what() << "\n";
     return kInternal;
   } catch (const std::exception& e) {
+    if (skinsim::interrupt_signal()) return report_interrupt("nothing written");
     std::cerr << "skinsim: internal error: " << e.what() << "\n";
     return kInternal;
   }
+  // A signal after the last poll point: the outputs are complete, the exit says stopped.
+  if (skinsim::interrupt_signal()) return report_interrupt("after the outputs were complete");
   return ctx.exit_code;
 }

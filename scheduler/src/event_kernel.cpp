@@ -7,6 +7,7 @@
 #include <string>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 
 namespace skinsim::scheduler {
 namespace {
@@ -106,9 +107,14 @@ RunStatus Kernel::run(SimTime stop_time) {
   running_ = true;
   try {
     if (stop_time < now_) return finish({RunStatus::kStopTime, now_});
-    while (true) {
+    for (std::uint32_t n = 1;; ++n) {
+      if ((n & 1023u) == 0) throw_if_interrupted();  // SIGINT/SIGTERM: unwind (interrupt.h)
       if (auto status = step(stop_time)) return finish(std::move(*status));
     }
+  } catch (const Interrupted&) {
+    running_ = false;
+    current_owner_ = current_model_ = -1;
+    throw;
   } catch (const NumericalError& e) {
     return finish(
         {RunStatus::kError, now_, current_component(), e.what(), RunStatus::kNumericalError});

@@ -13,6 +13,7 @@
 
 #include "skinsim/controller/poll_schedule.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/core/rng.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/traces/output_dir.h"
@@ -226,7 +227,7 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
   auto worker = [&] {
     for (;;) {
       const std::size_t i = next.fetch_add(1);
-      if (i >= setups.size()) return;
+      if (i >= setups.size() || interrupt_signal()) return;  // a signal: start no more runs
       RunOutcome out;
       out.setup = setups[i];
       const scenario::Scenario rs = run_scenario(sc, setups[i], o.sim_time);
@@ -282,6 +283,7 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
   for (int t = 1; t < n; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  throw_if_interrupted();  // runs cut short by a signal are no verdict
 
   for (const auto& r : v.runs) v.failed_runs += r.ok ? 0 : 1;
   v.verdicts = judge(v.model, v.analysis, v.runs);

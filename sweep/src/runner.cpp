@@ -16,6 +16,7 @@
 #include "case_store.h"
 #include "outputs.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/sweep/cases.h"
 #include "skinsim/sweep/mpi.h"
 #include "skinsim/traces/atomic_file.h"
@@ -30,6 +31,29 @@ namespace fs = std::filesystem;
 using detail::CaseRecord;
 
 constexpr int kTagRecord = 1, kTagError = 2;
+// Written into DIR when a signal stopped the study: where it stopped (docs/studies.md).
+constexpr const char* kIncompleteFile = "incomplete.json";
+
+// After SIGINT/SIGTERM: records where the study stopped, then throws Interrupted.
+[[noreturn]] void stop_interrupted(const Study& s, const RunnerOptions& o, std::size_t finished,
+                                   std::size_t total) {
+  const int sig = interrupt_signal();
+  nlohmann::json j;
+  j["format"] = "skinsim-study-incomplete-v1";
+  j["study"] = s.name;
+  j["stopped_by"] = signal_name(sig);
+  j["cases"] = total;
+  j["finished_cases"] = finished;
+  j["resume"] = "run the same skinsim study command again; finished cases are kept in cases/";
+  try {
+    traces::write_json_file(o.out_dir / kIncompleteFile, j);
+  } catch (const std::exception&) {
+    // the finished cases are kept whether or not the note could be written
+  }
+  throw Interrupted(sig, std::to_string(finished) + " of " + std::to_string(total) +
+                             " cases finished and kept in " + (o.out_dir / "cases").string() +
+                             " (" + kIncompleteFile + " says so); run the same command to resume");
+}
 
 // Progress on stderr: cases done of the total, the rate and the ETA from case counts.
 class Progress {
@@ -100,9 +124,11 @@ std::vector<std::optional<CaseRecord>> prepare_dir(const Study& s, const std::st
                                                    const RunnerOptions& o, std::size_t& stale) {
   const fs::path dir = o.out_dir, marker = dir / "study.json";
   std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": exists and is not a folder");
-    if (fs::exists(marker, ec)) {
+  if (fs::exists(fs::symlink_status(dir, ec))) {
+    // The output folder rule (traces/output_dir.h): empty, this study's, or skinsim's.
+    traces::check_output_dir(dir, traces::study_output_rule(o.force));
+    const std::string made_by = traces::output_marker_command(dir);
+    if (fs::exists(marker, ec) && (made_by.empty() || made_by == "study")) {
       const nlohmann::json m = traces::read_json_file(marker);
       const std::string old = m.value("study_hash", "");
       if (old != hash) {
@@ -113,11 +139,6 @@ std::vector<std::optional<CaseRecord>> prepare_dir(const Study& s, const std::st
                            "): use --force to discard them, or another -o");
         fs::remove_all(dir / "cases");
       }
-    } else if (!fs::is_empty(dir, ec)) {
-      if (!o.force)
-        throw InputError(dir.string() +
-                         " exists and is not a study folder (no study.json): use --force to "
-                         "replace its contents, or another -o");
     } else if (o.resume) {
       throw InputError("--resume: " + dir.string() + " holds no study to resume");
     }
@@ -125,6 +146,8 @@ std::vector<std::optional<CaseRecord>> prepare_dir(const Study& s, const std::st
     throw InputError("--resume: " + dir.string() + " does not exist (nothing to resume)");
   }
   fs::create_directories(dir / "cases");
+  traces::write_output_marker(dir, "study");
+  fs::remove(dir / kIncompleteFile, ec);  // running again: no longer stopped
   nlohmann::json m;
   m["format"] = "skinsim-study-dir-v1";
   m["study"] = s.name;
@@ -163,7 +186,7 @@ void carry(const fs::path& from, const fs::path& to) {
 // Stages DIR's marker and case files plus the results, summary and plots; publishes them.
 std::string write_outputs(const Study& s, const std::string& hash,
                           const std::vector<CaseRecord>& records, const RunnerOptions& o) {
-  traces::OutputDir out(o.out_dir);
+  traces::OutputDir out(o.out_dir, traces::study_output_rule(o.force));
   carry(o.out_dir / "study.json", out.path("study.json"));
   for (const auto& r : records)
     carry(detail::case_file(o.out_dir, r.c.index), detail::case_file(out.staging(), r.c.index));
@@ -291,7 +314,7 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
     progress->tick();
   };
   auto worker = [&] {
-    while (!stop) {
+    while (!stop && !interrupt_signal()) {
       const std::size_t k = next++;
       if (k >= mine.size()) break;
       try {
@@ -400,6 +423,11 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
   }
   progress->finish();
   result.computed = computed;
+  if (interrupt_signal()) {
+    std::size_t finished = 0;
+    for (const auto& d : done) finished += d.has_value();
+    stop_interrupted(s, o, finished, cases.size());
+  }
   if (first_error) std::rethrow_exception(first_error);
   if (o.stop_after && result.resumed + result.computed < cases.size()) {
     result.interrupted = true;

@@ -51,3 +51,15 @@ worlds_planning_test(worlds_shuffle_planning worlds-shuffle.yaml 27 0 0 600)
 worlds_planning_test(worlds_long_planning worlds.yaml 298 1 0 3600 LABELS long)
 worlds_planning_test(worlds_variants_planning worlds-variants.yaml 108 0 0 3600 LABELS long)
 worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 19 0 0 7200 LABELS long)
+# Issue 21: the hostile-input corpus (tests/apps/hostile/*.cases, one case per line), the
+# signals (SIGINT/SIGTERM stop run, timing, study cleanly: 130/143, no staging left) and
+# the outputs that used to be lost (no obstacle, invalid UTF-8 in the name).
+add_test(NAME hostile_inputs
+  COMMAND bash ${apps_dir}/hostile_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 300)
+add_test(NAME signals_stop_cleanly
+  COMMAND bash ${apps_dir}/signal_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(signals_stop_cleanly PROPERTIES TIMEOUT 300)
+add_test(NAME outputs_not_lost
+  COMMAND bash ${apps_dir}/outputs_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(outputs_not_lost PROPERTIES TIMEOUT 300)

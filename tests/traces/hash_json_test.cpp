@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
@@ -92,4 +93,20 @@ TEST(JsonIo, DoublesRoundTripAndNonFiniteIsRejected) {
   }
   tr::write_file_atomic(dir / "broken.json", "{\"a\": }");
   EXPECT_THROW(tr::read_json_file(dir / "broken.json"), skinsim::InputError);
+}
+
+TEST(JsonIo, InvalidUtf8IsReplacedNotThrownAfterTheWork) {
+  nlohmann::json j;
+  j["name"] = std::string("bad \xff\xfe name");
+  j["ok"] = "caf\xc3\xa9";
+  EXPECT_EQ(tr::json_text(j), "{\n  \"name\": \"bad \xef\xbf\xbd\xef\xbf\xbd name\",\n  \"ok\": \"caf\xc3\xa9\"\n}\n");
+}
+
+TEST(JsonIo, OrderedObjectsKeepTheirOrderAndTheFiniteCheck) {
+  nlohmann::ordered_json j;
+  j["z"] = 1;
+  j["a"] = 2;
+  EXPECT_EQ(tr::json_text(j), "{\n  \"z\": 1,\n  \"a\": 2\n}\n");
+  j["a"] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(tr::json_text(j), skinsim::InputError);
 }

@@ -34,7 +34,28 @@ fs::path unique_temp_sibling(const fs::path& target) {
   return target.parent_path() / name;
 }
 
+void check_output_file(const fs::path& target) {
+  const std::string name = target.filename().string();
+  if (target.empty() || name.empty() || name == "." || name == "..")
+    throw skinsim::InputError("output file '" + target.string() + "' names no file");
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(target, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw skinsim::InputError("cannot inspect output file " + target.string() + ": " +
+                              ec.message());
+  if (!fs::exists(st) || fs::is_regular_file(st)) return;
+  const char* what = fs::is_directory(st) ? "a folder"
+                     : fs::is_symlink(st) ? "a symbolic link"
+                     : fs::is_fifo(st)    ? "a fifo"
+                     : fs::is_socket(st)  ? "a socket"
+                                          : "a device";
+  throw skinsim::InputError("output file " + target.string() + " is " + what +
+                            ", not a regular file: nothing written (skinsim replaces only "
+                            "regular files; name a new or regular file)");
+}
+
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
+  check_output_file(target_);
   temp_ = unique_temp_sibling(target_);
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
@@ -63,6 +84,13 @@ void AtomicFile::commit() {
     fs::remove(temp_, ec);
     committed_ = true;
     throw skinsim::InputError("cannot flush " + temp_.string() + ": " + std::strerror(errno));
+  }
+  try {
+    check_output_file(target_);  // the target may have changed while it was written
+  } catch (...) {
+    fs::remove(temp_, ec);
+    committed_ = true;
+    throw;
   }
   fs::rename(temp_, target_, ec);
   committed_ = true;

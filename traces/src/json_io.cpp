@@ -11,7 +11,8 @@ namespace fs = std::filesystem;
 
 namespace {
 // Throws on NaN/inf anywhere in `j`; `path` names the place for the message.
-void check_finite(const nlohmann::json& j, const std::string& path) {
+template <class Json>
+void check_finite(const Json& j, const std::string& path) {
   if (j.is_number_float() && !std::isfinite(j.get<double>())) {
     throw skinsim::InputError("JSON value at " + path + " is not finite");
   }
@@ -21,11 +22,23 @@ void check_finite(const nlohmann::json& j, const std::string& path) {
     for (std::size_t i = 0; i < j.size(); ++i) check_finite(j[i], path + "/" + std::to_string(i));
   }
 }
+
+// Invalid UTF-8 in a string (a scenario name, a file name) becomes U+FFFD instead of an
+// exception after the work is done; valid text is written byte for byte.
+template <class Json>
+std::string dump_text(const Json& j) {
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
 }  // namespace
 
 std::string json_text(const nlohmann::json& j) {
   check_finite(j, "");
-  return j.dump(2) + "\n";
+  return dump_text(j);
+}
+
+std::string json_text(const nlohmann::ordered_json& j) {
+  check_finite(j, "");
+  return dump_text(j);
 }
 
 void write_json_file(const fs::path& file, const nlohmann::json& j) {

@@ -1,4 +1,5 @@
-// Staging folder + one rename: a run folder appears complete or not at all.
+// Staging folder + one rename: a run folder appears complete or not at all, and only over
+// a folder skinsim made.
 #include "skinsim/traces/output_dir.h"
 
 #include <fcntl.h>
@@ -34,18 +35,134 @@ bool exchange_paths(const fs::path& a, const fs::path& b) {
   return false;
 #endif
 }
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A marker-less folder that holds only what rule.command writes (see OutputRule).
+bool is_legacy_folder(const fs::path& dir, const OutputRule& rule) {
+  if (rule.legacy_required.empty()) return false;
+  std::error_code ec;
+  for (const auto& name : rule.legacy_required)
+    if (!fs::is_regular_file(fs::symlink_status(dir / name, ec))) return false;
+  fs::recursive_directory_iterator it(dir, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    const fs::file_status st = it->symlink_status(ec);
+    if (ec) return false;
+    if (fs::is_directory(st)) continue;
+    if (!fs::is_regular_file(st)) return false;
+    const std::string name = it->path().filename().string();
+    bool known = false;
+    for (const auto& ext : rule.legacy_extensions) known = known || ends_with(name, ext);
+    if (!known) return false;
+  }
+  return !ec;
+}
+
+OutputRule make_rule(std::string command, bool force, std::vector<std::string> required,
+                     std::vector<std::string> extensions) {
+  OutputRule r;
+  r.command = std::move(command);
+  r.force = force;
+  r.legacy_required = std::move(required);
+  r.legacy_extensions = std::move(extensions);
+  return r;
+}
 }  // namespace
 
-OutputDir::OutputDir(fs::path final_dir) : final_(normalise(std::move(final_dir))) {
+OutputRule run_output_rule(bool force) {
+  return make_rule("run", force, {"summary.json", "scenario.yaml"},
+                   {".csv", ".events", ".vcd", ".yaml", ".json", ".png", ".svg", ".gp", ".dat"});
+}
+OutputRule timing_output_rule(bool force) {
+  return make_rule("timing", force, {"timing.json"},
+                   {".json", ".md", ".vcd", ".png", ".svg", ".gp", ".dat"});
+}
+OutputRule cspace_output_rule(bool force) {
+  return make_rule("cspace", force, {"cspace.csv"}, {".csv", ".png", ".svg", ".gp", ".dat"});
+}
+OutputRule response_output_rule(bool force) {
+  return make_rule("response", force, {"response.csv", "calibration.json"},
+                   {".csv", ".json", ".png", ".gp"});
+}
+OutputRule study_output_rule(bool force) {
+  return make_rule("study", force, {"study.json"},
+                   {".json", ".csv", ".yaml", ".png", ".svg", ".gp", ".dat"});
+}
+OutputRule worlds_output_rule(bool force) {
+  return make_rule("worlds generate", force, {"worlds.csv"}, {".yaml", ".csv"});
+}
+
+std::string output_marker_command(const fs::path& dir) {
+  std::error_code ec;
+  const fs::path marker = dir / kOutputMarker;
+  if (!fs::is_regular_file(fs::symlink_status(marker, ec))) return "";
+  if (fs::file_size(marker, ec) > 256 || ec) return "";
+  std::string text;
+  try {
+    text = read_file(marker);
+  } catch (const skinsim::InputError&) {
+    return "";
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const std::string prefix = "skinsim ";
+  if (text.rfind(prefix, 0) != 0 || text.size() == prefix.size() ||
+      text.find('\n') != std::string::npos)
+    return "";
+  return text.substr(prefix.size());
+}
+
+void write_output_marker(const fs::path& dir, std::string_view command) {
+  write_file_atomic(dir / kOutputMarker, "skinsim " + std::string(command) + "\n");
+}
+
+void check_output_dir(const fs::path& dir_in, const OutputRule& rule) {
+  const fs::path dir = normalise(dir_in);
+  const std::string name = dir.filename().string();
+  if (dir.empty() || name.empty() || name == "." || name == "..")
+    throw skinsim::InputError("output folder '" + dir_in.string() +
+                              "' names no folder of its own: give it a name (not '.', '..' or /)");
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw skinsim::InputError("cannot inspect output folder " + dir.string() + ": " + ec.message());
+  if (!fs::exists(st)) return;
+  if (fs::is_symlink(st))
+    throw skinsim::InputError("output folder " + dir.string() +
+                              " is a symbolic link: nothing written; give the folder itself or "
+                              "another -o");
+  if (!fs::is_directory(st))
+    throw skinsim::InputError("output folder " + dir.string() +
+                              " exists and is not a folder: nothing written; choose another -o");
+  const bool empty = fs::is_empty(dir, ec);
+  if (ec)
+    throw skinsim::InputError("cannot read output folder " + dir.string() + ": " + ec.message());
+  if (empty) return;
+  const std::string made_by = output_marker_command(dir);
+  if (!made_by.empty()) {
+    if (made_by == rule.command || rule.force) return;
+    throw skinsim::InputError("output folder " + dir.string() + " was made by `skinsim " +
+                              made_by + "`, not `skinsim " + rule.command +
+                              "`: nothing written; use --force to replace it, or another -o");
+  }
+  if (is_legacy_folder(dir, rule)) return;
+  throw skinsim::InputError("output folder " + dir.string() +
+                            " exists, is not empty and was not made by skinsim (no " +
+                            kOutputMarker +
+                            " marker): nothing written or deleted; choose another -o (--force "
+                            "does not replace folders skinsim did not make)");
+}
+
+OutputDir::OutputDir(fs::path final_dir, OutputRule rule)
+    : final_(normalise(std::move(final_dir))), rule_(std::move(rule)) {
   if (final_.empty()) throw skinsim::InputError("empty output folder name");
+  check_output_dir(final_, rule_);
   std::error_code ec;
   if (!final_.parent_path().empty()) fs::create_directories(final_.parent_path(), ec);
   if (ec) {
     throw skinsim::InputError("cannot create " + final_.parent_path().string() + ": " +
                               ec.message());
-  }
-  if (fs::exists(final_) && !fs::is_directory(final_)) {
-    throw skinsim::InputError(final_.string() + " exists and is not a folder");
   }
   std::string templ = final_.string() + ".tmp-XXXXXX";
   if (::mkdtemp(templ.data()) == nullptr) {
@@ -58,6 +175,12 @@ OutputDir::OutputDir(fs::path final_dir) : final_(normalise(std::move(final_dir)
                   fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                       fs::perms::others_read | fs::perms::others_exec,
                   ec);
+  try {
+    write_output_marker(staging_, rule_.command);
+  } catch (...) {
+    discard();
+    throw;
+  }
 }
 
 OutputDir::~OutputDir() {
@@ -95,8 +218,14 @@ void OutputDir::commit() {
   if (committed_) return;
   if (staging_.empty())
     throw skinsim::InputError("output folder " + final_.string() + " was discarded");
+  try {
+    check_output_dir(final_, rule_);  // DIR may have changed while the command ran
+  } catch (...) {
+    discard();
+    throw;
+  }
   std::error_code ec;
-  if (!fs::exists(final_)) {
+  if (!fs::exists(fs::symlink_status(final_, ec))) {
     fs::rename(staging_, final_, ec);
     if (ec) {
       discard();
@@ -124,7 +253,9 @@ void OutputDir::commit() {
 std::vector<std::string> list_files(const fs::path& dir) {
   std::vector<std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), dir).generic_string());
+    if (!entry.is_regular_file()) continue;
+    std::string rel = fs::relative(entry.path(), dir).generic_string();
+    if (rel != kOutputMarker) files.push_back(std::move(rel));
   }
   std::sort(files.begin(), files.end());
   return files;

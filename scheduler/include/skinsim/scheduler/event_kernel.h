@@ -125,7 +125,8 @@ class Kernel {
   // Asks run() to return kStopped after the current callback; `reason` goes to message.
   void request_stop(std::string reason = {});
   // Runs steps until stop_time (events at stop_time included), a stop request, an empty
-  // queue, or an error. Never throws for a failure inside the run.
+  // queue, or an error. Never throws for a failure inside the run; throws Interrupted
+  // (core/interrupt.h) after SIGINT/SIGTERM.
   RunStatus run(SimTime stop_time = SimTime::max());
 
   SimTime now() const { return now_; }

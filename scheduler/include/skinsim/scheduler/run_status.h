@@ -1,5 +1,6 @@
-// How a kernel run ended. The event loop never lets an exception out: a failure in an event
-// callback or a continuous model becomes a kError status naming the component.
+// How a kernel run ended. The event loop lets no failure out as an exception: a failure in
+// an event callback or a continuous model becomes a kError status naming the component
+// (only an interruption by a signal unwinds, as skinsim::Interrupted).
 #pragma once
 
 #include <string>

@@ -5,8 +5,12 @@
 // Cases run on `jobs` local threads and, under MPI, across ranks (case k of the remaining
 // ones on rank k % size; results gathered to rank 0, which alone writes). Finished cases
 // found in DIR are loaded, not recomputed; a case file whose id does not match is
-// recomputed; a DIR of another study is an error unless `force`. The final outputs are
-// staged and published in one rename (traces::OutputDir): complete or absent.
+// recomputed; a DIR of another study is an error unless `force`, and so is a folder made by
+// another skinsim command; a folder skinsim did not make is refused even with `force`
+// (traces/output_dir.h). The final outputs are staged and published in one rename
+// (traces::OutputDir): complete or absent. SIGINT/SIGTERM stops the workers after their
+// current case: the finished cases stay in DIR/cases, DIR/incomplete.json says where the
+// study stopped, and skinsim::Interrupted is thrown.
 #pragma once
 
 #include <cstddef>

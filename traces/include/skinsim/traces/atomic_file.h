@@ -15,7 +15,8 @@ namespace skinsim::traces {
 // as it was.
 class AtomicFile {
  public:
-  // Opens `target`.tmp-<unique> for writing; throws skinsim::InputError if it cannot.
+  // Opens `target`.tmp-<unique> for writing; throws skinsim::InputError if it cannot or if
+  // `target` is not a regular file (check_output_file).
   explicit AtomicFile(std::filesystem::path target);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -39,6 +40,11 @@ class AtomicFile {
   std::ofstream out_;
   bool committed_ = false;
 };
+
+// Throws skinsim::InputError unless `target` may be replaced by a new file: it does not
+// exist yet, or it is a regular file. A folder, a symbolic link, a device, a fifo or a
+// socket is refused (the rename would replace the node itself, not write into it).
+void check_output_file(const std::filesystem::path& target);
 
 // Writes `content` to `target` atomically (AtomicFile + commit).
 void write_file_atomic(const std::filesystem::path& target, std::string_view content);

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Outputs that used to be lost after the work was done (issue 21): a world without
+# obstacles (infinite clearance, written as null), invalid UTF-8 in the scenario's name
+# (written as U+FFFD), and the marker every output folder carries (docs/cli.md).
+set -u
+skinsim="$1"; root="$2"
+tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+export SKINSIM_CACHE_DIR="$tmp/cache"
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$skinsim" run "$root/scenarios/reference.yaml" -o "$tmp/ref" -q --no-plot --set sim.max_time=2 > "$tmp/ref.txt"
+rc=$?; [ $rc -le 1 ] || fail "no-obstacle run: exit $rc"
+grep -q '"min_clearance_m": null' "$tmp/ref/summary.json" || fail "min_clearance_m: $(grep min_clearance "$tmp/ref/summary.json")"
+grep -q 'no obstacle' "$tmp/ref.txt" || fail "run line: $(cat "$tmp/ref.txt")"
+[ "$(cat "$tmp/ref/.skinsim-output")" = "skinsim run" ] || fail "marker of run"
+
+"$skinsim" run "$root/tests/apps/hostile/files/bad-utf8-name.yaml" -o "$tmp/utf8" -q --no-plot > /dev/null
+rc=$?; [ $rc -le 1 ] || fail "invalid UTF-8 name: exit $rc"
+grep -q "\"scenario\": \"bad $(printf '\xef\xbf\xbd\xef\xbf\xbd') name\"" "$tmp/utf8/summary.json" ||
+  fail "scenario name in summary.json: $(grep '"scenario"' "$tmp/utf8/summary.json")"
+
+"$skinsim" cspace "$root/scenarios/paper/rectangle.yaml" -o "$tmp/c" --step-deg 10 --no-plot > /dev/null || fail "cspace"
+[ "$(cat "$tmp/c/.skinsim-output")" = "skinsim cspace" ] || fail "marker of cspace"
+[ "$(ls "$tmp" | grep -c tmp-)" -eq 0 ] || fail "staging left"
+# The same folder again, then by another command only with --force.
+"$skinsim" cspace "$root/scenarios/paper/rectangle.yaml" -o "$tmp/c" --step-deg 10 --no-plot > /dev/null || fail "cspace again"
+"$skinsim" response "$root/scenarios/paper/rectangle.yaml" -o "$tmp/c" --no-plot > /dev/null 2>&1 && fail "response over a cspace folder without --force"
+"$skinsim" response "$root/scenarios/paper/rectangle.yaml" -o "$tmp/c" --no-plot --force > /dev/null || fail "response --force"
+[ -e "$tmp/c/response.csv" ] && [ ! -e "$tmp/c/cspace.csv" ] || fail "response replaced the cspace folder"
+echo "outputs: all checks passed"
