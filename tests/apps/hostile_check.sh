@@ -4,7 +4,7 @@
 # exit code, no signal death, no hang, a message on stderr for a refusal (exit 2 or 3) and
 # no change at all in its folder for a refusal; no staging folder (*.tmp-*) may be left,
 # and the source tree's scenarios, studies and corpus files must be unchanged at the end.
-#   hostile_check.sh SKINSIM ROOT [FILE.cases ...]
+#   hostile_check.sh SKINSIM ROOT [FILE.cases ...]   (HOSTILE_VERBOSE=1: each case's message)
 set -u
 skinsim="$1"; root="$2"; shift 2
 corpus=("$@")
@@ -63,6 +63,7 @@ for file in "${corpus[@]}"; do
     [ -z "$left" ] || { failed "staging left behind: $left"; ok=0; }
     [ -z "$(ls -A "$work/tmp-$n")" ] || { failed "files left in TMPDIR: $(ls -A "$work/tmp-$n" | head -3)"; ok=0; }
     [ $ok -eq 1 ] && pass=$((pass + 1))
+    [ -n "${HOSTILE_VERBOSE:-}" ] && echo "$where: exit $rc: $(grep -v '^Run with --help' "$work/err.txt" | head -1 | cut -c1-160)"
     chmod -R u+rwX "$T" 2>/dev/null; rm -rf "$T" "$work/tmp-$n"
   done < "$file"
 done

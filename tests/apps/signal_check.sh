@@ -44,14 +44,14 @@ interrupt() {
 # A previous run folder, kept intact by the interrupted runs into the same -o.
 "$skinsim" run "$rect" -o "$tmp/out" --no-plot -q --set sim.max_time=0.05 > /dev/null
 before="$(snapshot "$tmp/out")"
-interrupt INT 130 'sleep 1; true' "$skinsim" run "$rect" -o "$tmp/out" --no-plot
+interrupt INT 130 'sleep 1; true' "$skinsim" run "$rect" -o "$tmp/out" --no-plot --fidelity circuit
 [ "$(snapshot "$tmp/out")" = "$before" ] || fail "SIGINT: the previous run folder changed"
 grep -q "nothing written to $tmp/out" "$tmp/stderr.txt" || fail "SIGINT message: $(tail -1 "$tmp/stderr.txt")"
 no_staging "run SIGINT"
-interrupt TERM 143 'sleep 1; true' "$skinsim" run "$rect" -o "$tmp/out" --no-plot -q
+interrupt TERM 143 'sleep 1; true' "$skinsim" run "$rect" -o "$tmp/out" --no-plot -q --fidelity circuit
 [ "$(snapshot "$tmp/out")" = "$before" ] || fail "SIGTERM: the previous run folder changed"
 no_staging "run SIGTERM"
-interrupt TERM 143 'sleep 1; true' "$skinsim" run "$rect" -o "$tmp/new" --no-plot -q
+interrupt TERM 143 'sleep 1; true' "$skinsim" run "$rect" -o "$tmp/new" --no-plot -q --fidelity circuit
 [ ! -e "$tmp/new" ] || fail "an interrupted run created its output folder"
 no_staging "run into a new folder"
 

@@ -109,6 +109,9 @@ void write_file_atomic(const fs::path& target, std::string_view content) {
 }
 
 std::string read_file(const fs::path& file) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec))  // opens fine on Linux and reads as empty: refuse instead
+    throw skinsim::InputError("cannot read " + file.string() + ": it is a folder, not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw skinsim::InputError("cannot read " + file.string() + ": " + std::strerror(errno));
   std::ostringstream ss;

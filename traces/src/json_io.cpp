@@ -13,7 +13,7 @@ namespace {
 // Throws on NaN/inf anywhere in `j`; `path` names the place for the message.
 template <class Json>
 void check_finite(const Json& j, const std::string& path) {
-  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+  if (j.is_number_float() && !std::isfinite(j.template get<double>())) {
     throw skinsim::InputError("JSON value at " + path + " is not finite");
   }
   if (j.is_object()) {

@@ -49,7 +49,8 @@ void check_output_file(const std::filesystem::path& target);
 // Writes `content` to `target` atomically (AtomicFile + commit).
 void write_file_atomic(const std::filesystem::path& target, std::string_view content);
 
-// Reads a whole file as bytes; throws skinsim::InputError if it cannot be read.
+// Reads a whole file as bytes; throws skinsim::InputError if it cannot be read or is a
+// folder.
 std::string read_file(const std::filesystem::path& file);
 
 // A name unique within this process and across processes: "<stem>.tmp-<pid>-<n>".
