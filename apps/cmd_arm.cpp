@@ -8,10 +8,10 @@
 
 #include "command.h"
 #include "scenario_options.h"
-#include "skinsim/traces/json_io.h"
 #include "skinsim/core/units.h"
 #include "skinsim/models/arm_dynamics.h"
 #include "skinsim/models/arm_kinematics.h"
+#include "skinsim/traces/json_io.h"
 
 namespace skinsim::apps {
 namespace {

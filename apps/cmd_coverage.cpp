@@ -7,10 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "number_checks.h"
 #include "scenario_options.h"
-#include "skinsim/traces/json_io.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/skin_layout_coverage.h"
+#include "skinsim/traces/json_io.h"
 
 namespace skinsim::apps {
 namespace {
@@ -79,7 +80,7 @@ void setup_coverage(CLI::App& sub, CommandContext& ctx) {
   add_scenario_options(sub, opts->scenario);
   sub.add_option("--distance-in", opts->distance_in,
                  "Distance from the skin, in (default: the nominal following distance)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   sub.add_flag("--json", opts->json, "JSON instead of text");
   sub.callback([&ctx, opts] { ctx.exit_code = run_coverage(*opts); });
 }

@@ -16,8 +16,8 @@
 
 #include "command.h"
 #include "scenario_options.h"
-#include "skinsim/models/cspace.h"
 #include "skinsim/core/interrupt.h"
+#include "skinsim/models/cspace.h"
 #include "skinsim/traces/gnuplot.h"
 #include "skinsim/traces/number_format.h"
 #include "skinsim/traces/output_dir.h"

@@ -13,10 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "number_checks.h"
 #include "scenario_options.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/optics_calibration.h"
-#include "skinsim/core/interrupt.h"
 #include "skinsim/traces/gnuplot.h"
 #include "skinsim/traces/json_io.h"
 #include "skinsim/traces/number_format.h"
@@ -126,7 +127,7 @@ void setup_response(CLI::App& sub, CommandContext& ctx) {
       ->check(CLI::Range(0.0, 1.0));
   sub.add_option("--target-size-m", opts->target_size_m,
                  "Side of the square target, m (default: the calibration size)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   sub.add_option("--module", opts->module, "Module whose receiver is used")
       ->check(CLI::Range(0, 7));
   sub.add_option("-o,--output", opts->out_dir, "Output folder")->required();

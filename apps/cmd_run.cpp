@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "command.h"
+#include "number_checks.h"
 #include "run_plots.h"
 #include "run_summary.h"
 #include "scenario_options.h"
@@ -86,8 +87,8 @@ int run_run(const RunOptions& o) {
     std::cout << "min clearance " << r.min_clearance_m * 1000 << " mm, ";
   else
     std::cout << "no obstacle, ";
-  std::cout << r.sim_time.seconds()
-            << " s simulated in " << wall_s << " s; outputs in " << o.out_dir << "\n";
+  std::cout << r.sim_time.seconds() << " s simulated in " << wall_s << " s; outputs in "
+            << o.out_dir << "\n";
   for (const auto& f : e.failures) std::cout << "  expectation not met: " << f << "\n";
   return e.met ? kOk : kFailed;
 }
@@ -100,13 +101,14 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
       ->check(CLI::IsMember({"circuit", "envelope"}));
   sub.add_option("--shuffle", o->shuffle,
                  "Permute simultaneous equal-priority events with this seed")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");
   sub.add_flag("--held-reference", o->held_reference,
                "Also record each ADC sample's held-input reference (settling after the address "
                "step alone)");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
-  sub.add_flag("--force", o->force, "Also replace an output folder made by another skinsim command");
+  sub.add_flag("--force", o->force,
+               "Also replace an output folder made by another skinsim command");
   sub.callback([&ctx, o] { ctx.exit_code = run_run(*o); });
 }
 

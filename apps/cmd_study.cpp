@@ -2,12 +2,16 @@
 // parameter study (docs/studies.md). Under `mpirun -n N skinsim study ...` the cases are
 // split across the ranks and rank 0 writes DIR. Exit status: 0 done, 2 bad study or
 // output folder, 3 a case failed numerically or internally (finished cases are kept in
-// DIR/cases; run again to resume).
+// DIR/cases; run again to resume), 130/143 stopped by SIGINT/SIGTERM (the finished cases
+// kept, DIR/incomplete.json says where it stopped). DIR follows the output folder rule of
+// traces/output_dir.h.
 #include <iostream>
 #include <memory>
 
 #include "command.h"
+#include "number_checks.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/sweep/mpi.h"
 #include "skinsim/sweep/runner.h"
 #include "skinsim/sweep/study.h"
@@ -50,6 +54,8 @@ int run_study_main(const StudyOptions& o) {
     return run_study_command(o, mpi);
   } catch (const InputError&) {
     return kBadInput;
+  } catch (const Interrupted& e) {
+    return e.exit_code();
   } catch (const std::exception& e) {
     std::cerr << "skinsim study (rank " << mpi.rank() << "): " << e.what() << "\n";
     return kInternal;
@@ -61,7 +67,7 @@ void setup_study(CLI::App& sub, CommandContext& ctx) {
   sub.add_option("file", o->file, "Study YAML file")->required();
   sub.add_option("-o,--out", o->out_dir, "Output folder")->required();
   sub.add_option("-j,--jobs", o->jobs, "Worker threads per process (default: hardware threads)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   sub.add_flag("--resume", o->resume, "Require the output folder to hold this study already");
   sub.add_flag("--force", o->force, "Discard a different study's results in the output folder");
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");

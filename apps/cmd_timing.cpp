@@ -87,7 +87,8 @@ void setup_timing(CLI::App& sub, CommandContext& ctx) {
   sub.add_option("--seed", o->seed, "Seed of the sweep");
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the Gantt chart");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
-  sub.add_flag("--force", o->force, "Also replace an output folder made by another skinsim command");
+  sub.add_flag("--force", o->force,
+               "Also replace an output folder made by another skinsim command");
   sub.callback([&ctx, o] { ctx.exit_code = run_timing(*o); });
 }
 

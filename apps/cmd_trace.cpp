@@ -25,7 +25,8 @@ struct DiffOptions {
 void require_traces(const std::string& dir, const char* role) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
-    throw skinsim::InputError(std::string(role) + " folder " + dir + " does not exist or is not a folder");
+    throw skinsim::InputError(std::string(role) + " folder " + dir +
+                              " does not exist or is not a folder");
   if (tr::trace_files(dir).empty())
     throw skinsim::InputError(std::string(role) + " folder " + dir +
                               " holds no trace file (*.csv, *.events, *.vcd)");

@@ -60,13 +60,38 @@ bool option_kind(const CLI::Option& opt, Kind& kind) {
     const std::string s(p);
     return t.compare(0, s.size(), s) == 0 && (t.size() == s.size() || t[s.size()] == ':');
   };
-  if (starts("FLOAT")) kind = Kind::kReal;
-  else if (starts("INT")) kind = Kind::kSigned;
-  else if (starts("UINT")) kind = Kind::kUnsigned;
-  else return false;
+  if (starts("FLOAT"))
+    kind = Kind::kReal;
+  else if (starts("INT"))
+    kind = Kind::kSigned;
+  else if (starts("UINT"))
+    kind = Kind::kUnsigned;
+  else
+    return false;
   return true;
 }
+
+// A check that the (already finite) number satisfies `ok`, else "must be WHAT".
+CLI::Validator number_check(bool (*ok)(double), std::string what) {
+  return CLI::Validator(
+      [ok, what](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() + text.size() || !ok(v))
+          return "must be " + what + ", got '" + text + "'";
+        return "";
+      },
+      "", what);
+}
 }  // namespace
+
+CLI::Validator positive_number() {
+  return number_check([](double v) { return v > 0; }, "> 0");
+}
+
+CLI::Validator non_negative_number() {
+  return number_check([](double v) { return v >= 0; }, ">= 0");
+}
 
 void add_number_checks(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {

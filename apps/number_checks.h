@@ -10,4 +10,9 @@ namespace skinsim::apps {
 // Adds the check to every FLOAT, INT and UINT option of `app` and its subcommands.
 void add_number_checks(CLI::App& app);
 
+// Option checks with plain messages ("must be > 0, got '-1'"), instead of CLI11's
+// PositiveNumber / NonNegativeNumber ranges that print 1.8e308 in full.
+CLI::Validator positive_number();
+CLI::Validator non_negative_number();
+
 }  // namespace skinsim::apps

@@ -99,7 +99,9 @@ TEST(JsonIo, InvalidUtf8IsReplacedNotThrownAfterTheWork) {
   nlohmann::json j;
   j["name"] = std::string("bad \xff\xfe name");
   j["ok"] = "caf\xc3\xa9";
-  EXPECT_EQ(tr::json_text(j), "{\n  \"name\": \"bad \xef\xbf\xbd\xef\xbf\xbd name\",\n  \"ok\": \"caf\xc3\xa9\"\n}\n");
+  EXPECT_EQ(
+      tr::json_text(j),
+      "{\n  \"name\": \"bad \xef\xbf\xbd\xef\xbf\xbd name\",\n  \"ok\": \"caf\xc3\xa9\"\n}\n");
 }
 
 TEST(JsonIo, OrderedObjectsKeepTheirOrderAndTheFiniteCheck) {

@@ -57,7 +57,8 @@ TEST(OutputRule, AUserFolderIsRefusedEvenWithForceAndKeptAsItWas) {
   tr::write_file_atomic(parent / "mine" / "sub" / "data.csv", "1,2\n");
   const auto before = snapshot(parent);
   for (bool force : {false, true}) {
-    const std::string why = refusal([&] { tr::OutputDir out(parent / "mine", tr::run_output_rule(force)); });
+    const std::string why =
+        refusal([&] { tr::OutputDir out(parent / "mine", tr::run_output_rule(force)); });
     EXPECT_NE(why.find(parent.string() + "/mine"), std::string::npos) << why;
     EXPECT_NE(why.find("not made by skinsim"), std::string::npos) << why;
   }
@@ -81,7 +82,8 @@ TEST(OutputRule, AnotherCommandsFolderNeedsForce) {
   const auto parent = tr::testing::scratch_dir();
   publish(parent / "d", tr::timing_output_rule(false), "timing");
   const auto before = snapshot(parent);
-  const std::string why = refusal([&] { publish(parent / "d", tr::run_output_rule(false), "run"); });
+  const std::string why =
+      refusal([&] { publish(parent / "d", tr::run_output_rule(false), "run"); });
   EXPECT_NE(why.find("made by `skinsim timing`"), std::string::npos) << why;
   EXPECT_NE(why.find("--force"), std::string::npos) << why;
   EXPECT_EQ(snapshot(parent), before);
@@ -95,7 +97,8 @@ TEST(OutputRule, AMarkerThatIsNotOursIsNoMarker) {
   fs::create_directory(parent / "d");
   tr::write_file_atomic(parent / "d" / tr::kOutputMarker, "hello\n");
   EXPECT_EQ(tr::output_marker_command(parent / "d"), "");
-  EXPECT_FALSE(refusal([&] { tr::check_output_dir(parent / "d", tr::run_output_rule(true)); }).empty());
+  EXPECT_FALSE(
+      refusal([&] { tr::check_output_dir(parent / "d", tr::run_output_rule(true)); }).empty());
 }
 
 TEST(OutputRule, AFolderFromBeforeMarkersIsRecognisedByItsFilesOnly) {
@@ -103,14 +106,17 @@ TEST(OutputRule, AFolderFromBeforeMarkersIsRecognisedByItsFilesOnly) {
   fs::create_directory(parent / "old");
   for (const char* f : {"summary.json", "scenario.yaml", "planner.csv", "trace.events"})
     tr::write_file_atomic(parent / "old" / f, "x");
-  EXPECT_TRUE(refusal([&] { tr::check_output_dir(parent / "old", tr::run_output_rule(false)); }).empty());
+  EXPECT_TRUE(
+      refusal([&] { tr::check_output_dir(parent / "old", tr::run_output_rule(false)); }).empty());
   // One file a run does not write: not a run folder any more.
   tr::write_file_atomic(parent / "old" / "thesis.tex", "x");
-  EXPECT_FALSE(refusal([&] { tr::check_output_dir(parent / "old", tr::run_output_rule(false)); }).empty());
+  EXPECT_FALSE(
+      refusal([&] { tr::check_output_dir(parent / "old", tr::run_output_rule(false)); }).empty());
   // Without its required files: neither.
   fs::create_directory(parent / "plots");
   tr::write_file_atomic(parent / "plots" / "a.png", "x");
-  EXPECT_FALSE(refusal([&] { tr::check_output_dir(parent / "plots", tr::run_output_rule(false)); }).empty());
+  EXPECT_FALSE(
+      refusal([&] { tr::check_output_dir(parent / "plots", tr::run_output_rule(false)); }).empty());
 }
 
 TEST(OutputRule, FilesLinksAndDotsAreRefused) {

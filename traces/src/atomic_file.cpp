@@ -43,7 +43,14 @@ void check_output_file(const fs::path& target) {
   if (ec && ec != std::errc::no_such_file_or_directory)
     throw skinsim::InputError("cannot inspect output file " + target.string() + ": " +
                               ec.message());
-  if (!fs::exists(st) || fs::is_regular_file(st)) return;
+  if (!fs::exists(st)) {
+    const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    if (!fs::is_directory(parent, ec))
+      throw skinsim::InputError("output file " + target.string() + ": the folder " +
+                                parent.string() + " does not exist");
+    return;
+  }
+  if (fs::is_regular_file(st)) return;
   const char* what = fs::is_directory(st) ? "a folder"
                      : fs::is_symlink(st) ? "a symbolic link"
                      : fs::is_fifo(st)    ? "a fifo"

@@ -142,8 +142,8 @@ void check_output_dir(const fs::path& dir_in, const OutputRule& rule) {
   const std::string made_by = output_marker_command(dir);
   if (!made_by.empty()) {
     if (made_by == rule.command || rule.force) return;
-    throw skinsim::InputError("output folder " + dir.string() + " was made by `skinsim " +
-                              made_by + "`, not `skinsim " + rule.command +
+    throw skinsim::InputError("output folder " + dir.string() + " was made by `skinsim " + made_by +
+                              "`, not `skinsim " + rule.command +
                               "`: nothing written; use --force to replace it, or another -o");
   }
   if (is_legacy_folder(dir, rule)) return;
