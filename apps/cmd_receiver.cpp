@@ -63,6 +63,13 @@ int run_receiver(const ReceiverOptions& o) {
   }
   for (const std::string& f : {o.output, params_path(o.output), o.spice_deck})
     if (!f.empty()) traces::check_output_file(f);
+  if (!o.spice_deck.empty() && (std::filesystem::weakly_canonical(o.spice_deck) ==
+                                    std::filesystem::weakly_canonical(o.output) ||
+                                std::filesystem::weakly_canonical(o.spice_deck) ==
+                                    std::filesystem::weakly_canonical(params_path(o.output))))
+    throw InputError("receiver: --spice-deck " + o.spice_deck +
+                     " is one of the other outputs (-o and its .params.json): one would "
+                     "overwrite the other");
   if (o.module < 0 || o.module >= static_cast<int>(hw.modules.size()))
     throw InputError("receiver: --module must be in [0, " + std::to_string(hw.modules.size()) +
                      ")");

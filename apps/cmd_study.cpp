@@ -9,7 +9,6 @@
 #include <memory>
 
 #include "command.h"
-#include "number_checks.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/interrupt.h"
 #include "skinsim/sweep/mpi.h"
@@ -67,7 +66,7 @@ void setup_study(CLI::App& sub, CommandContext& ctx) {
   sub.add_option("file", o->file, "Study YAML file")->required();
   sub.add_option("-o,--out", o->out_dir, "Output folder")->required();
   sub.add_option("-j,--jobs", o->jobs, "Worker threads per process (default: hardware threads)")
-      ->check(positive_number());
+      ->check(CLI::Range(1u, 1024u));  // thread creation fails long before 10^6
   sub.add_flag("--resume", o->resume, "Require the output folder to hold this study already");
   sub.add_flag("--force", o->force, "Discard a different study's results in the output folder");
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");

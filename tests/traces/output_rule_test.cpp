@@ -175,3 +175,22 @@ TEST(OutputFile, ATargetReplacedByAFolderBeforeCommitIsNotOverwritten) {
   EXPECT_TRUE(fs::is_directory(dir / "out.json"));
   EXPECT_EQ(snapshot(dir), std::vector<std::string>{"out.json <dir>"});
 }
+
+TEST(OutputRule, FilesAddedToASkinsimFolderAreNotReplacedEvenWithForce) {
+  const auto parent = tr::testing::scratch_dir();
+  publish(parent / "run", tr::run_output_rule(false), "1");
+  fs::create_directory(parent / "run" / "mine");
+  tr::write_file_atomic(parent / "run" / "mine" / "notes.txt", "precious");
+  const auto before = snapshot(parent);
+  for (bool force : {false, true}) {
+    const std::string why =
+        refusal([&] { publish(parent / "run", tr::run_output_rule(force), "2"); });
+    EXPECT_NE(why.find("mine/notes.txt"), std::string::npos) << why;
+  }
+  EXPECT_EQ(snapshot(parent), before);
+  // Leftovers of an interrupted write are the command's own: still replaced.
+  fs::remove_all(parent / "run" / "mine");
+  tr::write_file_atomic(parent / "run" / "summary.json.tmp-123-0", "half");
+  publish(parent / "run", tr::run_output_rule(false), "3");
+  EXPECT_EQ(tr::read_file(parent / "run" / "summary.json"), "3");
+}

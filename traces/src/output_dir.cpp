@@ -40,24 +40,34 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// The first file under `dir` that `rule.command` does not write (its extension is not one
+// of rule.legacy_extensions, or it is a link, fifo, device), "" if none. The marker and
+// leftovers of an interrupted write (NAME.tmp-...) count as the command's own.
+std::string foreign_file(const fs::path& dir, const OutputRule& rule) {
+  std::error_code ec;
+  fs::recursive_directory_iterator it(dir, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    const fs::file_status st = it->symlink_status(ec);
+    if (ec) break;
+    if (fs::is_directory(st)) continue;
+    const std::string rel = it->path().lexically_relative(dir).generic_string();
+    if (!fs::is_regular_file(st)) return rel;
+    const std::string name = it->path().filename().string();
+    if (rel == kOutputMarker || name.find(".tmp-") != std::string::npos) continue;
+    bool known = false;
+    for (const auto& ext : rule.legacy_extensions) known = known || ends_with(name, ext);
+    if (!known) return rel;
+  }
+  return ec ? std::string("(unreadable: ") + ec.message() + ")" : "";
+}
+
 // A marker-less folder that holds only what rule.command writes (see OutputRule).
 bool is_legacy_folder(const fs::path& dir, const OutputRule& rule) {
   if (rule.legacy_required.empty()) return false;
   std::error_code ec;
   for (const auto& name : rule.legacy_required)
     if (!fs::is_regular_file(fs::symlink_status(dir / name, ec))) return false;
-  fs::recursive_directory_iterator it(dir, ec), end;
-  for (; !ec && it != end; it.increment(ec)) {
-    const fs::file_status st = it->symlink_status(ec);
-    if (ec) return false;
-    if (fs::is_directory(st)) continue;
-    if (!fs::is_regular_file(st)) return false;
-    const std::string name = it->path().filename().string();
-    bool known = false;
-    for (const auto& ext : rule.legacy_extensions) known = known || ends_with(name, ext);
-    if (!known) return false;
-  }
-  return !ec;
+  return foreign_file(dir, rule).empty();
 }
 
 OutputRule make_rule(std::string command, bool force, std::vector<std::string> required,
@@ -92,6 +102,18 @@ OutputRule study_output_rule(bool force) {
 }
 OutputRule worlds_output_rule(bool force) {
   return make_rule("worlds generate", force, {"worlds.csv"}, {".yaml", ".csv"});
+}
+
+OutputRule output_rule_of(std::string_view command) {
+  if (command == "run") return run_output_rule(false);
+  if (command == "timing") return timing_output_rule(false);
+  if (command == "cspace") return cspace_output_rule(false);
+  if (command == "response") return response_output_rule(false);
+  if (command == "study") return study_output_rule(false);
+  if (command == "worlds generate") return worlds_output_rule(false);
+  OutputRule unknown;  // a command of a later version: its files are not known here
+  unknown.command = std::string(command);
+  return unknown;
 }
 
 std::string output_marker_command(const fs::path& dir) {
@@ -141,10 +163,18 @@ void check_output_dir(const fs::path& dir_in, const OutputRule& rule) {
   if (empty) return;
   const std::string made_by = output_marker_command(dir);
   if (!made_by.empty()) {
-    if (made_by == rule.command || rule.force) return;
-    throw skinsim::InputError("output folder " + dir.string() + " was made by `skinsim " + made_by +
-                              "`, not `skinsim " + rule.command +
-                              "`: nothing written; use --force to replace it, or another -o");
+    if (made_by != rule.command && !rule.force)
+      throw skinsim::InputError("output folder " + dir.string() + " was made by `skinsim " +
+                                made_by + "`, not `skinsim " + rule.command +
+                                "`: nothing written; use --force to replace it, or another -o");
+    // Files put into a skinsim folder afterwards (notes, data) are not replaced either.
+    const OutputRule maker = output_rule_of(made_by);
+    const std::string stranger = maker.legacy_extensions.empty() ? "" : foreign_file(dir, maker);
+    if (stranger.empty()) return;
+    throw skinsim::InputError("output folder " + dir.string() + " (made by `skinsim " + made_by +
+                              "`) holds " + stranger +
+                              ", which skinsim did not write: nothing written or deleted; move it "
+                              "out, or choose another -o");
   }
   if (is_legacy_folder(dir, rule)) return;
   throw skinsim::InputError("output folder " + dir.string() +

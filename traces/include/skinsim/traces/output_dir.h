@@ -5,8 +5,10 @@
 // made by skinsim: it holds the marker file `.skinsim-output` ("skinsim COMMAND"), or, for
 // folders written before markers existed, holds nothing but the files that command writes
 // (OutputRule::legacy_required / legacy_extensions). A folder made by another command is
-// replaced only with `--force`; anything else is refused (skinsim::InputError naming DIR,
-// exit 2) before anything is written. Symbolic links are refused, not followed.
+// replaced only with `--force`. A skinsim folder that has since received files its command
+// does not write (notes.txt in a run folder) is not replaced, even with `--force`; anything
+// else is refused too (skinsim::InputError naming DIR, exit 2) before anything is written.
+// Symbolic links are refused, not followed.
 //
 // Every file goes into a staging folder `DIR.tmp-XXXXXX` created next to DIR (with the
 // marker); commit() checks the rule again and renames the staging folder onto DIR in one
@@ -44,6 +46,9 @@ OutputRule cspace_output_rule(bool force);
 OutputRule response_output_rule(bool force);
 OutputRule study_output_rule(bool force);
 OutputRule worlds_output_rule(bool force);
+
+// The rule of `command` as recorded in a marker (an unknown command: no file list).
+OutputRule output_rule_of(std::string_view command);
 
 // Throws skinsim::InputError (the message names `dir` and what to do) unless `dir` may be
 // written under `rule`; changes nothing on disk.
