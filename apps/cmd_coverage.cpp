@@ -78,9 +78,11 @@ int run_coverage(const CoverageOptions& o) {
 void setup_coverage(CLI::App& sub, CommandContext& ctx) {
   auto opts = std::make_shared<CoverageOptions>();
   add_scenario_options(sub, opts->scenario);
-  sub.add_option("--distance-in", opts->distance_in,
-                 "Distance from the skin, in (default: the nominal following distance)")
-      ->check(positive_number());
+  sub.add_option(
+         "--distance-in", opts->distance_in,
+         "Distance from the skin, in, at most 1000 (default: the nominal following distance)")
+      ->check(positive_number())
+      ->check(CLI::Range(0.0, 1000.0));  // the work grows with the distance; 8 in is the range
   sub.add_flag("--json", opts->json, "JSON instead of text");
   sub.callback([&ctx, opts] { ctx.exit_code = run_coverage(*opts); });
 }
