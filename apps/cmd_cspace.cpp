@@ -118,9 +118,9 @@ std::string plot_body(const models::CspaceMap& map, const models::ArmGeometryPar
 // Computes the map and writes all outputs; returns the exit code.
 int run_cspace(const CspaceOptions& opts) {
   const scenario::Scenario s = load_from_options(opts.scenario);
-  // Below 0.05 deg the map (7200^2 cells and more) no longer fits in memory and time.
-  if (!(opts.step_deg >= 0.05 && opts.step_deg <= 90.0))
-    throw InputError("--step-deg must be in [0.05, 90] deg, got " +
+  // Below 0.1 deg the map (3600^2 cells and more, a CSV of 500 MB) outgrows memory and time.
+  if (!(opts.step_deg >= 0.1 && opts.step_deg <= 90.0))
+    throw InputError("--step-deg must be in [0.1, 90] deg, got " +
                      tr::format_double(opts.step_deg));
   if (opts.threads < 1) throw InputError("--threads must be >= 1");
   tr::OutputDir out(opts.out_dir, tr::cspace_output_rule(opts.force));
@@ -177,7 +177,7 @@ void setup_cspace(CLI::App& sub, CommandContext& ctx) {
   auto opts = std::make_shared<CspaceOptions>();
   add_scenario_options(sub, opts->scenario);
   sub.add_option("-o,--out", opts->out_dir, "Output folder")->required();
-  sub.add_option("--step-deg", opts->step_deg, "Grid step in both joint angles, deg (0.05..90)");
+  sub.add_option("--step-deg", opts->step_deg, "Grid step in both joint angles, deg (0.1..90)");
   sub.add_option("--threads", opts->threads, "Worker threads (result is identical for any)")
       ->check(CLI::Range(1, 64));
   sub.add_flag("--joint-range", opts->joint_range,
