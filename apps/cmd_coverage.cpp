@@ -7,9 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "number_checks.h"
 #include "scenario_options.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/skin_layout_coverage.h"
+#include "skinsim/traces/json_io.h"
 
 namespace skinsim::apps {
 namespace {
@@ -56,7 +58,7 @@ int run_coverage(const CoverageOptions& o) {
   const double d_in = o.distance_in > 0 ? o.distance_in : s.hardware.optics.nominal_distance_in;
   const hw::CoverageReport r = hw::compute_coverage(layout, units::in_to_m(d_in));
   if (o.json) {
-    std::cout << to_json(r).dump(2) << "\n";
+    std::cout << traces::json_text(to_json(r));
   } else {
     std::cout << "coverage at " << d_in << " in (" << r.distance_m << " m), beam half-angle "
               << r.beam_half_angle_deg << " deg\n";
@@ -76,9 +78,11 @@ int run_coverage(const CoverageOptions& o) {
 void setup_coverage(CLI::App& sub, CommandContext& ctx) {
   auto opts = std::make_shared<CoverageOptions>();
   add_scenario_options(sub, opts->scenario);
-  sub.add_option("--distance-in", opts->distance_in,
-                 "Distance from the skin, in (default: the nominal following distance)")
-      ->check(CLI::PositiveNumber);
+  sub.add_option(
+         "--distance-in", opts->distance_in,
+         "Distance from the skin, in, at most 1000 (default: the nominal following distance)")
+      ->check(positive_number())
+      ->check(CLI::Range(0.0, 1000.0));  // the work grows with the distance; 8 in is the range
   sub.add_flag("--json", opts->json, "JSON instead of text");
   sub.callback([&ctx, opts] { ctx.exit_code = run_coverage(*opts); });
 }

@@ -34,7 +34,35 @@ fs::path unique_temp_sibling(const fs::path& target) {
   return target.parent_path() / name;
 }
 
+void check_output_file(const fs::path& target) {
+  const std::string name = target.filename().string();
+  if (target.empty() || name.empty() || name == "." || name == "..")
+    throw skinsim::InputError("output file '" + target.string() + "' names no file");
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(target, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw skinsim::InputError("cannot inspect output file " + target.string() + ": " +
+                              ec.message());
+  if (!fs::exists(st)) {
+    const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    if (!fs::is_directory(parent, ec))
+      throw skinsim::InputError("output file " + target.string() + ": the folder " +
+                                parent.string() + " does not exist");
+    return;
+  }
+  if (fs::is_regular_file(st)) return;
+  const char* what = fs::is_directory(st) ? "a folder"
+                     : fs::is_symlink(st) ? "a symbolic link"
+                     : fs::is_fifo(st)    ? "a fifo"
+                     : fs::is_socket(st)  ? "a socket"
+                                          : "a device";
+  throw skinsim::InputError("output file " + target.string() + " is " + what +
+                            ", not a regular file: nothing written (skinsim replaces only "
+                            "regular files; name a new or regular file)");
+}
+
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
+  check_output_file(target_);
   temp_ = unique_temp_sibling(target_);
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
@@ -64,6 +92,13 @@ void AtomicFile::commit() {
     committed_ = true;
     throw skinsim::InputError("cannot flush " + temp_.string() + ": " + std::strerror(errno));
   }
+  try {
+    check_output_file(target_);  // the target may have changed while it was written
+  } catch (...) {
+    fs::remove(temp_, ec);
+    committed_ = true;
+    throw;
+  }
   fs::rename(temp_, target_, ec);
   committed_ = true;
   if (ec) {
@@ -81,6 +116,9 @@ void write_file_atomic(const fs::path& target, std::string_view content) {
 }
 
 std::string read_file(const fs::path& file) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec))  // opens fine on Linux and reads as empty: refuse instead
+    throw skinsim::InputError("cannot read " + file.string() + ": it is a folder, not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw skinsim::InputError("cannot read " + file.string() + ": " + std::strerror(errno));
   std::ostringstream ss;
