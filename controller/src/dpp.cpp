@@ -287,6 +287,16 @@ bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
   return false;
 }
 
+// Whether the surface followed at the last step is out of view while contacts remain,
+// none of them at or inside the following distance (rectangle and torus alike).
+bool Dpp::lost_followed(const DppState& s, std::span<const Contact> contacts) const {
+  if (s.followed.norm() == 0 || contacts.empty() || !(p_.follow_continuity_deg > 0)) return false;
+  const double min_cos = std::cos(p_.follow_continuity_deg * kDeg);
+  for (const Contact& c : contacts)
+    if (c.vs_v <= p_.reference_v || c.normal.dot(s.followed) >= min_cos) return false;
+  return true;
+}
+
 DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
                       std::span<const Contact> sensed) const {
   if (!pos.allFinite()) throw InputError("dpp: non-finite position");
@@ -326,6 +336,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
       s.mode = DppMode::kFollow;
       s.hit = pos;
       s.hit_normal = Eigen::Vector2d::Zero();
+      s.followed = Eigen::Vector2d::Zero();
       for (const Contact& c : contacts)
         if (c.vs_v <= p_.reference_v && crosses(dir, c, p_.crossing_tolerance)) {
           s.hit_normal = c.normal;
@@ -435,14 +446,19 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
       s.trail.clear();
       s.trail_path.clear();
     }
-    // Follow the boundary.
-    out.step = choose_step(contacts, s.dir, p_);
+    // Follow the boundary. The surface followed gone and only other, far ones in view: it
+    // is lost (its convex corner), not replaced; turn round the corner as with no contact.
+    const bool lost = lost_followed(s, contacts);
+    if (!lost) out.step = choose_step(contacts, s.dir, p_, s.followed);
+    const double sign = s.dir == LocalDirection::kLeft ? -1.0 : 1.0;
     if (out.step.has_contact) {
       s.heading = out.step.direction;
+      s.followed = contacts[static_cast<std::size_t>(out.step.chosen)].normal;
       if (out.step.blocked) ++s.blocked_steps;
     } else if (s.heading.norm() > 0) {
-      const double sign = s.dir == LocalDirection::kLeft ? -1.0 : 1.0;
       s.heading = rotate(s.heading, sign * p_.lost_contact_turn_rate * moved).normalized();
+      // The corner's surface lies on the obstacle side of the heading.
+      if (s.followed.norm() > 0) s.followed = rotate(s.heading, sign * kPi / 2);
     }
     out.mode = s.mode;
     out.direction = s.heading;

@@ -52,7 +52,7 @@ double rotation_deg(double vs_v, const PlannerParams& p) {
 
 // The paper's Fig. 13 rule, then Rot.
 StepChoice choose_step(std::span<const Contact> contacts, LocalDirection dir,
-                       const PlannerParams& p) {
+                       const PlannerParams& p, const Eigen::Vector2d& followed) {
   StepChoice out;
   if (contacts.empty()) return out;
   for (const Contact& c : contacts)
@@ -65,7 +65,13 @@ StepChoice choose_step(std::span<const Contact> contacts, LocalDirection dir,
   // tangents may cross nothing, and the wall the arm keeps its distance to is the near one.
   std::vector<std::size_t> order(contacts.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  const bool continuity = followed.norm() > 0 && p.follow_continuity_deg > 0;
+  const double min_cos = std::cos(p.follow_continuity_deg * std::numbers::pi / 180.0);
+  auto group = [&](std::size_t k) {
+    return continuity && contacts[k].normal.dot(followed.normalized()) >= min_cos ? 0 : 1;
+  };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (group(a) != group(b)) return group(a) < group(b);
     return contacts[a].vs_v < contacts[b].vs_v;
   });
   for (const std::size_t i : order) {

@@ -85,6 +85,8 @@ void visit(ParamVisitor& v, PlannerParams& p) {
            "following within this of T with the way free: leave for T");
   v.number("veto_lookahead_v", p.veto_lookahead_v, Range::non_negative(), "V",
            "a crossed contact vetoes when Vs - reference is within this times d . N");
+  v.number("follow_continuity_deg", p.follow_continuity_deg, Range::closed(0, 180), "deg",
+           "contacts within this of the last followed normal are tried first");
   v.number("hit_return_window_deg", p.hit_return_window_deg, Range::non_negative(), "deg",
            "returns to H count after 4 of these of path since H");
   v.number("upper_width_m", p.upper_width_m, Range::positive(), "m", "assumed upper-arm width");

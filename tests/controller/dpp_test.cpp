@@ -403,5 +403,45 @@ TEST(Dpp, RandomTorusWorlds) {
   EXPECT_EQ(t.wrong + t.capped + t.collided, 0);
 }
 
+// The followed surface goes out of view at its convex corner while a far, different
+// surface is in view: the follower turns round the corner (the no-contact turn, towards
+// the obstacle side) instead of taking the other surface's tangent. A near other surface
+// (at the following distance) is followed as before.
+TEST(Dpp, LostFollowedSurfaceTurnsRoundItsCorner) {
+  PlannerParams p;
+  const Dpp dpp(p);
+  DppState s = dpp.start(Vector2d(0, 0), Vector2d(1.0, 0));
+  const Contact wall_ahead{Vector2d(1, 0), 3.0, 0};  // blocks the M-line: the hit
+  DppOutput o = dpp.update(s, Vector2d(0, 0), std::span<const Contact>(&wall_ahead, 1));
+  ASSERT_EQ(o.mode, DppMode::kFollow);
+  ASSERT_TRUE(o.hit);
+  const Vector2d heading = o.direction;  // up the wall (left: wall on the right)
+  EXPECT_NEAR(heading.y(), 1.0, 1e-9);
+  // The wall is gone; only a far surface facing the other way (up, N = +y) is seen.
+  const Contact far_other{Vector2d(0, 1), 4.2, 1};
+  const Vector2d pos(0, 0.01);
+  DppState lost = s;
+  o = dpp.update(lost, pos, std::span<const Contact>(&far_other, 1));
+  ASSERT_EQ(o.mode, DppMode::kFollow);
+  EXPECT_FALSE(o.step.has_contact);
+  // Turned cw (towards the wall side, +x) by lost_contact_turn_rate x 0.01 rad.
+  const double turn = std::atan2(heading.x() * o.direction.y() - heading.y() * o.direction.x(),
+                                 heading.dot(o.direction));
+  EXPECT_NEAR(turn, -p.lost_contact_turn_rate * 0.01, 1e-9);
+  // The same surface at the following distance is taken.
+  const Contact near_other{Vector2d(0, 1), 3.0, 1};
+  DppState near = s;
+  o = dpp.update(near, pos, std::span<const Contact>(&near_other, 1));
+  EXPECT_TRUE(o.step.has_contact);
+  EXPECT_NEAR(o.direction.x(), -1.0, 1e-9);
+  // With continuity off, the far surface's tangent is taken too (the earlier rule).
+  p.follow_continuity_deg = 0;
+  const Dpp off(p);
+  DppState s_off = off.start(Vector2d(0, 0), Vector2d(1.0, 0));
+  off.update(s_off, Vector2d(0, 0), std::span<const Contact>(&wall_ahead, 1));
+  o = off.update(s_off, pos, std::span<const Contact>(&far_other, 1));
+  EXPECT_TRUE(o.step.has_contact);
+}
+
 }  // namespace
 }  // namespace skinsim::controller

@@ -247,5 +247,28 @@ TEST(StepPlanner, NearerWallOfAParallelCorridorIsFollowed) {
   }
 }
 
+// Continuity: the follower stays with the wall it followed at the last step when the
+// other wall of a corridor comes nearer (it drifted off centre); without a followed wall,
+// or with continuity off, the nearer wall wins.
+TEST(StepPlanner, FollowedWallIsKeptWhenTheOtherComesNearer) {
+  PlannerParams p;  // follow_continuity_deg = 90
+  const Contact below{Vector2d(0, -1), 3.6, 0}, above{Vector2d(0, 1), 3.3, 1};
+  const Contact list[2] = {above, below};
+  EXPECT_NEAR(choose_step(list, LocalDirection::kLeft, p, below.normal).tangent.x(), 1.0, 1e-12);
+  // The followed wall's normal turning round a convex corner (60 deg off) still counts.
+  const Vector2d turned(std::sin(kPi / 3), -std::cos(kPi / 3));
+  EXPECT_EQ(choose_step(list, LocalDirection::kLeft, p, turned).chosen, 1);
+  EXPECT_NEAR(choose_step(list, LocalDirection::kLeft, p).tangent.x(), -1.0, 1e-12);
+  p.follow_continuity_deg = 0;
+  EXPECT_NEAR(choose_step(list, LocalDirection::kLeft, p, below.normal).tangent.x(), -1.0, 1e-12);
+  // Continuity orders the candidates; it never overrides a veto: the followed wall's
+  // tangent runs into a near wall ahead (a concave corner), so the follower turns with it.
+  const Contact ahead{Vector2d(1, 0), 3.0, 2};
+  const Contact corner[2] = {below, ahead};
+  const StepChoice ch = choose_step(corner, LocalDirection::kLeft, PlannerParams{}, below.normal);
+  EXPECT_EQ(ch.chosen, 1);
+  EXPECT_NEAR(ch.tangent.y(), 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace skinsim::controller

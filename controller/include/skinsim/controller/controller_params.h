@@ -47,6 +47,9 @@ struct PlannerParams {
   // the reference, Vs - reference_v, is within veto_lookahead_v times the crossing rate
   // d . N (a far surface met at a slant is not yet in the way). 1e9: every crossing vetoes.
   double veto_lookahead_v = 1.0;
+  // Following goes on along the surface followed at the last step: contacts whose normal is
+  // within follow_continuity_deg of its normal are tried first (0: off, nearest first only).
+  double follow_continuity_deg = 90.0;
   double hit_return_window_deg = 3.0;  // returns to H count after 4 of these of path since H
   // Self view (Senscon): a pair whose beam meets the arm's own other link within
   // self_view_range_m at the reported pose is ignored (it sees the arm, not an obstacle).

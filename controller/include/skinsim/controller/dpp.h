@@ -30,7 +30,10 @@
 //     under a sampled, lagging servo keeps a slightly different distance on the way back
 //     and may close its loop several degrees behind H (a crossing, not a proximity test).
 //     With no contact at all while following, the heading turns towards the obstacle side
-//     (cw for left) at lost_contact_turn_rate rad per rad travelled.
+//     (cw for left) at lost_contact_turn_rate rad per rad travelled; the same when the
+//     surface followed at the last step is out of view and only other surfaces
+//     (normals more than follow_continuity_deg off) farther than the following distance
+//     are seen (lost at its convex corner; the followed normal turns with the heading).
 //   Closed loops (rectangle only): while following, the point comes back within
 //     hit_return_tolerance of its own path of at least 6 hit_return_window_deg ago, far
 //     from H, after having gone at least 4 windows away from it, with no return to H
@@ -98,8 +101,9 @@ struct DppState {
   bool has_prev = false;
   Eigen::Vector2d prev = Eigen::Vector2d::Zero();
   Eigen::Vector2d heading = Eigen::Vector2d::Zero();
-  double path_rad = 0;         // C-space path length so far
-  double path_at_hit = 0;      // path_rad when H was recorded
+  Eigen::Vector2d followed = Eigen::Vector2d::Zero();  // normal of the contact followed last step
+  double path_rad = 0;                                 // C-space path length so far
+  double path_at_hit = 0;                              // path_rad when H was recorded
   double path_at_reverse = 0;  // path_rad when the local direction was reversed
   // Rectangle: the follow path since H, a point per trail_step of path (for loop closing).
   std::vector<Eigen::Vector2d> trail;
@@ -148,6 +152,7 @@ class Dpp {
                     const Eigen::Vector2d& pos) const;
   bool blocked(const Eigen::Vector2d& d, std::span<const Contact> contacts) const;
   bool vetoed(const Eigen::Vector2d& d, std::span<const Contact> contacts) const;
+  bool lost_followed(const DppState& s, std::span<const Contact> contacts) const;
   void begin_pattern(DppState& s, const Eigen::Vector2d& from) const;
   bool fail_arc(DppState& s, const Eigen::Vector2d& pos) const;
   bool closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const;

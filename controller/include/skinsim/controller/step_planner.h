@@ -65,9 +65,13 @@ struct StepChoice {
   Eigen::Vector2d direction = Eigen::Vector2d::Zero();  // after the rotation, unit
 };
 
-// The move for the contacts (InputError for a non-finite or non-unit normal).
+// The move for the contacts (InputError for a non-finite or non-unit normal). `followed`:
+// the normal of the surface followed at the last step (zero: none); contacts within
+// follow_continuity_deg of it are tried first, so that in a passage the follower stays
+// with its wall when the other comes nearer.
 StepChoice choose_step(std::span<const Contact> contacts, LocalDirection dir,
-                       const PlannerParams& p);
+                       const PlannerParams& p,
+                       const Eigen::Vector2d& followed = Eigen::Vector2d::Zero());
 
 struct VelocityBytes {
   std::int8_t joint1 = 0, joint2 = 0;
