@@ -6,6 +6,7 @@
 // 2 bad input, 3 a numerical or internal failure.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -31,6 +32,9 @@ struct RunOptions {
   bool no_plot = false;
   bool quiet = false;
   bool held_reference = false;
+  double max_output_gb = 2.0;
+  double max_events = 1e9;
+  double stall_timeout_s = 60.0;
 };
 
 int run_run(const RunOptions& o) {
@@ -39,6 +43,15 @@ int run_run(const RunOptions& o) {
   if (!o.fidelity.empty()) co.fidelity = o.fidelity;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
   co.held_reference = o.held_reference;
+  co.max_output_bytes = o.max_output_gb * 1e9;
+  co.max_events = o.max_events;
+  co.stall_timeout_s = o.stall_timeout_s;
+  // A model stuck in one instant cannot be stopped from outside: report it and end.
+  co.on_stall = [](const std::string& message) {
+    std::fprintf(stderr, "\nskinsim run: %s; giving up\n", message.c_str());
+    std::fflush(stderr);
+    std::_Exit(kInternal);
+  };
   if (!o.quiet) {
     co.progress = [](SimTime t, SimTime max) {
       std::fprintf(stderr, "\rskinsim run: simulated %.1f s (limit %.0f s)", t.seconds(),
@@ -88,6 +101,16 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
   sub.add_flag("--held-reference", o->held_reference,
                "Also record each ADC sample's held-input reference (settling after the address "
                "step alone)");
+  sub.add_option("--max-output-gb", o->max_output_gb,
+                 "Refuse a run whose traces are estimated above this many GB (default 2)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--max-events", o->max_events,
+                 "Refuse a run estimated to dispatch more kernel events (default 1e9)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--stall-timeout", o->stall_timeout_s,
+                 "Give up (exit 3) when simulated time stands still this many seconds of wall "
+                 "time (default 60)")
+      ->check(CLI::PositiveNumber);
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   sub.callback([&ctx, o] { ctx.exit_code = run_run(*o); });
 }

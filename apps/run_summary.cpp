@@ -1,6 +1,8 @@
 // Builds summary.json and checks expectations.
 #include "run_summary.h"
 
+#include <cmath>
+
 #include "skinsim/scenario/load.h"
 
 #ifndef SKINSIM_VERSION
@@ -38,7 +40,9 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
   j["result"] = r.result;
   j["fidelity"] = r.fidelity;
   j["shuffle_seed"] = shuffle_seed ? nlohmann::json(*shuffle_seed) : nlohmann::json(nullptr);
-  j["min_clearance_m"] = r.min_clearance_m;
+  // A world without obstacles has no clearance (+inf): null, JSON has no infinity.
+  j["min_clearance_m"] = std::isfinite(r.min_clearance_m) ? nlohmann::json(r.min_clearance_m)
+                                                          : nlohmann::json(nullptr);
   j["contact_count"] = r.contact_count;
   j["path_length_rad"] = r.path_length_rad;
   j["sim_time_s"] = r.sim_time.seconds();

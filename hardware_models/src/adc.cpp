@@ -9,8 +9,10 @@
 namespace skinsim::hardware_models {
 
 Adc::Adc(const AdcParams& p) {
-  if (p.bits < 1 || p.bits > 16)
-    throw InputError("adc.bits must be in [1, 16], got " + std::to_string(p.bits));
+  // The scenario key has this range (keys_hardware.cpp); this guards other callers.
+  if (p.bits < 1 || p.bits > kMaxAdcBits)
+    throw InputError("adc.bits must be in [1, " + std::to_string(kMaxAdcBits) + "], got " +
+                     std::to_string(p.bits));
   if (!(p.vref_v > 0.0) || !std::isfinite(p.vref_v))
     throw InputError("adc.vref_v must be > 0, got " + std::to_string(p.vref_v));
   if (!(p.conversion_s > 0.0) || !std::isfinite(p.conversion_s))

@@ -302,9 +302,10 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
       sin_half_(std::sin(half_angle_)),
       cos_det_(std::cos(det_half_angle_)),
       cos_spec_(std::cos(units::deg_to_rad(optics.specular_tolerance_deg))) {
-  if (p_.rays_per_beam < 1 || p_.rays_per_beam > 100000)
-    throw InputError("optics.rays_per_beam must be in [1, 100000], got " +
-                     std::to_string(p_.rays_per_beam));
+  // The scenario key has this range (keys_hardware.cpp); this guards other callers.
+  if (p_.rays_per_beam < 1 || p_.rays_per_beam > kMaxRaysPerBeam)
+    throw InputError("optics.rays_per_beam must be in [1, " + std::to_string(kMaxRaysPerBeam) +
+                     "], got " + std::to_string(p_.rays_per_beam));
   if (!(layout.beam_half_angle_deg > 0.0 && layout.beam_half_angle_deg < 90.0))
     throw InputError("layout.beam_half_angle_deg must be in (0, 90)");
   if (!(optics.detector_half_angle_deg > 0.0 && optics.detector_half_angle_deg < 90.0))

@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "world_internal.h"
 
@@ -86,6 +88,16 @@ namespace {
 constexpr int kMaxContacts = 8;
 // Width of the final bisection interval (m): the reported distance is within half of it.
 constexpr double kClearanceTolerance_m = 0.5e-3;
+// Bisection steps of one pair: 2^-200 of any finite interval is below the tolerance.
+constexpr int kMaxBisections = 200;
+
+// A pose with a non-finite angle has no geometry: an error, not a wrong distance.
+void require_finite(const JointAngles& q, const char* query) {
+  if (!std::isfinite(q.theta1_rad) || !std::isfinite(q.theta2_rad))
+    throw std::runtime_error(std::string("world: ") + query + " at non-finite joint angles (" +
+                             std::to_string(q.theta1_rad) + ", " + std::to_string(q.theta2_rad) +
+                             ") rad");
+}
 
 using detail::box_bounds_miss;
 using detail::GeomPtr;
@@ -191,6 +203,7 @@ bool boxes_overlap(const PlacedLink& l, const PartGeom& p) {
 }  // namespace
 
 bool World::in_collision(const JointAngles& q) const {
+  require_finite(q, "collision test");
   ensure_ode_thread();
   Impl& m = *impl_;
   const auto links = place_arm(m, q);
@@ -205,6 +218,7 @@ bool World::in_collision(const JointAngles& q) const {
 }
 
 Clearance World::clearance(const JointAngles& q) const {
+  require_finite(q, "clearance");
   ensure_ode_thread();
   Impl& m = *impl_;
   Clearance result;
@@ -274,8 +288,11 @@ Clearance World::clearance(const JointAngles& q) const {
         continue;  // farther
       hi = best_hi_m;
     }
-    while (hi - lo > kClearanceTolerance_m) {
+    // At most kMaxBisections halvings, and none once the midpoint is no longer strictly
+    // inside (far from the origin the tolerance is below the doubles' spacing).
+    for (int it = 0; hi - lo > kClearanceTolerance_m && it < kMaxBisections; ++it) {
       const double mid = 0.5 * (lo + hi);
+      if (!(mid > lo && mid < hi)) break;
       if (mid > 0.0 && inflated_touches(probe, links[pr.link], part, mid, m.corner_length_m))
         hi = mid;
       else
@@ -286,6 +303,7 @@ Clearance World::clearance(const JointAngles& q) const {
       best = &pr;
     }
   }
+  if (!best) throw std::runtime_error("world: clearance undefined at this pose (no finite bound)");
   // The true minimum lies in [best_hi - tol, best_hi]; report the middle (always > 0).
   const PartGeom& part = m.parts[best->part];
   double estimate_m = best_hi_m - 0.5 * kClearanceTolerance_m;

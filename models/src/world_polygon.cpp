@@ -159,14 +159,21 @@ Polygon2d remove_collinear(const Polygon2d& poly, double tol_m) {
   return out;
 }
 
-std::vector<Polygon2d> convex_decomposition(const Polygon2d& outline) {
+std::string polygon_problem(const Polygon2d& outline) {
   for (const Vec& p : outline)
-    if (!p.allFinite()) throw InputError("polygon: non-finite vertex");
+    if (!p.allFinite()) return "non-finite vertex";
+  const Polygon2d poly = remove_collinear(outline);
+  if (poly.size() < 3) return "fewer than 3 distinct, non-collinear vertices";
+  if (!(std::abs(signed_area(poly)) > 0.0)) return "zero area";
+  if (!is_simple(poly)) return "outline intersects itself";
+  return "";
+}
+
+std::vector<Polygon2d> convex_decomposition(const Polygon2d& outline) {
+  if (const std::string why = polygon_problem(outline); !why.empty())
+    throw InputError("polygon: " + why);
   Polygon2d poly = remove_collinear(outline);
-  if (poly.size() < 3) throw InputError("polygon: fewer than 3 distinct, non-collinear vertices");
   if (signed_area(poly) < 0.0) std::reverse(poly.begin(), poly.end());
-  if (!(signed_area(poly) > 0.0)) throw InputError("polygon: zero area");
-  if (!is_simple(poly)) throw InputError("polygon: outline intersects itself");
   if (is_convex_ccw(poly)) return {poly};
 
   const double tol = cross_tolerance(poly);

@@ -10,22 +10,27 @@ using scenario::ParamVisitor;
 using scenario::Range;
 using scenario::detail::format_number;
 
+namespace {
+// The largest ADC code (hardware.adc.bits is at most hardware_models::kMaxAdcBits).
+constexpr double kMaxAdcCode = (1 << hardware_models::kMaxAdcBits) - 1;
+}  // namespace
+
 // Senscon's poll loop and its ADC-code-to-distance table.
 void visit(ParamVisitor& v, SensconParams& p) {
   v.text("poll_order", p.poll_order, {"pair_major", "module_major", "custom"},
          "order in which the 80 pairs are read");
-  v.numbers("custom_order", p.custom_order, Range::non_negative(), std::nullopt, "",
+  v.numbers("custom_order", p.custom_order, Range::closed(0, 15), std::nullopt, "",
             "for custom: flattened (module, pair) pairs");
-  v.number("dwell_s", p.dwell_s, Range::positive(), "s", "a pair address is held this long");
-  v.numbers("calibration_code", p.calibration_code, Range::closed(0, 16777215), std::nullopt, "",
+  v.number("dwell_s", p.dwell_s, Range::closed(1e-6, 1), "s", "a pair address is held this long");
+  v.numbers("calibration_code", p.calibration_code, Range::closed(0, kMaxAdcCode), std::nullopt, "",
             "ADC codes of the calibration table; empty = measure it");
-  v.numbers("calibration_distance_m", p.calibration_distance_m, Range::non_negative(), std::nullopt,
+  v.numbers("calibration_distance_m", p.calibration_distance_m, Range::closed(0, 100), std::nullopt,
             "m", "distances of the calibration table");
-  v.integer("detect_code_threshold", p.detect_code_threshold, Range::closed(0, 16777215),
+  v.integer("detect_code_threshold", p.detect_code_threshold, Range::closed(0, kMaxAdcCode),
             "0 = derive from the calibration (code at 5 in)");
-  v.number("detect_distance_m", p.detect_distance_m, Range::positive(), "m",
+  v.number("detect_distance_m", p.detect_distance_m, {0.0, 100.0, true, false}, "m",
            "where the derived detection threshold sits");
-  v.number("adc_volts_per_code", p.adc_volts_per_code, Range::positive(), "V",
+  v.number("adc_volts_per_code", p.adc_volts_per_code, {0.0, 1000.0, true, false}, "V",
            "Vs = code * this (the ADC's LSB)");
   if (!v.reading()) return;
   if (p.poll_order == "custom" && (p.custom_order.empty() || p.custom_order.size() % 2 != 0))
@@ -46,50 +51,51 @@ void visit(ParamVisitor& v, SensconParams& p) {
 
 // The step planner and DPP, with the arm dimensions the controller assumes.
 void visit(ParamVisitor& v, PlannerParams& p) {
-  v.number("kp_deg_per_v", p.kp_deg_per_v, Range::positive(), "deg/V", "Rot = Kp (3 - Vs)");
+  v.number("kp_deg_per_v", p.kp_deg_per_v, {0.0, 1e4, true, false}, "deg/V", "Rot = Kp (3 - Vs)");
   v.number("reference_v", p.reference_v, Range::closed(0, 5), "V", "analog out to follow at");
   v.text("local_direction", p.local_direction, {"left", "right"}, "direction of contour following");
-  v.number("max_speed_deg_s", p.max_speed_deg_s, Range::positive(), "deg/s",
+  v.number("max_speed_deg_s", p.max_speed_deg_s, {0.0, 1e4, true, false}, "deg/s",
            "joint speed of a step");
-  v.number("target_tolerance_deg", p.target_tolerance_deg, Range::positive(), "deg",
+  v.number("target_tolerance_deg", p.target_tolerance_deg, {0.0, 360.0, true, false}, "deg",
            "target counts as reached within this");
-  v.number("mline_tolerance_deg", p.mline_tolerance_deg, Range::positive(), "deg",
+  v.number("mline_tolerance_deg", p.mline_tolerance_deg, {0.0, 360.0, true, false}, "deg",
            "how close to S-T counts as on the M-line");
-  v.number("hit_return_tolerance_deg", p.hit_return_tolerance_deg, Range::positive(), "deg",
+  v.number("hit_return_tolerance_deg", p.hit_return_tolerance_deg, {0.0, 360.0, true, false}, "deg",
            "back at H means unreachable");
-  v.number("l1_m", p.l1_m, Range::positive(), "m", "assumed shoulder to elbow");
-  v.number("l2_m", p.l2_m, Range::positive(), "m", "assumed elbow to wrist");
-  v.number("elbow_tail_m", p.elbow_tail_m, Range::non_negative(), "m", "assumed elbow tail");
+  v.number("l1_m", p.l1_m, {0.0, 10.0, true, false}, "m", "assumed shoulder to elbow");
+  v.number("l2_m", p.l2_m, {0.0, 10.0, true, false}, "m", "assumed elbow to wrist");
+  v.number("elbow_tail_m", p.elbow_tail_m, Range::closed(0, 10), "m", "assumed elbow tail");
   v.number("theta1_min_deg", p.theta1_min_deg, Range::closed(-360, 360), "deg", "assumed limit");
   v.number("theta1_max_deg", p.theta1_max_deg, Range::closed(-360, 360), "deg", "assumed limit");
   v.number("theta2_min_deg", p.theta2_min_deg, Range::closed(-360, 360), "deg", "assumed limit");
   v.number("theta2_max_deg", p.theta2_max_deg, Range::closed(-360, 360), "deg", "assumed limit");
   v.boolean("torus", p.torus, "joints unlimited: C-space is a torus");
-  v.number("velocity_scale_deg_s", p.velocity_scale_deg_s, Range::positive(), "deg/s",
+  v.number("velocity_scale_deg_s", p.velocity_scale_deg_s, {0.0, 10.0, true, false}, "deg/s",
            "joint velocity per command-byte count");
   v.number("max_rotation_deg", p.max_rotation_deg, Range::closed(0, 180), "deg",
            "|Rot| is clipped to this");
-  v.number("crossing_tolerance", p.crossing_tolerance, Range::non_negative(), "",
+  v.number("crossing_tolerance", p.crossing_tolerance, Range::closed(0, 10), "",
            "move . N above this crosses a tangent");
-  v.number("stop_radius_deg", p.stop_radius_deg, Range::non_negative(), "deg",
+  v.number("stop_radius_deg", p.stop_radius_deg, Range::closed(0, 360), "deg",
            "speed ramps down linearly inside this of T");
-  v.number("limit_sense_deg", p.limit_sense_deg, Range::non_negative(), "deg",
+  v.number("limit_sense_deg", p.limit_sense_deg, Range::closed(0, 360), "deg",
            "a joint limit is sensed within this");
-  v.number("limit_follow_deg", p.limit_follow_deg, Range::non_negative(), "deg",
+  v.number("limit_follow_deg", p.limit_follow_deg, Range::closed(0, 360), "deg",
            "joint limits are followed at this distance");
-  v.number("lost_contact_turn_rate", p.lost_contact_turn_rate, Range::non_negative(), "rad/rad",
+  v.number("lost_contact_turn_rate", p.lost_contact_turn_rate, Range::closed(0, 1e4), "rad/rad",
            "heading turn per rad travelled without contact");
-  v.number("max_record_age_s", p.max_record_age_s, Range::positive(), "s",
+  v.number("max_record_age_s", p.max_record_age_s, {0.0, 1e4, true, false}, "s",
            "older shared-memory records are ignored");
-  v.number("target_capture_deg", p.target_capture_deg, Range::non_negative(), "deg",
+  v.number("target_capture_deg", p.target_capture_deg, Range::closed(0, 360), "deg",
            "following within this of T with the way free: leave for T");
-  v.number("hit_return_window_deg", p.hit_return_window_deg, Range::non_negative(), "deg",
+  v.number("hit_return_window_deg", p.hit_return_window_deg, Range::closed(0, 360), "deg",
            "returns to H count after 4 of these of path since H");
-  v.number("upper_width_m", p.upper_width_m, Range::positive(), "m", "assumed upper-arm width");
-  v.number("fore_width_m", p.fore_width_m, Range::positive(), "m", "assumed forearm width");
-  v.number("beam_half_angle_deg", p.beam_half_angle_deg, {0.0, 90.0, true, false}, "deg",
+  v.number("upper_width_m", p.upper_width_m, {0.0, 10.0, true, false}, "m",
+           "assumed upper-arm width");
+  v.number("fore_width_m", p.fore_width_m, {0.0, 10.0, true, false}, "m", "assumed forearm width");
+  v.number("beam_half_angle_deg", p.beam_half_angle_deg, {0.0, 90.0, true, true}, "deg",
            "assumed beam half angle (self view)");
-  v.number("self_view_range_m", p.self_view_range_m, Range::positive(), "m",
+  v.number("self_view_range_m", p.self_view_range_m, {0.0, 10.0, true, false}, "m",
            "a beam meeting the arm's other link within this is ignored");
   if (!v.reading()) return;
   if (!(p.theta1_min_deg < p.theta1_max_deg))

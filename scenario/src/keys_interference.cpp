@@ -12,11 +12,12 @@ using scenario::Range;
 void visit(ParamVisitor& v, InterferenceSignalParams& p) {
   v.text("source", p.source, {"none", "target", "pose", "photocurrent"},
          "own signal: none, a square target on axis, the pose's own coupling, or a photocurrent");
-  v.number("target_distance_in", p.target_distance_in, Range::positive(), "in",
+  v.number("target_distance_in", p.target_distance_in, {0.0, 1000.0, true, false}, "in",
            "for target: distance on the pair's axis");
-  v.number("target_size_in", p.target_size_in, Range::positive(), "in", "for target: square side");
+  v.number("target_size_in", p.target_size_in, {0.0, 1000.0, true, false}, "in",
+           "for target: square side");
   v.number("target_albedo", p.target_albedo, Range::unit_interval(), "", "for target: reflectance");
-  v.number("photocurrent_a", p.photocurrent_a, Range::non_negative(), "A",
+  v.number("photocurrent_a", p.photocurrent_a, Range::closed(0, 1), "A",
            "for photocurrent: the own pulse photocurrent");
 }
 
@@ -37,9 +38,9 @@ void visit(ParamVisitor& v, InterferenceParams& p) {
            "aggressor's initial VCO phase minus the victim's");
   v.text("coupling", p.coupling, {"optics", "photocurrent"},
          "foreign light from the optics at the pose, or foreign_photocurrent_a");
-  v.number("coupling_scale", p.coupling_scale, Range::non_negative(), "",
+  v.number("coupling_scale", p.coupling_scale, Range::closed(0, 1e6), "",
            "multiplies the optical coupling (occlusion, what-if)");
-  v.number("foreign_photocurrent_a", p.foreign_photocurrent_a, Range::non_negative(), "A",
+  v.number("foreign_photocurrent_a", p.foreign_photocurrent_a, Range::closed(0, 1), "A",
            "for coupling photocurrent: the foreign pulse photocurrent");
   v.section("victim_signal", [&] { visit(v, p.victim_signal); });
   v.section("aggressor_signal", [&] { visit(v, p.aggressor_signal); });

@@ -5,20 +5,40 @@
 #include <string>
 
 #include "skinsim/scenario/keys.h"
+#include "text_util.h"
 
 namespace skinsim::scenario {
 
-void visit(ParamVisitor& v, ClockParams& p, bool allow_zero_period) {
-  v.duration("period", p.period, allow_zero_period ? Range::non_negative() : Range::positive(),
-             allow_zero_period ? "activation period; 0 = free-running loop" : "activation period");
-  v.duration("phase", p.phase, Range::non_negative(), "first activation after time zero");
+namespace {
+// Simulated times are bounded by 10^6 s (11.6 days): far beyond any run, far inside the
+// int64 nanoseconds of SimTime.
+constexpr double kMaxTime_s = 1e6;
+// A signal-trace row or a true-geometry clearance every 10 us at the most: 1 ns periods
+// make a second of simulation take minutes and gigabytes (docs/scenarios.md).
+constexpr double kMinTracePeriod_s = 10e-6;
+constexpr double kMinWatchdogPeriod_s = 10e-6;
+}  // namespace
+
+void visit(ParamVisitor& v, ClockParams& p, bool allow_zero_period, double min_period_s) {
+  v.duration(
+      "period", p.period,
+      allow_zero_period ? Range::closed(0, kMaxTime_s) : Range::closed(min_period_s, kMaxTime_s),
+      allow_zero_period ? "activation period; 0 = free-running loop" : "activation period");
+  if (v.reading() && allow_zero_period && p.period > SimTime::ns(0) &&
+      p.period.seconds() < min_period_s)
+    v.error("period",
+            "expected 0 (free-running) or a duration >= " + detail::format_number(min_period_s) +
+                " s, got " + std::to_string(p.period.count_ns()) + " ns");
+  v.duration("phase", p.phase, Range::closed(0, kMaxTime_s), "first activation after time zero");
   v.number("drift_ppm", p.drift_ppm, Range::closed(-1e5, 1e5), "ppm", "clock drift; + runs fast");
 }
 
+// The shortest activation periods: one kernel event (and, for the planner, one DPP step)
+// each; shorter ones only overrun and fill the traces (docs/scenarios.md).
 void visit(ParamVisitor& v, ComputersParams& p) {
-  v.section("senscon", [&] { visit(v, p.senscon, true); });
-  v.section("planner", [&] { visit(v, p.planner, false); });
-  v.section("puma", [&] { visit(v, p.puma, false); });
+  v.section("senscon", [&] { visit(v, p.senscon, true, 10e-6); });
+  v.section("planner", [&] { visit(v, p.planner, false, 100e-6); });
+  v.section("puma", [&] { visit(v, p.puma, false, 1e-3); });
 }
 
 // One leg's target; both angles must be given.
@@ -27,7 +47,7 @@ void visit(ParamVisitor& v, TargetParams& p) {
   v.number("theta1_deg", p.theta1_deg, Range::closed(-360, 360), "deg", "target shoulder angle");
   v.require("theta2_deg");
   v.number("theta2_deg", p.theta2_deg, Range::closed(-360, 360), "deg", "target elbow angle");
-  v.number("kp_deg_per_v", p.kp_deg_per_v, Range::non_negative(), "deg/V",
+  v.number("kp_deg_per_v", p.kp_deg_per_v, Range::closed(0, 1e4), "deg/V",
            "planner Kp for this leg; 0 = keep controller.planner.kp_deg_per_v");
 }
 
@@ -35,8 +55,9 @@ void visit(ParamVisitor& v, HostParams& p) {
   v.number("start_theta1_deg", p.start_theta1_deg, Range::closed(-360, 360), "deg", "start S");
   v.number("start_theta2_deg", p.start_theta2_deg, Range::closed(-360, 360), "deg", "start S");
   v.list("targets", p.targets, [&](TargetParams& t) { visit(v, t); });
-  v.duration("leg_timeout", p.leg_timeout, Range::positive(), "give up a leg after this");
-  v.duration("abort_at", p.abort_at, Range::non_negative(), "host abort time; 0 = never");
+  v.duration("leg_timeout", p.leg_timeout, {0.0, kMaxTime_s, true, false},
+             "give up a leg after this");
+  v.duration("abort_at", p.abort_at, Range::closed(0, kMaxTime_s), "host abort time; 0 = never");
   v.boolean("allow_target_in_obstacle", p.allow_target_in_obstacle,
             "a target pose may touch an obstacle (else a scenario error)");
 }
@@ -48,8 +69,8 @@ void visit(ParamVisitor& v, TaskParams& p) {
   v.require("resource");
   v.text("resource", p.resource, {"senscon", "planner", "puma", "adc", "shm"}, "where it runs");
   v.text("activation", p.activation, {"periodic", "loop", "event"}, "how it is activated");
-  v.duration("period", p.period, Range::non_negative(), "for periodic");
-  v.duration("offset", p.offset, Range::non_negative(), "for periodic: first activation");
+  v.duration("period", p.period, Range::closed(0, kMaxTime_s), "for periodic");
+  v.duration("offset", p.offset, Range::closed(0, kMaxTime_s), "for periodic: first activation");
   v.text("trigger", p.trigger, {}, "for event: the event name");
   v.texts("operations", p.operations, {}, "cost-table operations per activation, op*count allowed");
   v.texts("reads", p.reads, {}, "data items read (newest complete value)");
@@ -61,8 +82,8 @@ void visit(ParamVisitor& v, TaskParams& p) {
   v.text("start_event", p.start_event, {}, "trace event of an activation's start; \"\" = name");
   v.text("end_event", p.end_event, {}, "trace event of an activation's end; \"\" = none");
   if (!v.reading()) return;
-  if (p.activation == "periodic" && p.period <= SimTime::ns(0))
-    v.error("period", "expected a period > 0 for a periodic task, got " +
+  if (p.activation == "periodic" && p.period < SimTime::us(1))
+    v.error("period", "expected a period >= 1 us for a periodic task, got " +
                           std::to_string(p.period.count_ns()) + " ns");
   if (p.activation == "event" && p.trigger.empty())
     v.error("trigger", "expected the triggering event's name for an event-activated task");
@@ -85,8 +106,8 @@ void visit(ParamVisitor& v, ConstraintParams& p) {
          "what is bounded");
   v.require("target");
   v.text("target", p.target, {}, "task, data item or chain it applies to");
-  v.duration("bound", p.bound, Range::non_negative(), "upper bound");
-  v.number("counts", p.counts, Range::positive(), "counts", "for settling: ADC counts");
+  v.duration("bound", p.bound, Range::closed(0, kMaxTime_s), "upper bound");
+  v.number("counts", p.counts, {0.0, 1e7, true, false}, "counts", "for settling: ADC counts");
 }
 
 void visit(ParamVisitor& v, TimingModelParams& p) {
@@ -116,22 +137,23 @@ void visit(ParamVisitor& v, ExpectParams& p) {
   v.texts("leg_results", p.leg_results,
           {"reached", "unreachable", "collision", "aborted", "timeout"},
           "expected result per leg; empty = not checked");
-  v.number("min_clearance_m", p.min_clearance_m, Range::non_negative(), "m",
+  v.number("min_clearance_m", p.min_clearance_m, Range::closed(0, 100), "m",
            "the run must stay strictly above this clearance");
   v.boolean("timing_pass", p.timing_pass, "timing verification must pass");
 }
 
 void visit(ParamVisitor& v, SimParams& p) {
   v.integer("seed", p.seed, Range::non_negative(), "seed of every random stream");
-  v.duration("max_time", p.max_time, Range::positive(), "stop the run at this simulated time");
+  v.duration("max_time", p.max_time, {0.0, kMaxTime_s, true, false},
+             "stop the run at this simulated time");
   v.text("fidelity", p.fidelity, {"circuit", "envelope"}, "receiver model fidelity of the run");
-  v.duration("trace_signal_period", p.trace_signal_period, Range::positive(),
-             "sampling period of the signal traces");
+  v.duration("trace_signal_period", p.trace_signal_period,
+             Range::closed(kMinTracePeriod_s, kMaxTime_s), "sampling period of the signal traces");
   v.text("cost_mode", p.cost_mode, {"best", "worst", "nominal", "random"},
          "execution time of each 68020 operation: best, worst, midpoint, or uniform random");
-  v.duration("watchdog_period", p.watchdog_period, Range::positive(),
+  v.duration("watchdog_period", p.watchdog_period, Range::closed(kMinWatchdogPeriod_s, kMaxTime_s),
              "period of the host's true-geometry contact watchdog");
-  v.duration("leg_settle", p.leg_settle, Range::non_negative(),
+  v.duration("leg_settle", p.leg_settle, Range::closed(0, kMaxTime_s),
              "pause after a leg ends before the next target is sent");
   v.boolean("event_trace", p.event_trace, "write the full event trace");
 }

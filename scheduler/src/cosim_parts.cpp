@@ -74,8 +74,19 @@ std::optional<SimTime> ArmPlant::advance_to(SimTime t) {
 }
 
 // Integrates the arm up to the kernel's time if it is behind.
+// A non-finite state ends the run as a numerical failure here, before any geometry sees it.
 models::PumaServoState& ArmPlant::synced() const {
-  if (state_.time_s() < t_.seconds()) servo_.advance_to(state_, t_);
+  if (state_.time_s() < t_.seconds()) {
+    servo_.advance_to(state_, t_);
+    const models::JointAngles q = state_.angles();
+    const Eigen::Vector2d w = state_.velocity_rad_s();
+    if (!std::isfinite(q.theta1_rad) || !std::isfinite(q.theta2_rad) || !w.allFinite())
+      throw NumericalError("arm", t_.seconds(),
+                           "the joint state is not finite (theta " + std::to_string(q.theta1_rad) +
+                               ", " + std::to_string(q.theta2_rad) + " rad, omega " +
+                               std::to_string(w.x()) + ", " + std::to_string(w.y()) +
+                               " rad/s): the dynamics or servo parameters diverge");
+  }
   return state_;
 }
 

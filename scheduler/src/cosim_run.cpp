@@ -2,11 +2,15 @@
 #include "cosim_run.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include "skinsim/core/error.h"
 #include "skinsim/core/units.h"
 #include "skinsim/scheduler/periodic_clock.h"
+#include "skinsim/scheduler/stall_watch.h"
 
 namespace skinsim::scheduler::cosim {
 
@@ -160,7 +164,38 @@ namespace skinsim::scheduler {
 
 CosimResult run_cosimulation(const scenario::Scenario& scenario, const CosimOptions& options,
                              traces::OutputDir* out) {
+  if (options.max_output_bytes > 0 || options.max_events > 0) {
+    const RunEstimate e = estimate_run(scenario, options, out != nullptr);
+    auto text = [](double x) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3g", x);
+      return std::string(buf);
+    };
+    if (options.max_output_bytes > 0 && e.output_bytes > options.max_output_bytes)
+      throw InputError("the run would write about " + text(e.output_bytes / 1e9) +
+                       " GB of traces (" + e.detail + "), more than the limit of " +
+                       text(options.max_output_bytes / 1e9) +
+                       " GB: shorten sim.max_time or host.leg_timeout, lengthen "
+                       "sim.trace_signal_period, set sim.event_trace: false, or raise "
+                       "--max-output-gb");
+    if (options.max_events > 0 && e.events > options.max_events)
+      throw InputError("the run would dispatch about " + text(e.events) + " events (" + e.detail +
+                       "), more than the limit of " + text(options.max_events) +
+                       ": shorten sim.max_time or host.leg_timeout, lengthen the periods, or "
+                       "raise --max-events");
+  }
+  std::optional<StallWatch> watch;
+  if (options.stall_timeout_s > 0 && options.on_stall)
+    watch.emplace(options.stall_timeout_s, options.on_stall);
   cosim::Run run(scenario, options, out);
+  // Detaches before `run` (and its kernel) goes, also when execute() throws.
+  struct Detach {
+    std::optional<StallWatch>& w;
+    ~Detach() {
+      if (w) w->detach();
+    }
+  } detach{watch};
+  if (watch) watch->attach(run.kernel());
   return run.execute();
 }
 

@@ -36,6 +36,7 @@ class Run {
  public:
   Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out);
   CosimResult execute();
+  const Kernel& kernel() const { return kernel_; }
 
  private:
   // --- Senscon (cosim_senscon.cpp) ---

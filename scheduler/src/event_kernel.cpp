@@ -81,6 +81,7 @@ void Kernel::add_model(ContinuousModel& model) {
     throw InputError("kernel: continuous model '" + model.name() + "' starts at " +
                      ns_text(model.time()) + ", kernel is at " + ns_text(now_));
   models_.push_back(&model);
+  model_names_.push_back(model.name());
   reports_.emplace_back();
   advance_order_.clear();
   for (int pass = 0; pass < 2; ++pass)
@@ -92,6 +93,21 @@ void Kernel::request_stop(std::string reason) {
   stop_requested_ = true;
   stop_reason_ = std::move(reason);
   stop_component_ = current_component();
+}
+
+Kernel::Activity Kernel::activity() const {
+  Activity a;
+  a.now_ns = watch_now_ns_.load(std::memory_order_relaxed);
+  const std::int64_t model = watch_model_.load(std::memory_order_acquire);
+  const std::string* event = watch_event_.load(std::memory_order_acquire);
+  const std::string* owner = watch_owner_.load(std::memory_order_acquire);
+  if (model >= 0 && static_cast<std::size_t>(model) < model_names_.size())
+    a.what = "continuous model '" + model_names_[static_cast<std::size_t>(model)] + "'";
+  else if (event && owner)
+    a.what = "event '" + *event + "' of '" + *owner + "'";
+  else
+    a.what = "between steps";
+  return a;
 }
 
 std::string Kernel::current_component() const {
@@ -144,6 +160,7 @@ std::optional<RunStatus> Kernel::step(SimTime stop_time) {
 
   if (!models_.empty()) {
     now_ = advance_models(horizon);
+    watch_now_ns_.store(now_.count_ns(), std::memory_order_relaxed);
     if (!internal_.empty()) {
       for (const std::size_t i : internal_) {
         current_model_ = static_cast<std::int64_t>(i);
@@ -162,6 +179,9 @@ std::optional<RunStatus> Kernel::step(SimTime stop_time) {
   EventRecord e = queue_.pop();
   now_ = e.time;
   ++dispatched_;
+  watch_now_ns_.store(now_.count_ns(), std::memory_order_relaxed);
+  watch_owner_.store(&owners_[e.owner], std::memory_order_release);
+  watch_event_.store(&names_[e.name], std::memory_order_release);
   if (observer_)
     observer_->on_dispatch({e.time, e.priority, e.owner, owners_[e.owner], names_[e.name],
                             e.sequence, e.scheduled_at});
@@ -200,6 +220,7 @@ SimTime Kernel::advance_models(SimTime horizon) {
   bool reported = false;  // some model reported an internal event
   for (const std::size_t i : advance_order_) {
     current_model_ = static_cast<std::int64_t>(i);
+    watch_model_.store(current_model_, std::memory_order_release);
     ContinuousModel& m = *models_[i];
     const SimTime before = m.time();
     reports_[i] = checked(m, before, target, m.advance_to(target));
@@ -226,6 +247,7 @@ SimTime Kernel::advance_models(SimTime horizon) {
     }
   }
   current_model_ = -1;
+  watch_model_.store(-1, std::memory_order_release);
   internal_.clear();
   if (!reported) return target;  // (a rewind only happens after a report)
   for (std::size_t i = 0; i < models_.size(); ++i)

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "skinsim/traces/atomic_file.h"
+#include "skinsim/traces/hash.h"
 #include "skinsim/traces/json_io.h"
 
 namespace skinsim::sweep::detail {
@@ -44,13 +45,18 @@ std::string record_text(const CaseRecord& r) {
     j["series"] = nlohmann::json::array();
     for (const auto& [k, v] : r.metrics.series) j["series"].push_back({k, v});
   }
+  // The checksum of the text without it: an edited or foreign file fails parse_record.
+  j["sha256"] = traces::sha256_hex(traces::json_text(j));
   return traces::json_text(j);
 }
 
 std::optional<CaseRecord> parse_record(const std::string& text) {
   try {
-    const nlohmann::json j = nlohmann::json::parse(text);
+    nlohmann::json j = nlohmann::json::parse(text);
     if (j.at("format") != "skinsim-case-v1") return std::nullopt;
+    const std::string sum = j.at("sha256").get<std::string>();
+    j.erase("sha256");
+    if (traces::sha256_hex(traces::json_text(j)) != sum) return std::nullopt;
     CaseRecord r;
     r.c.index = j.at("index").get<std::size_t>();
     r.c.id = j.at("id").get<std::string>();

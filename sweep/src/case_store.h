@@ -1,6 +1,8 @@
 // One finished case as JSON (private to sweep/src): DIR/cases/<index>.json, written
 // atomically, read back exactly (doubles round-trip; non-finite values are stored as the
-// strings "nan", "inf", "-inf").
+// strings "nan", "inf", "-inf"). Each record carries "sha256", the SHA-256 of its canonical
+// text without that field: a record edited by hand, cut short or made by another program
+// does not parse, so --resume recomputes it.
 #pragma once
 
 #include <cstdint>

@@ -109,6 +109,7 @@ class StudyReader {
     if (s_.kind != "worlds" || parameters.IsDefined()) read_parameters(parameters, top.mark());
     read_plots(top.take("plots"));
     top.finish();
+    if (!check_case_count()) return;
     if (!base_ok_) return;
     check_parameters();
     check_plots();
@@ -224,6 +225,7 @@ class StudyReader {
       missing(m, "seed"), ok = false;
     }
     if (auto v = m.take("count"); v.IsDefined()) {
+      count_node_ = v;
       auto x = integer(v, "worlds.count", m.mark(), 1);
       ok = ok && x;
       if (x) w.params.count = static_cast<std::size_t>(*x);
@@ -524,6 +526,47 @@ class StudyReader {
     return false;
   }
 
+  // The study's cases are at most kMaxStudyCases, checked before any list of values or
+  // cases is built: reported at the factor that is largest (worlds.count, a parameter's
+  // values or steps, samples), with the product computed in doubles (no overflow).
+  bool check_case_count() {
+    struct Factor {
+      double n;
+      YAML::Mark mark;
+      std::string path;
+    };
+    std::vector<Factor> factors;
+    if (s_.worlds)
+      factors.push_back(
+          {double(s_.worlds->params.count), mark_of(count_node_, header_mark_), "worlds.count"});
+    for (std::size_t i = 0; i < params_.size(); ++i) {
+      const ParamNodes& pn = nodes_[i];
+      const std::string path = "parameters[" + std::to_string(i) + "]";
+      if (params_[i].mode == Parameter::Mode::kValues)
+        factors.push_back(
+            {double(params_[i].values.size()), mark_of(pn.values, pn.mark), path + ".values"});
+      else if (params_[i].mode == Parameter::Mode::kRange)
+        factors.push_back({double(pn.step_count), mark_of(pn.steps, pn.mark), path + ".steps"});
+    }
+    if (s_.samples > 0)
+      factors.push_back(
+          {double(s_.samples), mark_of(samples_node_, header_mark_), "study.samples"});
+    double total = 1.0;
+    const Factor* largest = nullptr;
+    for (const Factor& f : factors) {
+      total *= std::max(f.n, 1.0);
+      if (!largest || f.n > largest->n) largest = &f;
+    }
+    if (total <= kMaxStudyCases || !largest) return true;
+    std::string product;
+    for (const Factor& f : factors)
+      product += (product.empty() ? "" : " x ") + f.path + " " + number_text(f.n);
+    sink_.error(largest->mark, largest->path,
+                "expected at most " + number_text(kMaxStudyCases) + " cases in all, got " +
+                    number_text(total) + " (" + product + ")");
+    return false;
+  }
+
   void check_parameters() {
     std::vector<std::string> all_keys;
     for (const auto& [k, info] : keys_.leaves) all_keys.push_back(k);
@@ -646,7 +689,7 @@ class StudyReader {
   detail::ScenarioKeys keys_;
   bool base_ok_ = false;
   YAML::Mark header_mark_, parameters_mark_;
-  YAML::Node samples_node_;
+  YAML::Node samples_node_, count_node_;
   std::vector<Parameter> params_;
   std::vector<ParamNodes> nodes_;
   std::vector<bool> valid_;

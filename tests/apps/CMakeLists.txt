@@ -51,3 +51,8 @@ worlds_planning_test(worlds_shuffle_planning worlds-shuffle.yaml 27 0 0 600)
 worlds_planning_test(worlds_long_planning worlds.yaml 298 1 0 3600 LABELS long)
 worlds_planning_test(worlds_variants_planning worlds-variants.yaml 108 0 0 3600 LABELS long)
 worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 19 0 0 7200 LABELS long)
+# Issue 21: out-of-range keys refused alike by validate and run; output, event and stall
+# guards; an edited study case file recomputed on --resume.
+add_test(NAME plausibility_and_guards
+  COMMAND bash ${apps_dir}/plausibility_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(plausibility_and_guards PROPERTIES TIMEOUT 300)

@@ -198,6 +198,33 @@ TEST(Runner, CaseFileWithWrongIdIsRecomputed) {
   EXPECT_EQ(slurp(dir.path() / "out/results.csv"), before);
 }
 
+// The checksum: a metric edited (or removed) by hand, id and index intact, is recomputed
+// and the table is the original one.
+TEST(Runner, EditedMetricInACaseFileIsRecomputed) {
+  TempDir dir;
+  const Study s = small_study(dir);
+  RunnerOptions o = options(dir.path() / "out", 2);
+  o.plots = false;
+  run_study(s, o);
+  const std::string before = slurp(dir.path() / "out/results.csv");
+  const std::string summary = slurp(dir.path() / "out/summary.json");
+  auto j = nlohmann::json::parse(slurp(dir.path() / "out/cases/4.json"));
+  ASSERT_TRUE(j.contains("sha256"));
+  j["values"][0][1] = j["values"][0][1].get<double>() + 1.0;  // a plausible wrong value
+  dir.write("out/cases/4.json", j.dump(2));
+  auto k = nlohmann::json::parse(slurp(dir.path() / "out/cases/9.json"));
+  k["values"].erase(0);  // a metric removed
+  dir.write("out/cases/9.json", k.dump(2));
+  Counting c;
+  o.evaluator = c.evaluator();
+  o.resume = true;
+  const auto r = run_study(s, o);
+  EXPECT_EQ(r.recomputed_stale, 2u);
+  EXPECT_EQ(c.indices, (std::set<std::size_t>{4, 9}));
+  EXPECT_EQ(slurp(dir.path() / "out/results.csv"), before);
+  EXPECT_EQ(slurp(dir.path() / "out/summary.json"), summary);
+}
+
 TEST(Runner, FolderOfAnotherStudyNeedsForce) {
   TempDir dir;
   RunnerOptions o = options(dir.path() / "out", 1);

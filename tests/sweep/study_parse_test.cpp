@@ -204,5 +204,25 @@ TEST(StudyParse, ShuffleIsAFlagOfTheStudy) {
       << e;
 }
 
+// The case count is bounded before anything is allocated: 10^11 samples, or a grid whose
+// product is too large, is an error at the largest factor's value.
+TEST(StudyParse, CaseCountBeyondTheLimitIsRefusedAtItsKey) {
+  TempDir dir;
+  EXPECT_EQ(errors_of(dir,
+                      "study: {name: s, kind: selftest, base_scenario: base.yaml,\n"
+                      "        samples: 100000000000}\n"
+                      "parameters:\n"
+                      "  - {key: world.arm_albedo, random: {min: 0.2, max: 0.8}}\n"),
+            "study.yaml:2:18: error: study.samples: expected at most 1e+06 cases in all, got "
+            "1e+11 (study.samples 1e+11)");
+  EXPECT_EQ(errors_of(dir,
+                      "study: {name: s, kind: selftest, base_scenario: base.yaml}\n"
+                      "parameters:\n"
+                      "  - {key: world.arm_albedo, range: [0, 1], steps: 1000}\n"
+                      "  - {key: sim.seed, range: [1, 5000], steps: 5000}\n"),
+            "study.yaml:4:51: error: parameters[1].steps: expected at most 1e+06 cases in all, "
+            "got 5e+06 (parameters[0].steps 1000 x parameters[1].steps 5000)");
+}
+
 }  // namespace
 }  // namespace skinsim::sweep

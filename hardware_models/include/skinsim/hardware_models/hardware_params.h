@@ -107,6 +107,11 @@ struct ModuleParams {
   double phase0 = 0.0;     // initial VCO phase (cycles)
 };
 
+// The one bound of optics.rays_per_beam (the scenario key and the optics model).
+inline constexpr int kMaxRaysPerBeam = 100000;
+// The ADC model's widest code (its codes are ints; the controller's tables take 16 bits).
+inline constexpr int kMaxAdcBits = 16;
+
 // Section 6.
 struct AdcParams {
   int bits = 8;

@@ -8,6 +8,11 @@
 
 namespace skinsim::models {
 
+// The world is the square |x|, |y| <= kWorldHalfSize_m around the shoulder: obstacle
+// centres, polygon points and sizes are bounded by it (scenario keys), so the geometry's
+// bisections and bounding boxes stay at magnitudes where doubles resolve a millimetre.
+inline constexpr double kWorldHalfSize_m = 100.0;
+
 struct ObstacleParams {
   std::string name;
   std::string shape = "box";    // "box" | "cylinder" | "polygon"

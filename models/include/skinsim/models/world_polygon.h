@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <string>
 #include <vector>
 
 namespace skinsim::models {
@@ -23,6 +24,11 @@ bool is_simple(const Polygon2d& poly);
 
 // Removes consecutive duplicate and collinear vertices (within `tol_m`).
 Polygon2d remove_collinear(const Polygon2d& poly, double tol_m = 1e-12);
+
+// Why the outline cannot be an obstacle (a non-finite vertex, fewer than 3 distinct
+// non-collinear vertices, zero area, a self-intersection), or "" when it can. The scenario
+// loader asks this, so validate reports what convex_decomposition would refuse.
+std::string polygon_problem(const Polygon2d& outline);
 
 // Splits a simple polygon (either orientation, >= 3 vertices, non-zero area) into convex
 // counter-clockwise parts whose union is the polygon. Deterministic: the same outline gives

@@ -34,8 +34,9 @@ void visit(scenario::ParamVisitor& v, ControllerParams& p);
 }  // namespace skinsim::controller
 
 namespace skinsim::scenario {
-// `allow_zero_period`: Senscon's period 0 means a free-running poll loop.
-void visit(ParamVisitor& v, ClockParams& p, bool allow_zero_period);
+// `allow_zero_period`: Senscon's period 0 means a free-running poll loop; a period given is
+// at least `min_period_s`.
+void visit(ParamVisitor& v, ClockParams& p, bool allow_zero_period, double min_period_s);
 void visit(ParamVisitor& v, ComputersParams& p);
 void visit(ParamVisitor& v, TargetParams& p);
 void visit(ParamVisitor& v, HostParams& p);

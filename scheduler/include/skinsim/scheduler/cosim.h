@@ -71,7 +71,27 @@ struct CosimOptions {
   // CosimResult::path_events the planner's hit and leave points. Adds no event and changes
   // no trace; off by default.
   bool record_path = false;
+  // --- Guards (docs/cli.md) ---
+  // Refuse to start (InputError) when estimate_run() exceeds these; 0 = no limit.
+  double max_output_bytes = 0;  // with an output folder
+  double max_events = 0;
+  // With stall_timeout_s > 0: when the simulated time has not moved for that many seconds
+  // of wall time, on_stall is called once, from a watch thread, with a message naming the
+  // time and the event or model (StallWatch). It does not touch the run.
+  double stall_timeout_s = 0;
+  std::function<void(const std::string&)> on_stall;
 };
+
+// What a run will cost at most, from its scenario alone: simulated seconds (sim.max_time,
+// or less when the host's legs, timeouts and settles end it sooner), kernel events, and
+// bytes of traces. An upper estimate from the periods (each periodic event, each pair
+// address's samples, every planner step a row); `detail` says how it was reached.
+struct RunEstimate {
+  double sim_seconds = 0, events = 0, output_bytes = 0;
+  std::string detail;
+};
+RunEstimate estimate_run(const scenario::Scenario& scenario, const CosimOptions& options,
+                         bool with_output);
 
 struct LegResult {
   std::string result;  // reached | unreachable | collision | aborted | timeout

@@ -59,7 +59,9 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -128,6 +130,14 @@ class Kernel {
   // queue, or an error. Never throws for a failure inside the run.
   RunStatus run(SimTime stop_time = SimTime::max());
 
+  // What the kernel is doing, readable from another thread while run() goes on (the stall
+  // watch): the simulated time of the last step and the event or model it is in.
+  struct Activity {
+    std::int64_t now_ns = 0;
+    std::string what;  // "event 'NAME' of 'OWNER'", "continuous model 'NAME'" or "between steps"
+  };
+  Activity activity() const;
+
   SimTime now() const { return now_; }
   std::size_t pending_events() const { return queue_.size(); }
   std::uint64_t dispatched_events() const { return dispatched_; }
@@ -157,8 +167,9 @@ class Kernel {
 
   std::optional<Rng> shuffle_;
   EventQueue queue_;
-  std::vector<std::string> owners_;
-  std::vector<std::string> names_;
+  // Deques: an element never moves, so activity() may read one while another is added.
+  std::deque<std::string> owners_;
+  std::deque<std::string> names_;
   std::map<std::string, NameId, std::less<>> name_ids_;
   // Recently interned names by the address of their characters (the callers pass string
   // literals, so the same name comes back at the same address); a hit is confirmed by
@@ -184,6 +195,11 @@ class Kernel {
   // Who is running, for error statuses: an event's owner or a model (index), or nobody (-1).
   std::int64_t current_owner_ = -1;
   std::int64_t current_model_ = -1;
+  // activity(): relaxed stores on the run's thread (they order nothing in the run itself).
+  std::vector<std::string> model_names_;  // fixed while running (add_model refuses)
+  std::atomic<std::int64_t> watch_now_ns_{0};
+  std::atomic<const std::string*> watch_event_{nullptr}, watch_owner_{nullptr};
+  std::atomic<std::int64_t> watch_model_{-1};
   // The component name for a failure right now.
   std::string current_component() const;
 };

@@ -34,6 +34,10 @@ struct Plot {
       series;  // line: x param, y metric, series param ("" = none); map: x, y params, z metric
 };
 
+// A study has at most this many cases (worlds x grid x samples); the loader refuses more
+// at the key that contributes most, before any case is built (docs/studies.md).
+inline constexpr double kMaxStudyCases = 1e6;
+
 // Kind "worlds": the set of generated worlds the cases run (worlds x the parameter grid).
 struct WorldsSpec {
   std::uint64_t seed = 0;

@@ -1,0 +1,106 @@
+// The property of the whole pipeline on random scenarios (random_scenario.h): loading and
+// a short co-simulation end in a verdict with finite outputs, or in a clean InputError or
+// NumericalError; never a crash, a hang (a stall watch aborts) or another exception.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "random_scenario.h"
+#include "skinsim/core/error.h"
+#include "skinsim/scenario/load.h"
+#include "skinsim/scheduler/cosim.h"
+
+namespace skinsim::testing {
+
+struct PropertyTally {
+  int simulated = 0, invalid = 0, input_errors = 0, numerical_errors = 0;
+};
+
+// Runs scenarios first..first+count-1; a violation fails the test and is written to
+// SKINSIM_BINARY_DIR/random-scenario-<seed>.yaml for replay.
+inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
+  const std::vector<scenario::SchemaKey> schema = scenario::schema_keys(scenario::Scenario{});
+  const std::set<std::string> verdicts = {"reached", "unreachable", "collision", "aborted",
+                                          "timeout"};
+  PropertyTally tally;
+  for (int i = 0; i < count; ++i) {
+    const RandomScenario rs = random_scenario(first + static_cast<std::uint64_t>(i), schema);
+    auto fail = [&](const std::string& why) {
+      const std::string file =
+          std::string(SKINSIM_BINARY_DIR) + "/random-scenario-" + std::to_string(rs.seed) + ".yaml";
+      std::ofstream(file) << "# " << why << "\n" << rs.describe();
+      ADD_FAILURE() << "seed " << rs.seed << ": " << why << " (saved as " << file << ")\n"
+                    << rs.describe();
+    };
+    const scenario::LoadResult loaded =
+        scenario::load_scenario_from_string(rs.yaml, "random.yaml", rs.sets);
+    if (!loaded.ok()) {
+      ++tally.invalid;
+      for (const auto& d : loaded.diagnostics)
+        if (d.message.empty()) fail("a diagnostic without a message");
+      continue;
+    }
+    scenario::Scenario s = loaded.scenario;
+    scheduler::CosimOptions co;
+    co.fidelity = "envelope";
+    // A short run: at most 2e5 kernel events by the run's own estimate.
+    const scheduler::RunEstimate e = scheduler::estimate_run(s, co, false);
+    const double rate = e.events / std::max(e.sim_seconds, 1e-9);
+    const double t = std::clamp(2e5 / rate, 1e-3, s.sim.max_time.seconds());
+    s.sim.max_time = SimTime::from_seconds(t);
+    co.stall_timeout_s = 30;
+    co.on_stall = [&rs](const std::string& message) {
+      std::fprintf(stderr, "seed %llu: %s\n%s", static_cast<unsigned long long>(rs.seed),
+                   message.c_str(), rs.describe().c_str());
+      std::abort();
+    };
+    scheduler::CosimResult r;
+    try {
+      r = scheduler::run_cosimulation(s, co, nullptr);
+    } catch (const InputError&) {
+      ++tally.input_errors;
+      continue;
+    } catch (const NumericalError&) {
+      ++tally.numerical_errors;
+      continue;
+    } catch (const std::exception& ex) {
+      fail(std::string("exception out of run_cosimulation: ") + ex.what());
+      continue;
+    }
+    if (r.status.reason == scheduler::RunStatus::kError) {
+      if (r.status.error_kind == scheduler::RunStatus::kInputError)
+        ++tally.input_errors;
+      else if (r.status.error_kind == scheduler::RunStatus::kNumericalError)
+        ++tally.numerical_errors;
+      else
+        fail("run error that is neither input nor numerical: " + r.status.component + ": " +
+             r.status.message);
+      continue;
+    }
+    ++tally.simulated;
+    if (!verdicts.count(r.result)) fail("no verdict: '" + r.result + "'");
+    for (const auto& leg : r.legs)
+      if (!verdicts.count(leg.result)) fail("leg without a verdict: '" + leg.result + "'");
+    if (std::isnan(r.min_clearance_m) || (!std::isfinite(r.min_clearance_m) && rs.obstacles > 0))
+      fail("min clearance not finite: " + std::to_string(r.min_clearance_m));
+    if (!std::isfinite(r.path_length_rad)) fail("path length not finite");
+    if (!std::isfinite(r.samples.max_error_counts) || !std::isfinite(r.samples.mean_error_counts))
+      fail("sample statistics not finite");
+    if (r.sim_time > s.sim.max_time) fail("simulated beyond sim.max_time");
+  }
+  std::printf(
+      "random scenarios %llu..%llu: %d simulated, %d invalid (scenario errors), %d input "
+      "errors in the run, %d numerical errors\n",
+      static_cast<unsigned long long>(first), static_cast<unsigned long long>(first + count - 1),
+      tally.simulated, tally.invalid, tally.input_errors, tally.numerical_errors);
+  return tally;
+}
+
+}  // namespace skinsim::testing
