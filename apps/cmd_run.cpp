@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -47,9 +48,12 @@ int run_run(const RunOptions& o) {
   co.max_events = o.max_events;
   co.stall_timeout_s = o.stall_timeout_s;
   // A model stuck in one instant cannot be stopped from outside: report it and end.
-  co.on_stall = [](const std::string& message) {
+  auto staging = std::make_shared<std::filesystem::path>();
+  co.on_stall = [staging](const std::string& message) {
     std::fprintf(stderr, "\nskinsim run: %s; giving up\n", message.c_str());
     std::fflush(stderr);
+    std::error_code ec;  // the run's thread is stuck, so nothing writes into it any more
+    if (!staging->empty()) std::filesystem::remove_all(*staging, ec);
     std::_Exit(kInternal);
   };
   if (!o.quiet) {
@@ -60,6 +64,7 @@ int run_run(const RunOptions& o) {
     };
   }
   traces::OutputDir out(o.out_dir);
+  *staging = out.staging();
   const auto wall0 = std::chrono::steady_clock::now();
   const scheduler::CosimResult r = scheduler::run_cosimulation(s, co, &out);
   const double wall_s =

@@ -63,8 +63,8 @@ world:
   arm_specular: false                   # the links' surface is mirror-like
 hardware:
   layout:
-    modules: 5                          # sensor modules (3-bit module select)
-    pairs_per_module: 16                # pairs per module (4-bit pair address)
+    modules: 5                          # sensor modules (3-bit module select; the paper's layout and Senscon have 5)
+    pairs_per_module: 16                # pairs per module (4-bit pair address; Senscon's sensor map has 16)
     beam_half_angle_deg: 15             # [deg] emitter and detector cone half angle
     standoff_m: 0                       # [m] sensor face above the link
     led_detector_gap_m: 0.006           # [m] LED to phototransistor spacing

@@ -87,6 +87,16 @@ void check_common(std::size_t index, const ObstacleParams& o) {
 
 }  // namespace
 
+Polygon2d polygon_outline(const ObstacleParams& o) {
+  const Eigen::Vector2d centre(o.x_m, o.y_m);
+  const Eigen::Vector2d axis = unit(units::deg_to_rad(o.angle_deg));
+  const Eigen::Vector2d normal(-axis.y(), axis.x());
+  Polygon2d outline;
+  for (std::size_t k = 0; k + 1 < o.points_m.size(); k += 2)
+    outline.push_back(centre + o.points_m[k] * axis + o.points_m[k + 1] * normal);
+  return outline;
+}
+
 void ensure_ode_thread() {
   thread_local bool ready = false;  // fast path: every ray cast calls this
   if (ready) return;
@@ -193,9 +203,7 @@ World::Impl::Impl(const WorldParams& world, const ArmGeometryParams& arm)
     } else if (o.shape == "polygon") {
       if (o.points_m.size() < 6 || o.points_m.size() % 2 != 0)
         bad_obstacle(i, o, "polygon needs points_m as >= 3 flattened x,y pairs");
-      Polygon2d outline;
-      for (std::size_t k = 0; k + 1 < o.points_m.size(); k += 2)
-        outline.push_back(centre + o.points_m[k] * axis + o.points_m[k + 1] * normal);
+      const Polygon2d outline = polygon_outline(o);
       std::vector<Polygon2d> convex;
       try {
         convex = convex_decomposition(outline);

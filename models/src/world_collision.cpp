@@ -266,7 +266,10 @@ Clearance World::clearance(const JointAngles& q) const {
     const PartGeom& part = m.parts[i];
     for (int l = 0; l < 2; ++l) {
       const double lo = box_gap(links[l].lo, links[l].hi, part.lo2, part.hi2);
-      const double hi = (links[l].centre - part.interior_point).norm() + 1e-6;
+      const Eigen::Vector2d gap = links[l].centre - part.interior_point;
+      double hi = gap.norm();
+      if (!std::isfinite(hi)) hi = std::hypot(gap.x(), gap.y());  // norm()'s square overflowed
+      hi += 1e-6;
       pairs[2 * i + l] = {lo, std::max(hi, lo + 1e-6), static_cast<int>(i), l};
     }
   }

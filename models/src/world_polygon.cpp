@@ -164,8 +164,8 @@ std::string polygon_problem(const Polygon2d& outline) {
     if (!p.allFinite()) return "non-finite vertex";
   const Polygon2d poly = remove_collinear(outline);
   if (poly.size() < 3) return "fewer than 3 distinct, non-collinear vertices";
-  if (!(std::abs(signed_area(poly)) > 0.0)) return "zero area";
   if (!is_simple(poly)) return "outline intersects itself";
+  if (!(std::abs(signed_area(poly)) > 0.0)) return "zero area";
   return "";
 }
 

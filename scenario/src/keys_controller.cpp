@@ -76,11 +76,11 @@ void visit(ParamVisitor& v, PlannerParams& p) {
            "|Rot| is clipped to this");
   v.number("crossing_tolerance", p.crossing_tolerance, Range::closed(0, 10), "",
            "move . N above this crosses a tangent");
-  v.number("stop_radius_deg", p.stop_radius_deg, Range::closed(0, 360), "deg",
+  v.number("stop_radius_deg", p.stop_radius_deg, {0.0, 360.0, true, false}, "deg",
            "speed ramps down linearly inside this of T");
   v.number("limit_sense_deg", p.limit_sense_deg, Range::closed(0, 360), "deg",
            "a joint limit is sensed within this");
-  v.number("limit_follow_deg", p.limit_follow_deg, Range::closed(0, 360), "deg",
+  v.number("limit_follow_deg", p.limit_follow_deg, {0.0, 360.0, true, false}, "deg",
            "joint limits are followed at this distance");
   v.number("lost_contact_turn_rate", p.lost_contact_turn_rate, Range::closed(0, 1e4), "rad/rad",
            "heading turn per rad travelled without contact");
@@ -88,7 +88,7 @@ void visit(ParamVisitor& v, PlannerParams& p) {
            "older shared-memory records are ignored");
   v.number("target_capture_deg", p.target_capture_deg, Range::closed(0, 360), "deg",
            "following within this of T with the way free: leave for T");
-  v.number("hit_return_window_deg", p.hit_return_window_deg, Range::closed(0, 360), "deg",
+  v.number("hit_return_window_deg", p.hit_return_window_deg, {0.0, 360.0, true, false}, "deg",
            "returns to H count after 4 of these of path since H");
   v.number("upper_width_m", p.upper_width_m, {0.0, 10.0, true, false}, "m",
            "assumed upper-arm width");
@@ -102,6 +102,10 @@ void visit(ParamVisitor& v, PlannerParams& p) {
     v.error("theta1_min_deg", "expected less than theta1_max_deg (" +
                                   format_number(p.theta1_max_deg) + "), got " +
                                   format_number(p.theta1_min_deg));
+  if (!p.torus && !(p.limit_sense_deg > p.limit_follow_deg))
+    v.error("limit_sense_deg", "expected more than limit_follow_deg (" +
+                                   format_number(p.limit_follow_deg) + "), got " +
+                                   format_number(p.limit_sense_deg));
   if (!(p.theta2_min_deg < p.theta2_max_deg))
     v.error("theta2_min_deg", "expected less than theta2_max_deg (" +
                                   format_number(p.theta2_max_deg) + "), got " +

@@ -18,20 +18,22 @@ const Range kVoltage = Range::closed(-1000, 1000);
 
 // Section 3: modules, pairs and their beams.
 void visit(ParamVisitor& v, SkinLayoutParams& p) {
-  v.integer("modules", p.modules, Range::closed(1, 7), "sensor modules (3-bit module select)");
-  v.integer("pairs_per_module", p.pairs_per_module, Range::closed(1, 16),
-            "pairs per module (4-bit pair address)");
+  v.integer("modules", p.modules, Range::closed(5, 5),
+            "sensor modules (3-bit module select; the paper's layout and Senscon have 5)");
+  v.integer("pairs_per_module", p.pairs_per_module, Range::closed(16, 16),
+            "pairs per module (4-bit pair address; Senscon's sensor map has 16)");
   v.number("beam_half_angle_deg", p.beam_half_angle_deg, {0.0, 90.0, true, true}, "deg",
            "emitter and detector cone half angle");
   v.number("standoff_m", p.standoff_m, Range::closed(0, 1), "m", "sensor face above the link");
   v.number("led_detector_gap_m", p.led_detector_gap_m, Range::closed(0, 1), "m",
            "LED to phototransistor spacing");
-  v.integer("tip_fan_pairs", p.tip_fan_pairs, Range::closed(0, 16),
+  v.integer("tip_fan_pairs", p.tip_fan_pairs, Range::closed(1, 8),
             "module 4: pairs fanned round each link end");
   v.number("tip_fan_span_deg", p.tip_fan_span_deg, Range::closed(0, 360), "deg", "span of a fan");
-  if (v.reading() && p.tip_fan_pairs > p.pairs_per_module)
-    v.error("tip_fan_pairs", "expected at most pairs_per_module (" +
-                                 std::to_string(p.pairs_per_module) + "), got " +
+  if (v.reading() && 2 * p.tip_fan_pairs != p.pairs_per_module)
+    v.error("tip_fan_pairs", "expected half of pairs_per_module (" +
+                                 std::to_string(p.pairs_per_module) +
+                                 "): module 4 fans that many pairs round each link end, got " +
                                  std::to_string(p.tip_fan_pairs));
 }
 

@@ -44,9 +44,9 @@ void visit(ParamVisitor& v, InterferenceParams& p) {
            "for coupling photocurrent: the foreign pulse photocurrent");
   v.section("victim_signal", [&] { visit(v, p.victim_signal); });
   v.section("aggressor_signal", [&] { visit(v, p.aggressor_signal); });
-  v.duration("settle", p.settle, Range::non_negative(), "first sample instant");
-  v.duration("duration", p.duration, Range::positive(), "end of the bench run (last sample)");
-  v.duration("sample_period", p.sample_period, Range::positive(), "time between samples");
+  v.duration("settle", p.settle, Range::closed(0, 1e3), "first sample instant");
+  v.duration("duration", p.duration, {0.0, 1e3, true, false}, "end of the bench run (last sample)");
+  v.duration("sample_period", p.sample_period, {0.0, 1e3, true, false}, "time between samples");
   if (!v.reading()) return;
   if (p.victim_module == p.aggressor_module)
     v.error("aggressor_module",

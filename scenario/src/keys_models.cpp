@@ -2,7 +2,7 @@
 #include <cmath>
 #include <string>
 
-#include "skinsim/models/world_polygon.h"
+#include "skinsim/models/world.h"
 #include "skinsim/scenario/keys.h"
 #include "text_util.h"
 
@@ -52,10 +52,7 @@ void check_mass_matrix(ParamVisitor& v, const ArmDynamicsParams& p) {
 
 // A polygon the world model cannot build (degenerate, self-intersecting) is an error here.
 void check_polygon(ParamVisitor& v, const ObstacleParams& p) {
-  Polygon2d outline;
-  for (std::size_t i = 0; i + 1 < p.points_m.size(); i += 2)
-    outline.emplace_back(p.x_m + p.points_m[i], p.y_m + p.points_m[i + 1]);
-  if (const std::string why = polygon_problem(outline); !why.empty())
+  if (const std::string why = polygon_problem(polygon_outline(p)); !why.empty())
     v.error("points_m", "expected a simple outline with non-zero area, got: " + why);
 }
 

@@ -4,6 +4,7 @@
 #include <set>
 #include <string>
 
+#include "layout_checks.h"
 #include "skinsim/scenario/keys.h"
 #include "text_util.h"
 
@@ -185,6 +186,8 @@ void visit(ParamVisitor& v, Scenario& s) {
   v.section("sim", [&] { visit(v, s.sim); });
   v.section("interference", [&] { visit(v, s.interference); });
   if (!v.reading()) return;
+  check_sensor_sites(v, s);
+  check_program_costs(v, s);
   std::set<std::string> ops;
   for (const auto& c : s.hardware.costs) ops.insert(c.op);
   ops.insert("dwell");           // controller.senscon.dwell_s (timing model expressions)

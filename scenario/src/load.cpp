@@ -189,7 +189,8 @@ void apply_sets(LoadResult& result, const std::vector<std::string>& sets,
   }
   // Cross-field checks on the final values; each attributed to where it first appeared.
   std::vector<Diagnostic> unused, final_checks;
-  read_into(result.scenario, YAML::Node(), Origin{"--set", false, true}, unused, final_checks);
+  read_into(result.scenario, YAML::Node(), Origin{"--set", false, true, true}, unused,
+            final_checks);
   for (const Diagnostic& c : final_checks) {
     const auto in_file = std::find_if(file_checks.begin(), file_checks.end(),
                                       [&](const Diagnostic& f) { return same_check(f, c); });

@@ -422,6 +422,14 @@ void YamlReader::leave_section() { pop_frame(); }
 
 std::optional<std::size_t> YamlReader::enter_list(std::string_view key, std::size_t current) {
   Entry* e = take(key);
+  if (!e && origin_.recheck) {  // every element as it is, nothing patched
+    ListState l;
+    l.path = path_of(key);
+    l.mark = frames_.back().mark;
+    l.patch = true;
+    lists_.push_back(std::move(l));
+    return current;
+  }
   if (!e) return std::nullopt;
   const std::string path = path_of(key);
   ListState l;

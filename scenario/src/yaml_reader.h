@@ -19,6 +19,9 @@ struct Origin {
   std::string file;       // file name, or "--set key=value"
   bool use_marks = true;  // false for --set: its marks are not file positions
   bool set_mode = false;  // lists may be patched by "[i]" keys; elements are not fresh
+  // The final pass after --set overrides (no YAML): lists are visited with their current
+  // elements too, so the cross-field checks inside list elements run on the final values.
+  bool recheck = false;
 };
 
 class YamlReader final : public ParamVisitor {

@@ -119,7 +119,8 @@ parameters:
 YAML
 "$skinsim" study study.yaml -o st --no-plot -q > /dev/null 2>&1 || { echo "FAIL study run"; fail=1; }
 cp st/results.csv results.before
-sed -i 's/"values": \[\[\("[a-z_]*"\), \([-0-9.e]*\)/"values": [[\1, 12345/' st/cases/1.json
+# The value on the line after the metric "sum" (json_text prints one item a line).
+sed -i '/"sum",/{n;s/[-0-9.e][-0-9.e]*/12345/}' st/cases/1.json
 grep -q 12345 st/cases/1.json || { echo "FAIL: the edit did not apply"; cat st/cases/1.json; fail=1; }
 "$skinsim" study study.yaml -o st --resume --no-plot > /dev/null 2> resume.err
 if ! grep -q '1 case file(s) in st do not match; recomputing them' resume.err; then

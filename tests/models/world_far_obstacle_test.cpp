@@ -36,7 +36,7 @@ TEST(WorldFarObstacle, ClearanceEndsFarBeyondTheWorld) {
 }
 
 TEST(WorldFarObstacle, NonFiniteAnglesAreAnError) {
-  const World w = world_with_box_at(0.8);
+  const World w = world_with_box_at(-1.5);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_THROW(w.clearance({nan, 0.0}), std::runtime_error);

@@ -59,14 +59,16 @@ TEST(Diagnostics, OutOfRange) {
 
 TEST(Diagnostics, NegativeLengthAndCapacitance) {
   EXPECT_EQ(diagnostics_of("arm:\n  geometry:\n    l2_m: -0.3\n"),
-            "t.yaml:3:11: error: arm.geometry.l2_m: expected a number > 0 (m), got -0.3");
-  EXPECT_EQ(diagnostics_of("hardware:\n  receiver:\n    c2_f: -13e-9\n"),
-            "t.yaml:3:11: error: hardware.receiver.c2_f: expected a number > 0 (F), got -13e-9");
+            "t.yaml:3:11: error: arm.geometry.l2_m: expected a number in (0, 10] (m), got -0.3");
+  EXPECT_EQ(
+      diagnostics_of("hardware:\n  receiver:\n    c2_f: -13e-9\n"),
+      "t.yaml:3:11: error: hardware.receiver.c2_f: expected a number in (0, 1] (F), got -13e-9");
 }
 
 TEST(Diagnostics, ZeroPeriod) {
   EXPECT_EQ(diagnostics_of("computers:\n  planner:\n    period: 0\n"),
-            "t.yaml:3:13: error: computers.planner.period: expected a duration > 0 s, got 0");
+            "t.yaml:3:13: error: computers.planner.period: expected a duration in [1e-04 s, 1e+06 "
+            "s], got 0");
   // Senscon's period 0 is its free-running loop, so it is allowed there.
   EXPECT_EQ(diagnostics_of("computers:\n  senscon:\n    period: 0\n"), "");
 }
@@ -136,7 +138,7 @@ TEST(Diagnostics, MissingFile) {
 
 TEST(Diagnostics, AdcWithZeroBits) {
   EXPECT_EQ(diagnostics_of("hardware:\n  adc:\n    bits: 0\n"),
-            "t.yaml:3:11: error: hardware.adc.bits: expected an integer in [1, 24], got 0");
+            "t.yaml:3:11: error: hardware.adc.bits: expected an integer in [1, 8], got 0");
 }
 
 TEST(Diagnostics, EnumValueNotAmongChoices) {
@@ -179,7 +181,7 @@ TEST(Diagnostics, CrossSectionTaskOperationsMustBeInTheCostTable) {
 
 TEST(Diagnostics, PeriodicTaskNeedsAPeriod) {
   EXPECT_EQ(diagnostics_of("timing:\n  tasks:\n    - {name: a, resource: planner}\n"),
-            "t.yaml:3:7: error: timing.tasks[0].period: expected a period > 0 for a periodic "
+            "t.yaml:3:7: error: timing.tasks[0].period: expected a period >= 1 us for a periodic "
             "task, got 0 ns");
 }
 
@@ -193,7 +195,7 @@ TEST(Diagnostics, EveryProblemIsReportedInFileOrder) {
       "  servoo: {}\n";
   EXPECT_EQ(diagnostics_of(yaml),
             "t.yaml:2:9: error: sim.seed: expected an integer >= 0, got -1\n"
-            "t.yaml:5:11: error: arm.geometry.l1_m: expected a number > 0 (m), got 0\n"
+            "t.yaml:5:11: error: arm.geometry.l1_m: expected a number in (0, 10] (m), got 0\n"
             "t.yaml:6:3: error: arm.servoo: unknown key; did you mean 'servo'?");
 }
 
@@ -212,7 +214,7 @@ TEST(Diagnostics, BadSetPath) {
 
 TEST(Diagnostics, BadSetValue) {
   EXPECT_EQ(diagnostics_of("{}", {"hardware.adc.bits=0"}),
-            "--set hardware.adc.bits=0: error: hardware.adc.bits: expected an integer in [1, 24], "
+            "--set hardware.adc.bits=0: error: hardware.adc.bits: expected an integer in [1, 8], "
             "got 0");
   EXPECT_EQ(diagnostics_of("{}", {"sim.seed=["}),
             "--set sim.seed=[: error: sim.seed: malformed value: end of sequence flow not found");

@@ -62,9 +62,18 @@ TEST(PoseCheck, NoCascadeFromAnObstacleInError) {
 }
 
 TEST(PoseCheck, FarObstaclesAreLeftOutAndCannotHang) {
+  EXPECT_EQ(diagnostics_of("world:\n  obstacles:\n    - {shape: box, x_m: 100, y_m: 0}\n"
+                           "    - {shape: cylinder, x_m: -100, y_m: 100}\n"),
+            "");
+  // Beyond the world's bounds (models::kWorldHalfSize_m) the keys themselves refuse.
   EXPECT_EQ(diagnostics_of("world:\n  obstacles:\n    - {shape: box, x_m: 1e300, y_m: 0}\n"
                            "    - {shape: cylinder, x_m: 1e15, y_m: 1e15}\n"),
-            "");
+            "t.yaml:3:25: error: world.obstacles[0].x_m: expected a number in [-100, 100] (m), "
+            "got 1e300\n"
+            "t.yaml:4:30: error: world.obstacles[1].x_m: expected a number in [-100, 100] (m), "
+            "got 1e15\n"
+            "t.yaml:4:41: error: world.obstacles[1].y_m: expected a number in [-100, 100] (m), "
+            "got 1e15");
 }
 
 // Random boxes and cylinders near the arm and random poses: the loader reports a pose

@@ -3,6 +3,8 @@
 // hash identifies the configuration, not its spelling.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 #include <sstream>
 
@@ -130,8 +132,8 @@ TEST(RoundTrip, AwkwardValuesSurvive) {
   s.description = std::string("nul\0byte", 8) + " and \x7f";
   s.arm.geometry.l1_m = 0.1 + 0.2;  // 0.30000000000000004
   s.arm.dynamics.m12_const_kgm2 = -0.0;
-  s.arm.dynamics.m_sin_kgm2 = 5e-324;  // smallest subnormal
-  s.arm.dynamics.g1_cos_kgm = 1.7976931348623157e308;
+  s.arm.dynamics.m_sin_kgm2 = 5e-324;                    // smallest subnormal
+  s.arm.dynamics.g1_cos_kgm = std::nextafter(1e4, 0.0);  // 17 digits, just inside its bound
   s.host.abort_at = SimTime::ns(1);
   s.expect.leg_results = {"reached"};
   s.host.targets = {TargetParams{1, 2, 0}};

@@ -15,11 +15,11 @@ Scenario loaded(const std::string& yaml, const std::vector<std::string>& sets) {
 
 TEST(Set, ScalarsOfEveryKind) {
   const Scenario s = loaded(
-      "{}", {"arm.geometry.l1_m=0.5", "hardware.adc.bits=10",
+      "{}", {"arm.geometry.l1_m=0.42", "hardware.adc.bits=6",
              "arm.servo.gravity_compensation=false", "controller.planner.local_direction=right",
              "computers.planner.period=2 ms", "name=\"my run\""});
-  EXPECT_EQ(s.arm.geometry.l1_m, 0.5);
-  EXPECT_EQ(s.hardware.adc.bits, 10);
+  EXPECT_EQ(s.arm.geometry.l1_m, 0.42);
+  EXPECT_EQ(s.hardware.adc.bits, 6);
   EXPECT_FALSE(s.arm.servo.gravity_compensation);
   EXPECT_EQ(s.controller.planner.local_direction, "right");
   EXPECT_EQ(s.computers.planner.period.count_ns(), 2'000'000);
@@ -59,9 +59,9 @@ TEST(Set, ReplacesAWholeListWithAFlowValue) {
 }
 
 TEST(Set, ASectionAsAFlowMap) {
-  const Scenario s = loaded("{}", {"arm.geometry={l1_m: 0.5, l2_m: 0.6}"});
-  EXPECT_EQ(s.arm.geometry.l1_m, 0.5);
-  EXPECT_EQ(s.arm.geometry.l2_m, 0.6);
+  const Scenario s = loaded("{}", {"arm.geometry={l1_m: 0.42, l2_m: 0.41}"});
+  EXPECT_EQ(s.arm.geometry.l1_m, 0.42);
+  EXPECT_EQ(s.arm.geometry.l2_m, 0.41);
   EXPECT_EQ(s.arm.geometry.elbow_tail_m, 0.149);
 }
 
@@ -72,7 +72,7 @@ TEST(Set, ErrorsNameTheSetAndAreAllReported) {
             "t.yaml:2:9: error: sim.seed: expected an integer, got 'x'\n"
             "--set sim.sed=3: error: sim.sed: unknown key; did you mean 'seed'?\n"
             "--set hardware.layout.modules=0: error: hardware.layout.modules: expected an integer "
-            "in [1, 7], got 0");
+            "in [5, 5], got 0");
 }
 
 TEST(Set, PathIntoAListWithoutIndexIsExplained) {

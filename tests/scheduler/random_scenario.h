@@ -173,7 +173,8 @@ inline RandomScenario random_scenario(std::uint64_t seed,
   for (int i = 0; i < targets; ++i)
     y += "    - {theta1_deg: " + number_text(rng.uniform(-110.0, 110.0)) +
          ", theta2_deg: " + number_text(rng.uniform(-135.0, 135.0)) + "}\n";
-  y += "sim:\n  max_time: " + number_text(o.max_time_s) + "\n";
+  y += "sim:\n  max_time: " + scenario::format_duration(SimTime::from_seconds(o.max_time_s)) +
+       "\n";
   s.yaml = y;
   std::vector<const scenario::SchemaKey*> eligible;
   for (const auto& k : schema)

@@ -39,10 +39,14 @@ inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
       ADD_FAILURE() << "seed " << rs.seed << ": " << why << " (saved as " << file << ")\n"
                     << rs.describe();
     };
+    if (std::getenv("SKINSIM_RANDOM_PRINT")) std::printf("%s", rs.describe().c_str());
     const scenario::LoadResult loaded =
         scenario::load_scenario_from_string(rs.yaml, "random.yaml", rs.sets);
     if (!loaded.ok()) {
-      ++tally.invalid;
+      // The first few refusals in the log: the generator's aim can be judged from them.
+      if (tally.invalid++ < 5)
+        std::printf("seed %llu refused: %s\n", static_cast<unsigned long long>(rs.seed),
+                    scenario::format(loaded.diagnostics.front()).c_str());
       for (const auto& d : loaded.diagnostics)
         if (d.message.empty()) fail("a diagnostic without a message");
       continue;
@@ -64,22 +68,28 @@ inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
     scheduler::CosimResult r;
     try {
       r = scheduler::run_cosimulation(s, co, nullptr);
-    } catch (const InputError&) {
-      ++tally.input_errors;
+    } catch (const InputError& ex) {
+      if (tally.input_errors++ < 20)
+        std::printf("seed %llu: input error at setup: %s\n",
+                    static_cast<unsigned long long>(rs.seed), ex.what());
       continue;
-    } catch (const NumericalError&) {
-      ++tally.numerical_errors;
+    } catch (const NumericalError& ex) {
+      if (tally.numerical_errors++ < 20)
+        std::printf("seed %llu: numerical error at setup: %s\n",
+                    static_cast<unsigned long long>(rs.seed), ex.what());
       continue;
     } catch (const std::exception& ex) {
       fail(std::string("exception out of run_cosimulation: ") + ex.what());
       continue;
     }
     if (r.status.reason == scheduler::RunStatus::kError) {
-      if (r.status.error_kind == scheduler::RunStatus::kInputError)
-        ++tally.input_errors;
-      else if (r.status.error_kind == scheduler::RunStatus::kNumericalError)
-        ++tally.numerical_errors;
-      else
+      const bool input = r.status.error_kind == scheduler::RunStatus::kInputError;
+      const bool numerical = r.status.error_kind == scheduler::RunStatus::kNumericalError;
+      if ((input && tally.input_errors++ < 20) || (numerical && tally.numerical_errors++ < 20))
+        std::printf("seed %llu: %s error in the run: %s: %s\n",
+                    static_cast<unsigned long long>(rs.seed), input ? "input" : "numerical",
+                    r.status.component.c_str(), r.status.message.c_str());
+      if (!input && !numerical)
         fail("run error that is neither input nor numerical: " + r.status.component + ": " +
              r.status.message);
       continue;

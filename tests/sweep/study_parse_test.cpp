@@ -220,7 +220,7 @@ TEST(StudyParse, CaseCountBeyondTheLimitIsRefusedAtItsKey) {
                       "parameters:\n"
                       "  - {key: world.arm_albedo, range: [0, 1], steps: 1000}\n"
                       "  - {key: sim.seed, range: [1, 5000], steps: 5000}\n"),
-            "study.yaml:4:51: error: parameters[1].steps: expected at most 1e+06 cases in all, "
+            "study.yaml:4:46: error: parameters[1].steps: expected at most 1e+06 cases in all, "
             "got 5e+06 (parameters[0].steps 1000 x parameters[1].steps 5000)");
 }
 

@@ -109,8 +109,8 @@ struct ModuleParams {
 
 // The one bound of optics.rays_per_beam (the scenario key and the optics model).
 inline constexpr int kMaxRaysPerBeam = 100000;
-// The ADC model's widest code (its codes are ints; the controller's tables take 16 bits).
-inline constexpr int kMaxAdcBits = 16;
+// The ADC's widest code: Senscon reads the conversion as one byte (controller/senscon.cpp).
+inline constexpr int kMaxAdcBits = 8;
 
 // Section 6.
 struct AdcParams {

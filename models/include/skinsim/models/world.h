@@ -79,6 +79,11 @@ struct WorldPart {
   Polygon2d outline;  // counter-clockwise convex outline (boxes, polygon parts)
 };
 
+// A polygon obstacle's outline in the world frame (points_m rotated by angle_deg, moved to
+// (x_m, y_m)): what World splits into convex parts, and what the scenario loader checks
+// with polygon_problem(), so the two cannot disagree.
+Polygon2d polygon_outline(const ObstacleParams& o);
+
 class World {
  public:
   // Builds the ODE geoms. Throws skinsim::InputError for an unknown shape, non-positive
