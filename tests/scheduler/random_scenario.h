@@ -34,8 +34,8 @@ struct RandomScenario {
 };
 
 struct RandomScenarioOptions {
-  double max_time_s = 0.3;
-  int max_drawn_keys = 6;  // keys drawn per scenario: 1..max
+  double max_time_s = 0.2;
+  int max_drawn_keys = 4;  // keys drawn per scenario: 1..max
   // Speed caps of the property test (a scenario must run in well under a second); they
   // narrow, never widen, a declared range.
   double max_rays_per_beam = 64;
@@ -92,8 +92,9 @@ inline std::string draw_value(Rng& rng, const scenario::SchemaKey& k,
   if (k.path == "hardware.optics.rays_per_beam")
     r.max = std::min(r.max.value_or(o.max_rays_per_beam), o.max_rays_per_beam);
   if (k.type == "boolean") return rng.below(2) ? "true" : "false";
-  if (k.type == "text")
-    return k.choices.empty() ? "random" : k.choices[rng.below(k.choices.size())];
+  if (k.type == "text" && k.choices.empty())  // names: mostly kept (cost ops are looked up)
+    return rng.below(4) == 0 ? "random" : "\"" + k.text + "\"";
+  if (k.type == "text") return k.choices[rng.below(k.choices.size())];
   if (k.type == "integer") {
     const double lo = std::ceil(r.min.value_or(0.0) + (r.min_exclusive ? 0.5 : 0.0));
     const double hi = std::floor(r.max.value_or(lo + 1e6) - (r.max_exclusive ? 0.5 : 0.0));
@@ -116,11 +117,18 @@ inline std::string draw_value(Rng& rng, const scenario::SchemaKey& k,
 inline std::string draw_obstacle(Rng& rng, int index) {
   const double u = rng.uniform();
   const double reach = u < 0.7 ? 1.5 : u < 0.9 ? 10.0 : 100.0;
-  const double x = rng.uniform(-reach, reach), y = rng.uniform(-reach, reach);
   auto size = [&] {
     return rng.uniform() < 0.95 ? std::exp(rng.uniform(std::log(0.005), std::log(1.0)))
                                 : rng.uniform(1.0, 100.0);
   };
+  // Mostly clear of the start pose (the arm along +x from the shoulder), else the loader
+  // refuses most scenarios for a start in contact.
+  double x = 0, y = 0;
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    x = rng.uniform(-reach, reach);
+    y = rng.uniform(-reach, reach);
+    if (std::abs(y) > 0.6 || x < -0.8 || x > 1.6) break;
+  }
   std::string o = "{name: o" + std::to_string(index) + ", x_m: " + number_text(x) +
                   ", y_m: " + number_text(y) +
                   ", angle_deg: " + number_text(rng.uniform(-360.0, 360.0)) +
@@ -173,8 +181,7 @@ inline RandomScenario random_scenario(std::uint64_t seed,
   for (int i = 0; i < targets; ++i)
     y += "    - {theta1_deg: " + number_text(rng.uniform(-110.0, 110.0)) +
          ", theta2_deg: " + number_text(rng.uniform(-135.0, 135.0)) + "}\n";
-  y += "sim:\n  max_time: " + scenario::format_duration(SimTime::from_seconds(o.max_time_s)) +
-       "\n";
+  y += "sim:\n  max_time: " + scenario::format_duration(SimTime::from_seconds(o.max_time_s)) + "\n";
   s.yaml = y;
   std::vector<const scenario::SchemaKey*> eligible;
   for (const auto& k : schema)

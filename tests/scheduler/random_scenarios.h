@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 
@@ -30,6 +32,7 @@ inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
   const std::set<std::string> verdicts = {"reached", "unreachable", "collision", "aborted",
                                           "timeout"};
   PropertyTally tally;
+  std::map<std::string, int> refused_at;  // first diagnostic's key -> scenarios
   for (int i = 0; i < count; ++i) {
     const RandomScenario rs = random_scenario(first + static_cast<std::uint64_t>(i), schema);
     auto fail = [&](const std::string& why) {
@@ -44,6 +47,7 @@ inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
         scenario::load_scenario_from_string(rs.yaml, "random.yaml", rs.sets);
     if (!loaded.ok()) {
       // The first few refusals in the log: the generator's aim can be judged from them.
+      ++refused_at[loaded.diagnostics.front().key_path];
       if (tally.invalid++ < 5)
         std::printf("seed %llu refused: %s\n", static_cast<unsigned long long>(rs.seed),
                     scenario::format(loaded.diagnostics.front()).c_str());
@@ -54,10 +58,10 @@ inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
     scenario::Scenario s = loaded.scenario;
     scheduler::CosimOptions co;
     co.fidelity = "envelope";
-    // A short run: at most 2e5 kernel events by the run's own estimate.
+    // A short run: at most 5e4 kernel events by the run's own estimate.
     const scheduler::RunEstimate e = scheduler::estimate_run(s, co, false);
     const double rate = e.events / std::max(e.sim_seconds, 1e-9);
-    const double t = std::clamp(2e5 / rate, 1e-3, s.sim.max_time.seconds());
+    const double t = std::clamp(5e4 / rate, 1e-3, s.sim.max_time.seconds());
     s.sim.max_time = SimTime::from_seconds(t);
     co.stall_timeout_s = 30;
     co.on_stall = [&rs](const std::string& message) {
@@ -66,6 +70,17 @@ inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
       std::abort();
     };
     scheduler::CosimResult r;
+    const auto wall0 = std::chrono::steady_clock::now();
+    struct SlowNote {  // scenarios that take long are named in the log (the suite's budget)
+      std::uint64_t seed;
+      std::chrono::steady_clock::time_point t0;
+      ~SlowNote() {
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (s > 1.5)
+          std::printf("seed %llu took %.1f s\n", static_cast<unsigned long long>(seed), s);
+      }
+    } note{rs.seed, wall0};
     try {
       r = scheduler::run_cosimulation(s, co, nullptr);
     } catch (const InputError& ex) {
@@ -105,6 +120,10 @@ inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
       fail("sample statistics not finite");
     if (r.sim_time > s.sim.max_time) fail("simulated beyond sim.max_time");
   }
+  std::string keys;
+  for (const auto& [k, n] : refused_at)
+    if (n * 50 >= tally.invalid) keys += " " + k + " (" + std::to_string(n) + ")";
+  if (!keys.empty()) std::printf("most refused at:%s\n", keys.c_str());
   std::printf(
       "random scenarios %llu..%llu: %d simulated, %d invalid (scenario errors), %d input "
       "errors in the run, %d numerical errors\n",

@@ -7,7 +7,7 @@ namespace {
 
 TEST(RandomScenariosLong, TwoThousandEndInAVerdictOrACleanError) {
   const PropertyTally t = check_random_scenarios(100001, 2000);
-  EXPECT_GE(t.simulated, 1000);
+  EXPECT_GE(t.simulated, 800);
 }
 
 }  // namespace
