@@ -78,6 +78,47 @@ check outgain 'hardware: {receiver: {out_gain: -1}}' 'hardware\.receiver\.out_ga
 check gain 'hardware: {receiver: {amp_gain: 1e300}}' 'hardware\.receiver\.amp_gain'
 check f0 'hardware: {modules: [{f0_hz: 1e300}, {}, {}, {}, {}]}' 'hardware\.modules\[0\]\.f0_hz'
 
+# Found by the random-scenario property test (tests/scheduler/random_scenarios_test.cpp),
+# each a run-time InputError without a position before: the kept regressions.
+# Seed 8: a polygon the world (rotated, then moved) found crossing itself.
+check seed8polygon 'world: {obstacles: [{name: o1, x_m: 0.16962471340066632, y_m: -0.88737991104980118, angle_deg: 203.56699162690563, shape: polygon, points_m: [-0.011037128539629185, 0.013598346478776951, -0.22883145499097304, 0.35711849993987649, 0.0056109226243394438, -0.001948509140326856, -0.06896915088122367, 0.13697722204750165, 0.00034213883311431551, -0.0031246320890312481, -0.020644337207549265, 0.005131838855173875, -0.0042249780241735094, 0.0028051241211548843, 0.020209350454366084, 0.015361824314617297, -0.00093424731251634324, 0.0026035756025261764]}]}' \
+  'world\.obstacles\[0\]\.points_m'
+# Seed 14: module 4 fans half of the pairs round each link end.
+check tipfan 'hardware: {layout: {tip_fan_pairs: 3}}' 'hardware\.layout\.tip_fan_pairs'
+# Seed 37: a cost entry renamed, so an operation of Senscon's program has no cost.
+check costop 'hardware: {costs: [{op: port_write, best_s: 1e-6, worst_s: 2e-6}]}' 'hardware\.costs'
+# Seed 68: DPP follows joint limits closer than it senses them.
+check dpplimits 'controller: {planner: {limit_sense_deg: 1}}' 'controller\.planner\.limit_sense_deg'
+check stopradius 'controller: {planner: {stop_radius_deg: 0}}' 'controller\.planner\.stop_radius_deg'
+check adc9 'hardware: {adc: {bits: 9}}' 'hardware\.adc\.bits'
+
+# checkset NAME KEY SET...: the defaults with these --set are refused alike by validate and
+# run at KEY (the --set or a key without a position in the file).
+checkset() {
+  local name=$1 key=$2
+  shift 2
+  printf '{}\n' > "$name.yaml"
+  local sets=()
+  for x in "$@"; do sets+=(--set "$x"); done
+  "$skinsim" validate "$name.yaml" "${sets[@]}" > v.out 2> v.err
+  local vrc=$?
+  "$skinsim" run "$name.yaml" -o "out-$name" -q --no-plot "${sets[@]}" > r.out 2> r.err
+  local rrc=$?
+  local vline rline
+  vline=$(grep -m1 ': error: ' v.err || true)
+  rline=$(grep -m1 ': error: ' r.err || true)
+  if [ $vrc -ne 2 ] || [ $rrc -ne 2 ] || ! [[ "$vline" == *": error: $key: "* ]] ||
+     [ "$vline" != "$rline" ] || [ -e "out-$name" ]; then
+    echo "FAIL $name: validate $vrc: $vline / run $rrc: $rline"; fail=1
+  fi
+}
+# Seed 12: a cost's worst_s below its best_s, patched by --set (list-element checks were
+# dropped from the final pass over the --set values).
+checkset costset 'hardware.costs[2].worst_s' 'hardware.costs[2].worst_s=1.0661825349665738e-08'
+# Seed 20: the arm's upper arm longer than the planner assumes, so Senscon's sensor map
+# had a site beyond the link.
+checkset sites 'controller.planner.l1_m' 'arm.geometry.l1_m=0.5'
+
 # The same through --set: the error names the --set.
 "$skinsim" run "$src/scenarios/paper/rectangle.yaml" -o out-set -q --no-plot \
   --set arm.dynamics.gravity_m_s2=1e20 > /dev/null 2> set.err
