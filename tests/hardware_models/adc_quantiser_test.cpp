@@ -41,6 +41,8 @@ TEST(Adc, BadParams) {
   EXPECT_THROW(hw::Adc({0, 5.0, 1e-5}), skinsim::InputError);
   EXPECT_THROW(hw::Adc({8, 0.0, 1e-5}), skinsim::InputError);
   EXPECT_THROW(hw::Adc({8, 5.0, 0.0}), skinsim::InputError);
-  const hw::Adc ten({10, 5.0, 1e-5});
-  EXPECT_EQ(ten.max_code(), 1023);
+  // Senscon reads one byte: 8 bits at the most (hardware_models::kMaxAdcBits).
+  EXPECT_THROW(hw::Adc({9, 5.0, 1e-5}), skinsim::InputError);
+  const hw::Adc six({6, 5.0, 1e-5});
+  EXPECT_EQ(six.max_code(), 63);
 }

@@ -34,7 +34,7 @@ TEST(StudyParse, ReadsEveryKindOfParameterAndPlot) {
                               "  seed: 42\n"
                               "  samples: 3\n"
                               "parameters:\n"
-                              "  - {key: arm.geometry.l1_m, values: [0.4, 0.5]}\n"
+                              "  - {key: arm.geometry.l1_m, values: [0.4, 0.42]}\n"
                               "  - {key: computers.planner.phase, range: [0, 1e-3], steps: 3}\n"
                               "  - {key: sim.seed, range: [1, 3], steps: 3}\n"
                               "  - {key: world.arm_albedo, random: {min: 0.2, max: 0.8}}\n"
@@ -51,7 +51,7 @@ TEST(StudyParse, ReadsEveryKindOfParameterAndPlot) {
   EXPECT_EQ(s.samples, 3u);
   EXPECT_EQ(s.base_scenario, (dir.path() / "base.yaml").lexically_normal());
   ASSERT_EQ(s.parameters.size(), 4u);
-  EXPECT_EQ(s.parameters[0].values, (std::vector<std::string>{"0.4", "0.5"}));
+  EXPECT_EQ(s.parameters[0].values, (std::vector<std::string>{"0.4", "0.42"}));
   EXPECT_EQ(s.parameters[0].unit, "m");
   // A duration range is spelt in exact durations; an integer range in integers.
   EXPECT_EQ(s.parameters[1].type, "duration");
