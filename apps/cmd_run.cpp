@@ -3,7 +3,8 @@
 // the traces (signals.csv, adc_samples.csv, planner.csv, trace.events, digital.vcd), the
 // effective scenario (scenario.yaml), summary.json and the plots (cspace_path.png/.svg,
 // workspace.png). Exit status: 0 the run met the scenario's expect block, 1 it did not,
-// 2 bad input, 3 a numerical or internal failure.
+// 2 bad input (also a run estimated beyond --max-output-gb / --max-events), 3 a numerical
+// or internal failure (also simulated time stalled for --stall-timeout seconds).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
