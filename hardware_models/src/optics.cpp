@@ -306,10 +306,12 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
   if (p_.rays_per_beam < 1 || p_.rays_per_beam > kMaxRaysPerBeam)
     throw InputError("optics.rays_per_beam must be in [1, " + std::to_string(kMaxRaysPerBeam) +
                      "], got " + std::to_string(p_.rays_per_beam));
-  if (!(layout.beam_half_angle_deg > 0.0 && layout.beam_half_angle_deg < 90.0))
-    throw InputError("layout.beam_half_angle_deg must be in (0, 90)");
-  if (!(optics.detector_half_angle_deg > 0.0 && optics.detector_half_angle_deg < 90.0))
-    throw InputError("optics.detector_half_angle_deg must be in (0, 90)");
+  // The scenario keys have these ranges (keys_hardware.cpp); this guards other callers.
+  if (!(layout.beam_half_angle_deg >= kMinConeHalfAngleDeg && layout.beam_half_angle_deg < 90.0))
+    throw InputError("layout.beam_half_angle_deg must be in [0.1, 90)");
+  if (!(optics.detector_half_angle_deg >= kMinConeHalfAngleDeg &&
+        optics.detector_half_angle_deg < 90.0))
+    throw InputError("optics.detector_half_angle_deg must be in [0.1, 90)");
   if (!(optics.beam_profile_sigma_deg > 0.0))
     throw InputError("optics.beam_profile_sigma_deg must be > 0");
   if (!(optics.specular_tolerance_deg >= 0.0 && optics.specular_tolerance_deg < 90.0))

@@ -33,8 +33,8 @@ SkinLayout::SkinLayout(const SkinLayoutParams& p, const models::ArmGeometryParam
                      std::to_string(p.pairs_per_module));
   if (p.tip_fan_pairs < 1 || 2 * p.tip_fan_pairs != p.pairs_per_module)
     throw InputError("skin layout: module 4 needs 2 * tip_fan_pairs == pairs_per_module");
-  if (!(p.beam_half_angle_deg > 0.0 && p.beam_half_angle_deg < 90.0))
-    throw InputError("skin layout: beam_half_angle_deg must be in (0, 90)");
+  if (!(p.beam_half_angle_deg >= kMinConeHalfAngleDeg && p.beam_half_angle_deg < 90.0))
+    throw InputError("skin layout: beam_half_angle_deg must be in [0.1, 90)");
   if (!(p.tip_fan_span_deg >= 0.0 && p.tip_fan_span_deg <= 360.0))
     throw InputError("skin layout: tip_fan_span_deg must be in [0, 360]");
   if (p.standoff_m < 0.0 || p.led_detector_gap_m < 0.0)

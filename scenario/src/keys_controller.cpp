@@ -11,6 +11,8 @@ using scenario::Range;
 using scenario::detail::format_number;
 
 namespace {
+// A cone half angle: [0.1, 90) deg (hardware_models::kMinConeHalfAngleDeg).
+const Range kCone{hardware_models::kMinConeHalfAngleDeg, 90.0, false, true};
 // The largest ADC code (hardware.adc.bits is at most hardware_models::kMaxAdcBits).
 constexpr double kMaxAdcCode = (1 << hardware_models::kMaxAdcBits) - 1;
 }  // namespace
@@ -93,7 +95,7 @@ void visit(ParamVisitor& v, PlannerParams& p) {
   v.number("upper_width_m", p.upper_width_m, {0.0, 10.0, true, false}, "m",
            "assumed upper-arm width");
   v.number("fore_width_m", p.fore_width_m, {0.0, 10.0, true, false}, "m", "assumed forearm width");
-  v.number("beam_half_angle_deg", p.beam_half_angle_deg, {0.0, 90.0, true, true}, "deg",
+  v.number("beam_half_angle_deg", p.beam_half_angle_deg, kCone, "deg",
            "assumed beam half angle (self view)");
   v.number("self_view_range_m", p.self_view_range_m, {0.0, 10.0, true, false}, "m",
            "a beam meeting the arm's other link within this is ignored");

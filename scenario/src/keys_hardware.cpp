@@ -12,6 +12,8 @@ using scenario::Range;
 using scenario::detail::format_number;
 
 namespace {
+// A cone half angle: [0.1, 90) deg (hardware_models::kMinConeHalfAngleDeg).
+const Range kCone{hardware_models::kMinConeHalfAngleDeg, 90.0, false, true};
 // Receiver voltages (offsets, clamps, quiescent levels): a 5 V board, with room to spare.
 const Range kVoltage = Range::closed(-1000, 1000);
 }  // namespace
@@ -22,7 +24,7 @@ void visit(ParamVisitor& v, SkinLayoutParams& p) {
             "sensor modules (3-bit module select; the paper's layout and Senscon have 5)");
   v.integer("pairs_per_module", p.pairs_per_module, Range::closed(16, 16),
             "pairs per module (4-bit pair address; Senscon's sensor map has 16)");
-  v.number("beam_half_angle_deg", p.beam_half_angle_deg, {0.0, 90.0, true, true}, "deg",
+  v.number("beam_half_angle_deg", p.beam_half_angle_deg, kCone, "deg",
            "emitter and detector cone half angle");
   v.number("standoff_m", p.standoff_m, Range::closed(0, 1), "m", "sensor face above the link");
   v.number("led_detector_gap_m", p.led_detector_gap_m, Range::closed(0, 1), "m",
@@ -45,7 +47,7 @@ void visit(ParamVisitor& v, OpticsParams& p) {
   v.integer("bundle_rings", p.bundle_rings, Range::closed(1, 32), "rings of the rings bundle");
   v.number("beam_profile_sigma_deg", p.beam_profile_sigma_deg, {0.0, 180.0, true, false}, "deg",
            "Gaussian LED profile off axis");
-  v.number("detector_half_angle_deg", p.detector_half_angle_deg, {0.0, 90.0, true, true}, "deg",
+  v.number("detector_half_angle_deg", p.detector_half_angle_deg, kCone, "deg",
            "acceptance half-angle of the phototransistor");
   v.number("specular_tolerance_deg", p.specular_tolerance_deg, {0.0, 90.0, false, true}, "deg",
            "a mirror returns light only this close to normal");

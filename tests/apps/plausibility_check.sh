@@ -91,6 +91,9 @@ check costop 'hardware: {costs: [{op: port_write, best_s: 1e-6, worst_s: 2e-6}]}
 check dpplimits 'controller: {planner: {limit_sense_deg: 1}}' 'controller\.planner\.limit_sense_deg'
 check stopradius 'controller: {planner: {stop_radius_deg: 0}}' 'controller\.planner\.stop_radius_deg'
 check adc9 'hardware: {adc: {bits: 9}}' 'hardware\.adc\.bits'
+# Seed 100244: a 5e-9 deg LED cone made non-finite rays.
+check thincone 'hardware: {layout: {beam_half_angle_deg: 4.8382144969368838e-09}}' \
+  'hardware\.layout\.beam_half_angle_deg'
 
 # checkset NAME KEY SET...: the defaults with these --set are refused alike by validate and
 # run at KEY (the --set or a key without a position in the file).

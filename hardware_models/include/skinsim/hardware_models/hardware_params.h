@@ -109,6 +109,9 @@ struct ModuleParams {
 
 // The one bound of optics.rays_per_beam (the scenario key and the optics model).
 inline constexpr int kMaxRaysPerBeam = 100000;
+// The narrowest cone half angle (deg) of an LED or a detector: below it the ray bundle's
+// directions lose their precision (a 5e-9 deg cone gave non-finite rays).
+inline constexpr double kMinConeHalfAngleDeg = 0.1;
 // The ADC's widest code: Senscon reads the conversion as one byte (controller/senscon.cpp).
 inline constexpr int kMaxAdcBits = 8;
 
