@@ -4,11 +4,14 @@
 // the traces (signals.csv, adc_samples.csv, planner.csv, trace.events, digital.vcd), the
 // effective scenario (scenario.yaml), summary.json and the plots (cspace_path.png/.svg,
 // workspace.png). Exit status: 0 the run met the scenario's expect block, 1 it did not,
-// 2 bad input, 3 a numerical or internal failure, 130/143 stopped by SIGINT/SIGTERM
-// (nothing written, DIR as it was).
+// 2 bad input (also a run estimated beyond --max-output-gb / --max-events), 3 a numerical
+// or internal failure (also simulated time stalled for --stall-timeout seconds), 130/143
+// stopped by SIGINT/SIGTERM (nothing written, DIR as it was).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -37,6 +40,9 @@ struct RunOptions {
   bool quiet = false;
   bool held_reference = false;
   bool force = false;
+  double max_output_gb = 2.0;
+  double max_events = 1e9;
+  double stall_timeout_s = 60.0;
 };
 
 int run_run(const RunOptions& o) {
@@ -45,6 +51,18 @@ int run_run(const RunOptions& o) {
   if (!o.fidelity.empty()) co.fidelity = o.fidelity;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
   co.held_reference = o.held_reference;
+  co.max_output_bytes = o.max_output_gb * 1e9;
+  co.max_events = o.max_events;
+  co.stall_timeout_s = o.stall_timeout_s;
+  // A model stuck in one instant cannot be stopped from outside: report it and end.
+  auto staging = std::make_shared<std::filesystem::path>();
+  co.on_stall = [staging](const std::string& message) {
+    std::fprintf(stderr, "\nskinsim run: %s; giving up\n", message.c_str());
+    std::fflush(stderr);
+    std::error_code ec;  // the run's thread is stuck, so nothing writes into it any more
+    if (!staging->empty()) std::filesystem::remove_all(*staging, ec);
+    std::_Exit(kInternal);
+  };
   if (!o.quiet) {
     co.progress = [](SimTime t, SimTime max) {
       std::fprintf(stderr, "\rskinsim run: simulated %.1f s (limit %.0f s)", t.seconds(),
@@ -53,6 +71,7 @@ int run_run(const RunOptions& o) {
     };
   }
   traces::OutputDir out(o.out_dir, traces::run_output_rule(o.force));
+  *staging = out.staging();
   const auto wall0 = std::chrono::steady_clock::now();
   scheduler::CosimResult r;
   try {
@@ -106,6 +125,16 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
   sub.add_flag("--held-reference", o->held_reference,
                "Also record each ADC sample's held-input reference (settling after the address "
                "step alone)");
+  sub.add_option("--max-output-gb", o->max_output_gb,
+                 "Refuse a run whose traces are estimated above this many GB (default 2)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--max-events", o->max_events,
+                 "Refuse a run estimated to dispatch more kernel events (default 1e9)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--stall-timeout", o->stall_timeout_s,
+                 "Give up (exit 3) when simulated time stands still this many seconds of wall "
+                 "time (default 60)")
+      ->check(CLI::PositiveNumber);
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   sub.add_flag("--force", o->force,
                "Also replace an output folder made by another skinsim command");

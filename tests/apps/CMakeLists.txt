@@ -63,3 +63,8 @@ set_tests_properties(signals_stop_cleanly PROPERTIES TIMEOUT 300)
 add_test(NAME outputs_not_lost
   COMMAND bash ${apps_dir}/outputs_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(outputs_not_lost PROPERTIES TIMEOUT 300)
+# Issue 21: out-of-range keys refused alike by validate and run; output, event and stall
+# guards; an edited study case file recomputed on --resume.
+add_test(NAME plausibility_and_guards
+  COMMAND bash ${apps_dir}/plausibility_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(plausibility_and_guards PROPERTIES TIMEOUT 300)

@@ -34,7 +34,7 @@ TEST(StudyParse, ReadsEveryKindOfParameterAndPlot) {
                               "  seed: 42\n"
                               "  samples: 3\n"
                               "parameters:\n"
-                              "  - {key: arm.geometry.l1_m, values: [0.4, 0.5]}\n"
+                              "  - {key: arm.geometry.l1_m, values: [0.4, 0.42]}\n"
                               "  - {key: computers.planner.phase, range: [0, 1e-3], steps: 3}\n"
                               "  - {key: sim.seed, range: [1, 3], steps: 3}\n"
                               "  - {key: world.arm_albedo, random: {min: 0.2, max: 0.8}}\n"
@@ -51,7 +51,7 @@ TEST(StudyParse, ReadsEveryKindOfParameterAndPlot) {
   EXPECT_EQ(s.samples, 3u);
   EXPECT_EQ(s.base_scenario, (dir.path() / "base.yaml").lexically_normal());
   ASSERT_EQ(s.parameters.size(), 4u);
-  EXPECT_EQ(s.parameters[0].values, (std::vector<std::string>{"0.4", "0.5"}));
+  EXPECT_EQ(s.parameters[0].values, (std::vector<std::string>{"0.4", "0.42"}));
   EXPECT_EQ(s.parameters[0].unit, "m");
   // A duration range is spelt in exact durations; an integer range in integers.
   EXPECT_EQ(s.parameters[1].type, "duration");
@@ -202,6 +202,26 @@ TEST(StudyParse, ShuffleIsAFlagOfTheStudy) {
   const std::string e = scenario::format(load_study(bad).diagnostics);
   EXPECT_NE(e.find("study.shuffle: expected one of 'false', 'true', got 'yes'"), std::string::npos)
       << e;
+}
+
+// The case count is bounded before anything is allocated: 10^11 samples, or a grid whose
+// product is too large, is an error at the largest factor's value.
+TEST(StudyParse, CaseCountBeyondTheLimitIsRefusedAtItsKey) {
+  TempDir dir;
+  EXPECT_EQ(errors_of(dir,
+                      "study: {name: s, kind: selftest, base_scenario: base.yaml,\n"
+                      "        samples: 100000000000}\n"
+                      "parameters:\n"
+                      "  - {key: world.arm_albedo, random: {min: 0.2, max: 0.8}}\n"),
+            "study.yaml:2:18: error: study.samples: expected at most 1e+06 cases in all, got "
+            "1e+11 (study.samples 1e+11)");
+  EXPECT_EQ(errors_of(dir,
+                      "study: {name: s, kind: selftest, base_scenario: base.yaml}\n"
+                      "parameters:\n"
+                      "  - {key: world.arm_albedo, range: [0, 1], steps: 1000}\n"
+                      "  - {key: sim.seed, range: [1, 5000], steps: 5000}\n"),
+            "study.yaml:4:46: error: parameters[1].steps: expected at most 1e+06 cases in all, "
+            "got 5e+06 (parameters[0].steps 1000 x parameters[1].steps 5000)");
 }
 
 }  // namespace
