@@ -49,8 +49,8 @@ endfunction()
 worlds_planning_test(worlds_ci_planning worlds-ci.yaml 30 0 0 600)
 worlds_planning_test(worlds_shuffle_planning worlds-shuffle.yaml 30 0 0 600)
 worlds_planning_test(worlds_long_planning worlds.yaml 318 1 0 3600 LABELS long)
-worlds_planning_test(worlds_variants_planning worlds-variants.yaml 108 0 0 3600 LABELS long)
-worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 19 0 0 7200 LABELS long)
+worlds_planning_test(worlds_variants_planning worlds-variants.yaml 120 0 0 3600 LABELS long)
+worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 20 0 0 7200 LABELS long)
 # Issue 21: the hostile-input corpus (tests/apps/hostile/*.cases, one case per line), the
 # signals (SIGINT/SIGTERM stop run, timing, study cleanly: 130/143, no staging left) and
 # the outputs that used to be lost (no obstacle, invalid UTF-8 in the name).
