@@ -1,6 +1,7 @@
 # libFuzzer targets (clang only; configure with -DSKINSIM_FUZZ=ON, CC=clang CXX=clang++).
 # scenario_fuzz compiles the scenario loader's sources itself, instrumented; it links the
-# models library (not instrumented) for the loader's pose checks against the world.
+# models and hardware_models libraries (not instrumented) for the loader's pose checks
+# against the world and its check that the planner's arm reaches every sensor of the layout.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SKINSIM_FUZZ needs clang (CC=clang CXX=clang++)")
 endif()
@@ -12,4 +13,5 @@ target_include_directories(scenario_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/controller/include)
 target_compile_options(scenario_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
 target_link_options(scenario_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(scenario_fuzz PRIVATE yaml-cpp OpenSSL::Crypto Eigen3::Eigen skinsim::models)
+target_link_libraries(scenario_fuzz PRIVATE yaml-cpp OpenSSL::Crypto Eigen3::Eigen skinsim::hardware_models
+  skinsim::models)
