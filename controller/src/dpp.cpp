@@ -291,9 +291,8 @@ bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
 // none of them at or inside the following distance (rectangle and torus alike).
 bool Dpp::lost_followed(const DppState& s, std::span<const Contact> contacts) const {
   if (s.followed.norm() == 0 || contacts.empty() || !(p_.follow_continuity_deg > 0)) return false;
-  const double min_cos = std::cos(p_.follow_continuity_deg * kDeg);
   for (const Contact& c : contacts)
-    if (c.vs_v <= p_.reference_v || c.normal.dot(s.followed) >= min_cos) return false;
+    if (c.vs_v <= p_.reference_v || continues(c, s.followed, p_)) return false;
   return true;
 }
 
@@ -371,7 +370,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
         }
       }
       // Passing close by T (the M-line's end, where a crossing may fall just beyond it):
-      // leave straight for T when nothing near blocks the way.
+      // leave straight for T when no contact vetoes the way.
       const double capture = p_.target_capture_deg * kDeg;
       if (to_target.norm() <= capture && to_target.norm() < s.hit_dist - mline_tol_ &&
           !vetoed(to_target.normalized(), contacts)) {

@@ -40,6 +40,11 @@ bool vetoes(const Eigen::Vector2d& d, const Contact& c, const PlannerParams& p) 
   return rate > p.crossing_tolerance && c.vs_v - p.reference_v <= p.veto_lookahead_v * rate;
 }
 
+bool continues(const Contact& c, const Eigen::Vector2d& followed, const PlannerParams& p) {
+  if (followed.norm() == 0 || !(p.follow_continuity_deg > 0)) return false;
+  return c.normal.dot(followed) >= std::cos(p.follow_continuity_deg * std::numbers::pi / 180.0);
+}
+
 bool is_twin(const Contact& a, const Contact& b, double tolerance) {
   const Eigen::Vector2d t(-a.normal.y(), a.normal.x());
   return a.normal.dot(b.normal) > 0 && std::abs(t.dot(b.normal)) <= tolerance;
@@ -65,11 +70,7 @@ StepChoice choose_step(std::span<const Contact> contacts, LocalDirection dir,
   // tangents may cross nothing, and the wall the arm keeps its distance to is the near one.
   std::vector<std::size_t> order(contacts.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  const bool continuity = followed.norm() > 0 && p.follow_continuity_deg > 0;
-  const double min_cos = std::cos(p.follow_continuity_deg * std::numbers::pi / 180.0);
-  auto group = [&](std::size_t k) {
-    return continuity && contacts[k].normal.dot(followed.normalized()) >= min_cos ? 0 : 1;
-  };
+  auto group = [&](std::size_t k) { return continues(contacts[k], followed, p) ? 0 : 1; };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     if (group(a) != group(b)) return group(a) < group(b);
     return contacts[a].vs_v < contacts[b].vs_v;

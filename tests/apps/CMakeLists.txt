@@ -27,18 +27,18 @@ if(SKINSIM_MPIRUN)
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
 endif()
-add_test(NAME interference_study_ci
-  COMMAND bash ${apps_dir}/interference_study_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(interference_study_ci PROPERTIES TIMEOUT 300)
-add_test(NAME worlds_generate_and_study
-  COMMAND bash ${apps_dir}/worlds_study_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(worlds_generate_and_study PROPERTIES TIMEOUT 300)
+# A shell check of the skinsim command: SCRIPT SKINSIM SOURCE_DIR, 300 s.
+function(app_script_test name script)
+  add_test(NAME ${name}
+    COMMAND bash ${apps_dir}/${script} $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
+app_script_test(interference_study_ci interference_study_check.sh)
+app_script_test(worlds_generate_and_study worlds_study_check.sh)
 # Issue 15: planning on generated worlds, default suite (30 worlds, and the same with
 # --shuffle) and long (320 worlds; Kp 25 and another servo phase; 20 at circuit fidelity);
 # floors in docs/experiments.md.
-add_test(NAME worlds_regressions
-  COMMAND bash ${apps_dir}/worlds_regressions_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(worlds_regressions PROPERTIES TIMEOUT 300)
+app_script_test(worlds_regressions worlds_regressions_check.sh)
 # A study of kind worlds and its floors: MIN_CORRECT MAX_CONTACT MAX_TIMEOUT (ratchets).
 function(worlds_planning_test name study min_correct max_contact max_timeout timeout)
   add_test(NAME ${name}
@@ -54,17 +54,9 @@ worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 20 0 0 7200 LAB
 # Issue 21: the hostile-input corpus (tests/apps/hostile/*.cases, one case per line), the
 # signals (SIGINT/SIGTERM stop run, timing, study cleanly: 130/143, no staging left) and
 # the outputs that used to be lost (no obstacle, invalid UTF-8 in the name).
-add_test(NAME hostile_inputs
-  COMMAND bash ${apps_dir}/hostile_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(hostile_inputs PROPERTIES TIMEOUT 300)
-add_test(NAME signals_stop_cleanly
-  COMMAND bash ${apps_dir}/signal_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(signals_stop_cleanly PROPERTIES TIMEOUT 300)
-add_test(NAME outputs_not_lost
-  COMMAND bash ${apps_dir}/outputs_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(outputs_not_lost PROPERTIES TIMEOUT 300)
+app_script_test(hostile_inputs hostile_check.sh)
+app_script_test(signals_stop_cleanly signal_check.sh)
+app_script_test(outputs_not_lost outputs_check.sh)
 # Issue 21: out-of-range keys refused alike by validate and run; output, event and stall
 # guards; an edited study case file recomputed on --resume.
-add_test(NAME plausibility_and_guards
-  COMMAND bash ${apps_dir}/plausibility_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR})
-set_tests_properties(plausibility_and_guards PROPERTIES TIMEOUT 300)
+app_script_test(plausibility_and_guards plausibility_check.sh)

@@ -52,6 +52,9 @@ bool vetoes(const Eigen::Vector2d& d, const Contact& c, const PlannerParams& p);
 // Whether b lies on a's tangent line (its normal points the same way, within `tolerance`
 // of a's tangent on either side): another pair seeing the same surface. a is its own twin.
 bool is_twin(const Contact& a, const Contact& b, double tolerance);
+// Whether c continues the surface followed at the last step (unit normal `followed`, zero:
+// none): its normal within follow_continuity_deg of it (never when that is 0).
+bool continues(const Contact& c, const Eigen::Vector2d& followed, const PlannerParams& p);
 // Rot = Kp (reference - Vs) in degrees, clipped.
 double rotation_deg(double vs_v, const PlannerParams& p);
 
