@@ -206,13 +206,20 @@ bool Dpp::crosses_gate(const DppState& s, const Eigen::Vector2d& prev,
   if (s.hit_normal.norm() == 0 || prev == pos) return false;
   Eigen::Vector2d h = s.hit;
   if (p_.torus) h += ((pos - s.hit) / kTwoPi).array().round().matrix() * kTwoPi;
-  const Eigen::Vector2d g0 = h - 2 * return_tol_ * s.hit_normal;
-  const Eigen::Vector2d g = 4 * return_tol_ * s.hit_normal, m = pos - prev;
+  // The inner gate (H +- 2 tolerances), and on the first loop round (rectangle) the long
+  // gate (H +- 4 windows), which counts only a crossing in the direction the point left H.
+  const bool first_loop = !p_.torus && !s.reversed && !s.turned_back;
+  const double inner = 2 * return_tol_;
+  const double half = first_loop ? std::max(inner, 4 * return_window_) : inner;
+  const Eigen::Vector2d g0 = h - half * s.hit_normal;
+  const Eigen::Vector2d g = 2 * half * s.hit_normal, m = pos - prev;
   const double den = cross(m, g);
   if (den == 0) return false;
   const double a = cross(g0 - prev, g) / den;  // along the motion
   const double b = cross(g0 - prev, m) / den;  // along the gate
-  return a > 0 && a <= 1 && b >= 0 && b <= 1;
+  if (!(a > 0 && a <= 1 && b >= 0 && b <= 1)) return false;
+  if (std::abs((b - 0.5) * 2 * half) <= inner) return true;
+  return m.dot(oriented_tangent(s.hit_normal, dir_)) > 0;
 }
 
 // The current arc is blocked: next pattern (torus) or unreachable. True if a new arc began.
@@ -247,8 +254,9 @@ bool Dpp::fail_arc(DppState& s, const Eigen::Vector2d& pos) const {
 }
 
 // Records the follow path and tells whether the point is back on its own path of at least
-// 6 return windows ago, far from H, after going 4 windows away from it (a loop that does
-// not pass H), or has travelled 30 windows of path within a small disc (rectangle only).
+// 6 return windows ago, moving the same way, far from H, after going 4 windows away from it
+// (a loop that does not pass H), or has travelled 30 windows of path within a small disc
+// (rectangle only).
 bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
   if (p_.torus) return false;
   const double since_hit = s.path_rad - std::max(s.path_at_hit, s.path_at_turn);
@@ -260,6 +268,10 @@ bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
     for (std::size_t i = 0; i < s.trail.size(); ++i) {
       if (s.path_rad - s.trail_path[i] < skip) break;
       if ((pos - s.trail[i]).norm() > return_tol_) continue;
+      // Round a loop, not back out of a dead-end corridor: moving the way it moved there.
+      if (!s.trail.empty() && i + 1 < s.trail.size() &&
+          (pos - s.trail.back()).dot(s.trail[i + 1] - s.trail[i]) <= 0)
+        continue;
       // A loop, not a dither: the path since went well away from the point.
       double reach = 0;
       for (std::size_t j = i; j < s.trail.size(); ++j)

@@ -28,10 +28,21 @@ struct IndexBox {
   int a1 = 0, b1 = -1, a2 = 0, b2 = -1;
 };
 
-IndexBox in_limit_box(const models::CspaceMap& m) {
-  IndexBox b{m.n1, -1, m.n2, -1};
+// The in-limit cells at least margin_deg inside the rectangle the in-limit cells span.
+IndexBox in_limit_box(const models::CspaceMap& m, double margin_deg) {
+  IndexBox all{m.n1, -1, m.n2, -1};
   for (int i2 = 0; i2 < m.n2; ++i2)
     for (int i1 = 0; i1 < m.n1; ++i1)
+      if (m.limits_ok(i1, i2)) {
+        all.a1 = std::min(all.a1, i1), all.b1 = std::max(all.b1, i1);
+        all.a2 = std::min(all.a2, i2), all.b2 = std::max(all.b2, i2);
+      }
+  if (all.b1 < 0) return all;
+  // The margin in whole cells, rounded up: a cell is kept only when it is margin_deg inside.
+  const int k = static_cast<int>(std::ceil(margin_deg / m.grid.step_deg - 1e-9));
+  IndexBox b{m.n1, -1, m.n2, -1};
+  for (int i2 = all.a2 + k; i2 <= all.b2 - k; ++i2)
+    for (int i1 = all.a1 + k; i1 <= all.b1 - k; ++i1)
       if (m.limits_ok(i1, i2)) {
         b.a1 = std::min(b.a1, i1), b.b1 = std::max(b.b1, i1);
         b.a2 = std::min(b.a2, i2), b.b2 = std::max(b.b2, i2);
@@ -80,10 +91,10 @@ double marching_square_length(double g00, double g10, double g11, double g01) {
 
 // Components, their merge with the limit region, perimeters, then the M-line crossings.
 Bug2Bound bug2_bound(const models::CspaceMap& map, const models::JointAngles& s,
-                     const models::JointAngles& t, double f) {
+                     const models::JointAngles& t, double f, double limit_margin_deg) {
   Bug2Bound out;
   out.distance_rad = std::hypot(t.theta1_rad - s.theta1_rad, t.theta2_rad - s.theta2_rad);
-  const IndexBox box = in_limit_box(map);
+  const IndexBox box = in_limit_box(map, limit_margin_deg);
   const double h = units::deg_to_rad(map.grid.step_deg);
   auto inside = [&](int i1, int i2) {
     return i1 >= box.a1 && i1 <= box.b1 && i2 >= box.a2 && i2 <= box.b2 && map.limits_ok(i1, i2);
@@ -186,8 +197,8 @@ bool segment_blocked(const models::CspaceMap& map, const models::JointAngles& s,
 }
 
 double bug2_bound_rad(const models::CspaceMap& map, const models::JointAngles& s,
-                      const models::JointAngles& t, double f) {
-  return bug2_bound(map, s, t, f).bound_rad;
+                      const models::JointAngles& t, double f, double limit_margin_deg) {
+  return bug2_bound(map, s, t, f, limit_margin_deg).bound_rad;
 }
 
 }  // namespace skinsim::worlds

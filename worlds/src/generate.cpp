@@ -82,7 +82,7 @@ GeneratedWorld generate_world(const WorldGenParams& p, const scenario::Scenario&
     w.why = label.why;
     w.start_clearance_m = world->clearance_m(s);
     w.target_clearance_m = world->clearance_m(t);
-    w.bound = bug2_bound(w.map, s, t, in.following_distance_m);
+    w.bound = bug2_bound(w.map, s, t, in.following_distance_m, in.limit_margin_deg);
     w.following_distance_m = in.following_distance_m;
     w.margin_m = in.margin_m;
     w.limit_margin_deg = in.limit_margin_deg;

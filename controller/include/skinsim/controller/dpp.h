@@ -20,7 +20,12 @@
 //     unreachable. "Back at H" (after having been more than 2 hit_return_tolerance away):
 //     within hit_return_tolerance of H, or crossing the gate through H along the hit
 //     contact's normal (H +- 2 hit_return_tolerance N_H), so that a contour that comes
-//     back at a slightly different distance from the obstacle is still recognised; or
+//     back at a slightly different distance from the obstacle is still recognised; on the
+//     first loop round (rectangle, before any turn back) the gate is 4
+//     hit_return_window_deg long each side, and its part beyond the inner gate counts only
+//     a crossing in the direction the point left H (the tangent at H in the local
+//     direction): the same stretch of boundary traversed the same way, not the far side of
+//     a thin obstacle, which is traversed the other way; or
 //     crossing the M-line on the stretch behind H (between H and where the point last
 //     joined the M-line: S or the last leave point, and at most 5 hit_return_window_deg
 //     behind H: a boundary met far behind H is not the closing loop), from the obstacle's side to
@@ -35,8 +40,10 @@
 //     (normals more than follow_continuity_deg off) farther than the following distance
 //     are seen (lost at its convex corner; the followed normal turns with the heading).
 //   Closed loops (rectangle only): while following, the point comes back within
-//     hit_return_tolerance of its own path of at least 6 hit_return_window_deg ago, far
-//     from H, after having gone at least 4 windows away from it, with no return to H
+//     hit_return_tolerance of its own path of at least 6 hit_return_window_deg ago, moving
+//     the way it moved there (coming back the other way is the way out of a dead-end
+//     corridor, which Bug2 follows in and out), far from H, after having gone at least 4
+//     windows away from it, with no return to H
 //     recognised: it is going round a closed loop that does not pass H (it entered a
 //     pocket through a passage it cannot leave at its following distance); or it has
 //     travelled 30 windows of path without leaving a disc of 3 windows, or of 3 /

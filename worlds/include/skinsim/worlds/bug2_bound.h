@@ -33,15 +33,20 @@ struct Bug2Bound {
 };
 
 // The bound for s, t (rad) on `map` (any grid; its cells outside the joint limits, and the
-// rectangle of in-limit cells' outside, count as the joint-limit obstacle).
+// rectangle of in-limit cells' outside, count as the joint-limit obstacle). The limits are
+// followed at limit_margin_deg inside (the planner's `limit_follow_deg`): cells nearer the
+// limit rectangle than that count as the joint-limit obstacle too, as they do for the
+// follower (a passage between an obstacle and a limit narrower than that is closed).
 Bug2Bound bug2_bound(const models::CspaceMap& map, const models::JointAngles& s,
-                     const models::JointAngles& t, double following_distance_m);
+                     const models::JointAngles& t, double following_distance_m,
+                     double limit_margin_deg = 0);
 double bug2_bound_rad(const models::CspaceMap& map, const models::JointAngles& s,
-                      const models::JointAngles& t, double following_distance_m);
+                      const models::JointAngles& t, double following_distance_m,
+                      double limit_margin_deg = 0);
 
 // True when the segment s-t meets an obstacle of the bound (a sample of it every quarter
 // cell whose nearest cell has clearance < f or lies outside the joint limits): the
-// M-line is blocked exactly when bug2_bound(...).mline_blocked.
+// M-line is blocked exactly when bug2_bound(...).mline_blocked at limit margin 0.
 bool segment_blocked(const models::CspaceMap& map, const models::JointAngles& s,
                      const models::JointAngles& t, double following_distance_m);
 
