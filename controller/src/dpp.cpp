@@ -208,9 +208,12 @@ bool Dpp::crosses_gate(const DppState& s, const Eigen::Vector2d& prev,
   if (p_.torus) h += ((pos - s.hit) / kTwoPi).array().round().matrix() * kTwoPi;
   // The inner gate (H +- 2 tolerances), and on the first loop round (rectangle) the long
   // gate (H +- 4 windows), which counts only a crossing in the direction the point left H.
-  const bool first_loop = !p_.torus && !s.reversed && !s.turned_back;
-  const double inner = 2 * return_tol_;
-  const double half = first_loop ? std::max(inner, 4 * return_window_) : inner;
+  // The long gate counts only after a path of a circle round it (a loop long beside the
+  // distance it may close at from H, not a notch of the boundary next to H).
+  const double inner = 2 * return_tol_, long_half = std::max(inner, 4 * return_window_);
+  const bool first_loop = !p_.torus && !s.reversed && !s.turned_back &&
+                          s.path_rad - s.path_at_hit >= 2 * kPi * long_half;
+  const double half = first_loop ? long_half : inner;
   const Eigen::Vector2d g0 = h - half * s.hit_normal;
   const Eigen::Vector2d g = 2 * half * s.hit_normal, m = pos - prev;
   const double den = cross(m, g);
@@ -254,9 +257,9 @@ bool Dpp::fail_arc(DppState& s, const Eigen::Vector2d& pos) const {
 }
 
 // Records the follow path and tells whether the point is back on its own path of at least
-// 6 return windows ago, moving the same way, far from H, after going 4 windows away from it
-// (a loop that does not pass H), or has travelled 30 windows of path within a small disc
-// (rectangle only).
+// 6 return windows ago, not moving against the way it moved there, far from H, after going 4
+// windows away from it (a loop that does not pass H), or has travelled 30 windows of path within a
+// small disc (rectangle only).
 bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
   if (p_.torus) return false;
   const double since_hit = s.path_rad - std::max(s.path_at_hit, s.path_at_turn);
@@ -268,10 +271,12 @@ bool Dpp::closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const {
     for (std::size_t i = 0; i < s.trail.size(); ++i) {
       if (s.path_rad - s.trail_path[i] < skip) break;
       if ((pos - s.trail[i]).norm() > return_tol_) continue;
-      // Round a loop, not back out of a dead-end corridor: moving the way it moved there.
-      if (!s.trail.empty() && i + 1 < s.trail.size() &&
-          (pos - s.trail.back()).dot(s.trail[i + 1] - s.trail[i]) <= 0)
-        continue;
+      // Round a loop, not back out of a dead-end corridor: not moving against the way it
+      // moved there (more than 120 deg off).
+      if (i + 1 < s.trail.size()) {
+        const Eigen::Vector2d now = pos - s.trail.back(), then = s.trail[i + 1] - s.trail[i];
+        if (now.dot(then) < -0.5 * now.norm() * then.norm()) continue;
+      }
       // A loop, not a dither: the path since went well away from the point.
       double reach = 0;
       for (std::size_t j = i; j < s.trail.size(); ++j)

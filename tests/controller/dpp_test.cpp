@@ -443,5 +443,72 @@ TEST(Dpp, LostFollowedSurfaceTurnsRoundItsCorner) {
   EXPECT_TRUE(o.step.has_contact);
 }
 
+// Drives the point along straight runs through the given corners (steps of 0.004 rad), with
+// one contact at the following distance whose normal is the run's direction turned cw (the
+// obstacle on the right of a "left" follower); stops early when the mode leaves kFollow.
+DppMode drive(const Dpp& dpp, DppState& s, const std::vector<Vector2d>& corners) {
+  for (std::size_t k = 0; k + 1 < corners.size(); ++k) {
+    const Vector2d d = corners[k + 1] - corners[k];
+    const int n = static_cast<int>(std::ceil(d.norm() / 0.004));
+    const Vector2d u = d.normalized();
+    const Contact c{Vector2d(u.y(), -u.x()), 3.0, 0};
+    for (int i = 1; i <= n; ++i) {
+      const DppOutput o =
+          dpp.update(s, corners[k] + d * (double(i) / n), std::span<const Contact>(&c, 1));
+      if (o.mode != DppMode::kFollow) return o.mode;
+    }
+  }
+  return s.mode;
+}
+
+TEST(Dpp, LoopClosingBesideHOnTheObstacleSideIsTheReturn) {
+  // H at the origin on a wall (N = +x), T inside the obstacle; the loop round it comes back
+  // up 3.6 deg (0.063 rad) on the obstacle side of H: outside the 1 deg return tolerance and
+  // the +-2 deg inner gate, inside the long gate, moving the way the point left H.
+  const Dpp dpp{PlannerParams{}};
+  DppState s = dpp.start(Vector2d(-0.5, 0), Vector2d(0.25, 0));
+  const Contact wall{Vector2d(1, 0), 3.0, 0};
+  ASSERT_TRUE(dpp.update(s, Vector2d(0, 0), std::span<const Contact>(&wall, 1)).hit);
+  const std::vector<Vector2d> loop = {{0, 0},      {0, 0.3},      {0.5, 0.3},
+                                      {0.5, -0.3}, {0.063, -0.3}, {0.063, 0.05}};
+  EXPECT_EQ(drive(dpp, s, loop), DppMode::kUnreachable);
+  EXPECT_GT(s.path_rad, 2.1);  // ended at the closing crossing, not before
+}
+
+TEST(Dpp, FarSideOfAThinObstacleIsNotTheReturn) {
+  // The same long gate crossed on the far side of an obstacle 0.1 rad thick, moving down
+  // (against the way the point left H), with the way to T blocked there: following goes on.
+  const Dpp dpp{PlannerParams{}};
+  DppState s = dpp.start(Vector2d(-0.5, 0), Vector2d(0.9, 0));
+  const Contact wall{Vector2d(1, 0), 3.0, 0};
+  ASSERT_TRUE(dpp.update(s, Vector2d(0, 0), std::span<const Contact>(&wall, 1)).hit);
+  const std::vector<Vector2d> up_over_down = {{0, 0}, {0, 0.4}, {0.12, 0.4}, {0.12, 0.1}};
+  ASSERT_EQ(drive(dpp, s, up_over_down), DppMode::kFollow);
+  // Down across y = 0 at x = 0.12 with a second wall ahead (+x) vetoing the way to T.
+  const Contact both[2] = {{Vector2d(-1, 0), 3.0, 0}, {Vector2d(1, 0), 3.0, 1}};
+  for (int i = 1; i <= 50; ++i) {
+    const DppOutput o = dpp.update(s, Vector2d(0.12, 0.1 - 0.004 * i), both);
+    ASSERT_EQ(o.mode, DppMode::kFollow) << "at step " << i;
+  }
+}
+
+TEST(Dpp, DeadEndCorridorIsFollowedOutNotTurnedBackIn) {
+  // Into a corridor and back out along its own path (0.01 rad beside it, within the 1 deg
+  // tolerance), far from H: the way out, not a closed loop.
+  const Dpp dpp{PlannerParams{}};
+  DppState out = dpp.start(Vector2d(-0.5, 0), Vector2d(0.9, 0));
+  const Contact wall{Vector2d(1, 0), 3.0, 0};
+  ASSERT_TRUE(dpp.update(out, Vector2d(0, 0), std::span<const Contact>(&wall, 1)).hit);
+  DppState loop = out;
+  const std::vector<Vector2d> corridor = {{0, 0}, {0, 0.5}, {0.6, 0.5}, {0.6, 0.51}, {0.1, 0.51}};
+  EXPECT_EQ(drive(dpp, out, corridor), DppMode::kFollow);
+  EXPECT_FALSE(out.turned_back);
+  // Control: round a closed loop onto its own path the same way: turned back.
+  const std::vector<Vector2d> closed = {{0, 0},     {0, 0.5},     {0.6, 0.5},  {0.6, 0.8},
+                                        {0.3, 0.8}, {0.3, 0.495}, {0.5, 0.495}};
+  drive(dpp, loop, closed);
+  EXPECT_TRUE(loop.turned_back);
+}
+
 }  // namespace
 }  // namespace skinsim::controller

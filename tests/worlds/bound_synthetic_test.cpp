@@ -108,6 +108,28 @@ TEST(Bug2Bound, ObstacleTouchingALimitJoinsTheLimitRegion) {
   EXPECT_NEAR(b.obstacles[0].perimeter_rad, deg_to_rad(1480), deg_to_rad(2));
 }
 
+TEST(Bug2Bound, LimitsFollowedAtTheirMarginInside) {
+  // The limits followed 2 deg inside: the empty map's limit outline shrinks by 2 deg a side.
+  const auto empty = synthetic(1.0, [](double, double) { return 1e3; });
+  const Bug2Bound e = bug2_bound(empty, deg(-50, -20), deg(40, 60), kF, 2.0);
+  ASSERT_EQ(e.obstacles.size(), 1u);
+  EXPECT_NEAR(e.obstacles[0].perimeter_rad, deg_to_rad(2 * (216 + 266)), 1e-9);
+  EXPECT_DOUBLE_EQ(e.bound_rad, e.distance_rad);
+  // A disc whose contour at f passes 1.5 deg from the theta1 = 110 limit: a separate
+  // obstacle at margin 0, part of the limit obstacle at margin 2 (the passage is closed).
+  auto disc = [](double a, double b) { return std::hypot(a - 78.5, b) - 30; };
+  const auto m = synthetic(0.5, disc);
+  const Bug2Bound open = bug2_bound(m, deg(78.3, -60), deg(78.3, 60), kF);
+  const Bug2Bound closed = bug2_bound(m, deg(78.3, -60), deg(78.3, 60), kF, 2.0);
+  ASSERT_EQ(open.obstacles.size(), 2u);
+  EXPECT_FALSE(open.obstacles[0].joint_limits);
+  EXPECT_EQ(open.obstacles[0].crossings, 2);
+  ASSERT_EQ(closed.obstacles.size(), 1u);
+  EXPECT_TRUE(closed.obstacles[0].joint_limits);
+  EXPECT_EQ(closed.obstacles[0].crossings, 2);
+  EXPECT_GT(closed.bound_rad, open.bound_rad);
+}
+
 // Synthetic maps have no world: their solid cells are those at clearance <= -margin.
 std::vector<std::uint8_t> solid(const models::CspaceMap& m, const OracleInput& in) {
   std::vector<std::uint8_t> out;

@@ -21,36 +21,34 @@
 //     within hit_return_tolerance of H, or crossing the gate through H along the hit
 //     contact's normal (H +- 2 hit_return_tolerance N_H), so that a contour that comes
 //     back at a slightly different distance from the obstacle is still recognised; on the
-//     first loop round (rectangle, before any turn back) the gate is 4
-//     hit_return_window_deg long each side, and its part beyond the inner gate counts only
-//     a crossing in the direction the point left H (the tangent at H in the local
-//     direction): the same stretch of boundary traversed the same way, not the far side of
-//     a thin obstacle, which is traversed the other way; or
-//     crossing the M-line on the stretch behind H (between H and where the point last
-//     joined the M-line: S or the last leave point, and at most 5 hit_return_window_deg
-//     behind H: a boundary met far behind H is not the closing loop), from the obstacle's side to
-//     the side the point turned to at H (right to left for "left"), after a path of at least 4
-//     hit_return_window_deg since H. The stretch behind H was free when the point came
-//     along it, so only the closing contour meets it there; a follower regulated on Vs
-//     under a sampled, lagging servo keeps a slightly different distance on the way back
-//     and may close its loop several degrees behind H (a crossing, not a proximity test).
-//     With no contact at all while following, the heading turns towards the obstacle side
-//     (cw for left) at lost_contact_turn_rate rad per rad travelled; the same when the
-//     surface followed at the last step is out of view and only other surfaces
-//     (normals more than follow_continuity_deg off) farther than the following distance
-//     are seen (lost at its convex corner; the followed normal turns with the heading).
+//     first loop round (rectangle, before any turn back, after a path of 2 pi times its
+//     half length since H) the gate is 4 hit_return_window_deg long each side, and its part beyond
+//     the inner gate counts only a crossing in the direction the point left H (the tangent at H in
+//     the local direction): the same stretch of boundary traversed the same way, not the far side
+//     of a thin obstacle, which is traversed the other way; or crossing the M-line on the stretch
+//     behind H (between H and where the point last joined the M-line: S or the last leave point,
+//     and at most 5 hit_return_window_deg behind H: a boundary met far behind H is not the closing
+//     loop), from the obstacle's side to the side the point turned to at H (right to left for
+//     "left"), after a path of at least 4 hit_return_window_deg since H. The stretch behind H was
+//     free when the point came along it, so only the closing contour meets it there; a follower
+//     regulated on Vs under a sampled, lagging servo keeps a slightly different distance on the way
+//     back and may close its loop several degrees behind H (a crossing, not a proximity test). With
+//     no contact at all while following, the heading turns towards the obstacle side (cw for left)
+//     at lost_contact_turn_rate rad per rad travelled; the same when the surface followed at the
+//     last step is out of view and only other surfaces (normals more than follow_continuity_deg
+//     off) farther than the following distance are seen (lost at its convex corner; the followed
+//     normal turns with the heading).
 //   Closed loops (rectangle only): while following, the point comes back within
-//     hit_return_tolerance of its own path of at least 6 hit_return_window_deg ago, moving
-//     the way it moved there (coming back the other way is the way out of a dead-end
-//     corridor, which Bug2 follows in and out), far from H, after having gone at least 4
-//     windows away from it, with no return to H
-//     recognised: it is going round a closed loop that does not pass H (it entered a
-//     pocket through a passage it cannot leave at its following distance); or it has
-//     travelled 30 windows of path without leaving a disc of 3 windows, or of 3 /
-//     lost_contact_turn_rate (the circle a follower with no contact turns on; it dithers
-//     or circles in place). The first time, the point turns back: it follows in the other local
-//     direction, retraces its way out, passes H (returns are not tested until it has been
-//     within 4 windows of H and left that disc again) and goes round the other side of the
+//     hit_return_tolerance of its own path of at least 6 hit_return_window_deg ago, not
+//     moving against the way it moved there (more than 120 deg off: coming back the other
+//     way is the way out of a dead-end corridor, which Bug2 follows in and out), far from H, after
+//     having gone at least 4 windows away from it, with no return to H recognised: it is going
+//     round a closed loop that does not pass H (it entered a pocket through a passage it cannot
+//     leave at its following distance); or it has travelled 30 windows of path without leaving a
+//     disc of 3 windows, or of 3 / lost_contact_turn_rate (the circle a follower with no contact
+//     turns on; it dithers or circles in place). The first time, the point turns back: it follows
+//     in the other local direction, retraces its way out, passes H (returns are not tested until it
+//     has been within 4 windows of H and left that disc again) and goes round the other side of the
 //     obstacle, where a leave point or the return to H decides as before. A second closed
 //     loop means the boundary met from H, followed both ways round at the follower's
 //     distance, has no leave point: unreachable (in finite time, not at the host's leg
