@@ -206,23 +206,13 @@ bool Dpp::crosses_gate(const DppState& s, const Eigen::Vector2d& prev,
   if (s.hit_normal.norm() == 0 || prev == pos) return false;
   Eigen::Vector2d h = s.hit;
   if (p_.torus) h += ((pos - s.hit) / kTwoPi).array().round().matrix() * kTwoPi;
-  // The inner gate (H +- 2 tolerances), and on the first loop round (rectangle) the long
-  // gate (H +- 4 windows), which counts only a crossing in the direction the point left H.
-  // The long gate counts only after a path of a circle round it (a loop long beside the
-  // distance it may close at from H, not a notch of the boundary next to H).
-  const double inner = 2 * return_tol_, long_half = std::max(inner, 4 * return_window_);
-  const bool first_loop = !p_.torus && !s.reversed && !s.turned_back &&
-                          s.path_rad - s.path_at_hit >= 2 * kPi * long_half;
-  const double half = first_loop ? long_half : inner;
-  const Eigen::Vector2d g0 = h - half * s.hit_normal;
-  const Eigen::Vector2d g = 2 * half * s.hit_normal, m = pos - prev;
+  const Eigen::Vector2d g0 = h - 2 * return_tol_ * s.hit_normal;
+  const Eigen::Vector2d g = 4 * return_tol_ * s.hit_normal, m = pos - prev;
   const double den = cross(m, g);
   if (den == 0) return false;
   const double a = cross(g0 - prev, g) / den;  // along the motion
   const double b = cross(g0 - prev, m) / den;  // along the gate
-  if (!(a > 0 && a <= 1 && b >= 0 && b <= 1)) return false;
-  if (std::abs((b - 0.5) * 2 * half) <= inner) return true;
-  return m.dot(oriented_tangent(s.hit_normal, dir_)) > 0;
+  return a > 0 && a <= 1 && b >= 0 && b <= 1;
 }
 
 // The current arc is blocked: next pattern (torus) or unreachable. True if a new arc began.
@@ -412,10 +402,17 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
         if (s.near_hit && dh.norm() > 4 * return_window_) s.passed_hit = true;
       }
       const bool retracing = s.turned_back && !s.passed_hit;
+      // On the first loop round (rectangle), after a path of a circle round the window, the
+      // closing crossing may also fall up to 2 windows beyond H (closer to T; the leave was
+      // refused above, so the way to T is vetoed there, as it was at H).
+      const double beyond = !p_.torus && !s.reversed && !s.turned_back &&
+                                    s.path_rad - s.path_at_hit >= 2 * kPi * 2 * return_window_
+                                ? 2 * return_window_
+                                : 0.0;
       if (s.away_from_hit && settled && !retracing) {
         if (dh.norm() <= return_tol_ || crosses_gate(s, prev, pos)) {
           back = true;
-        } else if (pr.on && pr.dist_to_goal >= s.hit_dist - mline_tol_ &&
+        } else if (pr.on && pr.dist_to_goal >= s.hit_dist - beyond - mline_tol_ &&
                    pr.dist_to_goal <=
                        std::min(s.stretch_dist, s.hit_dist + 5 * return_window_) + mline_tol_ &&
                    pr.crossing == (s.dir == LocalDirection::kLeft ? 1 : -1) &&

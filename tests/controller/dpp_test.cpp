@@ -461,10 +461,10 @@ DppMode drive(const Dpp& dpp, DppState& s, const std::vector<Vector2d>& corners)
   return s.mode;
 }
 
-TEST(Dpp, LoopClosingBesideHOnTheObstacleSideIsTheReturn) {
+TEST(Dpp, LoopClosingJustBeyondHIsTheReturn) {
   // H at the origin on a wall (N = +x), T inside the obstacle; the loop round it comes back
   // up 3.6 deg (0.063 rad) on the obstacle side of H: outside the 1 deg return tolerance and
-  // the +-2 deg inner gate, inside the long gate, moving the way the point left H.
+  // the +-2 deg gate, across the M-line just beyond H (closer to T) with the way to T vetoed.
   const Dpp dpp{PlannerParams{}};
   DppState s = dpp.start(Vector2d(-0.5, 0), Vector2d(0.25, 0));
   const Contact wall{Vector2d(1, 0), 3.0, 0};
@@ -473,21 +473,27 @@ TEST(Dpp, LoopClosingBesideHOnTheObstacleSideIsTheReturn) {
                                       {0.5, -0.3}, {0.063, -0.3}, {0.063, 0.05}};
   EXPECT_EQ(drive(dpp, s, loop), DppMode::kUnreachable);
   EXPECT_GT(s.path_rad, 2.1);  // ended at the closing crossing, not before
+  // 3 windows (9 deg) beyond H it is not the return: following goes on.
+  DppState far = dpp.start(Vector2d(-0.5, 0), Vector2d(0.25, 0));
+  dpp.update(far, Vector2d(0, 0), std::span<const Contact>(&wall, 1));
+  const std::vector<Vector2d> wide = {{0, 0},      {0, 0.3},      {0.5, 0.3},
+                                      {0.5, -0.3}, {0.157, -0.3}, {0.157, 0.05}};
+  EXPECT_EQ(drive(dpp, far, wide), DppMode::kFollow);
 }
 
 TEST(Dpp, FarSideOfAThinObstacleIsNotTheReturn) {
-  // The same long gate crossed on the far side of an obstacle 0.1 rad thick, moving down
-  // (against the way the point left H), with the way to T blocked there: following goes on.
+  // An obstacle 0.08 rad thick: its far side crosses the M-line 4.6 deg beyond H, moving
+  // down (the other way from the closing loop's crossing), with the way to T blocked there.
   const Dpp dpp{PlannerParams{}};
   DppState s = dpp.start(Vector2d(-0.5, 0), Vector2d(0.9, 0));
   const Contact wall{Vector2d(1, 0), 3.0, 0};
   ASSERT_TRUE(dpp.update(s, Vector2d(0, 0), std::span<const Contact>(&wall, 1)).hit);
-  const std::vector<Vector2d> up_over_down = {{0, 0}, {0, 0.4}, {0.12, 0.4}, {0.12, 0.1}};
+  const std::vector<Vector2d> up_over_down = {{0, 0}, {0, 0.4}, {0.08, 0.4}, {0.08, 0.1}};
   ASSERT_EQ(drive(dpp, s, up_over_down), DppMode::kFollow);
-  // Down across y = 0 at x = 0.12 with a second wall ahead (+x) vetoing the way to T.
+  // Down across y = 0 at x = 0.08 with a second wall ahead (+x) vetoing the way to T.
   const Contact both[2] = {{Vector2d(-1, 0), 3.0, 0}, {Vector2d(1, 0), 3.0, 1}};
   for (int i = 1; i <= 50; ++i) {
-    const DppOutput o = dpp.update(s, Vector2d(0.12, 0.1 - 0.004 * i), both);
+    const DppOutput o = dpp.update(s, Vector2d(0.08, 0.1 - 0.004 * i), both);
     ASSERT_EQ(o.mode, DppMode::kFollow) << "at step " << i;
   }
 }

@@ -20,24 +20,24 @@
 //     unreachable. "Back at H" (after having been more than 2 hit_return_tolerance away):
 //     within hit_return_tolerance of H, or crossing the gate through H along the hit
 //     contact's normal (H +- 2 hit_return_tolerance N_H), so that a contour that comes
-//     back at a slightly different distance from the obstacle is still recognised; on the
-//     first loop round (rectangle, before any turn back, after a path of 2 pi times its
-//     half length since H) the gate is 4 hit_return_window_deg long each side, and its part beyond
-//     the inner gate counts only a crossing in the direction the point left H (the tangent at H in
-//     the local direction): the same stretch of boundary traversed the same way, not the far side
-//     of a thin obstacle, which is traversed the other way; or crossing the M-line on the stretch
+//     back at a slightly different distance from the obstacle is still recognised; or
+//     crossing the M-line on the stretch
 //     behind H (between H and where the point last joined the M-line: S or the last leave point,
 //     and at most 5 hit_return_window_deg behind H: a boundary met far behind H is not the closing
 //     loop), from the obstacle's side to the side the point turned to at H (right to left for
-//     "left"), after a path of at least 4 hit_return_window_deg since H. The stretch behind H was
-//     free when the point came along it, so only the closing contour meets it there; a follower
-//     regulated on Vs under a sampled, lagging servo keeps a slightly different distance on the way
-//     back and may close its loop several degrees behind H (a crossing, not a proximity test). With
-//     no contact at all while following, the heading turns towards the obstacle side (cw for left)
-//     at lost_contact_turn_rate rad per rad travelled; the same when the surface followed at the
-//     last step is out of view and only other surfaces (normals more than follow_continuity_deg
-//     off) farther than the following distance are seen (lost at its convex corner; the followed
-//     normal turns with the heading).
+//     "left"), after a path of at least 4 hit_return_window_deg since H.
+//     The stretch behind H was free when the point came along it, so only the closing contour meets
+//     it there; a follower regulated on Vs under a sampled, lagging servo keeps a slightly
+//     different distance on the way back and may close its loop several degrees behind H (a
+//     crossing, not a proximity test). On the first loop round (rectangle, before any turn back,
+//     after a path of 4 pi hit_return_window_deg since H) such a crossing also counts up to 2
+//     windows beyond H (closer to T: the leave test refused it, so a contact vetoes the way to T
+//     there, as at H; a loop closing on the obstacle's side of H crosses the M-line just beyond
+//     it). With no contact at all while following, the heading turns towards the obstacle side (cw
+//     for left) at lost_contact_turn_rate rad per rad travelled; the same when the surface followed
+//     at the last step is out of view and only other surfaces (normals more than
+//     follow_continuity_deg off) farther than the following distance are seen (lost at its convex
+//     corner; the followed normal turns with the heading).
 //   Closed loops (rectangle only): while following, the point comes back within
 //     hit_return_tolerance of its own path of at least 6 hit_return_window_deg ago, not
 //     moving against the way it moved there (more than 120 deg off: coming back the other
