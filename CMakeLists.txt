@@ -6,7 +6,8 @@ project(skinsim VERSION 0.1.0 LANGUAGES C CXX)
 #   core <- models <- hardware_models      controller <- core only
 #   scenario <- {models, hardware_models, controller}
 #   traces <- core      worlds <- {models, scenario, traces}
-#   scheduler <- everything above but worlds      sweep <- scheduler, worlds      apps <- everything
+#   kernel <- core      cosim <- {kernel, scenario, models, hardware_models, controller, traces}
+#   timing <- cosim      sweep <- {cosim, timing, worlds}      apps <- everything
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,7 +37,6 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
@@ -45,10 +45,6 @@ find_package(Threads REQUIRED)
 # Creates skinsim_NAME with alias skinsim::NAME and include/ as its public headers.
 function(skinsim_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
-  if(NOT ARG_SOURCES)  # a folder whose sources are still being written
-    set(ARG_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/empty.cpp)
-    file(WRITE ${ARG_SOURCES} "")
-  endif()
   add_library(skinsim_${name} STATIC ${ARG_SOURCES})
   add_library(skinsim::${name} ALIAS skinsim_${name})
   set_target_properties(skinsim_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
@@ -99,16 +95,10 @@ function(skinsim_test name)
 endfunction()
 
 # Code folders, in dependency order; tests/ and bench/ mirror them.
-set(SKINSIM_FOLDERS core numerics models hardware_models controller scenario traces worlds scheduler sweep apps)
-# Adds every folder of SKINSIM_FOLDERS below the current source dir that has a CMakeLists.txt.
-macro(skinsim_add_folders)
-  foreach(dir ${SKINSIM_FOLDERS})
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-      add_subdirectory(${dir})
-    endif()
-  endforeach()
-endmacro()
-skinsim_add_folders()
+foreach(dir core numerics models hardware_models controller scenario traces worlds scheduler sweep
+            apps)
+  add_subdirectory(${dir})
+endforeach()
 if(SKINSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -5,5 +5,5 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 file(GLOB sweep_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 skinsim_library(sweep SOURCES ${sweep_sources}
   PUBLIC_DEPS skinsim::core skinsim::scenario skinsim::hardware_models skinsim::traces
-              skinsim::scheduler skinsim::worlds
+              skinsim::cosim skinsim::timing skinsim::worlds
   PRIVATE_DEPS MPI::MPI_CXX Threads::Threads yaml-cpp nlohmann_json::nlohmann_json)

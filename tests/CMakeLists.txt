@@ -1,2 +1,4 @@
-# One subfolder per library; each joins once it has a CMakeLists.txt.
-skinsim_add_folders()
+# One subfolder per code folder (core is header-only and tested through the others).
+foreach(dir numerics models hardware_models controller scenario traces worlds scheduler sweep apps)
+  add_subdirectory(${dir})
+endforeach()

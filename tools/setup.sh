@@ -8,7 +8,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   clang clang-tidy clang-format libclang-rt-14-dev
   libsundials-dev libeigen3-dev libode-dev libyaml-cpp-dev
-  libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev libssl-dev
+  libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox ngspice
   libopenmpi-dev openmpi-bin

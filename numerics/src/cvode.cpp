@@ -3,6 +3,7 @@
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
+#include <sundials/sundials_config.h>
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
@@ -16,6 +17,10 @@
 
 #include "fast_serial.h"
 #include "skinsim/core/error.h"
+
+// Written against SUNDIALS 6: SUNContext_Create takes a void* communicator, and the 6.x
+// vector and solver ops tables are what fast_serial.cpp fills (SUNDIALS 7 changed both).
+static_assert(SUNDIALS_VERSION_MAJOR == 6, "skinsim's numerics need SUNDIALS 6.x");
 
 namespace skinsim::numerics {
 namespace {

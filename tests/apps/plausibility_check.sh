@@ -78,7 +78,7 @@ check outgain 'hardware: {receiver: {out_gain: -1}}' 'hardware\.receiver\.out_ga
 check gain 'hardware: {receiver: {amp_gain: 1e300}}' 'hardware\.receiver\.amp_gain'
 check f0 'hardware: {modules: [{f0_hz: 1e300}, {}, {}, {}, {}]}' 'hardware\.modules\[0\]\.f0_hz'
 
-# Found by the random-scenario property test (tests/scheduler/random_scenarios_test.cpp),
+# Found by the random-scenario property test (tests/scheduler/cosim/random_scenarios_test.cpp),
 # each a run-time InputError without a position before: the kept regressions.
 # Seed 8: a polygon the world (rotated, then moved) found crossing itself.
 check seed8polygon 'world: {obstacles: [{name: o1, x_m: 0.16962471340066632, y_m: -0.88737991104980118, angle_deg: 203.56699162690563, shape: polygon, points_m: [-0.011037128539629185, 0.013598346478776951, -0.22883145499097304, 0.35711849993987649, 0.0056109226243394438, -0.001948509140326856, -0.06896915088122367, 0.13697722204750165, 0.00034213883311431551, -0.0031246320890312481, -0.020644337207549265, 0.005131838855173875, -0.0042249780241735094, 0.0028051241211548843, 0.020209350454366084, 0.015361824314617297, -0.00093424731251634324, 0.0026035756025261764]}]}' \

@@ -1,1 +1,4 @@
-skinsim_test_folder(LIBS skinsim::scheduler)
+# One test folder per scheduler library.
+add_subdirectory(kernel)
+add_subdirectory(cosim)
+add_subdirectory(timing)

@@ -1,5 +1,5 @@
 // The kernel's observer hook: the trace writer and the timing monitors see every dispatched
-// event (before its callback runs) and every internal event of a continuous model.
+// event (before its callback runs).
 // The string_views are valid only during the call.
 #pragma once
 
@@ -27,8 +27,6 @@ class KernelObserver {
   virtual ~KernelObserver() = default;
   // An event is about to run.
   virtual void on_dispatch(const DispatchRecord& record) = 0;
-  // A continuous model reached an internal event (a root) and its handler is about to run.
-  virtual void on_internal_event(SimTime /*time*/, std::string_view /*model_name*/) {}
   // run() is about to return this status.
   virtual void on_run_end(const RunStatus& /*status*/) {}
 };

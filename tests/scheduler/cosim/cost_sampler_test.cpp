@@ -5,7 +5,7 @@
 
 #include <cstring>
 
-#include "../../scheduler/src/cosim_parts.h"
+#include "../../../scheduler/cosim/src/cosim_parts.h"
 
 namespace hw = skinsim::hardware_models;
 using skinsim::scheduler::cosim::CostSampler;

@@ -67,12 +67,6 @@ ArmPlant::ArmPlant(const models::ArmParams& params, const models::JointAngles& q
                               : models::PumaServo(params)),
       state_(servo_.make_state(q0, 0.0)) {}
 
-// Only notes the time: the integration happens when someone reads the state.
-std::optional<SimTime> ArmPlant::advance_to(SimTime t) {
-  t_ = t;
-  return std::nullopt;
-}
-
 // Integrates the arm up to the kernel's time if it is behind.
 // A non-finite state ends the run as a numerical failure here, before any geometry sees it.
 models::PumaServoState& ArmPlant::synced() const {
@@ -160,12 +154,6 @@ SkinModel::SkinModel(const hw::ReceiverParams& receiver,
     rx_.push_back(hw::make_receiver(receiver, m, fidelity));
     rx_.back()->set_input(hw::receiver_input(optics_, 0.0));
   }
-}
-
-// Only notes the time: receivers are advanced when read or when their input changes.
-std::optional<SimTime> SkinModel::advance_to(SimTime t) {
-  t_ = t;
-  return std::nullopt;
 }
 
 const hw::Receiver& SkinModel::receiver(int module) const {

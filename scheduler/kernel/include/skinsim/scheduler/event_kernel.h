@@ -29,33 +29,22 @@
 //     if queue is empty and (no continuous model or stop_time == SimTime::max()):
 //                                                        return {kQueueEmpty, now}
 //     horizon = min(time of the least pending event, stop_time)
-//     (t, internal) = advance_models(horizon)            // continuous models move here
-//     now = t
-//     if internal is not empty:                          // roots at t <= horizon
-//       for m in internal (registration order):
-//         observer.on_internal_event(t, m.name())
-//         m.on_internal_event(t, kernel)                 // may schedule events, even at t
-//       return                                           // they join the order next step
+//     for m in models (registration order):              // continuous models move here
+//       m.advance_to(horizon)                            // checked: m.time() == horizon
+//     now = horizon
 //     if queue is empty or its least event is after stop_time:
 //                                                        return {kStopTime, stop_time}
 //     e = pop the least pending event (cancelled ones are skipped)
 //     observer.on_dispatch(e)
 //     e.callback(kernel)                                 // may schedule at >= now, cancel,
 //                                                        // request_stop()
-//   advance_models(T):
-//     target = T
-//     for m in models, those that may_have_internal_events() first, registration order:
-//       r = m.advance_to(target); if r: target = min(target, r)
-//     while some model m has m.time() > target:          // it overshot a root found later
-//       r = m.rewind_to(target); if r: target = min(target, r)
-//     return (target, models whose last report is an internal event at target)
 //
-// Consequences: every model's state is at exactly `now` when an event callback runs; an
-// internal event at t is handled before the queued events at t; continuous models interact
-// only through events (their inputs are held between events). Events at stop_time run; a
-// later run() resumes where the last one stopped. An exception thrown by a callback or a
-// model ends the run with {kError, now, component, what()} and is not propagated; after it
-// every run() returns that same status.
+// Consequences: every model's state is at exactly `now` when an event callback runs;
+// continuous models interact only through events (their inputs are held between events),
+// and a threshold crossing inside a model is found by the event that reads it. Events at
+// stop_time run; a later run() resumes where the last one stopped. An exception thrown by a
+// callback or a model ends the run with {kError, now, component, what()} and is not
+// propagated; after it every run() returns that same status.
 #pragma once
 
 #include <array>
@@ -159,11 +148,8 @@ class Kernel {
   std::uint64_t order_key(int priority, OwnerId owner);
   // One step of the pseudocode above; returns a status when the run ends.
   std::optional<RunStatus> step(SimTime stop_time);
-  // advance_models(T) above; returns the common time reached and fills internal_.
-  SimTime advance_models(SimTime horizon);
-  // Checks a model's report against the advance_to contract; returns it.
-  std::optional<SimTime> checked(const ContinuousModel& m, SimTime before, SimTime target,
-                                 std::optional<SimTime> r) const;
+  // Advances every model to `horizon` (the loop in step() above).
+  void advance_models(SimTime horizon);
   RunStatus finish(RunStatus status);
 
   std::optional<Rng> shuffle_;
@@ -181,10 +167,7 @@ class Kernel {
     NameId id = 0;
   };
   std::array<RecentName, 64> recent_names_{};
-  std::vector<ContinuousModel*> models_;         // registration order
-  std::vector<std::size_t> advance_order_;       // root-capable models first
-  std::vector<std::optional<SimTime>> reports_;  // last advance_to/rewind_to result per model
-  std::vector<std::size_t> internal_;            // models with an internal event at now
+  std::vector<ContinuousModel*> models_;  // registration order
   KernelObserver* observer_ = nullptr;
   SimTime now_;
   std::uint64_t next_sequence_ = 0;

@@ -65,18 +65,17 @@ class CostSampler {
   std::array<Known, 16> known_{};
 };
 
-// The arm with its PUMA servo as a continuous model (no internal events). Lazy: the
-// kernel's advance_to only notes the time; the dynamics are integrated when the state is
-// read (the ticks, the optics, the watchdog, the recorder). With the fixed-step
-// integrator this is exact (reads never change the trajectory, see puma_servo.h).
+// The arm with its PUMA servo as a continuous model. Lazy: the kernel's advance_to only
+// notes the time; the dynamics are integrated when the state is read (the ticks, the
+// optics, the watchdog, the recorder). With the fixed-step integrator this is exact (reads
+// never change the trajectory, see puma_servo.h).
 class ArmPlant : public ContinuousModel {
  public:
   // rk4_substeps > 0: fixed-step RK4 with that many steps per inner period; 0: CVODE.
   ArmPlant(const models::ArmParams& params, const models::JointAngles& q0, int rk4_substeps);
   std::string name() const override { return "arm"; }
   SimTime time() const override { return t_; }
-  std::optional<SimTime> advance_to(SimTime t) override;
-  bool may_have_internal_events() const override { return false; }
+  void advance_to(SimTime t) override { t_ = t; }  // only notes the time (see above)
 
   const models::PumaServo& servo() const { return servo_; }
   // The state at time(), integrated up to it first.
@@ -151,8 +150,7 @@ class SkinModel : public ContinuousModel {
             hardware_models::Fidelity fidelity, const hardware_models::OpticsParams& optics);
   std::string name() const override { return "skin"; }
   SimTime time() const override { return t_; }
-  std::optional<SimTime> advance_to(SimTime t) override;
-  bool may_have_internal_events() const override { return false; }
+  void advance_to(SimTime t) override { t_ = t; }  // only notes the time (see above)
 
   // New pulse photocurrent for `module` from now on (ambient from the optics params).
   void set_photocurrent(int module, double photocurrent_a);

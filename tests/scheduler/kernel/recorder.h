@@ -1,4 +1,4 @@
-// Test helper: an observer that keeps every dispatch and internal event, with owned strings.
+// Test helper: an observer that keeps every dispatch and run end, with owned strings.
 #pragma once
 
 #include <string>
@@ -16,7 +16,6 @@ struct Dispatched {
   std::string owner_name, event_name;
   std::uint64_t sequence;
   SimTime scheduled_at;
-  bool internal = false;  // an internal event of a continuous model (event_name = model)
 };
 
 class Recorder : public KernelObserver {
@@ -25,16 +24,12 @@ class Recorder : public KernelObserver {
     log.push_back({r.time, r.priority, r.owner, std::string(r.owner_name),
                    std::string(r.event_name), r.sequence, r.scheduled_at});
   }
-  void on_internal_event(SimTime t, std::string_view model) override {
-    log.push_back({t, 0, 0, "", std::string(model), 0, t, true});
-  }
   void on_run_end(const RunStatus& s) override { ends.push_back(s); }
 
   // The sequence numbers of the dispatched events, in dispatch order.
   std::vector<std::uint64_t> sequences() const {
     std::vector<std::uint64_t> out;
-    for (const auto& d : log)
-      if (!d.internal) out.push_back(d.sequence);
+    for (const auto& d : log) out.push_back(d.sequence);
     return out;
   }
   std::vector<std::string> names() const {

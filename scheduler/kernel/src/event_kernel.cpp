@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <exception>
-#include <limits>
 #include <string>
 
 #include "skinsim/core/error.h"
@@ -83,11 +82,6 @@ void Kernel::add_model(ContinuousModel& model) {
                      ns_text(model.time()) + ", kernel is at " + ns_text(now_));
   models_.push_back(&model);
   model_names_.push_back(model.name());
-  reports_.emplace_back();
-  advance_order_.clear();
-  for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t i = 0; i < models_.size(); ++i)
-      if (models_[i]->may_have_internal_events() == (pass == 0)) advance_order_.push_back(i);
 }
 
 void Kernel::request_stop(std::string reason) {
@@ -165,17 +159,9 @@ std::optional<RunStatus> Kernel::step(SimTime stop_time) {
   if (have_event) horizon = std::min(horizon, queue_.next_time());
 
   if (!models_.empty()) {
-    now_ = advance_models(horizon);
+    advance_models(horizon);
+    now_ = horizon;
     watch_now_ns_.store(now_.count_ns(), std::memory_order_relaxed);
-    if (!internal_.empty()) {
-      for (const std::size_t i : internal_) {
-        current_model_ = static_cast<std::int64_t>(i);
-        if (observer_) observer_->on_internal_event(now_, models_[i]->name());
-        models_[i]->on_internal_event(now_, *this);
-      }
-      current_model_ = -1;
-      return std::nullopt;
-    }
   }
   if (!have_event || queue_.next_time() > stop_time) {
     now_ = stop_time;
@@ -198,72 +184,29 @@ std::optional<RunStatus> Kernel::step(SimTime stop_time) {
 }
 
 namespace {
-// Throws the error for a model that broke the advance_to/rewind_to contract (out of line:
-// the check itself runs at every step).
+// Throws the error for a model that broke the advance_to contract (out of line: the check
+// itself runs at every step).
 [[noreturn, gnu::noinline, gnu::cold]] void contract_broken(const ContinuousModel& m,
-                                                            SimTime before, SimTime target,
-                                                            std::optional<SimTime> r) {
+                                                            SimTime before, SimTime target) {
   throw NumericalError(m.name(), m.time().seconds(),
                        "continuous model broke the advance contract: asked for " + ns_text(target) +
-                           " from " + ns_text(before) + ", reported " +
-                           (r ? "an internal event at " + ns_text(*r) : "no internal event") +
-                           ", now at " + ns_text(m.time()));
+                           " from " + ns_text(before) + ", now at " + ns_text(m.time()));
 }
 }  // namespace
 
-// Enforces the advance_to/rewind_to contract, so a faulty model ends the run with a
-// status instead of corrupting the clock. (Inline: it runs for every model at every step.)
-[[gnu::always_inline]] inline std::optional<SimTime> Kernel::checked(
-    const ContinuousModel& m, SimTime before, SimTime target, std::optional<SimTime> r) const {
-  const SimTime reached = r ? *r : target;
-  if ((r && (*r <= before || *r > target)) || m.time() != reached)
-    contract_broken(m, before, target, r);
-  return r;
-}
-
-SimTime Kernel::advance_models(SimTime horizon) {
-  SimTime target = horizon;
-  bool reported = false;  // some model reported an internal event
-  for (const std::size_t i : advance_order_) {
+// Enforces the advance_to contract, so a faulty model ends the run with a status instead of
+// corrupting the clock.
+void Kernel::advance_models(SimTime horizon) {
+  for (std::size_t i = 0; i < models_.size(); ++i) {
     current_model_ = static_cast<std::int64_t>(i);
     watch_model_.store(current_model_, std::memory_order_release);
     ContinuousModel& m = *models_[i];
     const SimTime before = m.time();
-    reports_[i] = checked(m, before, target, m.advance_to(target));
-    if (reports_[i]) {
-      reported = true;
-      if (*reports_[i] < target) target = *reports_[i];
-    }
-  }
-  // Models advanced before an earlier internal event was found are beyond it: rewind them
-  // (none is when the target was never lowered: each stopped at or before it).
-  bool lowered = target < horizon;
-  while (lowered) {
-    lowered = false;
-    for (const std::size_t i : advance_order_) {
-      ContinuousModel& m = *models_[i];
-      if (m.time() <= target) continue;
-      current_model_ = static_cast<std::int64_t>(i);
-      reports_[i] = checked(m, SimTime::ns(std::numeric_limits<std::int64_t>::min()), target,
-                            m.rewind_to(target));
-      if (reports_[i] && *reports_[i] < target) {
-        target = *reports_[i];
-        lowered = true;
-      }
-    }
+    m.advance_to(horizon);
+    if (m.time() != horizon) contract_broken(m, before, horizon);
   }
   current_model_ = -1;
   watch_model_.store(-1, std::memory_order_release);
-  internal_.clear();
-  if (!reported) return target;  // (a rewind only happens after a report)
-  for (std::size_t i = 0; i < models_.size(); ++i)
-    if (reports_[i] && *reports_[i] == target) internal_.push_back(i);
-  return target;
-}
-
-std::optional<SimTime> ContinuousModel::rewind_to(SimTime t) {
-  throw InputError("continuous model '" + name() + "' cannot rewind to " + ns_text(t) +
-                   " (another model found an earlier internal event); implement rewind_to");
 }
 
 }  // namespace skinsim::scheduler

@@ -1,0 +1,1 @@
+skinsim_test_folder(LIBS skinsim::kernel)
