@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -125,7 +126,7 @@ class StiffChain final : public skinsim::numerics::OdeSystem {
   }
 
  private:
-  static constexpr double kW = 2.0 * 3.141592653589793 * 1e4;
+  static constexpr double kW = 2.0 * std::numbers::pi * 1e4;
   double rate_[kN] = {};
 };
 

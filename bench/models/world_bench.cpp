@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "skinsim/core/rng.h"
@@ -103,10 +104,10 @@ BENCHMARK_CAPTURE(BM_InCollision, mixed, mixed_world());
 std::vector<Eigen::Vector3d> cone(std::size_t n) {
   skinsim::Rng rng(2, "world_bench");
   std::vector<Eigen::Vector3d> dirs(n);
-  const double cos_max = std::cos(15.0 * M_PI / 180.0);
+  const double cos_max = std::cos(15.0 * std::numbers::pi / 180.0);
   for (auto& d : dirs) {
     const double c = rng.uniform(cos_max, 1.0), s = std::sqrt(1 - c * c);
-    const double phi = rng.uniform(0.0, 2 * M_PI);
+    const double phi = rng.uniform(0.0, 2 * std::numbers::pi);
     d = {c, s * std::cos(phi), s * std::sin(phi)};
   }
   return dirs;

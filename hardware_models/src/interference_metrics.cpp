@@ -16,7 +16,7 @@ InterferenceMetrics interference_metrics(const InterferenceResult& r, const AdcP
   if (b.t_s.size() != w.t_s.size() || b.t_s.empty())
     throw InputError("interference_metrics: traces of different length");
   const Adc adc(adc_params);
-  const double lsb_v = adc_params.vref_v / std::ldexp(1.0, adc_params.bits);
+  const double lsb_v = adc.lsb_v();
   InterferenceMetrics m;
   m.samples = static_cast<int>(b.t_s.size());
   double sum_abs = 0.0, sum = 0.0, code_sum = 0.0;

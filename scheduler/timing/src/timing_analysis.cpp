@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "skinsim/core/error.h"
+#include "skinsim/hardware_models/adc.h"
 #include "skinsim/hardware_models/receiver.h"
 
 namespace skinsim::scheduler::timing {
@@ -118,7 +119,7 @@ SettlingBound settling_bound(const scenario::Scenario& sc, const TaskBounds& sam
                              double counts) {
   SettlingBound s;
   const auto& rp = sc.hardware.receiver;
-  const double lsb = sc.hardware.adc.vref_v / std::pow(2.0, sc.hardware.adc.bits);
+  const double lsb = hardware_models::Adc(sc.hardware.adc).lsb_v();
   const double tau3 = rp.r3_ohm * rp.c3_f;
   s.window_min = sampler.read_window.best;
   const double swing = swing_v(sc);

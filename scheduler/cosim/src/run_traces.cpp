@@ -1,11 +1,7 @@
-// The run's traces (SYSTEM.md section 12): signals every trace_signal_period, every ADC
-// sample, every planner step that changed something, the event trace and the VCD of the
-// digital lines.
-#include <cmath>
+// The trace files of a run (run_traces.h): their columns and rows.
+#include "run_traces.h"
 
-#include "cosim_run.h"
 #include "skinsim/controller/dpp.h"
-#include "skinsim/traces/output_dir.h"
 
 namespace skinsim::scheduler::cosim {
 
@@ -32,9 +28,10 @@ class EventTraceObserver : public KernelObserver {
 };
 }  // namespace
 
-void Run::open_recorders(traces::OutputDir& out) {
-  Recorders r;
-  r.signals = std::make_unique<traces::SignalTraceWriter>(
+RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
+                     bool held_reference, Kernel& kernel)
+    : kernel_(kernel), skin_(skin), held_reference_(held_reference) {
+  signals_ = std::make_unique<traces::SignalTraceWriter>(
       out.path("signals.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
                                                                {"leg", ColumnType::kInt},
                                                                {"theta1_rad", ColumnType::kReal},
@@ -63,9 +60,9 @@ void Run::open_recorders(traces::OutputDir& out) {
     sample_columns.push_back({"held_error_count", ColumnType::kReal});
     sample_columns.push_back({"input_changed", ColumnType::kInt});
   }
-  r.samples =
+  samples_ =
       std::make_unique<traces::SignalTraceWriter>(out.path("adc_samples.csv"), sample_columns);
-  r.planner = std::make_unique<traces::SignalTraceWriter>(
+  planner_ = std::make_unique<traces::SignalTraceWriter>(
       out.path("planner.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
                                                                {"leg", ColumnType::kInt},
                                                                {"mode", ColumnType::kText},
@@ -82,52 +79,23 @@ void Run::open_recorders(traces::OutputDir& out) {
                                                                {"leave", ColumnType::kInt},
                                                                {"hit1_rad", ColumnType::kReal},
                                                                {"hit2_rad", ColumnType::kReal}});
-  if (sc_.sim.event_trace)
-    r.events = std::make_unique<traces::EventTraceWriter>(out.path("trace.events"));
-  r.vcd = std::make_unique<traces::VcdWriter>(out.path("digital.vcd"));
-  r.mux_addr = r.vcd->add_signal("senscon", "mux_addr", 4);
-  r.module_select = r.vcd->add_signal("senscon", "module_select", 3);
-  r.adc_busy = r.vcd->add_signal("senscon", "adc_busy", 1);
-  for (int m = 0; m < skin_->modules(); ++m)
-    r.digital.push_back(r.vcd->add_signal("modules", "digital_out" + std::to_string(m), 1));
-  rec_.emplace(std::move(r));
-  if (rec_->events) {
-    rec_->observer = std::make_unique<EventTraceObserver>(*rec_->events);
-    kernel_.set_observer(rec_->observer.get());
+  if (sc.sim.event_trace)
+    events_ = std::make_unique<traces::EventTraceWriter>(out.path("trace.events"));
+  vcd_ = std::make_unique<traces::VcdWriter>(out.path("digital.vcd"));
+  mux_addr_ = vcd_->add_signal("senscon", "mux_addr", 4);
+  module_select_ = vcd_->add_signal("senscon", "module_select", 3);
+  adc_busy_ = vcd_->add_signal("senscon", "adc_busy", 1);
+  for (int m = 0; m < skin_.modules(); ++m)
+    digital_.push_back(vcd_->add_signal("modules", "digital_out" + std::to_string(m), 1));
+  if (events_) {
+    observer_ = std::make_unique<EventTraceObserver>(*events_);
+    kernel_.set_observer(observer_.get());
   }
 }
 
-void Run::record_signals() {
-  if (!rec_) return;
-  const models::JointAngles q = true_angles();
-  const Eigen::Vector2d w = plant_->state().velocity_rad_s();
-  auto& s = *rec_->signals;
-  s.add_time(kernel_.now()).add_int(leg_active_ ? static_cast<std::int64_t>(leg_) : -1);
-  s.add_real(q.theta1_rad).add_real(q.theta2_rad).add_real(w.x()).add_real(w.y());
-  s.add_real(reported_.x()).add_real(reported_.y());
-  s.add_int(command_register_[0]).add_int(command_register_[1]);
-  s.add_real(plant_->state().torque_nm.x()).add_real(plant_->state().torque_nm.y());
-  // The watchdog (earlier priority) has usually just measured this instant's pose.
-  s.add_real(last_clearance_.first == kernel_.now() ? last_clearance_.second
-                                                    : truth_->clearance_m(q));
-  s.add_text(leg_active_ ? controller::dpp_mode_name(dpp_state_.mode) : "idle");
-  s.end_row();
-}
-
-void Run::record_sample(const hardware_models::AdcSample& smp, bool sensing,
-                        const std::optional<HeldSample>& held) {
-  auto& st = result_.samples;
-  ++st.samples;
-  if (sensing) ++st.sensing_samples;
-  const double err = std::abs(smp.error_counts);
-  st.max_error_counts = std::max(st.max_error_counts, err);
-  sample_error_sum_ += err;
-  if (held) {
-    st.held_max_error_counts = std::max(st.held_max_error_counts, std::abs(held->error_counts));
-    if (held->input_changed) ++st.input_changed_samples;
-  }
-  if (!rec_) return;
-  auto& s = *rec_->samples;
+void RunTraces::sample(const hardware_models::AdcSample& smp, bool sensing,
+                       const std::optional<HeldSample>& held) {
+  auto& s = *samples_;
   s.add_time(smp.time)
       .add_int(smp.module)
       .add_int(smp.pair)
@@ -144,8 +112,8 @@ void Run::record_sample(const hardware_models::AdcSample& smp, bool sensing,
   s.end_row();
 }
 
-void Run::record_planner(const controller::PlannerStep& step, const Eigen::Vector2d& theta) {
-  if (!rec_) return;
+void RunTraces::planner_step(SimTime t, std::size_t leg, const controller::PlannerStep& step,
+                             const Eigen::Vector2d& theta, const Eigen::Vector2d& hit) {
   const auto& d = step.dpp;
   const bool has_choice = d.step.has_contact && d.step.chosen >= 0;
   // Only steps that change what the planner does are written (the state repeats otherwise).
@@ -155,10 +123,8 @@ void Run::record_planner(const controller::PlannerStep& step, const Eigen::Vecto
                           std::to_string(d.leave);
   if (key == last_planner_row_ && !d.hit && !d.leave) return;
   last_planner_row_ = key;
-  auto& s = *rec_->planner;
-  s.add_time(kernel_.now())
-      .add_int(static_cast<std::int64_t>(leg_))
-      .add_text(controller::dpp_mode_name(d.mode));
+  auto& s = *planner_;
+  s.add_time(t).add_int(static_cast<std::int64_t>(leg)).add_text(controller::dpp_mode_name(d.mode));
   s.add_real(theta.x())
       .add_real(theta.y())
       .add_int(step.contacts)
@@ -168,34 +134,38 @@ void Run::record_planner(const controller::PlannerStep& step, const Eigen::Vecto
       .add_int(step.bytes.joint2)
       .add_int(d.hit ? 1 : 0)
       .add_int(d.leave ? 1 : 0);
-  s.add_real(dpp_state_.hit.x()).add_real(dpp_state_.hit.y());
+  s.add_real(hit.x()).add_real(hit.y());
   s.end_row();
 }
 
-void Run::record_digital(SimTime t) {
-  for (int m = 0; m < skin_->modules(); ++m)
-    vcd_change(t, rec_->digital[static_cast<std::size_t>(m)],
-               skin_->receiver(m).digital_out() ? 1 : 0);
+void RunTraces::mux_address(SimTime t, int address) {
+  vcd_change(t, mux_addr_, static_cast<std::uint64_t>(address));
 }
 
-void Run::vcd_change(SimTime t, traces::VcdSignal s, std::uint64_t value) {
-  if (rec_->busy_falls_at && *rec_->busy_falls_at <= t) {
-    rec_->vcd->change(*rec_->busy_falls_at, rec_->adc_busy, 0);
-    rec_->busy_falls_at.reset();
+void RunTraces::conversion(SimTime t, int module, SimTime ready) {
+  vcd_change(t, module_select_, static_cast<std::uint64_t>(module));
+  vcd_change(t, adc_busy_, 1);
+  busy_falls_at_ = ready;  // written before the next later change
+  for (int m = 0; m < skin_.modules(); ++m)
+    vcd_change(t, digital_[static_cast<std::size_t>(m)], skin_.receiver(m).digital_out() ? 1 : 0);
+}
+
+void RunTraces::vcd_change(SimTime t, traces::VcdSignal s, std::uint64_t value) {
+  if (busy_falls_at_ && *busy_falls_at_ <= t) {
+    vcd_->change(*busy_falls_at_, adc_busy_, 0);
+    busy_falls_at_.reset();
   }
-  rec_->vcd->change(t, s, value);
+  vcd_->change(t, s, value);
 }
 
-void Run::close_recorders(SimTime end) {
-  if (!rec_) return;
+void RunTraces::close(SimTime end) {
   kernel_.set_observer(nullptr);
-  if (rec_->busy_falls_at && *rec_->busy_falls_at <= end)
-    rec_->vcd->change(*rec_->busy_falls_at, rec_->adc_busy, 0);
-  rec_->signals->finish();
-  rec_->samples->finish();
-  rec_->planner->finish();
-  if (rec_->events) rec_->events->finish();
-  rec_->vcd->finish(end);
+  if (busy_falls_at_ && *busy_falls_at_ <= end) vcd_->change(*busy_falls_at_, adc_busy_, 0);
+  signals_->finish();
+  samples_->finish();
+  planner_->finish();
+  if (events_) events_->finish();
+  vcd_->finish(end);
 }
 
 }  // namespace skinsim::scheduler::cosim

@@ -3,7 +3,8 @@
 #include <cstdio>
 #include <string>
 
-#include "skinsim/scheduler/cosim.h"
+#include "run.h"
+#include "skinsim/core/error.h"
 
 namespace skinsim::scheduler {
 namespace {
@@ -55,3 +56,25 @@ RunEstimate estimate_run(const scenario::Scenario& sc, const CosimOptions&, bool
 }
 
 }  // namespace skinsim::scheduler
+
+namespace skinsim::scheduler::cosim {
+
+void refuse_beyond_limits(const scenario::Scenario& sc, const CosimOptions& options,
+                          bool with_output) {
+  if (options.max_output_bytes <= 0 && options.max_events <= 0) return;
+  const RunEstimate e = estimate_run(sc, options, with_output);
+  if (options.max_output_bytes > 0 && e.output_bytes > options.max_output_bytes)
+    throw InputError("the run would write about " + short_number(e.output_bytes / 1e9) +
+                     " GB of traces (" + e.detail + "), more than the limit of " +
+                     short_number(options.max_output_bytes / 1e9) +
+                     " GB: shorten sim.max_time or host.leg_timeout, lengthen "
+                     "sim.trace_signal_period, set sim.event_trace: false, or raise "
+                     "--max-output-gb");
+  if (options.max_events > 0 && e.events > options.max_events)
+    throw InputError("the run would dispatch about " + short_number(e.events) + " events (" +
+                     e.detail + "), more than the limit of " + short_number(options.max_events) +
+                     ": shorten sim.max_time or host.leg_timeout, lengthen the periods, or "
+                     "raise --max-events");
+}
+
+}  // namespace skinsim::scheduler::cosim

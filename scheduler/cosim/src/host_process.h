@@ -1,0 +1,46 @@
+// The host workstation: sends the targets in sequence, times legs out, aborts on request,
+// and ends the run.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "buses.h"
+#include "planner_process.h"
+#include "puma_process.h"
+#include "skinsim/scheduler/cosim.h"
+#include "skinsim/scheduler/event_kernel.h"
+
+namespace skinsim::scheduler::cosim {
+
+class HostProcess {
+ public:
+  HostProcess(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, Buses& buses,
+              PlannerProcess& planner, PumaProcess& puma, CosimResult& report);
+
+  // Schedules the first leg (or the end, without targets) and the abort.
+  void start();
+  // Ends the current leg with `result`; a collision, timeout or abort also ends the run.
+  void end_leg(const std::string& result, const std::string& reason);
+  // Ends the current leg with `result`, or the run when no leg is running.
+  void stop(const std::string& result, const std::string& reason);
+  // The run ended at sim.max_time or with an error: what the host reports then.
+  void run_ended(const RunStatus& status);
+
+ private:
+  void start_leg(std::size_t leg);
+  // Ends the run. `forced` (non-empty) overrides the result computed from the legs.
+  void finish(const std::string& forced, const std::string& why);
+
+  Kernel& kernel_;
+  OwnerId owner_;
+  const scenario::Scenario& sc_;
+  Buses& buses_;
+  PlannerProcess& planner_;
+  PumaProcess& puma_;
+  CosimResult& report_;
+  EventHandle leg_timeout_;
+  bool finished_ = false;
+};
+
+}  // namespace skinsim::scheduler::cosim

@@ -1,0 +1,88 @@
+// The PUMA controller's ticks:
+//
+//   command tick (every 36 ms on its own clock): latch the command bytes, report the position
+//   servo inner tick (every 1 ms): PD torque from the measured state
+#include "puma_process.h"
+
+#include <cmath>
+
+#include "skinsim/core/units.h"
+#include "skinsim/scheduler/periodic_clock.h"
+
+namespace skinsim::scheduler::cosim {
+
+PumaProcess::PumaProcess(Kernel& kernel, OwnerId puma_owner, OwnerId servo_owner,
+                         const scenario::Scenario& sc, const CosimOptions& options, Plant& plant,
+                         Buses& buses, const PlannerProcess& planner, CosimResult& report)
+    : kernel_(kernel),
+      plant_(plant),
+      buses_(buses),
+      planner_(planner),
+      report_(report),
+      record_path_(options.record_path),
+      optics_reuse_below_m_(options.optics_reuse_below_m),
+      command_task_(PeriodicClock::from_drift_ppm(sc.computers.puma.phase, sc.computers.puma.period,
+                                                  sc.computers.puma.drift_ppm),
+                    kPrioComputers, puma_owner, "puma.command_tick",
+                    [this](Kernel&, std::int64_t) { command_tick(); }),
+      servo_task_(
+          PeriodicClock::from_drift_ppm(sc.computers.puma.phase,
+                                        SimTime::from_seconds(1.0 / sc.arm.servo.inner_rate_hz),
+                                        sc.computers.puma.drift_ppm),
+          kPrioServoInner, servo_owner, "servo.inner_tick",
+          [this](Kernel&, std::int64_t) { inner_tick(); }) {}
+
+void PumaProcess::start() {
+  servo_task_.start(kernel_);
+  command_task_.start(kernel_);
+}
+
+void PumaProcess::command_tick() {
+  const models::PumaServo& servo = plant_.arm.servo();
+  note_follow_smoothness();
+  if (record_path_ && buses_.leg_active) record_path_point();
+  servo.on_command_tick(plant_.arm.state(), kernel_.now(), buses_.command_register);
+  buses_.reported = plant_.reported();
+}
+
+void PumaProcess::end_leg() {
+  if (record_path_) record_path_point();
+  last_follow_cmd_ = Eigen::Vector2d::Zero();
+}
+
+// Appends the true pose and the DPP mode to the path record (CosimOptions::record_path).
+void PumaProcess::record_path_point() {
+  const models::JointAngles q = plant_.true_angles();
+  report_.path.push_back({kernel_.now(), q.theta1_rad, q.theta2_rad,
+                          controller::dpp_mode_name(planner_.dpp_state().mode)});
+}
+
+// Accumulates the turn of the commanded direction between consecutive following cycles.
+void PumaProcess::note_follow_smoothness() {
+  const Eigen::Vector2d cmd(buses_.command_register[0], buses_.command_register[1]);
+  const bool following = buses_.leg_active &&
+                         planner_.dpp_state().mode == controller::DppMode::kFollow &&
+                         cmd.norm() > 0;
+  if (following && last_follow_cmd_.norm() > 0) {
+    const double turn = std::atan2(last_follow_cmd_.x() * cmd.y() - last_follow_cmd_.y() * cmd.x(),
+                                   last_follow_cmd_.dot(cmd));
+    LegResult& leg = report_.legs.back();
+    leg.follow_turn_deg_mean += units::rad_to_deg(std::abs(turn));  // sum until the leg ends
+    ++leg.follow_cycles;
+  }
+  last_follow_cmd_ = following ? cmd : Eigen::Vector2d::Zero();
+}
+
+// The joint loop's tick; the arm has moved, so the light each module's addressed pair
+// receives is re-evaluated here too (every 1 ms the input steps by what 1 ms of motion
+// changes, which the receivers track; a sample never sees a step made at its own instant).
+void PumaProcess::inner_tick() {
+  plant_.arm.servo().on_inner_tick(plant_.arm.state(), kernel_.now());
+  if (buses_.mux_address < 0) return;
+  const models::JointAngles q = plant_.true_angles();
+  for (int m = 0; m < plant_.skin.modules(); ++m)
+    plant_.skin.set_photocurrent(
+        m, plant_.optics.photocurrent_if_moved(m, buses_.mux_address, q, optics_reuse_below_m_));
+}
+
+}  // namespace skinsim::scheduler::cosim

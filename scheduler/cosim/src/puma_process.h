@@ -1,0 +1,43 @@
+// The PUMA controller: its command tick (latch the command bytes, report the position) and
+// the servo's inner joint-loop tick, which also relights the skin for the arm's new pose.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "buses.h"
+#include "planner_process.h"
+#include "plant.h"
+#include "skinsim/scheduler/cosim.h"
+#include "skinsim/scheduler/periodic_task.h"
+
+namespace skinsim::scheduler::cosim {
+
+class PumaProcess {
+ public:
+  PumaProcess(Kernel& kernel, OwnerId puma_owner, OwnerId servo_owner, const scenario::Scenario& sc,
+              const CosimOptions& options, Plant& plant, Buses& buses,
+              const PlannerProcess& planner, CosimResult& report);
+
+  // Starts the inner loop, then the command ticks.
+  void start();
+  // The host ended the leg: appends its last path point; following restarts from rest.
+  void end_leg();
+
+ private:
+  void command_tick();
+  void inner_tick();
+  void note_follow_smoothness();
+  void record_path_point();
+
+  Kernel& kernel_;
+  Plant& plant_;
+  Buses& buses_;
+  const PlannerProcess& planner_;
+  CosimResult& report_;
+  bool record_path_;             // CosimOptions::record_path
+  double optics_reuse_below_m_;  // CosimOptions::optics_reuse_below_m
+  Eigen::Vector2d last_follow_cmd_ = Eigen::Vector2d::Zero();
+  PeriodicTask command_task_, servo_task_;
+};
+
+}  // namespace skinsim::scheduler::cosim

@@ -1,0 +1,108 @@
+// Wiring of one co-simulation run and its main loop.
+#include "run.h"
+
+#include <algorithm>
+#include <optional>
+#include <string>
+
+#include "skinsim/core/error.h"
+#include "skinsim/scheduler/stall_watch.h"
+
+namespace skinsim::scheduler::cosim {
+
+namespace hw = hardware_models;
+
+namespace {
+Kernel::Options kernel_options(const CosimOptions& o) {
+  Kernel::Options k;
+  k.shuffle_seed = o.shuffle_seed;
+  return k;
+}
+
+// The scenario, once its module list matches the layout (the plant is built from both).
+const scenario::Scenario& with_modules_checked(const scenario::Scenario& sc) {
+  if (sc.hardware.modules.size() != static_cast<std::size_t>(sc.hardware.layout.modules))
+    throw InputError("hardware.modules: expected one entry per module (" +
+                     std::to_string(sc.hardware.layout.modules) + ")");
+  return sc;
+}
+}  // namespace
+
+Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out)
+    : sc_(sc),
+      options_(options),
+      fidelity_(hw::parse_fidelity(options.fidelity.value_or(sc.sim.fidelity))),
+      kernel_(kernel_options(options)),
+      cost_model_(sc.hardware.costs),
+      owners_(kernel_),
+      plant_(with_modules_checked(sc), fidelity_, options.arm_rk4_substeps),
+      senscon_(kernel_, owners_.senscon, sc, options_, cost_model_, plant_, buses_, report_),
+      planner_(kernel_, owners_.planner, sc, options_, cost_model_, buses_, report_),
+      puma_(kernel_, owners_.puma, owners_.servo, sc, options_, plant_, buses_, planner_, report_),
+      host_(kernel_, owners_.host, sc, buses_, planner_, puma_, report_),
+      watchdog_(kernel_, owners_.host, sc, plant_, buses_, host_, report_),
+      recorder_(kernel_, owners_.recorder, sc, plant_, buses_, planner_, watchdog_) {
+  planner_.on_leg_over = [this](const std::string& result, const std::string& reason) {
+    host_.end_leg(result, reason);
+  };
+  if (out) {
+    traces_ = std::make_unique<RunTraces>(*out, sc, plant_.skin, options_.held_reference, kernel_);
+    senscon_.trace_to(traces_.get());
+    planner_.trace_to(traces_.get());
+    recorder_.trace_to(traces_.get());
+  }
+}
+
+CosimResult Run::execute() {
+  buses_.reported = plant_.reported();
+  buses_.position_register = buses_.reported;
+  report_.fidelity = hw::fidelity_name(fidelity_);
+
+  kernel_.add_model(plant_.arm);
+  kernel_.add_model(plant_.skin);
+  puma_.start();
+  planner_.start();
+  watchdog_.start();
+  recorder_.start();
+  senscon_.start();
+  host_.start();
+
+  const SimTime max_time = sc_.sim.max_time;
+  const SimTime chunk = SimTime::s(1);
+  RunStatus status;
+  for (SimTime until = std::min(chunk, max_time);; until = std::min(until + chunk, max_time)) {
+    status = kernel_.run(until);
+    if (options_.progress) options_.progress(kernel_.now(), max_time);
+    if (status.reason != RunStatus::kStopTime || until >= max_time) break;
+  }
+  report_.status = status;
+  host_.run_ended(status);
+  report_.sim_time = kernel_.now();
+  senscon_.finish();
+  if (traces_) traces_->close(kernel_.now());
+  return report_;
+}
+
+}  // namespace skinsim::scheduler::cosim
+
+namespace skinsim::scheduler {
+
+CosimResult run_cosimulation(const scenario::Scenario& scenario, const CosimOptions& options,
+                             traces::OutputDir* out) {
+  cosim::refuse_beyond_limits(scenario, options, out != nullptr);
+  std::optional<StallWatch> watch;
+  if (options.stall_timeout_s > 0 && options.on_stall)
+    watch.emplace(options.stall_timeout_s, options.on_stall);
+  cosim::Run run(scenario, options, out);
+  // Detaches before `run` (and its kernel) goes, also when execute() throws.
+  struct Detach {
+    std::optional<StallWatch>& w;
+    ~Detach() {
+      if (w) w->detach();
+    }
+  } detach{watch};
+  if (watch) watch->attach(run.kernel());
+  return run.execute();
+}
+
+}  // namespace skinsim::scheduler

@@ -1,0 +1,68 @@
+// The run's trace files (SYSTEM.md section 12), when it has an output folder: signals every
+// trace_signal_period (rows written by the recorder), every ADC sample, every planner step
+// that changed something, the event trace and the VCD of the digital lines.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "cosim_parts.h"
+#include "skinsim/controller/planner.h"
+#include "skinsim/scheduler/event_kernel.h"
+#include "skinsim/traces/event_trace.h"
+#include "skinsim/traces/output_dir.h"
+#include "skinsim/traces/signal_trace.h"
+#include "skinsim/traces/vcd.h"
+
+namespace skinsim::scheduler::cosim {
+
+// The held-input reference at a sample (CosimOptions::held_reference).
+struct HeldSample {
+  double voltage_v = 0, error_counts = 0;
+  bool input_changed = false;
+};
+
+class RunTraces {
+ public:
+  // Opens the files in `out` and feeds the kernel's dispatches to trace.events (when
+  // sim.event_trace); `held_reference` adds its columns to adc_samples.csv.
+  RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
+            bool held_reference, Kernel& kernel);
+  RunTraces(const RunTraces&) = delete;
+  RunTraces& operator=(const RunTraces&) = delete;
+
+  traces::SignalTraceWriter& signals() { return *signals_; }
+  void sample(const hardware_models::AdcSample& s, bool sensing,
+              const std::optional<HeldSample>& held);
+  // A planner step of leg `leg` at its reported position `theta`, `hit` the DPP's hit point;
+  // written only when it changes what the planner does.
+  void planner_step(SimTime t, std::size_t leg, const controller::PlannerStep& step,
+                    const Eigen::Vector2d& theta, const Eigen::Vector2d& hit);
+  // The select byte latched pair `address`.
+  void mux_address(SimTime t, int address);
+  // A conversion of `module` starts at t and ends at `ready`; the modules' digital outputs.
+  void conversion(SimTime t, int module, SimTime ready);
+  void close(SimTime end);
+
+ private:
+  // A VCD change at t, after the pending end of a conversion if that comes first.
+  void vcd_change(SimTime t, traces::VcdSignal s, std::uint64_t value);
+
+  Kernel& kernel_;
+  const SkinModel& skin_;
+  bool held_reference_;
+  std::unique_ptr<traces::SignalTraceWriter> signals_, samples_, planner_;
+  std::unique_ptr<traces::EventTraceWriter> events_;
+  std::unique_ptr<traces::VcdWriter> vcd_;
+  traces::VcdSignal mux_addr_, module_select_, adc_busy_;
+  std::vector<traces::VcdSignal> digital_;
+  std::optional<SimTime> busy_falls_at_;      // end of the conversion in progress
+  std::unique_ptr<KernelObserver> observer_;  // feeds events_
+  std::string last_planner_row_;
+};
+
+}  // namespace skinsim::scheduler::cosim
