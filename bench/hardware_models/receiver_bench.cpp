@@ -7,10 +7,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <vector>
 
 #include "skinsim/hardware_models/receiver.h"
