@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <vector>
 
 #include "skinsim/hardware_models/receiver.h"
@@ -125,7 +126,7 @@ class StiffChain final : public skinsim::numerics::OdeSystem {
   }
 
  private:
-  static constexpr double kW = 2.0 * 3.141592653589793 * 1e4;
+  static constexpr double kW = 2.0 * std::numbers::pi * 1e4;
   double rate_[kN] = {};
 };
 

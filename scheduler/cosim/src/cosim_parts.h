@@ -1,0 +1,186 @@
+// Private parts of the co-simulation master (see cosim.h for the event structure).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "skinsim/controller/controller_params.h"
+#include "skinsim/controller/poll_schedule.h"
+#include "skinsim/controller/range_conversion.h"
+#include "skinsim/controller/senscon.h"
+#include "skinsim/controller/sensor_site.h"
+#include "skinsim/controller/shared_memory.h"
+#include "skinsim/core/rng.h"
+#include "skinsim/core/sim_time.h"
+#include "skinsim/hardware_models/cpu_cost.h"
+#include "skinsim/hardware_models/optics.h"
+#include "skinsim/hardware_models/optics_calibration.h"
+#include "skinsim/hardware_models/receiver.h"
+#include "skinsim/hardware_models/sensor_interface.h"
+#include "skinsim/hardware_models/skin_layout.h"
+#include "skinsim/models/arm_kinematics.h"
+#include "skinsim/models/puma_servo.h"
+#include "skinsim/models/world.h"
+#include "skinsim/scenario/scenario.h"
+#include "skinsim/scheduler/continuous_model.h"
+
+namespace skinsim::scheduler::cosim {
+
+// Priorities at one instant. The three computers share one level on purpose: their
+// relative order at a coincidence is not fixed by the hardware (--shuffle permutes it).
+enum Priority : int {
+  kPrioComputers = 10,
+  kPrioServoInner = 11,  // after a PUMA command tick at the same instant (one processor)
+  kPrioHost = 20,
+  kPrioRecorder = 30,
+};
+
+// Execution times of 68020 operations as drawn in a run (cost_mode of SimParams).
+class CostSampler {
+ public:
+  CostSampler(const hardware_models::CostModel& model, const std::string& mode, Rng rng);
+  // The time the next execution of `op` takes.
+  SimTime operator()(std::string_view op);
+
+ private:
+  // The cost of `op` from the (immutable) model, remembered by the address of the op's
+  // characters (callers pass literals) and confirmed by comparing them; two ops whose
+  // addresses share a slot are both kept (linear probing), so that the hits do not depend
+  // on where the linker put the literals.
+  const hardware_models::OpCost& cost(std::string_view op);
+
+  const hardware_models::CostModel& model_;
+  enum class Mode { kBest, kWorst, kNominal, kRandom } mode_;
+  Rng rng_;
+  struct Known {
+    std::uintptr_t data = 0;  // an address only compared, never followed
+    std::string name;
+    hardware_models::OpCost cost;
+  };
+  std::array<Known, 16> known_{};
+};
+
+// The arm with its PUMA servo as a continuous model. Lazy: the kernel's advance_to only
+// notes the time; the dynamics are integrated when the state is read (the ticks, the
+// optics, the watchdog, the recorder). With the fixed-step integrator this is exact (reads
+// never change the trajectory, see puma_servo.h).
+class ArmPlant : public ContinuousModel {
+ public:
+  // rk4_substeps > 0: fixed-step RK4 with that many steps per inner period; 0: CVODE.
+  ArmPlant(const models::ArmParams& params, const models::JointAngles& q0, int rk4_substeps);
+  std::string name() const override { return "arm"; }
+  SimTime time() const override { return t_; }
+  void advance_to(SimTime t) override { t_ = t; }  // only notes the time (see above)
+
+  const models::PumaServo& servo() const { return servo_; }
+  // The state at time(), integrated up to it first.
+  models::PumaServoState& state() { return synced(); }
+  const models::PumaServoState& state() const { return synced(); }
+
+ private:
+  models::PumaServoState& synced() const;
+
+  models::PumaServo servo_;
+  mutable models::PumaServoState state_;
+  SimTime t_;
+};
+
+// The skin's optics in the true world: pulse photocurrent of one pair at a pose.
+class SkinOptics {
+ public:
+  SkinOptics(const scenario::Scenario& sc, double responsivity_a, std::uint64_t seed);
+  // Responsivity x own coupling of pair (module, pair) at the true pose q (always
+  // evaluated; remembered as the module's last evaluation).
+  double photocurrent_a(int module, int pair, const models::JointAngles& q);
+  // The same, but the module's last evaluation is reused when it was for the same pair and
+  // the pair has moved less than `reuse_below_m` since (moved = the larger displacement of
+  // its LED and detector + the lever arm (the detection distance) x the LED's turn, rad).
+  double photocurrent_if_moved(int module, int pair, const models::JointAngles& q,
+                               double reuse_below_m);
+  // The exact photocurrent (always evaluated, not remembered): for the check mode.
+  double exact_photocurrent_a(int module, int pair, const models::JointAngles& q);
+  std::int64_t evaluations() const { return evaluations_; }
+  std::int64_t reuses() const { return reuses_; }
+  const hardware_models::SkinLayout& layout() const { return layout_; }
+  const hardware_models::OpticsParams& params() const { return optics_params_; }
+
+ private:
+  hardware_models::OpticsParams optics_params_;
+  hardware_models::SkinLayout layout_;
+  hardware_models::Optics optics_;
+  models::ArmKinematics kin_;
+  models::World world_;
+  double responsivity_a_;
+  double lever_m_;  // turn -> displacement at the detection distance
+  struct Last {     // a module's last evaluation
+    int pair = -1;
+    hardware_models::PairPose pose;
+    double photocurrent_a = 0.0;
+  };
+  // Evaluates the pair at `pose` (the arm at q).
+  double evaluate(const hardware_models::PairPose& pose, const models::JointAngles& q);
+  // The layout's link frames at q, kept for the last q (the modules are evaluated in turn at
+  // one pose); the same numbers as computing them again.
+  const hardware_models::SkinLayout::LinkFrames& frames_at(const models::JointAngles& q);
+  hardware_models::PairPose pose_at(const models::JointAngles& q, int index) {
+    return layout_.pose(frames_at(q), index);
+  }
+
+  std::vector<Last> last_;
+  std::int64_t evaluations_ = 0, reuses_ = 0;
+  bool frames_valid_ = false;
+  models::JointAngles frames_q_;
+  hardware_models::SkinLayout::LinkFrames frames_;
+};
+
+// The five receivers as one continuous model; inputs change only at events. Lazy: the
+// kernel's advance_to only notes the time; a receiver is advanced when it is read or its
+// input changes (between those instants its input is constant, so one step over the whole
+// span is the same linear solution as many short ones, up to rounding; the comparator is
+// then evaluated at those instants only, see docs/cosim.md).
+class SkinModel : public ContinuousModel {
+ public:
+  SkinModel(const hardware_models::ReceiverParams& receiver,
+            const std::vector<hardware_models::ModuleParams>& modules,
+            hardware_models::Fidelity fidelity, const hardware_models::OpticsParams& optics);
+  std::string name() const override { return "skin"; }
+  SimTime time() const override { return t_; }
+  void advance_to(SimTime t) override { t_ = t; }  // only notes the time (see above)
+
+  // New pulse photocurrent for `module` from now on (ambient from the optics params).
+  void set_photocurrent(int module, double photocurrent_a);
+  // Module m's receiver at time() (advanced to it first).
+  const hardware_models::Receiver& receiver(int module) const;
+  int modules() const { return static_cast<int>(rx_.size()); }
+
+  // Held-input reference (docs/timing.md): a copy of module m's receiver taken now, whose
+  // input stays as it is now while the real receiver's follows the optics.
+  void hold_reference(int module);
+  // The copy taken by the last hold_reference(m), advanced to time(); null before the first.
+  const hardware_models::Receiver* held_reference(int module) const;
+  // Whether module m's input changed since its last hold_reference.
+  bool input_changed_since_hold(int module) const;
+
+ private:
+  std::vector<std::unique_ptr<hardware_models::Receiver>> rx_;
+  std::vector<std::unique_ptr<hardware_models::Receiver>> held_;
+  std::vector<double> photocurrent_a_, held_photocurrent_a_;
+  hardware_models::OpticsParams optics_;
+  SimTime t_;
+};
+
+// The controller's map of the skin, built from the hardware layout (what the engineers
+// would measure off their drawings).
+controller::SensorMap sensor_map_from_layout(const hardware_models::SkinLayout& layout);
+
+// The range table for Senscon from the white-paper response (codes strictly increasing).
+controller::RangeCalibration range_calibration_from(const hardware_models::OpticsCalibration& cal,
+                                                    const controller::SensconParams& p,
+                                                    double detect_distance_m);
+
+}  // namespace skinsim::scheduler::cosim
