@@ -28,6 +28,11 @@ if(SKINSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(SKINSIM_FUZZ)  # coverage for libFuzzer and both sanitizers in every library (fuzz/)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

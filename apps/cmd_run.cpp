@@ -5,8 +5,9 @@
 // effective scenario (scenario.yaml), summary.json and the plots (cspace_path.png/.svg,
 // workspace.png). Exit status: 0 the run met the scenario's expect block, 1 it did not,
 // 2 bad input (also a run estimated beyond --max-output-gb / --max-events), 3 a numerical
-// or internal failure (also simulated time stalled for --stall-timeout seconds), 130/143
-// stopped by SIGINT/SIGTERM (nothing written, DIR as it was).
+// or internal failure (also simulated time stalled for --stall-timeout seconds: stopped
+// like a signal, nothing written), 130/143 stopped by SIGINT/SIGTERM (nothing written, DIR
+// as it was).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,7 @@
 #include "skinsim/core/interrupt.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/cosim.h"
+#include "skinsim/scheduler/stall_stop.h"
 #include "skinsim/traces/gnuplot.h"
 #include "skinsim/traces/hash.h"
 #include "skinsim/traces/json_io.h"
@@ -53,16 +55,9 @@ int run_run(const RunOptions& o) {
   co.held_reference = o.held_reference;
   co.max_output_bytes = o.max_output_gb * 1e9;
   co.max_events = o.max_events;
-  co.stall_timeout_s = o.stall_timeout_s;
-  // A model stuck in one instant cannot be stopped from outside: report it and end.
+  // A stall stops the run as a signal would (exit 3); one stuck inside an event is ended.
   auto staging = std::make_shared<std::filesystem::path>();
-  co.on_stall = [staging](const std::string& message) {
-    std::fprintf(stderr, "\nskinsim run: %s; giving up\n", message.c_str());
-    std::fflush(stderr);
-    std::error_code ec;  // the run's thread is stuck, so nothing writes into it any more
-    if (!staging->empty()) std::filesystem::remove_all(*staging, ec);
-    std::_Exit(kInternal);
-  };
+  scheduler::stop_on_stall(co, o.stall_timeout_s, "skinsim run", staging);
   if (!o.quiet) {
     co.progress = [](SimTime t, SimTime max) {
       std::fprintf(stderr, "\rskinsim run: simulated %.1f s (limit %.0f s)", t.seconds(),

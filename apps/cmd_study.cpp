@@ -1,10 +1,13 @@
-// `skinsim study STUDY.yaml -o DIR [-j N] [--resume] [--force] [--no-plot] [-q]`: runs a
+// `skinsim study STUDY.yaml -o DIR [-j N] [--resume] [--force] [--no-plot] [-q]
+// [--max-events N] [--max-output-gb X] [--stall-timeout S]`: runs a
 // parameter study (docs/studies.md). Under `mpirun -n N skinsim study ...` the cases are
 // split across the ranks and rank 0 writes DIR. Exit status: 0 done, 2 bad study or
 // output folder, 3 a case failed numerically or internally (finished cases are kept in
-// DIR/cases; run again to resume), 130/143 stopped by SIGINT/SIGTERM (the finished cases
-// kept, DIR/incomplete.json says where it stopped). DIR follows the output folder rule of
-// traces/output_dir.h.
+// DIR/cases; run again to resume; also a case whose simulated time stalled for
+// --stall-timeout s), 130/143 stopped by SIGINT/SIGTERM (the finished cases kept,
+// DIR/incomplete.json says where it stopped). --max-events / --max-output-gb: a case
+// estimated beyond them refuses the study before anything runs (exit 2). DIR follows the output
+// folder rule of traces/output_dir.h.
 #include <iostream>
 #include <memory>
 
@@ -22,6 +25,7 @@ struct StudyOptions {
   std::string file, out_dir;
   unsigned jobs = 0;
   bool resume = false, force = false, no_plot = false, quiet = false;
+  double max_output_gb = 2.0, max_events = 1e9, stall_timeout_s = 60.0;
 };
 
 // Runs the study on this rank; InputError/NumericalError propagate to main() on rank 0.
@@ -36,6 +40,9 @@ int run_study_command(const StudyOptions& o, const sweep::MpiSession& mpi) {
   ro.plots = !o.no_plot;
   ro.software_version = SKINSIM_VERSION;
   ro.mpi = &mpi;
+  ro.max_case_events = o.max_events;
+  ro.max_case_output_bytes = o.max_output_gb * 1e9;
+  ro.stall_timeout_s = o.stall_timeout_s;
   const sweep::StudyRunResult r = sweep::run_study(study, ro);
   if (!r.rank0) return kOk;
   std::cout << study.name << ": " << r.cases << " cases (" << r.computed << " computed, "
@@ -69,6 +76,18 @@ void setup_study(CLI::App& sub, CommandContext& ctx) {
       ->check(CLI::Range(1u, 1024u));  // thread creation fails long before 10^6
   sub.add_flag("--resume", o->resume, "Require the output folder to hold this study already");
   sub.add_flag("--force", o->force, "Discard a different study's results in the output folder");
+  sub.add_option("--max-events", o->max_events,
+                 "Refuse a study with a case estimated to dispatch more kernel events "
+                 "(default 1e9)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--max-output-gb", o->max_output_gb,
+                 "Refuse a timing study with a case estimated to write more GB of traces "
+                 "(default 2)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--stall-timeout", o->stall_timeout_s,
+                 "Stop (exit 3, finished cases kept) when a case's simulated time stands still "
+                 "this many seconds of wall time (default 60)")
+      ->check(CLI::PositiveNumber);
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   sub.callback([&ctx, o] { ctx.exit_code = run_study_main(*o); });

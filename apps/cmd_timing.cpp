@@ -1,10 +1,11 @@
 // `skinsim timing SCENARIO -o DIR [--runs N] [--sim-time T] [--drift-ppm D] [--threads K]
-// [--force]`:
+// [--force] [--max-output-gb X] [--max-events N] [--stall-timeout S]`:
 // the formal timing model's analysis and the co-simulation's monitors side by side
 // (SYSTEM.md section 10, docs/timing.md). Writes into DIR, completely or not at all:
 // timing.json, timing_report.md, gantt.png/.svg, digital.vcd (the run with the worst case).
 // Exit status: 0 every constraint passes, 1 one fails (or an analysis error / a failed run),
-// 2 bad input, 3 internal failure, 130/143 stopped by SIGINT/SIGTERM (nothing written).
+// 2 bad input (also runs estimated beyond the limits), 3 internal failure (also a run whose
+// simulated time stalled), 130/143 stopped by SIGINT/SIGTERM (nothing written).
 // DIR follows the output folder rule of traces/output_dir.h.
 #include <cstdio>
 #include <iostream>
@@ -33,6 +34,9 @@ struct TimingOptions {
   bool no_plot = false;
   bool quiet = false;
   bool force = false;
+  double max_output_gb = 2.0;
+  double max_events = 1e9;
+  double stall_timeout_s = 60.0;
 };
 
 int run_timing(const TimingOptions& o) {
@@ -48,6 +52,9 @@ int run_timing(const TimingOptions& o) {
   vo.drift_ppm = o.drift_ppm;
   vo.threads = o.threads;
   vo.seed = o.seed;
+  vo.max_output_bytes = o.max_output_gb * 1e9;
+  vo.max_events = o.max_events;
+  vo.stall_timeout_s = o.stall_timeout_s;
   if (!o.quiet)
     vo.progress = [](const std::string& line) {
       std::fprintf(stderr, "skinsim timing: %s\n", line.c_str());
@@ -85,6 +92,17 @@ void setup_timing(CLI::App& sub, CommandContext& ctx) {
       ->check(CLI::Range(0.0, 1e5));
   sub.add_option("--threads", o->threads, "Runs in parallel")->check(CLI::Range(1, 64));
   sub.add_option("--seed", o->seed, "Seed of the sweep");
+  sub.add_option("--max-output-gb", o->max_output_gb,
+                 "Refuse when the runs in parallel would hold more traces than this many GB "
+                 "(default 2)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--max-events", o->max_events,
+                 "Refuse when all runs together would dispatch more kernel events (default 1e9)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--stall-timeout", o->stall_timeout_s,
+                 "Stop (exit 3) when a run's simulated time stands still this many seconds of "
+                 "wall time (default 60)")
+      ->check(CLI::PositiveNumber);
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the Gantt chart");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   sub.add_flag("--force", o->force,

@@ -1,8 +1,11 @@
 // `skinsim validate FILE [--set k=v]...`: report every problem of a scenario file as
 // FILE:LINE:COL: error: MESSAGE on stderr; exit 2 on any error, 0 (and "FILE: ok") when clean.
+// A clean scenario that sets receiver or optics keys is also calibrated as `run` would
+// (calibration_check.h).
 #include <iostream>
 #include <memory>
 
+#include "calibration_check.h"
 #include "command.h"
 #include "scenario_options.h"
 
@@ -13,6 +16,10 @@ int run_validate(const ScenarioOptions& opts) {
   const scenario::LoadResult r = scenario::load_scenario(opts.file, opts.sets);
   for (const scenario::Diagnostic& d : r.diagnostics) std::cerr << scenario::format(d) << "\n";
   if (!r.ok()) return kBadInput;
+  if (const auto d = check_calibration(opts.file, opts.sets, r.scenario)) {
+    std::cerr << scenario::format(*d) << "\n";
+    return kBadInput;
+  }
   std::cout << opts.file << ": ok\n";
   return kOk;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli.h"
 #include "skinsim/scenario/load.h"
 
 namespace skinsim::apps {
@@ -28,8 +29,12 @@ inline void add_scenario_options(CLI::App& sub, ScenarioOptions& opts) {
 }
 
 // Loads the scenario; throws skinsim::InputError listing every diagnostic (exit code 2).
+// The sets of cli_limits() come last (cli.h).
 inline scenario::Scenario load_from_options(const ScenarioOptions& opts) {
-  return scenario::load_scenario_or_throw(opts.file, opts.sets);
+  std::vector<std::string> sets = opts.sets;
+  const auto& forced = cli_limits().scenario_sets;
+  sets.insert(sets.end(), forced.begin(), forced.end());
+  return scenario::load_scenario_or_throw(opts.file, sets);
 }
 
 }  // namespace skinsim::apps

@@ -15,11 +15,21 @@ export SKINSIM_CACHE_DIR="$PWD/build/cache"
 # which scenario_tests then replays (keep the file: it is a regression test).
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSKINSIM_FUZZ=ON -DSKINSIM_BUILD_TESTS=OFF -DSKINSIM_BUILD_BENCH=OFF
-cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz
+cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz cli_fuzz
 mkdir -p build-fuzz/corpus
 build-fuzz/fuzz/scenario_fuzz -max_total_time=60 -timeout=10 -max_len=20000 \
   -artifact_prefix=tests/scenario/fuzz_regressions/ \
   build-fuzz/corpus scenarios fuzz/seeds tests/scenario/fuzz_regressions 2>&1 | tail -n 5
+
+# Fuzz the whole command line for 60 s (fuzz/cli_harness.h: every subcommand in-process, in
+# a sandbox, each input at most 0.05 s simulated and 3 s of wall time before its clean
+# stop). Seeds: the hostile corpus's arguments (fuzz/corpus/cli, fuzz/make_cli_seeds.sh)
+# and past failures, kept in fuzz/corpus/cli-crashes/ (apps_cli_tests replays them). The
+# harness works in its own folder, so every path given here is absolute.
+mkdir -p build-fuzz/cli-corpus
+build-fuzz/fuzz/cli_fuzz -max_total_time=60 -timeout=60 -rss_limit_mb=4096 -max_len=4000 \
+  -close_fd_mask=1 -artifact_prefix="$PWD/fuzz/corpus/cli-crashes/" "$PWD/build-fuzz/cli-corpus" \
+  "$PWD/fuzz/corpus/cli" "$PWD/fuzz/corpus/cli-crashes" 2>&1 | tail -n 5
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$(nproc)"

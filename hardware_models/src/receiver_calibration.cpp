@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/hardware_models/envelope_model.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_blocks.h"
@@ -18,6 +19,7 @@ namespace envelope {
 
 CircuitSteadyState circuit_steady_state(const ReceiverParams& params, const ModuleParams& module,
                                         double pulse_photocurrent_a, double ambient_a) {
+  work_step();  // progress for the stall watch; a signal stops a long table build here
   ReceiverInput in;
   in.pulse_photocurrent_a = pulse_photocurrent_a;
   in.ambient_a = ambient_a;

@@ -15,6 +15,7 @@
 
 #include "pose_checks.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/input_file.h"
 #include "skinsim/scenario/keys.h"
 #include "skinsim/scenario/yaml_documents.h"
 #include "yaml_reader.h"
@@ -279,6 +280,12 @@ LoadResult load_scenario(const std::filesystem::path& file, const std::vector<st
   if (std::filesystem::is_directory(file, ec)) {
     LoadResult r;
     r.diagnostics.push_back(file_error(name, 0, 0, "cannot open scenario file: it is a directory"));
+    return r;
+  }
+  if (const std::string kind = non_regular_input(file); !kind.empty()) {  // would block or not end
+    LoadResult r;
+    r.diagnostics.push_back(file_error(
+        name, 0, 0, "cannot open scenario file: it is " + kind + ", not a regular file"));
     return r;
   }
   std::ifstream in(file, std::ios::binary);

@@ -186,7 +186,8 @@ CosimResult run_cosimulation(const scenario::Scenario& scenario, const CosimOpti
   }
   std::optional<StallWatch> watch;
   if (options.stall_timeout_s > 0 && options.on_stall)
-    watch.emplace(options.stall_timeout_s, options.on_stall);
+    watch.emplace(options.stall_timeout_s, options.on_stall, options.stall_grace_s,
+                  options.on_stall_stuck);
   cosim::Run run(scenario, options, out);
   // Detaches before `run` (and its kernel) goes, also when execute() throws.
   struct Detach {

@@ -5,10 +5,16 @@
 #include <chrono>
 #include <cstdio>
 
+#include "skinsim/core/interrupt.h"
+
 namespace skinsim::scheduler {
 
-StallWatch::StallWatch(double timeout_s, Callback on_stall)
-    : timeout_s_(timeout_s), on_stall_(std::move(on_stall)) {
+StallWatch::StallWatch(double timeout_s, Callback on_stall, double grace_s,
+                       std::function<void()> on_stuck)
+    : timeout_s_(timeout_s),
+      on_stall_(std::move(on_stall)),
+      grace_s_(grace_s),
+      on_stuck_(std::move(on_stuck)) {
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -40,15 +46,18 @@ void StallWatch::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   const Kernel* watched = kernel_.load();
   std::int64_t last_ns = watched ? watched->activity().now_ns : -1;
+  unsigned long long last_steps = work_steps();  // calibration and table builds move too
   auto since = clock::now();
   while (!stop_) {
     wake_.wait_for(lock, tick, [this] { return stop_; });
     if (stop_) break;
     const Kernel* k = kernel_.load();
     const std::int64_t now_ns = k ? k->activity().now_ns : -1;
-    if (k != watched || now_ns != last_ns) {
+    const unsigned long long steps = work_steps();
+    if (k != watched || now_ns != last_ns || steps != last_steps) {
       watched = k;
       last_ns = now_ns;
+      last_steps = steps;
       since = clock::now();
       continue;
     }
@@ -64,11 +73,19 @@ void StallWatch::loop() {
       message = std::string("no progress: simulated time has stayed at t=") + t + " s for " +
                 seconds + " s of wall time, in " + a.what;
     } else {
-      message = std::string("no progress: the run's setup (calibration, models) has taken ") +
-                seconds + " s of wall time without starting the simulation";
+      message = std::string("no progress: the run's setup (calibration, models) has gone ") +
+                seconds + " s of wall time without a step and without starting the simulation";
     }
     lock.unlock();
     if (on_stall_) on_stall_(message);
+    lock.lock();
+    if (!on_stuck_) continue;
+    request_stop(kStallStop);
+    // The destructor (the run has unwound) ends the wait; a stuck run does not.
+    if (wake_.wait_for(lock, std::chrono::duration<double>(grace_s_), [this] { return stop_; }))
+      break;
+    lock.unlock();
+    on_stuck_();
     lock.lock();
   }
 }

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -16,6 +17,7 @@
 #include "skinsim/core/interrupt.h"
 #include "skinsim/core/rng.h"
 #include "skinsim/scheduler/cosim.h"
+#include "skinsim/scheduler/stall_stop.h"
 #include "skinsim/traces/output_dir.h"
 
 namespace skinsim::scheduler::timing {
@@ -29,18 +31,57 @@ SimTime uniform_time(Rng& rng, SimTime span) {
       static_cast<std::int64_t>(rng.below(static_cast<std::uint64_t>(span.count_ns()))));
 }
 
-// The default runner: the co-simulation writing its traces into `dir`.
-std::string cosim_runner(const scenario::Scenario& sc, const RunSetup& setup, const fs::path& dir) {
+// The options of every run: the shuffle seed of its setup, the held-input reference.
+CosimOptions run_options(const RunSetup& setup) {
   CosimOptions o;
   o.shuffle_seed = setup.shuffle_seed;
   o.held_reference = true;  // settling after the address step, apart from motion
+  return o;
+}
+
+// The default runner: the co-simulation writing its traces into `dir`.
+std::string cosim_runner(const scenario::Scenario& sc, const RunSetup& setup, const fs::path& dir,
+                         double stall_timeout_s) {
+  CosimOptions o = run_options(setup);
+  auto staging = std::make_shared<fs::path>();
+  if (stall_timeout_s > 0) stop_on_stall(o, stall_timeout_s, "skinsim timing", staging);
   traces::OutputDir out(dir);
+  *staging = out.staging();
   const CosimResult r = run_cosimulation(sc, o, &out);
   if (r.status.reason == RunStatus::kError)
     return "t=" + std::to_string(r.status.time.seconds()) + " s in " + r.status.component + ": " +
            r.status.message;
   out.commit();
   return "";
+}
+
+// The sweep's cost from run 0's estimate (every run has the same length): all runs'
+// events, and the traces of one run per thread on disk and in memory at once.
+void check_guards(const scenario::Scenario& sc, const std::vector<RunSetup>& setups,
+                  const VerifyOptions& o) {
+  if ((o.max_output_bytes <= 0 && o.max_events <= 0) || setups.empty()) return;
+  const RunEstimate e =
+      estimate_run(run_scenario(sc, setups.front(), o.sim_time), run_options(setups.front()), true);
+  const double runs = static_cast<double>(setups.size());
+  const double at_once = std::min(runs, static_cast<double>(std::max(1, o.threads)));
+  auto text = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return std::string(buf);
+  };
+  if (o.max_events > 0 && e.events * runs > o.max_events)
+    throw InputError("the timing runs would dispatch about " + text(e.events * runs) + " events (" +
+                     text(runs) + " runs of " + text(e.events) + ": " + e.detail +
+                     "), more than the limit of " + text(o.max_events) +
+                     ": shorten --sim-time, lower --runs, lengthen the periods, or raise "
+                     "--max-events");
+  if (o.max_output_bytes > 0 && e.output_bytes * at_once > o.max_output_bytes)
+    throw InputError("the timing runs would hold about " + text(e.output_bytes * at_once / 1e9) +
+                     " GB of traces at once (" + text(at_once) + " in parallel, each " +
+                     text(e.output_bytes / 1e9) + " GB: " + e.detail +
+                     "), more than the limit of " + text(o.max_output_bytes / 1e9) +
+                     " GB: shorten --sim-time, lower --threads, lengthen sim.trace_signal_period, "
+                     "or raise --max-output-gb");
 }
 
 std::string read_text(const fs::path& p) {
@@ -218,6 +259,7 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
   ao.drift_ppm_bound = o.runs > 1 ? o.drift_ppm : 0.0;
   v.analysis = analyze_timing(sc, v.model, ao);
   const std::vector<RunSetup> setups = sweep_setups(sc, o);
+  check_guards(sc, setups, o);
   v.runs.resize(setups.size());
   const fs::path work = o.work_dir.empty() ? fs::temp_directory_path() : o.work_dir;
   const MonitorConfig mc{groups_per_poll(sc), sc.hardware.layout.pairs_per_module};
@@ -236,7 +278,8 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
       std::vector<traces::EventRecord> events;
       std::vector<AdcSampleRow> samples;
       try {
-        out.error = o.runner ? o.runner(rs, setups[i], dir) : cosim_runner(rs, setups[i], dir);
+        out.error = o.runner ? o.runner(rs, setups[i], dir)
+                             : cosim_runner(rs, setups[i], dir, o.stall_timeout_s);
         if (out.error.empty()) {
           events = traces::read_event_trace(dir / "trace.events");
           samples = read_adc_samples(dir / "adc_samples.csv");

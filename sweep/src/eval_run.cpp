@@ -1,6 +1,7 @@
 // Study kind "run": one co-simulation per case (no output files), its result as metrics.
 #include "evaluators.h"
 #include "skinsim/scheduler/cosim.h"
+#include "skinsim/scheduler/stall_stop.h"
 
 namespace skinsim::sweep {
 
@@ -8,6 +9,9 @@ CaseMetrics evaluate_run_case(const CaseInput& input) {
   scheduler::CosimOptions options;
   if (!input.fidelity.empty()) options.fidelity = input.fidelity;
   if (input.shuffle) options.shuffle_seed = input.seed;
+  if (input.stall_timeout_s > 0)
+    scheduler::stop_on_stall(options, input.stall_timeout_s,
+                             "skinsim study: case " + std::to_string(input.index));
   const scheduler::CosimResult r = scheduler::run_cosimulation(input.scenario, options, nullptr);
   int reached = 0;
   for (const auto& leg : r.legs) reached += leg.result == "reached";

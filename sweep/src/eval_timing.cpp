@@ -55,6 +55,7 @@ CaseMetrics evaluate_timing_case(const CaseInput& input) {
   o.threads = 1;
   o.seed = input.seed;
   o.work_dir = work.path();
+  o.stall_timeout_s = input.stall_timeout_s;
   const scheduler::timing::Verification v = scheduler::timing::verify_timing(sc, o);
   if (v.failed_runs > 0)
     throw NumericalError("study.timing", sc.sim.max_time.seconds(),

@@ -7,6 +7,7 @@
 #include "evaluators.h"
 #include "skinsim/core/error.h"
 #include "skinsim/scheduler/cosim.h"
+#include "skinsim/scheduler/stall_stop.h"
 #include "skinsim/worlds/generate.h"
 #include "worlds_case.h"
 
@@ -23,6 +24,9 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input) {
   scheduler::CosimOptions options;
   if (!input.fidelity.empty()) options.fidelity = input.fidelity;
   if (input.shuffle) options.shuffle_seed = input.seed;
+  if (input.stall_timeout_s > 0)
+    scheduler::stop_on_stall(options, input.stall_timeout_s,
+                             "skinsim study: case " + std::to_string(input.index));
   options.record_path = true;
   const scheduler::CosimResult r = scheduler::run_cosimulation(sc, options, nullptr);
 

@@ -17,6 +17,7 @@
 #include "outputs.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/interrupt.h"
+#include "skinsim/scheduler/cosim.h"
 #include "skinsim/sweep/cases.h"
 #include "skinsim/sweep/mpi.h"
 #include "skinsim/traces/atomic_file.h"
@@ -99,23 +100,47 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-// Every case's scenario loads (checked before anything runs, on every rank alike).
-void check_case_scenarios(const Study& s, const std::vector<Case>& cases) {
+// Why a case that loads is refused by the guards of RunnerOptions, or "".
+std::string case_over_limits(const Study& s, const scenario::Scenario& sc, const RunnerOptions& o) {
+  if (s.kind != "run" && s.kind != "worlds" && s.kind != "timing") return "";
+  scheduler::CosimOptions co;
+  if (!s.fidelity.empty()) co.fidelity = s.fidelity;
+  co.held_reference = s.kind == "timing";
+  const scheduler::RunEstimate e = scheduler::estimate_run(sc, co, s.kind == "timing");
+  auto text = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return std::string(buf);
+  };
+  if (o.max_case_events > 0 && e.events > o.max_case_events)
+    return "would dispatch about " + text(e.events) + " events (" + e.detail +
+           "), more than the limit of " + text(o.max_case_events) + " (--max-events)";
+  if (o.max_case_output_bytes > 0 && e.output_bytes > o.max_case_output_bytes)
+    return "would write about " + text(e.output_bytes / 1e9) + " GB of traces (" + e.detail +
+           "), more than the limit of " + text(o.max_case_output_bytes / 1e9) +
+           " GB (--max-output-gb)";
+  return "";
+}
+
+// Every case's scenario loads and is within the guards (checked before anything runs, on
+// every rank alike).
+void check_case_scenarios(const Study& s, const std::vector<Case>& cases, const RunnerOptions& o) {
   std::string problems;
   std::size_t bad = 0;
   for (const Case& c : cases) {
     const auto r = scenario::load_scenario_from_string(
         s.base_scenario_text, s.base_scenario.string(), set_strings(c.sets));
-    if (r.ok()) continue;
+    const std::string why = r.ok() ? case_over_limits(s, r.scenario, o) : "";
+    if (r.ok() && why.empty()) continue;
     if (++bad > 10) continue;
     std::string sets;
     for (const auto& [k, v] : c.sets) sets += (sets.empty() ? "" : ", ") + k + "=" + v;
     problems += "\n  case " + std::to_string(c.index) + " (" + sets +
-                "): " + scenario::format(r.diagnostics);
+                "): " + (r.ok() ? why : scenario::format(r.diagnostics));
   }
   if (bad)
     throw InputError(s.file + ": " + std::to_string(bad) +
-                     " case(s) give a scenario that does not load:" + problems);
+                     " case(s) give a scenario that does not load or is over a limit:" + problems);
 }
 
 // Prepares DIR (see runner.h) and returns the finished cases found there.
@@ -248,7 +273,7 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
   result.cases = cases.size();
   result.study_hash = study_hash(s);
   const CaseEvaluator evaluate = o.evaluator ? o.evaluator : evaluator_for(s.kind);
-  check_case_scenarios(s, cases);
+  check_case_scenarios(s, cases, o);
 
   // Rank 0 prepares DIR and decides what is left; the others learn it by broadcast.
   std::vector<std::optional<CaseRecord>> done;
@@ -297,6 +322,7 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
     in.sets = c.sets;
     in.fidelity = s.fidelity;
     in.shuffle = s.shuffle;
+    in.stall_timeout_s = o.stall_timeout_s;
     if (c.world) in.world = WorldCase{s.worlds->params, s.worlds->seed, *c.world};
     in.scenario = scenario::load_scenario_from_string(s.base_scenario_text,
                                                       s.base_scenario.string(), set_strings(c.sets))

@@ -15,6 +15,7 @@
 #include "evaluators.h"
 #include "scenario_keys.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/input_file.h"
 #include "skinsim/scenario/duration.h"
 #include "skinsim/scenario/yaml_documents.h"
 #include "skinsim/sweep/study.h"
@@ -743,7 +744,11 @@ StudyLoadResult load_study(const std::filesystem::path& file) {
   if (!read_text(file, text)) {
     StudyLoadResult r;
     r.study.file = file.string();
-    r.diagnostics.push_back(Diagnostic{file.string(), 0, 0, "", "cannot read the study file"});
+    const std::string kind = non_regular_input(file);  // a fifo is refused before opening
+    r.diagnostics.push_back(
+        Diagnostic{file.string(), 0, 0, "",
+                   "cannot read the study file" +
+                       (kind.empty() ? "" : ": it is " + kind + ", not a regular file")});
     return r;
   }
   return load_study_from_string(text, file.string(), file.parent_path());

@@ -60,3 +60,7 @@ app_script_test(outputs_not_lost outputs_check.sh)
 # Issue 21: out-of-range keys refused alike by validate and run; output, event and stall
 # guards; an edited study case file recomputed on --resume.
 app_script_test(plausibility_and_guards plausibility_check.sh)
+# Issue 21: the command line in-process as the CLI fuzzer runs it (fuzz/cli_harness.h): the
+# harness's own rules, and every input the fuzzer kept in fuzz/corpus/cli-crashes/.
+skinsim_test(apps_cli_tests SOURCES ${apps_dir}/cli_replay_test.cpp LIBS skinsim_cli)
+target_include_directories(apps_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)

@@ -2,7 +2,7 @@
 # Values that validate must simulate: for each out-of-range key (the inputs that crashed,
 # hung or failed late), `skinsim validate` and `skinsim run` report the same
 # FILE:LINE:COL error, exit 2, and run writes nothing. Then the run's guards: an output
-# estimate beyond the limit refuses (exit 2), a stall watch gives up (exit 3), and a
+# estimate beyond the limit refuses (exit 2), a stall watch stops run and study (exit 3), and a
 # study's edited case file is recomputed on --resume with the count on stderr.
 # Usage: plausibility_check.sh SKINSIM SOURCE_DIR
 set -u
@@ -146,12 +146,28 @@ if [ $rc -ne 2 ] || ! grep -q 'the run would dispatch about' events.err; then
   echo "FAIL event guard: exit $rc"; cat events.err; fail=1
 fi
 
-# The stall watch: with a 1 ms timeout even the setup counts as stuck; exit 3 with a message.
+# The stall watch: with a 1 ms timeout even the setup counts as stuck; the run is stopped
+# through the signal path (exit 3, a message, no output folder, no staging left).
 "$skinsim" run "$src/scenarios/paper/rectangle.yaml" -o out-stall -q --no-plot \
   --stall-timeout 0.001 > /dev/null 2> stall.err
 rc=$?
-if [ $rc -ne 3 ] || ! grep -q 'no progress' stall.err; then
-  echo "FAIL stall watch: exit $rc"; cat stall.err; fail=1
+if [ $rc -ne 3 ] || ! grep -q 'no progress' stall.err || [ -e out-stall ] ||
+  ls -d out-stall.tmp-* > /dev/null 2>&1; then
+  echo "FAIL stall watch: exit $rc"; cat stall.err; ls; fail=1
+fi
+# ... and a study: stopped alike, exit 3, its incomplete.json says by the stall watch.
+cp "$src/scenarios/paper/rectangle.yaml" stall-base.yaml
+cat > stall-study.yaml <<'YAML'
+study: {name: stalls, kind: run, base_scenario: stall-base.yaml}
+parameters:
+  - {key: sim.max_time, values: [0.2, 0.3]}
+YAML
+"$skinsim" study stall-study.yaml -o st-stall -q --no-plot -j 1 --stall-timeout 0.001 \
+  > /dev/null 2> stall-study.err
+rc=$?
+if [ $rc -ne 3 ] || ! grep -q 'stopped by the stall watch' stall-study.err ||
+  ! grep -q 'stopped_by.*the stall watch' st-stall/incomplete.json; then
+  echo "FAIL study stall watch: exit $rc"; cat stall-study.err st-stall/incomplete.json; fail=1
 fi
 
 # A study's edited case file is recomputed on --resume, and stderr says how many.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <string>
 
 #include "skinsim/core/interrupt.h"
 #include "skinsim/scheduler/event_kernel.h"
@@ -71,6 +72,24 @@ TEST(Interrupt, AnIgnoredSignalStaysIgnored) {
   std::raise(SIGTERM);
   EXPECT_EQ(interrupt_signal(), 0);
   std::signal(SIGTERM, SIG_DFL);
+}
+
+// The stall watch's stop request takes the signal path: the first reason stays, the
+// poll points throw, the exit code is 3 (an internal failure, not 128 + signal).
+TEST(Interrupt, AStopRequestIsASignalWithExitCodeThree) {
+  FlagReset reset;
+  EXPECT_TRUE(request_stop(kStallStop));
+  EXPECT_FALSE(request_stop(SIGINT));
+  EXPECT_EQ(interrupt_signal(), kStallStop);
+  try {
+    throw_if_interrupted();
+    FAIL() << "no throw after a stop request";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.exit_code(), 3);
+    EXPECT_EQ(std::string(e.what()), "stopped by the stall watch");
+  }
+  EXPECT_EQ(Interrupted(SIGINT, "x").exit_code(), 130);
+  EXPECT_EQ(std::string(Interrupted(SIGTERM, "x").what()), "interrupted by SIGTERM: x");
 }
 
 }  // namespace

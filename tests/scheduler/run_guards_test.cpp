@@ -1,15 +1,18 @@
 // The run's guards: the cost estimate against a real run's counts, the output and event
-// limits refusing before anything runs, the stall watch naming a stuck event, and a
+// limits refusing before anything runs, the stall watch naming a stuck event and stopping
+// a run through the signal path (or ending one stuck in an event), and a
 // diverging arm ending as a numerical failure of the arm (not a crash in the geometry).
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <thread>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/scheduler/event_kernel.h"
@@ -112,6 +115,85 @@ TEST(RunGuards, StallWatchStaysQuietWhileTimeMoves) {
   k.run(SimTime::s(1));
   watch.detach();
   EXPECT_EQ(calls, 0);
+}
+
+// Events at one instant forever: simulated time stands still while events flow. With an
+// on_stuck, the watch stops the run through the kernel's poll point (Interrupted with
+// kStallStop, exit code 3) and, the run having unwound, never calls on_stuck.
+TEST(RunGuards, StallWatchStopsAZeroTimeLoopThroughThePollPoints) {
+  set_interrupt_signal_for_test(0);
+  Kernel k;
+  const OwnerId owner = k.register_owner("looper");
+  std::function<void()> again = [&] { k.schedule(k.now(), 0, owner, "loop.same_instant", again); };
+  k.schedule(SimTime::ms(2), 0, owner, "loop.same_instant", again);
+  std::atomic<int> stalls{0}, stuck{0};
+  int code = 0;
+  {
+    StallWatch watch(
+        0.1, [&](const std::string&) { ++stalls; }, 5.0, [&] { ++stuck; });
+    watch.attach(k);
+    try {
+      k.run(SimTime::s(1));
+      ADD_FAILURE() << "run() returned from an endless instant";
+    } catch (const Interrupted& e) {
+      code = e.exit_code();
+      EXPECT_NE(std::string(e.what()).find("stopped by the stall watch"), std::string::npos)
+          << e.what();
+    }
+    watch.detach();
+  }
+  EXPECT_EQ(code, 3);
+  EXPECT_EQ(stalls.load(), 1);
+  EXPECT_EQ(stuck.load(), 0);
+  EXPECT_EQ(k.now(), SimTime::ms(2));
+  set_interrupt_signal_for_test(0);
+}
+
+// One event that never returns reaches no poll point: on_stuck comes a grace period after
+// the stop request.
+TEST(RunGuards, StallWatchCallsOnStuckAfterTheGracePeriod) {
+  set_interrupt_signal_for_test(0);
+  Kernel k;
+  const OwnerId owner = k.register_owner("spinner");
+  std::atomic<bool> release{false};
+  std::atomic<int> stuck{0};
+  const auto t0 = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::duration stuck_after{};
+  StallWatch watch(
+      0.1, [](const std::string&) {}, 0.3,
+      [&] {
+        stuck_after = std::chrono::steady_clock::now() - t0;
+        ++stuck;
+        release = true;
+      });
+  watch.attach(k);
+  k.schedule(SimTime::ms(1), 0, owner, "spin.forever", [&] {
+    while (!release) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  });
+  try {
+    k.run(SimTime::ms(2));  // the poll point after the release may or may not come
+  } catch (const Interrupted&) {
+  }
+  watch.detach();
+  EXPECT_EQ(stuck.load(), 1);
+  EXPECT_EQ(interrupt_signal(), kStallStop);
+  EXPECT_GE(stuck_after, std::chrono::milliseconds(400));  // timeout 0.1 + grace 0.3 s
+  set_interrupt_signal_for_test(0);
+}
+
+// Steps of a long setup computation (work_step(): calibration, envelope tables) are
+// progress: no stall while they come, one once they stop.
+TEST(RunGuards, StallWatchTakesWorkStepsAsProgress) {
+  set_interrupt_signal_for_test(0);
+  std::atomic<int> calls{0};
+  StallWatch watch(0.2, [&](const std::string&) { ++calls; });
+  for (int i = 0; i < 12; ++i) {  // 0.6 s of setup in steps of 50 ms
+    work_step();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_EQ(calls.load(), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_EQ(calls.load(), 1);
 }
 
 // A tiny elbow inertia with the largest damping gain: the fixed-step integrator diverges.

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/input_file.h"
 
 namespace skinsim::traces {
 namespace fs = std::filesystem;
@@ -119,6 +120,8 @@ std::string read_file(const fs::path& file) {
   std::error_code ec;
   if (fs::is_directory(file, ec))  // opens fine on Linux and reads as empty: refuse instead
     throw skinsim::InputError("cannot read " + file.string() + ": it is a folder, not a file");
+  if (const std::string why = non_regular_input_message(file); !why.empty())  // a fifo blocks
+    throw skinsim::InputError(why);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw skinsim::InputError("cannot read " + file.string() + ": " + std::strerror(errno));
   std::ostringstream ss;

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/input_file.h"
 #include "skinsim/traces/output_dir.h"
 
 namespace skinsim::traces {
@@ -60,6 +61,8 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 std::string sha256_file(const fs::path& file) {
+  if (const std::string why = non_regular_input_message(file); !why.empty())  // a fifo blocks
+    throw skinsim::InputError(why);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw skinsim::InputError("cannot read " + file.string());
   Sha256 h;

@@ -77,9 +77,13 @@ struct CosimOptions {
   double max_events = 0;
   // With stall_timeout_s > 0: when the simulated time has not moved for that many seconds
   // of wall time, on_stall is called once, from a watch thread, with a message naming the
-  // time and the event or model (StallWatch). It does not touch the run.
+  // time and the event or model (StallWatch). With on_stall_stuck as well, the watch then
+  // stops the run as a signal would (Interrupted(kStallStop) from the kernel's poll point,
+  // exit 3) and calls on_stall_stuck if the run has not ended stall_grace_s later.
   double stall_timeout_s = 0;
   std::function<void(const std::string&)> on_stall;
+  std::function<void()> on_stall_stuck;
+  double stall_grace_s = 10;
 };
 
 // What a run will cost at most, from its scenario alone: simulated seconds (sim.max_time,

@@ -67,6 +67,11 @@ struct VerifyOptions {
   std::uint64_t seed = 1;
   std::filesystem::path work_dir;  // per-run traces (deleted); empty = the system temp dir
   std::function<void(const std::string&)> progress;
+  // Guards (docs/cli.md), 0 = none: refuse (InputError) before any run when the runs would
+  // dispatch more kernel events in all, or hold more bytes of traces at once (one run's
+  // traces per thread, in work_dir); stop the sweep (Interrupted(kStallStop), exit 3) when
+  // a run's simulated time stands still for stall_timeout_s of wall time (stall_stop.h).
+  double max_output_bytes = 0, max_events = 0, stall_timeout_s = 0;
   // Runs one co-simulation into `dir` (trace.events, adc_samples.csv, digital.vcd); empty =
   // scheduler::run_cosimulation. Returns "" on success or the failure text. For tests.
   std::function<std::string(const scenario::Scenario&, const RunSetup&,

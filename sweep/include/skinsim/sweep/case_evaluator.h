@@ -34,6 +34,7 @@ struct CaseInput {
   std::string fidelity;            // "circuit" | "envelope" (the study's choice)
   bool shuffle = false;            // run and worlds: --shuffle with the case's seed
   std::optional<WorldCase> world;  // kind "worlds" only
+  double stall_timeout_s = 0;      // co-simulating kinds: stall_stop.h (0 = no watch)
 };
 
 struct CaseMetrics {

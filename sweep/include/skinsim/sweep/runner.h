@@ -34,6 +34,11 @@ struct RunnerOptions {
   bool plots = true;
   std::string software_version = "unknown";
   const MpiSession* mpi = nullptr;  // null: this process alone
+  // Guards of the co-simulating kinds (run, worlds, timing; docs/cli.md), 0 = none: refuse
+  // the study (InputError) before any case runs when a case is estimated to dispatch more
+  // kernel events, or (timing) to write more bytes of traces; stop it (exit 3, finished
+  // cases kept) when a case's simulated time stands still this many seconds of wall time.
+  double max_case_events = 0, max_case_output_bytes = 0, stall_timeout_s = 0;
   // Internal hooks (tests): an evaluator instead of evaluator_for(study.kind), and an
   // interruption after this many newly computed cases (nothing final is written then).
   CaseEvaluator evaluator;
