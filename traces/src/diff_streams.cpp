@@ -87,7 +87,8 @@ std::vector<SignalDiff> diff_event_traces(const std::vector<EventRecord>& golden
   for (const auto& e : run) streams[e.owner + "/" + e.name].second.push_back(&e);
   std::vector<SignalDiff> out;
   for (const auto& [key, lists] : streams) {
-    const auto& [g, r] = lists;
+    const auto& g = lists.first;   // references, not a structured binding: clang 14 cannot
+    const auto& r = lists.second;  // capture those in the lambda below (the fuzz build)
     std::vector<Occurrence> og, orun;
     for (const auto* e : g) og.push_back({e->time_ns, format_event(*e)});
     for (const auto* e : r) orun.push_back({e->time_ns, format_event(*e)});
