@@ -21,9 +21,9 @@ build-fuzz/fuzz/scenario_fuzz -max_total_time=60 -timeout=10 -max_len=20000 \
   -artifact_prefix=tests/scenario/fuzz_regressions/ \
   build-fuzz/corpus scenarios fuzz/seeds tests/scenario/fuzz_regressions 2>&1 | tail -n 5
 
-# Fuzz the whole command line for 60 s (fuzz/cli_harness.h: every subcommand in-process, in
-# a sandbox, each input at most 0.05 s simulated and 3 s of wall time before its clean
-# stop). Seeds: the hostile corpus's arguments (fuzz/corpus/cli, fuzz/make_cli_seeds.sh)
+# Fuzz the whole command line (fuzz/cli_harness.h: every subcommand in-process, in a
+# sandbox, each input at most 0.05 s simulated and 3 s of wall time before its clean stop):
+# every seed runs once (about 280, 1-2 min on 2 cores), then mutations up to 60 s in all. Seeds: the hostile corpus's arguments (fuzz/corpus/cli, fuzz/make_cli_seeds.sh)
 # and past failures, kept in fuzz/corpus/cli-crashes/ (apps_cli_tests replays them). The
 # harness works in its own folder, so every path given here is absolute.
 mkdir -p build-fuzz/cli-corpus
