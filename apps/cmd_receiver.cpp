@@ -18,6 +18,7 @@
 #include "skinsim/core/interrupt.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_fields.h"
+#include "skinsim/hardware_models/receiver_model.h"
 #include "skinsim/hardware_models/spice_deck.h"
 #include "skinsim/traces/atomic_file.h"
 #include "skinsim/traces/json_io.h"
@@ -83,8 +84,9 @@ int run_receiver(const ReceiverOptions& o) {
   const auto fidelity = hardware_models::parse_fidelity(o.fidelity);
   const auto& module = hw.modules[static_cast<std::size_t>(o.module)];
   hardware_models::validate_receiver_params(hw.receiver, module);
-  const hardware_models::ReceiverParams params =
-      hardware_models::with_calibrated_gain(hw.receiver, module);
+  const hardware_models::ReceiverCalibration cal =
+      hardware_models::calibrate_receiver(hw.receiver, module);
+  const hardware_models::ReceiverParams& params = cal.params;
   hardware_models::ForeignTrain train;
   train.amplitude_a = o.foreign_a;
   train.frequency_hz = o.foreign_hz;
@@ -134,12 +136,10 @@ int run_receiver(const ReceiverOptions& o) {
                                    {"width_s", train.width_s},
                                    {"pulses", foreign.size()}};
   j["bench"] = {{"duration_s", o.duration_s}, {"sample_period_s", o.sample_period_s}};
-  j["derived"] = {
-      {"digital_threshold_v1_rise_v", hardware_models::digital_threshold_v(params)},
-      {"lock_threshold_photocurrent_a",
-       hardware_models::lock_threshold_photocurrent_a(params, module)},
-      {"nominal_photocurrent_a", hardware_models::nominal_photocurrent_a(params, module)},
-      {"settled_analog_out_v", rx->settled_analog_out_v()}};
+  j["derived"] = {{"digital_threshold_v1_rise_v", hardware_models::digital_threshold_v(params)},
+                  {"lock_threshold_photocurrent_a", cal.lock_threshold_a},
+                  {"nominal_photocurrent_a", cal.nominal_photocurrent_a},
+                  {"settled_analog_out_v", rx->settled_analog_out_v()}};
 
   std::string deck;
   if (!o.spice_deck.empty()) {

@@ -15,9 +15,13 @@
 #include "command.h"
 #include "number_checks.h"
 #include "scenario_options.h"
+#include "skinsim/core/error.h"
 #include "skinsim/core/interrupt.h"
 #include "skinsim/core/units.h"
+#include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/optics_calibration.h"
+#include "skinsim/hardware_models/receiver.h"
+#include "skinsim/hardware_models/receiver_model.h"
 #include "skinsim/traces/gnuplot.h"
 #include "skinsim/traces/json_io.h"
 #include "skinsim/traces/number_format.h"
@@ -64,10 +68,16 @@ int run_response(const ResponseOptions& o) {
       o.target_size_m > 0 ? o.target_size_m : units::in_to_m(hwp.optics.calibration_size_in);
   if (albedo > 1.0) throw InputError("--albedo must be in [0, 1]");
   tr::OutputDir out(o.out_dir, tr::response_output_rule(o.force));
-  const hw::OpticsCalibration cal = hw::calibrate_optics(hwp, o.module, fid, s.sim.seed);
+  if (o.module < 0 || o.module >= static_cast<int>(hwp.modules.size()))
+    throw InputError("no module " + std::to_string(o.module) + " in hardware.modules");
+  const hw::ModuleParams& module = hwp.modules[static_cast<std::size_t>(o.module)];
+  // One ray bundle and one receiver model for the calibration and the sweep.
+  const hw::Optics optics(hwp.optics, hwp.layout, s.sim.seed);
+  const hw::OpticsCalibration cal = hw::calibrate_optical_scale(hwp, module, optics);
+  const hw::ReceiverModel receiver = hw::compile_receiver(cal.receiver, module, fid);
   std::vector<hw::BenchTarget> targets;
   for (double d : hw::range_table_distances_m()) targets.push_back({d, size, albedo, 0.0, false});
-  const auto rows = hw::response_curve(hwp, cal, o.module, fid, targets, s.sim.seed);
+  const auto rows = hw::response_curve(hwp, cal, receiver, targets, optics);
 
   std::string csv = "distance_m,distance_in,photocurrent_a,vout_v,code\n";
   for (const auto& r : rows) {

@@ -120,8 +120,9 @@ void BM_RayBundle(benchmark::State& state, WorldParams wp) {
   const auto dirs = cone(1000);
   std::vector<std::optional<skinsim::models::RayHit>> hits(dirs.size());
   const Eigen::Vector3d origin(0.35, 0.2, 0.0);
+  skinsim::models::RayWorkspace workspace;  // kept across batches, as the optics keep it
   for (auto _ : state) {
-    world.cast_rays(origin, dirs, 2.0, hits, skinsim::models::kRayAll);
+    world.cast_rays(origin, dirs, 2.0, hits, skinsim::models::kRayAll, workspace);
     benchmark::DoNotOptimize(hits.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * dirs.size()));

@@ -13,7 +13,9 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <stdexcept>
 #include <unsupported/Eigen/MatrixFunctions>
+#include <utility>
 
 #include "envelope_modal.h"
 #include "skinsim/core/error.h"
@@ -31,8 +33,9 @@ using CVec3 = Eigen::Vector3cd;
 
 class EnvelopeReceiver final : public Receiver {
  public:
-  EnvelopeReceiver(const ReceiverParams& p, const ModuleParams& m)
-      : p_(p), m_(m), tables_(tables_for(p, m)) {
+  EnvelopeReceiver(const ReceiverParams& p, const ModuleParams& m,
+                   std::shared_ptr<const EnvelopeTables> tables)
+      : p_(p), m_(m), tables_(std::move(tables)) {
     tau3_s_ = p.r3_ohm * p.c3_f;
     tau2_s_ = p.r2_ohm * p.c2_f;
     const double w = kTwoPi * p.out_corner_hz;
@@ -236,14 +239,16 @@ class EnvelopeReceiver final : public Receiver {
 }  // namespace
 
 std::unique_ptr<Receiver> make_envelope_receiver(const ReceiverParams& params,
-                                                 const ModuleParams& module) {
+                                                 const ModuleParams& module,
+                                                 std::shared_ptr<const EnvelopeTables> tables) {
   validate_receiver_params(params, module);
-  return std::make_unique<EnvelopeReceiver>(params, module);
+  if (!tables) throw std::logic_error("make_envelope_receiver: no tables");
+  return std::make_unique<EnvelopeReceiver>(params, module, std::move(tables));
 }
 
-double settled_analog_out_v(const ReceiverParams& params, const ModuleParams& module,
+double settled_analog_out_v(const EnvelopeTables& tables, const ReceiverParams& params,
                             double pulse_photocurrent_a, double ambient_a) {
-  const double rise = tables_for(params, module)->v1_rise(pulse_photocurrent_a, ambient_a);
+  const double rise = tables.v1_rise(pulse_photocurrent_a, ambient_a);
   return blocks::output_clamp_v(params, params.out_offset_v - params.out_gain * rise);
 }
 

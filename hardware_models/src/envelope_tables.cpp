@@ -1,7 +1,7 @@
 // Envelope calibration tables: the settled v1 and v2 rises of the circuit over a grid of
 // pulse photocurrent x ambient, built by running the circuit model to its periodic steady
-// state. Built on first use per parameter set and kept in memory; also on disk under
-// $SKINSIM_CACHE_DIR (one text file per hash of the parameters) when that is set.
+// state. Kept on disk under $SKINSIM_CACHE_DIR (one text file per hash of the
+// parameters) when that is set; in memory only by the caller.
 #include "skinsim/hardware_models/envelope_tables.h"
 
 #include <unistd.h>
@@ -11,8 +11,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <mutex>
 #include <sstream>
 
 #include "skinsim/hardware_models/envelope_model.h"
@@ -186,8 +184,8 @@ void EnvelopeTables::prepare_slopes() {
   v2_pulse_slope_v = pulse_slopes(pulse_grid_a, ambient_grid_a.size(), v2_rise_v);
 }
 
-std::shared_ptr<const EnvelopeTables> tables_for(const ReceiverParams& params,
-                                                 const ModuleParams& module) {
+std::shared_ptr<const EnvelopeTables> load_tables(const ReceiverParams& params,
+                                                  const ModuleParams& module) {
   // The tables do not depend on IC4's gain/offset/clamp: key them without those.
   ReceiverParams p = params;
   p.out_gain = 0.0;
@@ -202,10 +200,6 @@ std::shared_ptr<const EnvelopeTables> tables_for(const ReceiverParams& params,
   // changes, so a disk cache written by an older build is never read as current (v6: caches
   // of v5 were found written with an older lock threshold, hence another photocurrent grid).
   const std::string key = "tables-v6;" + receiver_params_key(p, module);
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const EnvelopeTables>> cache;
-  std::lock_guard<std::mutex> lock(mutex);
-  if (auto it = cache.find(key); it != cache.end()) return it->second;
   auto tables = std::make_shared<EnvelopeTables>();
   const char* dir = std::getenv("SKINSIM_CACHE_DIR");
   std::filesystem::path file;
@@ -219,7 +213,6 @@ std::shared_ptr<const EnvelopeTables> tables_for(const ReceiverParams& params,
     if (!file.empty()) write_disk(file, key, *tables);
   }
   tables->prepare_slopes();
-  cache[key] = tables;
   return tables;
 }
 

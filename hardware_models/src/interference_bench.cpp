@@ -2,10 +2,9 @@
 // circuit runs (see interference.h).
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <string>
 
+#include "interference_internal.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/interference.h"
@@ -13,7 +12,6 @@
 #include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/hardware_models/receiver_blocks.h"
 #include "skinsim/hardware_models/receiver_circuit.h"
-#include "skinsim/hardware_models/receiver_fields.h"
 #include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/models/world.h"
 
@@ -24,50 +22,13 @@ namespace {
 // its rising edges (quadratic interpolation; the phase is smooth between edges).
 constexpr int kPhaseSamplesPerCycle = 16;
 
-// The optical scale and the victim's IC4 gain (calibrate_optical_scale), cached per
-// parameter set and seed: a study calls the bench many times with the same hardware.
-struct BenchCalibration {
-  double lock_threshold_a = 0.0, responsivity_a = 0.0;
-  ReceiverParams receiver;
-};
-
-BenchCalibration calibrate_bench(const HardwareParams& hw, const ModuleParams& victim,
-                                 std::uint64_t seed) {
-  static std::mutex mutex;
-  static std::map<std::string, BenchCalibration> cache;
-  ReceiverParams rp = hw.receiver;
-  rp.calibration_ambient_a = hw.optics.ambient_dc_a;
-  const OpticsParams& o = hw.optics;
-  char extra[160];
-  std::snprintf(extra, sizeof extra, "|%a|%a|%a|%a|%a|%a|%d|%a|%llu", o.responsivity_a,
-                o.calibration_albedo, o.calibration_size_in, o.detection_distance_in,
-                o.nominal_distance_in, o.beam_profile_sigma_deg, o.rays_per_beam,
-                hw.layout.beam_half_angle_deg, static_cast<unsigned long long>(seed));
-  const std::string key = receiver_params_key(rp, victim) + extra +
-                          std::to_string(hw.layout.led_detector_gap_m) +
-                          std::to_string(o.detector_half_angle_deg);
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = cache.find(key); it != cache.end()) return it->second;
-  }
-  const OpticsCalibration full = calibrate_optical_scale(hw, victim, seed);
-  BenchCalibration c;
-  c.lock_threshold_a = full.lock_threshold_a;
-  c.responsivity_a = full.responsivity_a;
-  c.receiver = full.receiver;
-  std::lock_guard<std::mutex> lock(mutex);
-  cache.emplace(key, c);
-  return c;
-}
-
 // The pulse photocurrent a module's own pair sees (signal `s` of `pair`).
 double own_photocurrent_a(const InterferenceSignalParams& s, int module, int pair,
                           const InterferenceParams& p, const HardwareParams& hw,
                           const models::ArmParams& arm, const models::WorldParams& world_params,
-                          double responsivity_a, std::uint64_t seed) {
+                          double responsivity_a, const Optics& optics) {
   if (s.source == "none") return 0.0;
   if (s.source == "photocurrent") return s.photocurrent_a;
-  const Optics optics(hw.optics, hw.layout, seed);
   if (s.source == "target") {
     const BenchTarget t{units::in_to_m(s.target_distance_in), units::in_to_m(s.target_size_in),
                         s.target_albedo, 0.0, false};
@@ -171,7 +132,9 @@ InterferenceResult run_interference(const InterferenceParams& p, const HardwareP
   validate_receiver_params(hw.receiver, victim);
   validate_receiver_params(hw.receiver, aggressor);
 
-  const BenchCalibration cal = calibrate_bench(hw, victim, seed);
+  // One ray bundle for the calibration, the geometry and both pairs' own light.
+  const Optics optics(hw.optics, hw.layout, seed);
+  const OpticsCalibration cal = calibrate_optical_scale(hw, victim, optics);
   r.receiver = cal.receiver;
   r.responsivity_a = cal.responsivity_a;
   r.lock_threshold_a = cal.lock_threshold_a;
@@ -180,7 +143,7 @@ InterferenceResult run_interference(const InterferenceParams& p, const HardwareP
                       r.receiver, r.receiver.v1_quiescent_v + digital_threshold_v(r.receiver)));
 
   if (p.coupling == "optics") {
-    r.geometry = interference_geometry(p, hw, arm, world, seed);
+    r.geometry = detail::interference_geometry(p, hw, arm, world, optics);
     r.foreign_photocurrent_a =
         r.responsivity_a * p.coupling_scale *
         (r.geometry.coupling_direct_per_m2 + r.geometry.coupling_reflected_per_m2);
@@ -192,10 +155,10 @@ InterferenceResult run_interference(const InterferenceParams& p, const HardwareP
   }
   r.own_photocurrent_a =
       own_photocurrent_a(p.victim_signal, p.victim_module, r.geometry.victim_pair, p, hw, arm,
-                         world, r.responsivity_a, seed);
+                         world, r.responsivity_a, optics);
   const double aggressor_own_a =
       own_photocurrent_a(p.aggressor_signal, p.aggressor_module, r.geometry.aggressor_pair, p, hw,
-                         arm, world, r.responsivity_a, seed);
+                         arm, world, r.responsivity_a, optics);
 
   // The aggressor's LED pulses at its own frequency and phase.
   const double t_end = p.duration.seconds();

@@ -2,6 +2,7 @@
 // (see interference.h).
 #include <string>
 
+#include "interference_internal.h"
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/interference.h"
 #include "skinsim/hardware_models/optics.h"
@@ -60,12 +61,12 @@ void validate_interference(const InterferenceParams& p, const HardwareParams& hw
                      " Hz + df) must be > 0");
 }
 
-InterferenceGeometry interference_geometry(const InterferenceParams& p, const HardwareParams& hw,
-                                           const models::ArmParams& arm,
-                                           const models::WorldParams& world_params,
-                                           std::uint64_t seed) {
+InterferenceGeometry detail::interference_geometry(const InterferenceParams& p,
+                                                   const HardwareParams& hw,
+                                                   const models::ArmParams& arm,
+                                                   const models::WorldParams& world_params,
+                                                   const Optics& optics) {
   validate_interference(p, hw);
-  const Optics optics(hw.optics, hw.layout, seed);
   const SkinLayout layout(hw.layout, arm.geometry);
   models::World world(world_params, arm.geometry);
   const models::JointAngles q = models::from_degrees(p.theta1_deg, p.theta2_deg);
@@ -95,6 +96,15 @@ InterferenceGeometry interference_geometry(const InterferenceParams& p, const Ha
     }
   }
   return g;
+}
+
+InterferenceGeometry interference_geometry(const InterferenceParams& p, const HardwareParams& hw,
+                                           const models::ArmParams& arm,
+                                           const models::WorldParams& world_params,
+                                           std::uint64_t seed) {
+  validate_interference(p, hw);  // before the bundle, as the bench checks
+  return detail::interference_geometry(p, hw, arm, world_params,
+                                       Optics(hw.optics, hw.layout, seed));
 }
 
 }  // namespace skinsim::hardware_models

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -11,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "optics_culling.h"
 #include "optics_ray_filter.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/rng.h"
@@ -37,258 +39,6 @@ bool line_of_sight(const models::World& world, const Eigen::Vector3d& a, const E
   if (len <= 2.0 * kSurfaceEps_m) return true;
   const Eigen::Vector3d u = v / len;
   return !world.cast_ray(a + kSurfaceEps_m * u, u, len - 2.0 * kSurfaceEps_m, models::kRayAll);
-}
-
-// A convex prism through the arm's plane as its corners (for the cone test below).
-struct Prism {
-  std::vector<Eigen::Vector3d> corners;
-  std::vector<Eigen::Vector3d> normals;  // candidate separating directions (face normals)
-  std::vector<double> normal_support;    // max over the corners of normal . corner (convex)
-  std::vector<Eigen::Vector2d> outline;  // the planar outline (every corner's x, y)
-  Eigen::Vector3d ball_centre = Eigen::Vector3d::Zero();  // a ball holding every corner
-  double ball_radius_m = 0.0;
-  bool is_box = false;  // the corners are every combination of lo and hi per axis
-  double lo[3] = {0.0, 0.0, 0.0}, hi[3] = {0.0, 0.0, 0.0};
-};
-
-// Max over the prism's corners of n . corner (an axis-aligned box: the same value from
-// the per-axis maxima, see detail::box_support).
-double support(const Prism& p, const Eigen::Vector3d& n) {
-  if (p.is_box) return detail::box_support(p.lo, p.hi, n.data());
-  double m = -std::numeric_limits<double>::infinity();
-  for (const auto& c : p.corners) m = std::max(m, n.x() * c.x() + n.y() * c.y() + n.z() * c.z());
-  return m;
-}
-
-// True when the outline is an axis-aligned rectangle given by its four distinct corners
-// (then the prism's corners are every lo / hi combination); sets lo and hi.
-bool outline_is_box(std::span<const Eigen::Vector2d> outline, double half_depth, Prism& p) {
-  if (outline.size() != 4) return false;
-  double lo[2] = {outline[0].x(), outline[0].y()}, hi[2] = {lo[0], lo[1]};
-  for (const Eigen::Vector2d& v : outline)
-    for (int k = 0; k < 2; ++k) {
-      lo[k] = std::min(lo[k], v[k]);
-      hi[k] = std::max(hi[k], v[k]);
-    }
-  for (std::size_t i = 0; i < 4; ++i) {
-    for (int k = 0; k < 2; ++k)
-      if (outline[i][k] != lo[k] && outline[i][k] != hi[k]) return false;
-    for (std::size_t j = 0; j < i; ++j)
-      if (outline[i] == outline[j]) return false;
-  }
-  for (int k = 0; k < 2; ++k) {
-    p.lo[k] = lo[k];
-    p.hi[k] = hi[k];
-  }
-  p.lo[2] = -half_depth;
-  p.hi[2] = half_depth;
-  return true;
-}
-
-// The prism over a planar convex outline (ccw), z in [-half_depth, half_depth].
-void prism_from_outline(std::span<const Eigen::Vector2d> outline, double half_depth, Prism& p) {
-  p.corners.clear();
-  p.normals.clear();
-  p.normal_support.clear();
-  p.outline.assign(outline.begin(), outline.end());
-  const std::size_t n = outline.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d& a = outline[i];
-    p.corners.emplace_back(a.x(), a.y(), -half_depth);
-    p.corners.emplace_back(a.x(), a.y(), half_depth);
-    const Eigen::Vector2d e = outline[(i + 1) % n] - a;
-    const double len = e.norm();
-    if (len > 0.0) {  // outward (ccw); the edge's own corners are the farthest along it
-      p.normals.emplace_back(e.y() / len, -e.x() / len, 0.0);
-      p.normal_support.push_back(p.normals.back().x() * a.x() + p.normals.back().y() * a.y());
-    }
-  }
-  p.normals.emplace_back(0.0, 0.0, 1.0);
-  p.normals.emplace_back(0.0, 0.0, -1.0);
-  p.normal_support.push_back(half_depth);
-  p.normal_support.push_back(half_depth);
-  p.ball_centre.setZero();
-  for (const auto& c : p.corners) p.ball_centre += c;
-  p.ball_centre /= static_cast<double>(p.corners.size());
-  p.ball_radius_m = 0.0;
-  for (const auto& c : p.corners)
-    p.ball_radius_m = std::max(p.ball_radius_m, (c - p.ball_centre).norm());
-  p.is_box = outline_is_box(outline, half_depth, p);
-}
-
-// True when the prism's ball lies outside the cone {o + t u : angle(u, a) <= theta,
-// 0 <= t <= range} by more than margin: beyond the range, or farther than radius + margin
-// from the cone's lateral surface. The distance of the centre from it, d sin(phi - theta)
-// (phi = angle of the centre off the axis), is the true one when the lateral surface is
-// nearest and smaller when the apex is, so the test never calls a reachable prism missed.
-// A cheap first test; cone_misses decides the rest.
-bool ball_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
-                 double sin_theta, double range, const Prism& p, double margin) {
-  const Eigen::Vector3d v = p.ball_centre - o;
-  const double d2 = v.squaredNorm(), along = v.dot(a);
-  if (std::sqrt(d2) - p.ball_radius_m > range + margin) return true;
-  const double across = std::sqrt(std::max(0.0, d2 - along * along));
-  return across * cos_theta - along * sin_theta > p.ball_radius_m + margin;
-}
-
-// True when the prism's outline lies outside the cone's planar wedge by more than margin.
-// Needs an axis in the plane (a.z = 0): then every point q of the cone projects into the
-// wedge {x : angle(x - o, a) <= theta} (the projection shortens |q - o| but keeps (q - o).a),
-// and a z-extrusion whose outline misses the wedge misses the cone. The wedge is the
-// intersection of two half-planes bounded by its edges (theta < 90 deg).
-bool wedge_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
-                  double sin_theta, const Prism& p, double margin) {
-  if (a.z() != 0.0 || !(cos_theta > 0.0)) return false;
-  const Eigen::Vector2d ax(a.x(), a.y()), perp(-a.y(), a.x());
-  const Eigen::Vector2d m_plus = -sin_theta * ax + cos_theta * perp;
-  const Eigen::Vector2d m_minus = -sin_theta * ax - cos_theta * perp;
-  double min_plus = std::numeric_limits<double>::infinity(), min_minus = min_plus;
-  for (const Eigen::Vector2d& v : p.outline) {
-    const Eigen::Vector2d r(v.x() - o.x(), v.y() - o.y());
-    min_plus = std::min(min_plus, r.dot(m_plus));
-    min_minus = std::min(min_minus, r.dot(m_minus));
-  }
-  return min_plus > margin || min_minus > margin;
-}
-
-// True when the cone {o + t u : angle(u, a) <= theta, 0 <= t <= range} is certainly
-// separated from the convex hull of `p` by at least `margin`: some plane with normal n (a
-// face normal of the prism, the reversed axis, or the direction to the prism) has the cone
-// on one side and every corner farther than margin on the other.
-// The plane behind the apex (n = a) is tested only with `apex_plane` (else the caller has
-// tested it with behind_apex).
-bool cone_misses(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
-                 double sin_theta, double range, const Prism& p, double margin,
-                 bool apex_plane = true) {
-  // Support of the cone along unit n: max over the cone of n.(x - o) = range max(0, n.u*),
-  // n.u* = cos(max(0, psi - theta)) with psi the angle between n and the axis.
-  auto cone_support = [&](const Eigen::Vector3d& n) {
-    const double c = std::clamp(n.dot(a), -1.0, 1.0);
-    if (c >= cos_theta) return range;
-    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-    return range * std::max(0.0, c * cos_theta + s * sin_theta);
-  };
-  // Separated along unit n when the prism lies entirely below the cone: max over corners
-  // of n.(c - o) < min over the cone of n.(x - o) = -support(-n), by the margin.
-  // (max n.c - n.o rounds differently from max n.(c - o), by ~1e-16 m: far inside the margin.)
-  auto separated_by = [&](const Eigen::Vector3d& n, double prism_support) {
-    return prism_support - n.dot(o) + margin < -cone_support(-n);
-  };
-  auto separated = [&](const Eigen::Vector3d& n) { return separated_by(n, support(p, n)); };
-  if ((apex_plane && separated(a)) || separated(-a)) return true;  // behind the apex / beyond
-  const Eigen::Vector3d to = p.ball_centre - o;                    // towards the corners' mean
-  if (to.norm() > 0.0 && separated(-to.normalized())) return true;
-  for (std::size_t k = 0; k < p.normals.size(); ++k)
-    if (separated_by(p.normals[k], p.normal_support[k])) return true;
-  return false;
-}
-
-// cone_misses' first plane alone: the prism lies behind the plane through the apex normal
-// to the axis (the same arithmetic). Cheap, and true for the link a bundle leaves.
-bool behind_apex(const Eigen::Vector3d& o, const Eigen::Vector3d& a, double cos_theta,
-                 double sin_theta, double range, const Prism& p, double margin) {
-  const Eigen::Vector3d n = -a;  // cone_support(-a) as cone_misses computes it
-  const double c = std::clamp(n.dot(a), -1.0, 1.0);
-  double cone_support = range;
-  if (!(c >= cos_theta)) {
-    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-    cone_support = range * std::max(0.0, c * cos_theta + s * sin_theta);
-  }
-  return support(p, a) - a.dot(o) + margin < -cone_support;
-}
-
-using Aabb = detail::OpticsAabb;
-
-// The prism's axis-aligned bounding box, grown by pad on every side.
-Aabb bounds(const Prism& p, double pad) {
-  Eigen::Vector3d lo = p.corners.front(), hi = lo;
-  for (const auto& c : p.corners) {
-    lo = lo.cwiseMin(c);
-    hi = hi.cwiseMax(c);
-  }
-  return {0.5 * (lo + hi), 0.5 * (hi - lo) + Eigen::Vector3d::Constant(pad),
-          Eigen::Matrix3d::Identity()};
-}
-
-// A link's box in its own frame (tighter than axis-aligned when the link is oblique).
-Aabb link_bounds(const models::LinkBox& box, double pad) {
-  Eigen::Matrix3d axes;
-  axes << box.axis.x(), box.axis.y(), 0.0, -box.axis.y(), box.axis.x(), 0.0, 0.0, 0.0, 1.0;
-  const Eigen::Vector2d c = box.start + 0.5 * box.length_m * box.axis;
-  return {Eigen::Vector3d(c.x(), c.y(), 0.0),
-          Eigen::Vector3d(0.5 * box.length_m + pad, 0.5 * box.width_m + pad,
-                          0.5 * models::kLinkThickness_m + pad),
-          axes};
-}
-
-// A box with the segment origin already in its frame (the same for every ray of a bundle).
-struct PlacedBox {
-  const Aabb* box;
-  Eigen::Vector3d origin_local;
-};
-
-// Places origin o in box b's frame (once per bundle, for the ray filter).
-PlacedBox place(const Aabb& b, const Eigen::Vector3d& o) {
-  const Eigen::Vector3d ol = b.axes * (o - b.centre);
-  return {&b, ol};
-}
-
-// The obstacles' culling prisms and padded bounds: fixed for a world, so built once and
-// kept (per thread) while the world's parts and depths stay the same.
-struct ObstaclePrisms {
-  std::uint64_t world_serial = 0;        // the world last found to match (0: none)
-  std::vector<models::WorldPart> parts;  // what they were built from (the cache key)
-  std::vector<double> depths_m;
-  double pad_m = 0.0;
-  std::vector<Prism> prisms;
-  std::vector<Aabb> bounds;
-};
-
-// True when two convex parts are the same (every field, exactly).
-bool same_part(const models::WorldPart& x, const models::WorldPart& y) {
-  return x.obstacle_index == y.obstacle_index && x.part_index == y.part_index &&
-         x.is_circle == y.is_circle && x.centre_m == y.centre_m && x.radius_m == y.radius_m &&
-         x.outline == y.outline;
-}
-
-// The culling prisms of `world`'s obstacle parts (a circle: its circumscribed square), and
-// their bounds grown by pad_m; rebuilt only when the world's parts or depths differ. The
-// world last matched is known by its serial (its parts and params never change), so only
-// another world's parts are compared.
-const ObstaclePrisms& obstacle_prisms(const models::World& world, double pad_m) {
-  thread_local ObstaclePrisms cache;
-  if (cache.world_serial == world.serial() && cache.pad_m == pad_m) return cache;
-  const auto& parts = world.parts();
-  const auto& obstacles = world.params().obstacles;
-  auto depth_of = [&](const models::WorldPart& part) {
-    return obstacles[static_cast<std::size_t>(part.obstacle_index)].depth_m;
-  };
-  bool same = cache.pad_m == pad_m && cache.parts.size() == parts.size();
-  for (std::size_t i = 0; same && i < parts.size(); ++i)
-    same = cache.depths_m[i] == depth_of(parts[i]) && same_part(cache.parts[i], parts[i]);
-  cache.world_serial = world.serial();
-  if (same) return cache;
-  cache.parts = parts;
-  cache.pad_m = pad_m;
-  cache.depths_m.clear();
-  cache.prisms.assign(parts.size(), Prism{});
-  cache.bounds.clear();
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const models::WorldPart& part = parts[i];
-    cache.depths_m.push_back(depth_of(part));
-    const double half_depth = 0.5 * cache.depths_m.back();
-    if (part.is_circle) {  // the circumscribed square
-      const Eigen::Vector2d c = part.centre_m;
-      const double r = part.radius_m;
-      const Eigen::Vector2d sq[4] = {c + Eigen::Vector2d(-r, -r), c + Eigen::Vector2d(r, -r),
-                                     c + Eigen::Vector2d(r, r), c + Eigen::Vector2d(-r, r)};
-      prism_from_outline(sq, half_depth, cache.prisms[i]);
-    } else {
-      prism_from_outline(part.outline, half_depth, cache.prisms[i]);
-    }
-    cache.bounds.push_back(bounds(cache.prisms[i], pad_m));
-  }
-  return cache;
 }
 
 }  // namespace
@@ -517,16 +267,17 @@ double Optics::intensity_per_sr(double off_axis_rad) const {
 
 // The targets among `targets` that the bundle's cone from `origin` along unit `a` may
 // reach (the others are certainly missed by every ray, so leaving them out is exact).
-std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::Vector3d& origin,
-                                       const Eigen::Vector3d& a, std::uint8_t targets,
-                                       std::vector<detail::OpticsAabb>& boxes,
+std::uint8_t Optics::reachable_targets(const models::World& world, const OpticsScene& scene,
+                                       const Eigen::Vector3d& origin, const Eigen::Vector3d& a,
+                                       std::uint8_t targets, std::vector<detail::OpticsAabb>& boxes,
                                        std::array<models::LinkBox, 2>& links) const {
+  using namespace detail;
   boxes.clear();
-  constexpr double kMargin_m = 1e-6;  // far beyond rounding of the ray casts
+  constexpr double kMargin_m = kCullMargin_m;
   const double cos_theta = cos_half_, sin_theta = sin_half_;
   std::uint8_t out = 0;
   if (targets & models::kRayObstacles) {
-    const ObstaclePrisms& statics = obstacle_prisms(world, kMargin_m);
+    const OpticsScene::Impl& statics = *scene.impl_;
     for (std::size_t i = 0; i < statics.prisms.size(); ++i) {
       if (ball_misses(origin, a, cos_theta, sin_theta, kMaxRange_m, statics.prisms[i], kMargin_m) ||
           wedge_misses(origin, a, cos_theta, sin_theta, statics.prisms[i], kMargin_m))
@@ -539,37 +290,25 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
     }
   }
   // Links are tested in their own frame (x along the axis from the start, y across, z up),
-  // where their prism depends only on their size: kept per thread, the apex and axis moved
+  // where their prism depends only on their size (the scene's), the apex and axis moved
   // into the frame instead (a rotation: lengths and angles kept to rounding, far inside the
   // margin).
-  struct KeptLink {
-    double length_m = -1.0, width_m = -1.0;
-    Prism prism;
-  };
-  thread_local std::array<KeptLink, 2> kept;
   const std::uint8_t bits[2] = {models::kRayUpperArm, models::kRayForearm};
   const models::ArmLink ids[2] = {models::ArmLink::kUpperArm, models::ArmLink::kForearm};
   for (std::size_t l = 0; l < 2; ++l) {
     if (!(targets & bits[l])) continue;
     const models::LinkBox& box = links[l] = world.arm_link(ids[l]);
-    KeptLink& k = kept[l];
-    if (k.length_m != box.length_m || k.width_m != box.width_m) {
-      const double w = 0.5 * box.width_m;
-      const Eigen::Vector2d rect[4] = {{0.0, -w}, {box.length_m, -w}, {box.length_m, w}, {0.0, w}};
-      prism_from_outline(rect, 0.5 * models::kLinkThickness_m, k.prism);
-      k.length_m = box.length_m;
-      k.width_m = box.width_m;
-    }
+    const Prism& prism = scene.impl_->link_prisms[l];
     const Eigen::Vector2d across(-box.axis.y(), box.axis.x()), r = origin.head<2>() - box.start;
     const Eigen::Vector3d o_local(r.dot(box.axis), r.dot(across), origin.z());
     const Eigen::Vector3d a_local(a.x() * box.axis.x() + a.y() * box.axis.y(),
                                   a.x() * across.x() + a.y() * across.y(), a.z());
     // Any of the tests may decide (each alone is exact); the cheapest likely one first.
-    if (behind_apex(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
-        ball_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m) ||
-        wedge_misses(o_local, a_local, cos_theta, sin_theta, k.prism, kMargin_m))
+    if (behind_apex(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m) ||
+        ball_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m) ||
+        wedge_misses(o_local, a_local, cos_theta, sin_theta, prism, kMargin_m))
       continue;
-    if (!cone_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, k.prism, kMargin_m,
+    if (!cone_misses(o_local, a_local, cos_theta, sin_theta, kMaxRange_m, prism, kMargin_m,
                      false)) {
       out |= bits[l];
       boxes.push_back(link_bounds(box, kMargin_m));
@@ -578,49 +317,6 @@ std::uint8_t Optics::reachable_targets(const models::World& world, const Eigen::
   return out;
 }
 
-namespace {
-
-// True when p lies inside the link's box by at least margin on every side.
-bool deep_inside(const models::LinkBox& box, const Eigen::Vector3d& p, double margin) {
-  const Eigen::Vector2d r = p.head<2>() - box.start;
-  const double along = r.dot(box.axis);
-  const double across = r.x() * -box.axis.y() + r.y() * box.axis.x();
-  return along > margin && along < box.length_m - margin &&
-         std::abs(across) < 0.5 * box.width_m - margin &&
-         std::abs(p.z()) < 0.5 * models::kLinkThickness_m - margin;
-}
-
-// How far the link's box reaches in front of the plane through p with unit normal n (max
-// over the box of n . (x - p): from its centre, the half-extents along its three axes).
-double link_front_m(const models::LinkBox& box, const Eigen::Vector3d& p,
-                    const Eigen::Vector3d& n) {
-  const Eigen::Vector2d across(-box.axis.y(), box.axis.x());
-  const Eigen::Vector2d c = box.start + 0.5 * box.length_m * box.axis;
-  const double n_axis = n.x() * box.axis.x() + n.y() * box.axis.y();
-  const double n_across = n.x() * across.x() + n.y() * across.y();
-  return n.x() * (c.x() - p.x()) + n.y() * (c.y() - p.y()) - n.z() * p.z() +
-         0.5 * (std::abs(n_axis) * box.length_m + std::abs(n_across) * box.width_m +
-                std::abs(n.z()) * models::kLinkThickness_m);
-}
-
-// True when the link box (planar rectangle) and the axis-aligned box b overlap in the plane.
-bool overlaps(const models::LinkBox& box, const Aabb& b) {
-  const Eigen::Vector2d n(-box.axis.y(), box.axis.x());
-  const Eigen::Vector2d h = 0.5 * box.width_m * n, e = box.length_m * box.axis;
-  Eigen::Vector2d lo = box.start - h, hi = lo;
-  for (const Eigen::Vector2d& c :
-       {Eigen::Vector2d(box.start + h), Eigen::Vector2d(box.start + e - h),
-        Eigen::Vector2d(box.start + e + h)}) {
-    lo = lo.cwiseMin(c);
-    hi = hi.cwiseMax(c);
-  }
-  const Eigen::Vector2d blo = b.centre.head<2>() - b.half.head<2>();
-  const Eigen::Vector2d bhi = b.centre.head<2>() + b.half.head<2>();
-  return lo.x() <= bhi.x() && blo.x() <= hi.x() && lo.y() <= bhi.y() && blo.y() <= hi.y();
-}
-
-}  // namespace
-
 // True when no ray of the bundle can bring light to the detector because both the rays'
 // origin and the detector lie deep inside one arm link the rays see (at the elbow the
 // planar links overlap, and the pairs there sit inside the other link), the cone misses the
@@ -628,10 +324,11 @@ bool overlaps(const models::LinkBox& box, const Aabb& b) {
 // Then every ray's nearest surface is where it leaves that link (nothing else lies on its
 // way), and the detector lies behind that exit face (inside the convex box), so
 // cos(gamma) < 0 for every ray: the full bundle gives 0 with every ray hit and none counted.
-bool Optics::buried(const models::World& world, const Eigen::Vector3d& origin,
+bool Optics::buried(const OpticsScene& scene, const Eigen::Vector3d& origin,
                     const Eigen::Vector3d& detector, std::uint8_t targets,
                     const std::array<models::LinkBox, 2>& links) const {
-  constexpr double kMargin_m = 1e-6;  // cos(gamma) <= -1e-6 / r: far beyond rounding
+  using namespace detail;
+  constexpr double kMargin_m = kCullMargin_m;  // cos(gamma) <= -1e-6 / r: far beyond rounding
   const std::uint8_t bits[2] = {models::kRayUpperArm, models::kRayForearm};
   for (std::size_t l = 0; l < 2; ++l) {
     if (!(targets & bits[l]) || (targets & bits[1 - l])) continue;
@@ -640,31 +337,31 @@ bool Optics::buried(const models::World& world, const Eigen::Vector3d& origin,
     if (std::hypot(std::hypot(box.length_m, box.width_m), models::kLinkThickness_m) >= kMaxRange_m)
       continue;  // a ray might not reach the exit
     bool clear = true;
-    for (const Aabb& b : obstacle_prisms(world, kMargin_m).bounds)
-      clear = clear && !overlaps(box, b);
+    for (const Aabb& b : scene.impl_->bounds) clear = clear && !overlaps(box, b);
     if (clear) return true;
   }
   return false;
 }
 
-double Optics::reflected(const models::World& world, const OrientedPoint& led,
+double Optics::reflected(const models::World& world, const OpticsScene& scene,
+                         OpticsWorkspace& workspace, const OrientedPoint& led,
                          const OrientedPoint& det, std::uint8_t targets, int& hit,
                          int& counted) const {
+  using namespace detail;
+  OpticsWorkspace::Impl& ws = *workspace.impl_;
   const Eigen::Vector3d a = led.normal.normalized();
   const Eigen::Vector3d e1 = any_perpendicular(a), e2 = a.cross(e1);
   const Eigen::Vector3d origin = led.position + kSurfaceEps_m * a;
-  thread_local std::vector<Aabb> boxes;  // scratch: keeps its capacity between calls
-  thread_local std::vector<PlacedBox> placed;
+  std::vector<PlacedBox>& placed = ws.placed;
   placed.clear();
   if (cone_culling_) {
-    thread_local std::array<models::LinkBox, 2> links;
-    targets = reachable_targets(world, origin, a, targets, boxes, links);
+    targets = reachable_targets(world, scene, origin, a, targets, ws.boxes, ws.links);
     if (targets == 0) return 0.0;  // no ray can meet anything
-    if (buried(world, origin, det.position, targets, links)) {
+    if (buried(scene, origin, det.position, targets, ws.links)) {
       hit += static_cast<int>(dirs_.size());
       return 0.0;
     }
-    for (const Aabb& b : boxes) placed.push_back(place(b, origin));
+    for (const Aabb& b : ws.boxes) placed.push_back(place(b, origin));
   }
 
   const Eigen::Vector3d dn = det.normal.normalized();
@@ -674,19 +371,10 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   bis = bis.norm() > 1e-12 ? bis.normalized() : Eigen::Vector3d(-a);
   const double cos_spec = cos_spec_;
   // The rays that may meet something (with the culling: those meeting a reachable target's
-  // bounding box; the others meet nothing), cast as one batch. The scratch arrays keep one
-  // slot per bundle ray (never shrunk) and are filled by counters.
-  thread_local std::vector<Eigen::Vector3d> ray_dirs;
-  thread_local std::vector<std::size_t> ray_index;
-  thread_local std::vector<std::optional<models::RayHit>> hits;
-  thread_local std::vector<double> dx, dy, dz;
-  thread_local std::vector<std::uint8_t> may_meet;
-  thread_local std::vector<detail::FilterBox> filter_boxes;
-  thread_local std::vector<double> light;
-  thread_local std::vector<int> shadow_of;  // per light: its shadow ray, or -1 (none needed)
-  thread_local std::vector<Eigen::Vector3d> shadow_from, shadow_dir;
-  thread_local std::vector<double> shadow_len;
-  thread_local std::vector<std::uint8_t> blocked;
+  // bounding box; the others meet nothing), cast as one batch. The workspace's arrays keep
+  // one slot per bundle ray (never shrunk) and are filled by counters.
+  auto& [ray_dirs, ray_index, hits, dx, dy, dz, may_meet, filter_boxes, light, shadow_of,
+         shadow_from, shadow_dir, shadow_len, blocked] = ws.per_ray;
   const std::size_t n = dirs_.size(), n4 = (n + 3) / 4 * 4;  // the filter takes groups of 4
   if (dx.size() < n4) {
     for (auto* v : {&dx, &dy, &dz}) v->resize(n4);
@@ -727,7 +415,7 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
     ray_index[n_cast++] = i;
   }
   world.cast_rays(origin, std::span(ray_dirs.data(), n_cast), kMaxRange_m,
-                  std::span(hits.data(), n_cast), targets);
+                  std::span(hits.data(), n_cast), targets, ws.rays);
 
   // Light of each hit towards the detector and the shadow ray it still needs (cast as
   // line_of_sight casts it), all shadow rays as one batch; then the sum in bundle order.
@@ -780,7 +468,7 @@ double Optics::reflected(const models::World& world, const OrientedPoint& led,
   }
   world.rays_blocked(std::span(shadow_from.data(), n_shadow),
                      std::span(shadow_dir.data(), n_shadow), std::span(shadow_len.data(), n_shadow),
-                     std::span(blocked.data(), n_shadow), shadow_targets);
+                     std::span(blocked.data(), n_shadow), shadow_targets, ws.rays);
   double sum = 0.0;
   for (std::size_t k = 0; k < n_light; ++k) {
     if (shadow_of[k] >= 0 && blocked[static_cast<std::size_t>(shadow_of[k])]) continue;
@@ -805,12 +493,22 @@ double Optics::direct_coupling(const models::World& world, const OrientedPoint& 
   return intensity_per_sr(std::acos(cos_a)) * cos_b / (r * r);
 }
 
-Coupling Optics::coupling(const models::World& world, const OrientedPoint& led,
+Coupling Optics::coupling(const models::World& world, const OpticsScene& scene,
+                          OpticsWorkspace& workspace, const OrientedPoint& led,
                           const OrientedPoint& detector, std::uint8_t targets, bool direct) const {
+  assert(scene.matches(world));
   Coupling c;
-  c.reflected_per_m2 = reflected(world, led, detector, targets, c.rays_hit, c.rays_counted);
+  c.reflected_per_m2 =
+      reflected(world, scene, workspace, led, detector, targets, c.rays_hit, c.rays_counted);
   if (direct) c.direct_per_m2 = direct_coupling(world, led, detector);
   return c;
+}
+
+Coupling Optics::coupling(const models::World& world, const OrientedPoint& led,
+                          const OrientedPoint& detector, std::uint8_t targets, bool direct) const {
+  const OpticsScene scene(world);
+  OpticsWorkspace workspace;
+  return coupling(world, scene, workspace, led, detector, targets, direct);
 }
 
 ReceiverInput receiver_input(const OpticsParams& optics, double pulse_photocurrent_a) {
@@ -825,10 +523,13 @@ ReceiverInput receiver_input(const OpticsParams& optics, double pulse_photocurre
 std::vector<Coupling> pair_couplings(const Optics& optics, const SkinLayout& layout,
                                      models::World& world, const models::JointAngles& q) {
   world.set_arm_pose(q);
+  const OpticsScene scene(world);
+  OpticsWorkspace workspace;
   std::vector<Coupling> out;
   out.reserve(static_cast<std::size_t>(layout.size()));
   for (const PairPose& p : layout.poses(world.kinematics(), q))
-    out.push_back(optics.coupling(world, p.led, p.detector, models::kRayAll, false));
+    out.push_back(
+        optics.coupling(world, scene, workspace, p.led, p.detector, models::kRayAll, false));
   return out;
 }
 
@@ -852,12 +553,15 @@ std::vector<Coupling> foreign_couplings(const Optics& optics, const SkinLayout& 
   const models::ArmKinematics& kin = world.kinematics();
   const PairPose det = layout.pose(kin, q, det_index);
   const int det_module = layout.sites()[static_cast<std::size_t>(det_index)].module;
+  const OpticsScene scene(world);
+  OpticsWorkspace workspace;
   std::vector<Coupling> out(static_cast<std::size_t>(layout.modules()));
   for (int m = 0; m < layout.modules(); ++m) {
     const int p = lit_pair[static_cast<std::size_t>(m)];
     if (m == det_module || p < 0) continue;
     const PairPose led = layout.pose(kin, q, layout.site(m, p).index);
-    out[static_cast<std::size_t>(m)] = optics.coupling(world, led.led, det.detector);
+    out[static_cast<std::size_t>(m)] =
+        optics.coupling(world, scene, workspace, led.led, det.detector);
   }
   return out;
 }

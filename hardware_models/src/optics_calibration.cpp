@@ -62,8 +62,7 @@ std::vector<double> range_table_distances_m() {
 }
 
 OpticsCalibration calibrate_optical_scale(const HardwareParams& hw, const ModuleParams& mp,
-                                          std::uint64_t seed) {
-  const Optics optics(hw.optics, hw.layout, seed);
+                                          const Optics& optics) {
   const OpticsParams& o = hw.optics;
   if (!(o.detection_distance_in > 0 && o.nominal_distance_in > 0 && o.calibration_size_in > 0))
     throw InputError("optics calibration distances and size must be > 0");
@@ -92,26 +91,30 @@ OpticsCalibration calibrate_optical_scale(const HardwareParams& hw, const Module
   return c;
 }
 
-OpticsCalibration calibrate_optics(const HardwareParams& hw, int module, Fidelity fidelity,
-                                   std::uint64_t seed) {
-  OpticsCalibration c = calibrate_optical_scale(hw, module_params(hw, module), seed);
-  const OpticsParams& o = hw.optics;
+std::vector<ResponseRow> range_table(const HardwareParams& hw, const OpticsCalibration& cal,
+                                     const ReceiverModel& receiver, const Optics& optics) {
   std::vector<BenchTarget> targets;
   for (double d : range_table_distances_m()) {
-    BenchTarget t = calibration_target(o, 1.0);
+    BenchTarget t = calibration_target(hw.optics, 1.0);
     t.distance_m = d;
     targets.push_back(t);
   }
-  c.range_table = response_curve(hw, c, module, fidelity, targets, seed);
+  return response_curve(hw, cal, receiver, targets, optics);
+}
+
+OpticsCalibration calibrate_optics(const HardwareParams& hw, int module, Fidelity fidelity,
+                                   std::uint64_t seed) {
+  const Optics optics(hw.optics, hw.layout, seed);
+  const ModuleParams& mp = module_params(hw, module);
+  OpticsCalibration c = calibrate_optical_scale(hw, mp, optics);
+  c.range_table = range_table(hw, c, compile_receiver(c.receiver, mp, fidelity), optics);
   return c;
 }
 
 std::vector<ResponseRow> response_curve(const HardwareParams& hw, const OpticsCalibration& cal,
-                                        int module, Fidelity fidelity,
+                                        const ReceiverModel& receiver,
                                         const std::vector<BenchTarget>& targets,
-                                        std::uint64_t seed) {
-  const ModuleParams& mp = module_params(hw, module);
-  const Optics optics(hw.optics, hw.layout, seed);
+                                        const Optics& optics) {
   const Adc adc(hw.adc);
   std::vector<ResponseRow> rows;
   for (const BenchTarget& t : targets) {
@@ -120,7 +123,7 @@ std::vector<ResponseRow> response_curve(const HardwareParams& hw, const OpticsCa
     r.photocurrent_a = cal.responsivity_a * bench_coupling(optics, hw.layout, t).total();
     // The same input the co-simulation gives the receiver: pulse plus the ambient light.
     const ReceiverInput in = receiver_input(hw.optics, r.photocurrent_a);
-    auto rx = make_receiver(cal.receiver, mp, fidelity, in);
+    auto rx = make_receiver(receiver, in);
     r.vout_v = rx->settled_analog_out_v();
     r.code = adc.code(r.vout_v);
     rows.push_back(r);

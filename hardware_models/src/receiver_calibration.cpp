@@ -1,17 +1,12 @@
 // Calibration from circuit runs: steady states, the lock threshold and the IC4 gain.
-#include <bit>
 #include <cmath>
-#include <cstdint>
-#include <map>
-#include <mutex>
-#include <tuple>
 
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/envelope_model.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_blocks.h"
 #include "skinsim/hardware_models/receiver_circuit.h"
-#include "skinsim/hardware_models/receiver_fields.h"
+#include "skinsim/hardware_models/receiver_model.h"
 
 namespace skinsim::hardware_models {
 namespace envelope {
@@ -70,14 +65,7 @@ double settled_v1_rise_v(const ReceiverParams& p, const ModuleParams& m, double 
 }  // namespace
 
 double lock_threshold_photocurrent_a(const ReceiverParams& params, const ModuleParams& module) {
-  static std::mutex mutex;
-  static std::map<std::string, double> cache;
   const ReceiverParams p = without_output_calibration(params);
-  const std::string key = receiver_params_key(p, module);
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = cache.find(key); it != cache.end()) return it->second;
-  }
   const double th = digital_threshold_v(p);
   double lo = 0.0, hi = 1e-8;
   while (settled_v1_rise_v(p, module, hi) < th) {
@@ -91,59 +79,47 @@ double lock_threshold_photocurrent_a(const ReceiverParams& params, const ModuleP
     const double mid = 0.5 * (lo + hi);
     (settled_v1_rise_v(p, module, mid) < th ? lo : hi) = mid;
   }
-  const double result = 0.5 * (lo + hi);
-  std::lock_guard<std::mutex> lock(mutex);
-  cache[key] = result;
-  return result;
+  return 0.5 * (lo + hi);
 }
+
+namespace {
+// The nominal photocurrent given the lock threshold (1/d^2 from 5 in to 2.5 in).
+double nominal_from(const ReceiverParams& params, double lock_threshold_a) {
+  return params.nominal_photocurrent_a > 0.0 ? params.nominal_photocurrent_a
+                                             : 4.0 * lock_threshold_a;
+}
+}  // namespace
 
 double nominal_photocurrent_a(const ReceiverParams& params, const ModuleParams& module) {
   if (params.nominal_photocurrent_a > 0.0) return params.nominal_photocurrent_a;
-  return 4.0 * lock_threshold_photocurrent_a(params, module);  // 1/d^2 from 5 in to 2.5 in
+  return nominal_from(params, lock_threshold_photocurrent_a(params, module));
 }
 
-// Memoised per process (a circuit steady state costs about 0.1 s): keyed by the parameter
-// key of the neutralised parameters (out_offset_v among them), the module and the exact bits of the
-// nominal current, so a hit returns what the computation would.
+ReceiverCalibration calibrate_receiver(const ReceiverParams& params, const ModuleParams& module) {
+  ReceiverCalibration c;
+  c.lock_threshold_a = lock_threshold_photocurrent_a(params, module);
+  c.nominal_photocurrent_a = nominal_from(params, c.lock_threshold_a);
+  c.params = params;
+  if (params.out_gain == 0.0)
+    c.params.out_gain = calibrate_output_gain(params, c.nominal_photocurrent_a, module);
+  return c;
+}
+
 double calibrate_output_gain(const ReceiverParams& params, double nominal_a,
                              const ModuleParams& module) {
-  static std::mutex mutex;
-  static std::map<std::string, double> cache;
   const ReceiverParams p = without_output_calibration(params);
-  const std::string key = receiver_params_key(p, module) +
-                          "nominal=" + std::to_string(std::bit_cast<std::uint64_t>(nominal_a));
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = cache.find(key); it != cache.end()) return it->second;
-  }
   const double rise = settled_v1_rise_v(p, module, nominal_a);
   if (!(rise > 0.0))
     throw NumericalError("receiver calibration", 0.0,
                          "the nominal photocurrent gives no v1 rise; cannot set IC4's gain");
   constexpr double kNominalOutV = 3.0;
-  const double gain = (params.out_offset_v - kNominalOutV) / rise;
-  std::lock_guard<std::mutex> lock(mutex);
-  cache[key] = gain;
-  return gain;
+  return (params.out_offset_v - kNominalOutV) / rise;
 }
 
 ReceiverParams with_calibrated_gain(const ReceiverParams& params, const ModuleParams& module) {
   if (params.out_gain != 0.0) return params;
-  static std::mutex mutex;
-  static std::map<std::string, double> cache;
-  const std::string key = receiver_params_key(params, module);
-  double gain = 0.0;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = cache.find(key); it != cache.end()) gain = it->second;
-  }
-  if (gain == 0.0) {
-    gain = calibrate_output_gain(params, nominal_photocurrent_a(params, module), module);
-    std::lock_guard<std::mutex> lock(mutex);
-    cache[key] = gain;
-  }
   ReceiverParams p = params;
-  p.out_gain = gain;
+  p.out_gain = calibrate_output_gain(params, nominal_photocurrent_a(params, module), module);
   return p;
 }
 

@@ -8,9 +8,11 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/envelope_model.h"
+#include "skinsim/hardware_models/envelope_tables.h"
 #include "skinsim/hardware_models/receiver_blocks.h"
 
 namespace skinsim::hardware_models {
@@ -232,8 +234,9 @@ const char* CircuitReceiver::block_of(std::size_t index) {
 }
 
 CircuitReceiver::CircuitReceiver(const ReceiverParams& params, const ModuleParams& module,
-                                 const ReceiverInput& input)
-    : params_(params), module_(module), input_(input) {
+                                 const ReceiverInput& input,
+                                 std::shared_ptr<const envelope::EnvelopeTables> tables)
+    : params_(params), module_(module), input_(input), tables_(std::move(tables)) {
   validate_receiver_params(params_, module_);
   tau1_s_ = params_.r3_ohm * params_.c3_f;
   tau2_s_ = params_.r2_ohm * params_.c2_f;
@@ -298,7 +301,8 @@ CircuitReceiver::CircuitReceiver(const CircuitReceiver& o)
       foreign_a_(o.foreign_a_),
       digital_(o.digital_),
       pulses_(o.pulses_),
-      settled_cache_(o.settled_cache_) {
+      settled_cache_(o.settled_cache_),
+      tables_(o.tables_) {
   system_ = std::make_unique<System>(*this);
   cvode_ = std::make_unique<numerics::Cvode>(*system_, t_s_, y_, cvode_options());
 }
@@ -551,9 +555,11 @@ double CircuitReceiver::vco_hz() const { return blocks::vco_hz(params_, module_.
 double CircuitReceiver::limiter_out_v() const { return blocks::limiter_v(params_, state()[kVa]); }
 
 double CircuitReceiver::settled_analog_out_v() const {
-  if (!settled_cache_)
-    settled_cache_ = envelope::settled_analog_out_v(params_, module_, input_.pulse_photocurrent_a,
+  if (!settled_cache_) {
+    if (!tables_) tables_ = envelope::load_tables(params_, module_);
+    settled_cache_ = envelope::settled_analog_out_v(*tables_, params_, input_.pulse_photocurrent_a,
                                                     input_.ambient_a);
+  }
   return *settled_cache_;
 }
 

@@ -5,8 +5,10 @@
 
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/envelope_model.h"
+#include "skinsim/hardware_models/envelope_tables.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_circuit.h"
+#include "skinsim/hardware_models/receiver_model.h"
 
 namespace skinsim::hardware_models {
 namespace {
@@ -85,14 +87,28 @@ double digital_threshold_v(const ReceiverParams& p) {
   return p.r3_ohm * p.gm_a_v * (2.0 * std::numbers::sqrt2 / std::numbers::pi) * p.lock_input_vrms;
 }
 
+ReceiverModel compile_receiver(const ReceiverParams& params, const ModuleParams& module,
+                               Fidelity fidelity) {
+  validate_receiver_params(params, module);
+  ReceiverModel m{with_calibrated_gain(params, module), module, fidelity, nullptr};
+  m.tables = envelope::load_tables(m.params, module);
+  return m;
+}
+
+std::unique_ptr<Receiver> make_receiver(const ReceiverModel& model, const ReceiverInput& initial) {
+  if (model.fidelity == Fidelity::kCircuit)
+    return std::make_unique<CircuitReceiver>(model.params, model.module, initial, model.tables);
+  auto rx = envelope::make_envelope_receiver(model.params, model.module, model.tables);
+  rx->set_input(initial);
+  return rx;
+}
+
 std::unique_ptr<Receiver> make_receiver(const ReceiverParams& params, const ModuleParams& module,
                                         Fidelity fidelity, const ReceiverInput& initial) {
   validate_receiver_params(params, module);
-  const ReceiverParams p = with_calibrated_gain(params, module);
-  if (fidelity == Fidelity::kCircuit) return std::make_unique<CircuitReceiver>(p, module, initial);
-  auto rx = envelope::make_envelope_receiver(p, module);
-  rx->set_input(initial);
-  return rx;
+  ReceiverModel m{with_calibrated_gain(params, module), module, fidelity, nullptr};
+  if (fidelity == Fidelity::kEnvelope) m.tables = envelope::load_tables(m.params, module);
+  return make_receiver(m, initial);
 }
 
 }  // namespace skinsim::hardware_models

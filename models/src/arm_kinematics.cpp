@@ -1,7 +1,6 @@
 // Planar two-link kinematics of the PUMA 562 arm (see arm_kinematics.h for conventions).
 #include "skinsim/models/arm_kinematics.h"
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -11,27 +10,8 @@
 namespace skinsim::models {
 
 namespace {
-// Unit vector at angle a. The last two angles' vectors are remembered per thread (a pose's
-// link boxes ask for theta1 and theta1 + theta2 several times): the same libm values, fewer
-// calls. Angles are matched by their bits (sin(-0) is -0).
-Eigen::Vector2d unit(double a) {
-  struct Memo {
-    std::uint64_t bits[2] = {0, 0};
-    bool valid[2] = {false, false};
-    Eigen::Vector2d v[2];
-    int next = 0;
-  };
-  thread_local Memo memo;
-  const auto bits = std::bit_cast<std::uint64_t>(a);
-  for (int i = 0; i < 2; ++i)
-    if (memo.valid[i] && memo.bits[i] == bits) return memo.v[i];
-  const int i = memo.next;
-  memo.next = 1 - i;
-  memo.bits[i] = bits;
-  memo.valid[i] = true;
-  memo.v[i] = {std::cos(a), std::sin(a)};
-  return memo.v[i];
-}
+// Unit vector at angle a.
+Eigen::Vector2d unit(double a) { return {std::cos(a), std::sin(a)}; }
 // Unit vector at angle a + 90 deg (d unit(a) / da).
 Eigen::Vector2d unit_perp(double a) { return {-std::sin(a), std::cos(a)}; }
 }  // namespace

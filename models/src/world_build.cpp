@@ -1,6 +1,5 @@
 // World construction: ODE initialisation per thread, obstacle and link geoms.
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -138,16 +137,8 @@ void set_planar_pose(dGeomID g, const Eigen::Vector2d& centre, const Eigen::Vect
 
 }  // namespace detail
 
-namespace {
-// The next World::serial (shared by all threads; only uniqueness matters, not order).
-std::uint64_t next_world_serial() {
-  static std::atomic<std::uint64_t> counter{0};
-  return ++counter;
-}
-}  // namespace
-
 World::Impl::Impl(const WorldParams& world, const ArmGeometryParams& arm)
-    : params(world), kin(arm), serial(next_world_serial()) {
+    : params(world), kin(arm) {
   ensure_ode_thread();
   if (!(world.arm_albedo >= 0.0 && world.arm_albedo <= 1.0))
     throw InputError("world.arm_albedo must be in [0, 1]");
@@ -281,6 +272,5 @@ const ArmKinematics& World::kinematics() const { return impl_->kin; }
 const WorldParams& World::params() const { return impl_->params; }
 std::size_t World::obstacle_count() const { return impl_->params.obstacles.size(); }
 const std::vector<WorldPart>& World::parts() const { return impl_->part_info; }
-std::uint64_t World::serial() const { return impl_->serial; }
 
 }  // namespace skinsim::models

@@ -186,7 +186,6 @@ struct World::Impl {
   std::array<LinkBox, 2> arm_links{};  // the links' boxes at arm_pose
   detail::GeomPtr ray;                 // reused by every ray cast
   JointAngles arm_pose;
-  std::uint64_t serial;  // World::serial
 
   Impl(const WorldParams& world, const ArmGeometryParams& arm);
 };

@@ -243,14 +243,39 @@ std::size_t padded(std::size_t n) { return (n + kLanes - 1) / kLanes * kLanes; }
 
 }  // namespace
 
+// The lanes and box lists of one batch (capacity kept between batches).
+struct RayWorkspace::Impl {
+  std::vector<BoxTarget> box_list;
+  std::vector<const detail::RayBox*> boxes;
+  RayLanes lanes;
+  std::vector<char> inside;  // per target: the common origin lies inside it
+};
+
+RayWorkspace::RayWorkspace() : impl_(std::make_unique<Impl>()) {}
+RayWorkspace::~RayWorkspace() = default;
+RayWorkspace::RayWorkspace(RayWorkspace&&) noexcept = default;
+RayWorkspace& RayWorkspace::operator=(RayWorkspace&&) noexcept = default;
+
 void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Vector3d> dirs,
                       double max_length_m, std::span<std::optional<RayHit>> hits,
                       std::uint8_t targets) const {
+  RayWorkspace workspace;
+  cast_rays(origin_m, dirs, max_length_m, hits, targets, workspace);
+}
+
+void World::rays_blocked(std::span<const Eigen::Vector3d> origins,
+                         std::span<const Eigen::Vector3d> dirs, std::span<const double> lengths_m,
+                         std::span<std::uint8_t> blocked, std::uint8_t targets) const {
+  RayWorkspace workspace;
+  rays_blocked(origins, dirs, lengths_m, blocked, targets, workspace);
+}
+
+void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Vector3d> dirs,
+                      double max_length_m, std::span<std::optional<RayHit>> hits,
+                      std::uint8_t targets, RayWorkspace& workspace) const {
   ensure_ode_thread();
   if (hits.size() != dirs.size()) throw InputError("cast_rays: hits.size() != dirs.size()");
-  thread_local std::vector<BoxTarget> box_list;
-  thread_local std::vector<const detail::RayBox*> boxes;
-  thread_local RayLanes lanes;
+  auto& [box_list, boxes, lanes, inside] = *workspace.impl_;
   if (!box_targets(*impl_, targets, box_list)) {
     for (std::size_t i = 0; i < dirs.size(); ++i)
       hits[i] = cast_ray(origin_m, dirs[i], max_length_m, targets);
@@ -271,7 +296,6 @@ void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Ve
   if (!normalise_lanes(lanes, padded(n)))
     for (std::size_t i = 0; i < n; ++i) detail::check_ray(origin_m, dirs[i], max_length_m);
   run_lanes(lanes, n, box_list, boxes);
-  thread_local std::vector<char> inside;  // per target: the common origin lies inside it
   inside.resize(box_list.size());
   for (std::size_t j = 0; j < box_list.size(); ++j)
     inside[j] = detail::starts_inside(*impl_, box_list[j].part, box_list[j].link, origin_m);
@@ -293,14 +317,13 @@ void World::cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Ve
 
 void World::rays_blocked(std::span<const Eigen::Vector3d> origins,
                          std::span<const Eigen::Vector3d> dirs, std::span<const double> lengths_m,
-                         std::span<std::uint8_t> blocked, std::uint8_t targets) const {
+                         std::span<std::uint8_t> blocked, std::uint8_t targets,
+                         RayWorkspace& workspace) const {
   ensure_ode_thread();
   const std::size_t n = origins.size();
   if (dirs.size() != n || lengths_m.size() != n || blocked.size() != n)
     throw InputError("rays_blocked: origins, dirs, lengths_m and blocked differ in size");
-  thread_local std::vector<BoxTarget> box_list;
-  thread_local std::vector<const detail::RayBox*> boxes;
-  thread_local RayLanes lanes;
+  auto& [box_list, boxes, lanes, inside] = *workspace.impl_;
   if (!box_targets(*impl_, targets, box_list)) {
     for (std::size_t i = 0; i < n; ++i)
       blocked[i] = cast_ray(origins[i], dirs[i], lengths_m[i], targets).has_value() ? 1 : 0;

@@ -9,6 +9,7 @@
 
 #include "skinsim/core/error.h"
 #include "skinsim/core/units.h"
+#include "skinsim/scheduler/compiled_model.h"
 
 namespace skinsim::scheduler::cosim {
 
@@ -90,13 +91,14 @@ models::PumaServoState& ArmPlant::synced() const {
   return state_;
 }
 
-SkinOptics::SkinOptics(const scenario::Scenario& sc, double responsivity_a, std::uint64_t seed)
+SkinOptics::SkinOptics(const scenario::Scenario& sc, const CompiledModel& model)
     : optics_params_(sc.hardware.optics),
       layout_(sc.hardware.layout, sc.arm.geometry),
-      optics_(sc.hardware.optics, sc.hardware.layout, seed),
+      optics_(model.hardware->optics),
+      scene_(model.scene),
       kin_(sc.arm.geometry),
       world_(sc.world, sc.arm.geometry),
-      responsivity_a_(responsivity_a),
+      responsivity_a_(model.hardware->calibration.responsivity_a),
       lever_m_(units::in_to_m(sc.hardware.optics.detection_distance_in)),
       last_(static_cast<std::size_t>(sc.hardware.layout.modules)) {}
 
@@ -145,19 +147,19 @@ double SkinOptics::evaluate(const hw::PairPose& pose, const models::JointAngles&
         world_.arm_pose().theta2_rad == q.theta2_rad))
     world_.set_arm_pose(q);
   // Own-pair light via obstacles and the links; no direct path to its own detector.
-  const hw::Coupling c = optics_.coupling(world_, pose.led, pose.detector, models::kRayAll, false);
+  const hw::Coupling c =
+      optics_.coupling(world_, scene_, workspace_, pose.led, pose.detector, models::kRayAll, false);
   return responsivity_a_ * c.total();
 }
 
-SkinModel::SkinModel(const hw::ReceiverParams& receiver,
-                     const std::vector<hw::ModuleParams>& modules, hw::Fidelity fidelity,
+SkinModel::SkinModel(const std::vector<hw::ReceiverModel>& receivers,
                      const hw::OpticsParams& optics)
-    : held_(modules.size()),
-      photocurrent_a_(modules.size(), 0.0),
-      held_photocurrent_a_(modules.size(), 0.0),
+    : held_(receivers.size()),
+      photocurrent_a_(receivers.size(), 0.0),
+      held_photocurrent_a_(receivers.size(), 0.0),
       optics_(optics) {
-  for (const auto& m : modules) {
-    rx_.push_back(hw::make_receiver(receiver, m, fidelity));
+  for (const hw::ReceiverModel& m : receivers) {
+    rx_.push_back(hw::make_receiver(m));
     rx_.back()->set_input(hw::receiver_input(optics_, 0.0));
   }
 }

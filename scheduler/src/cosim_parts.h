@@ -21,6 +21,7 @@
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/hardware_models/receiver.h"
+#include "skinsim/hardware_models/receiver_model.h"
 #include "skinsim/hardware_models/sensor_interface.h"
 #include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/models/arm_kinematics.h"
@@ -28,6 +29,10 @@
 #include "skinsim/models/world.h"
 #include "skinsim/scenario/scenario.h"
 #include "skinsim/scheduler/continuous_model.h"
+
+namespace skinsim::scheduler {
+struct CompiledModel;
+}
 
 namespace skinsim::scheduler::cosim {
 
@@ -91,10 +96,12 @@ class ArmPlant : public ContinuousModel {
   SimTime t_;
 };
 
-// The skin's optics in the true world: pulse photocurrent of one pair at a pose.
+// The skin's optics in the true world: pulse photocurrent of one pair at a pose. The bundle,
+// calibration and culling scene are the compiled model's (which must outlive it); the
+// world at the arm's pose and the optics scratch are its own.
 class SkinOptics {
  public:
-  SkinOptics(const scenario::Scenario& sc, double responsivity_a, std::uint64_t seed);
+  SkinOptics(const scenario::Scenario& sc, const CompiledModel& model);
   // Responsivity x own coupling of pair (module, pair) at the true pose q (always
   // evaluated; remembered as the module's last evaluation).
   double photocurrent_a(int module, int pair, const models::JointAngles& q);
@@ -113,7 +120,9 @@ class SkinOptics {
  private:
   hardware_models::OpticsParams optics_params_;
   hardware_models::SkinLayout layout_;
-  hardware_models::Optics optics_;
+  const hardware_models::Optics& optics_;
+  const hardware_models::OpticsScene& scene_;
+  hardware_models::OpticsWorkspace workspace_;
   models::ArmKinematics kin_;
   models::World world_;
   double responsivity_a_;
@@ -146,9 +155,9 @@ class SkinOptics {
 // then evaluated at those instants only, see docs/cosim.md).
 class SkinModel : public ContinuousModel {
  public:
-  SkinModel(const hardware_models::ReceiverParams& receiver,
-            const std::vector<hardware_models::ModuleParams>& modules,
-            hardware_models::Fidelity fidelity, const hardware_models::OpticsParams& optics);
+  // One receiver per model (module), with the ambient light of `optics`.
+  SkinModel(const std::vector<hardware_models::ReceiverModel>& receivers,
+            const hardware_models::OpticsParams& optics);
   std::string name() const override { return "skin"; }
   SimTime time() const override { return t_; }
   std::optional<SimTime> advance_to(SimTime t) override;

@@ -5,10 +5,13 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "skinsim/core/error.h"
 #include "skinsim/core/units.h"
+#include "skinsim/scheduler/compiled_model.h"
 #include "skinsim/scheduler/periodic_clock.h"
 #include "skinsim/scheduler/stall_watch.h"
 
@@ -24,16 +27,18 @@ Kernel::Options kernel_options(const CosimOptions& o) {
 }
 }  // namespace
 
-Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out)
+Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out,
+         std::shared_ptr<const CompiledModel> model)
     : sc_(sc),
       options_(options),
       fidelity_(hw::parse_fidelity(options.fidelity.value_or(sc.sim.fidelity))),
       kernel_(kernel_options(options)),
+      model_(model ? std::move(model) : compile(sc, fidelity_)),
+      calibration_(model_->hardware->calibration),
       cost_model_(sc.hardware.costs),
       interface_(sc.hardware.adc, sc.hardware.layout.modules, sc.hardware.layout.pairs_per_module) {
-  if (sc.hardware.modules.size() != static_cast<std::size_t>(sc.hardware.layout.modules))
-    throw InputError("hardware.modules: expected one entry per module (" +
-                     std::to_string(sc.hardware.layout.modules) + ")");
+  if (model_->key != compile_key(sc, fidelity_))
+    throw std::logic_error("co-simulation: the compiled model is of other parameters");
   puma_owner_ = kernel_.register_owner("puma");
   const OwnerId servo_owner = kernel_.register_owner("servo");
   senscon_owner_ = kernel_.register_owner("senscon");
@@ -42,15 +47,13 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
   recorder_owner_ = kernel_.register_owner("recorder");
 
   const std::uint64_t seed = sc.sim.seed;
-  calibration_ = hw::calibrate_optics(sc.hardware, 0, fidelity_, seed);
   const models::JointAngles q0 =
       models::from_degrees(sc.host.start_theta1_deg, sc.host.start_theta2_deg);
   plant_ = std::make_unique<ArmPlant>(sc.arm, q0, options.arm_rk4_substeps);
-  skin_ = std::make_unique<SkinModel>(calibration_.receiver, sc.hardware.modules, fidelity_,
-                                      sc.hardware.optics);
+  skin_ = std::make_unique<SkinModel>(model_->hardware->receivers, sc.hardware.optics);
   held_reference_ = options.held_reference;
   result_.samples.held_reference = held_reference_;
-  optics_ = std::make_unique<SkinOptics>(sc, calibration_.responsivity_a, seed);
+  optics_ = std::make_unique<SkinOptics>(sc, *model_);
   truth_ = std::make_unique<models::World>(sc.world, sc.arm.geometry);
   {  // the link boxes: upper arm [0, l1] x +-w1/2, forearm [-tail, l2] x +-w2/2
     const auto& g = sc.arm.geometry;
@@ -163,7 +166,7 @@ CosimResult Run::execute() {
 namespace skinsim::scheduler {
 
 CosimResult run_cosimulation(const scenario::Scenario& scenario, const CosimOptions& options,
-                             traces::OutputDir* out) {
+                             traces::OutputDir* out, std::shared_ptr<const CompiledModel> model) {
   if (options.max_output_bytes > 0 || options.max_events > 0) {
     const RunEstimate e = estimate_run(scenario, options, out != nullptr);
     auto text = [](double x) {
@@ -187,7 +190,7 @@ CosimResult run_cosimulation(const scenario::Scenario& scenario, const CosimOpti
   std::optional<StallWatch> watch;
   if (options.stall_timeout_s > 0 && options.on_stall)
     watch.emplace(options.stall_timeout_s, options.on_stall);
-  cosim::Run run(scenario, options, out);
+  cosim::Run run(scenario, options, out, std::move(model));
   // Detaches before `run` (and its kernel) goes, also when execute() throws.
   struct Detach {
     std::optional<StallWatch>& w;

@@ -34,7 +34,9 @@ struct Recorders {
 
 class Run {
  public:
-  Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out);
+  // `model`: the scenario's compiled model (null: compiled here).
+  Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out,
+      std::shared_ptr<const CompiledModel> model);
   CosimResult execute();
   const Kernel& kernel() const { return kernel_; }
 
@@ -82,6 +84,8 @@ class Run {
   CosimOptions options_;
   hardware_models::Fidelity fidelity_;
   Kernel kernel_;
+  std::shared_ptr<const CompiledModel> model_;             // immutable, maybe shared
+  const hardware_models::OpticsCalibration& calibration_;  // model_'s
   OwnerId puma_owner_, senscon_owner_, planner_owner_, host_owner_, recorder_owner_;
 
   // Plant.
@@ -89,7 +93,6 @@ class Run {
   std::unique_ptr<SkinModel> skin_;
   std::unique_ptr<SkinOptics> optics_;
   std::unique_ptr<models::World> truth_;  // the host's true geometry (watchdog, clearance)
-  hardware_models::OpticsCalibration calibration_;
 
   // Computers and what they share.
   hardware_models::CostModel cost_model_;

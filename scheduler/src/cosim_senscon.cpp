@@ -14,6 +14,8 @@
 // model's poll budget (hardware_models/cpu_cost.h), so the dwell hides them.
 #include "cosim_run.h"
 #include "skinsim/hardware_models/envelope_model.h"
+#include "skinsim/hardware_models/envelope_tables.h"
+#include "skinsim/scheduler/compiled_model.h"
 
 namespace skinsim::scheduler::cosim {
 
@@ -121,9 +123,10 @@ void Run::senscon_adc_read() {
 // Check mode: how far the sampled module's settled output is from the exact input's.
 void Run::check_optics(int module, double settled_v) {
   const double exact_a = optics_->exact_photocurrent_a(module, current_address_, true_angles());
+  const hardware_models::ReceiverModel& rx =
+      model_->hardware->receivers[static_cast<std::size_t>(module)];
   const double exact_v = hardware_models::envelope::settled_analog_out_v(
-      calibration_.receiver, sc_.hardware.modules[static_cast<std::size_t>(module)], exact_a,
-      sc_.hardware.optics.ambient_dc_a);
+      *rx.tables, rx.params, exact_a, sc_.hardware.optics.ambient_dc_a);
   const double lsb_v = sc_.hardware.adc.vref_v / static_cast<double>(1 << sc_.hardware.adc.bits);
   const double err = std::abs(settled_v - exact_v) / lsb_v;
   auto& st = result_.samples;

@@ -4,11 +4,19 @@
 
 namespace skinsim::sweep {
 
-CaseMetrics evaluate_run_case(const CaseInput& input) {
+std::shared_ptr<const scheduler::CompiledModel> case_model(const scenario::Scenario& sc,
+                                                           const scheduler::CosimOptions& options,
+                                                           scheduler::HardwareCache* hardware) {
+  const auto fidelity = hardware_models::parse_fidelity(options.fidelity.value_or(sc.sim.fidelity));
+  return scheduler::compile(sc, fidelity, hardware);
+}
+
+CaseMetrics evaluate_run_case(const CaseInput& input, scheduler::HardwareCache* hardware) {
   scheduler::CosimOptions options;
   if (!input.fidelity.empty()) options.fidelity = input.fidelity;
   if (input.shuffle) options.shuffle_seed = input.seed;
-  const scheduler::CosimResult r = scheduler::run_cosimulation(input.scenario, options, nullptr);
+  const scheduler::CosimResult r = scheduler::run_cosimulation(
+      input.scenario, options, nullptr, case_model(input.scenario, options, hardware));
   int reached = 0;
   for (const auto& leg : r.legs) reached += leg.result == "reached";
   CaseMetrics m;

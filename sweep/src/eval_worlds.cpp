@@ -12,7 +12,7 @@
 
 namespace skinsim::sweep {
 
-CaseMetrics evaluate_worlds_case(const CaseInput& input) {
+CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCache* hardware) {
   if (!input.world) throw InputError("study kind worlds: the case names no world");
   worlds::WorldGenParams p = input.world->params;
   p.threads = 1;  // cases already run on every core
@@ -24,7 +24,8 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input) {
   if (!input.fidelity.empty()) options.fidelity = input.fidelity;
   if (input.shuffle) options.shuffle_seed = input.seed;
   options.record_path = true;
-  const scheduler::CosimResult r = scheduler::run_cosimulation(sc, options, nullptr);
+  const scheduler::CosimResult r =
+      scheduler::run_cosimulation(sc, options, nullptr, case_model(sc, options, hardware));
 
   const std::string expected = worlds::label_name(w.label);
   const std::string outcome = detail::world_outcome(expected, r);

@@ -1,15 +1,26 @@
 // evaluator_for(): study kind -> evaluator, and the metrics each kind is known to report.
+#include <memory>
+
 #include "evaluators.h"
 #include "skinsim/core/error.h"
+#include "skinsim/scheduler/compiled_model.h"
 
 namespace skinsim::sweep {
 
 CaseEvaluator evaluator_for(const std::string& kind) {
-  if (kind == "run") return &evaluate_run_case;
+  // Kinds run and worlds: the evaluator owns the compiled hardware of the cases it is given
+  // (one study run), so the calibration's circuit runs happen once per distinct hardware.
+  if (kind == "run") {
+    auto hardware = std::make_shared<scheduler::HardwareCache>();
+    return [hardware](const CaseInput& in) { return evaluate_run_case(in, hardware.get()); };
+  }
+  if (kind == "worlds") {
+    auto hardware = std::make_shared<scheduler::HardwareCache>();
+    return [hardware](const CaseInput& in) { return evaluate_worlds_case(in, hardware.get()); };
+  }
   if (kind == "interference") return &evaluate_interference_case;
   if (kind == "selftest") return &evaluate_selftest_case;
   if (kind == "timing") return &evaluate_timing_case;
-  if (kind == "worlds") return &evaluate_worlds_case;
   throw InputError("unknown study kind '" + kind + "'");
 }
 

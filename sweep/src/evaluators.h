@@ -1,12 +1,23 @@
 // The evaluators behind evaluator_for(), one per study kind (internal to sweep/).
 #pragma once
 
+#include <memory>
+
+#include "skinsim/scheduler/compiled_model.h"
+#include "skinsim/scheduler/cosim.h"
 #include "skinsim/sweep/case_evaluator.h"
 
 namespace skinsim::sweep {
 
-// kind "run": the co-simulation of the case's scenario; metrics from its result.
-CaseMetrics evaluate_run_case(const CaseInput& input);
+// The compiled model of `sc` (a case's scenario) for a run with `options`, its hardware
+// from `hardware` when given.
+std::shared_ptr<const scheduler::CompiledModel> case_model(const scenario::Scenario& sc,
+                                                           const scheduler::CosimOptions& options,
+                                                           scheduler::HardwareCache* hardware);
+
+// kind "run": the co-simulation of the case's scenario; metrics from its result. The
+// compiled hardware comes from `hardware` (the study's, shared by its cases) when given.
+CaseMetrics evaluate_run_case(const CaseInput& input, scheduler::HardwareCache* hardware = nullptr);
 // kind "interference": the module-interference bench of the case's scenario.
 CaseMetrics evaluate_interference_case(const CaseInput& input);
 // The value and label names evaluate_interference_case reports, in its order.
@@ -15,7 +26,8 @@ const std::vector<std::string>& interference_metric_names();
 CaseMetrics evaluate_timing_case(const CaseInput& input);
 // kind "worlds": a generated world (the case's WorldCase) through the co-simulation,
 // judged against its oracle label (eval_worlds.cpp).
-CaseMetrics evaluate_worlds_case(const CaseInput& input);
+CaseMetrics evaluate_worlds_case(const CaseInput& input,
+                                 scheduler::HardwareCache* hardware = nullptr);
 // kind "selftest": a cheap analytic function of the case (eval_selftest.cpp), for testing
 // the runner.
 CaseMetrics evaluate_selftest_case(const CaseInput& input);

@@ -65,8 +65,11 @@ TEST(OpticsCalibration, BlackIsSensedCloserThanWhite) {
     white.push_back({in_to_m(in), in_to_m(2.0), 0.8});
     black.push_back({in_to_m(in), in_to_m(2.0), 0.05});
   }
-  const auto w = hw::response_curve(hp, c, 0, hw::Fidelity::kEnvelope, white);
-  const auto b = hw::response_curve(hp, c, 0, hw::Fidelity::kEnvelope, black);
+  const hw::Optics optics(hp.optics, hp.layout);
+  const hw::ReceiverModel rx =
+      hw::compile_receiver(c.receiver, hp.modules[0], hw::Fidelity::kEnvelope);
+  const auto w = hw::response_curve(hp, c, rx, white, optics);
+  const auto b = hw::response_curve(hp, c, rx, black, optics);
   for (std::size_t i = 0; i < w.size(); ++i) {
     EXPECT_NEAR(b[i].photocurrent_a / w[i].photocurrent_a, 0.05 / 0.8, 1e-12);
     EXPECT_GE(b[i].vout_v, w[i].vout_v);

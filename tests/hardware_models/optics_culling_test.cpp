@@ -97,9 +97,9 @@ TEST_F(OpticsCulling, BitIdenticalToTheFullBundleOverPosesAndWorlds) {
   EXPECT_GT(dark, 100);  // and many that meet nothing (where the culling saves the casts)
 }
 
-// The obstacles' culling prisms are kept between evaluations (per thread) while the world's
-// parts stay the same: alternating between worlds that differ only in one obstacle's
-// position or depth must still give each world's own brute-force couplings, bit for bit.
+// The culling prisms are each world's own (its OpticsScene): alternating between worlds
+// that differ only in one obstacle's position or depth must give each world's own
+// brute-force couplings, bit for bit.
 TEST_F(OpticsCulling, KeptPrismsFollowTheWorldBeingAsked) {
   md::WorldParams near = cluttered_world(), moved = near, shallow = near;
   moved.obstacles[0].y_m = 0.45;        // the box moved into other beams

@@ -8,8 +8,10 @@
 
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/envelope_model.h"
+#include "skinsim/hardware_models/envelope_tables.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_circuit.h"
+#include "skinsim/hardware_models/receiver_model.h"
 
 namespace hm = skinsim::hardware_models;
 
@@ -71,11 +73,14 @@ TEST(ReceiverCalibration, NominalGivesThreeVolts) {
 
 TEST(ReceiverCalibration, NoReflectionGivesFiveVoltsAndOutFallsWithSignal) {
   const hm::ModuleParams m;
-  const hm::ReceiverParams p = hm::with_calibrated_gain(hm::ReceiverParams{}, m);
-  const double th = hm::lock_threshold_photocurrent_a(p, m);
+  const hm::ReceiverCalibration cal = hm::calibrate_receiver(hm::ReceiverParams{}, m);
+  const hm::ReceiverParams& p = cal.params;
+  const double th = cal.lock_threshold_a;
+  const auto tables = hm::envelope::load_tables(p, m);
   double last = 1e9;
   for (double r : {0.0, 1.0, 4.0, 16.0}) {
-    const double v = hm::envelope::settled_analog_out_v(p, m, r * th, p.calibration_ambient_a);
+    const double v =
+        hm::envelope::settled_analog_out_v(*tables, p, r * th, p.calibration_ambient_a);
     if (r == 0.0) {
       EXPECT_NEAR(v, 5.0, 0.01);
     }

@@ -8,6 +8,8 @@
 
 namespace skinsim::hardware_models::envelope {
 
+struct EnvelopeTables;
+
 // Periodic steady state of the circuit for constant inputs (no ripple), averaged over
 // whole VCO cycles after settling.
 struct CircuitSteadyState {
@@ -17,11 +19,13 @@ struct CircuitSteadyState {
 CircuitSteadyState circuit_steady_state(const ReceiverParams& params, const ModuleParams& module,
                                         double pulse_photocurrent_a, double ambient_a);
 
-// Settled analog out from the calibrated envelope tables (built on first use).
-double settled_analog_out_v(const ReceiverParams& params, const ModuleParams& module,
+// Settled analog out of a receiver with `params` from its calibrated envelope tables.
+double settled_analog_out_v(const EnvelopeTables& tables, const ReceiverParams& params,
                             double pulse_photocurrent_a, double ambient_a);
 
+// An envelope receiver driven by `tables` (those of params and module).
 std::unique_ptr<Receiver> make_envelope_receiver(const ReceiverParams& params,
-                                                 const ModuleParams& module);
+                                                 const ModuleParams& module,
+                                                 std::shared_ptr<const EnvelopeTables> tables);
 
 }  // namespace skinsim::hardware_models::envelope

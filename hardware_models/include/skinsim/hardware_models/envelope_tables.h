@@ -14,7 +14,7 @@ struct EnvelopeTables {
   std::vector<double> pulse_grid_a, ambient_grid_a;
   std::vector<double> v1_rise_v, v2_rise_v;  // [ambient index * pulses + pulse index]
   // The monotone cubic's node slopes in the pulse direction, laid out as the rises, filled
-  // by prepare_slopes() (tables_for does); rises_at_ambients uses them when their sizes
+  // by prepare_slopes() (load_tables does); rises_at_ambients uses them when their sizes
   // match the tables, so call prepare_slopes() again after changing a table.
   std::vector<double> v1_pulse_slope_v, v2_pulse_slope_v;
   void prepare_slopes();
@@ -32,8 +32,11 @@ struct EnvelopeTables {
                          double* v1_rise_out, double* v2_rise_out) const;
 };
 
-// The tables for a parameter set (IC4's gain, offset and filter do not enter them).
-std::shared_ptr<const EnvelopeTables> tables_for(const ReceiverParams& params,
-                                                 const ModuleParams& module);
+// The tables for a parameter set (IC4's gain, offset and filter do not enter them): read
+// from $SKINSIM_CACHE_DIR when that holds them, else built from circuit runs (about 110
+// steady states) and written there. Nothing is kept in memory: the caller keeps the result
+// (ReceiverModel::tables) for as long as it needs it.
+std::shared_ptr<const EnvelopeTables> load_tables(const ReceiverParams& params,
+                                                  const ModuleParams& module);
 
 }  // namespace skinsim::hardware_models::envelope

@@ -32,6 +32,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "skinsim/hardware_models/hardware_params.h"
@@ -62,6 +63,45 @@ struct OpticsAabb {
 };
 }  // namespace detail
 
+// What the optics' culling knows of one world, fixed by its obstacles and the arm's link
+// sizes (not by the arm's pose): each obstacle part's prism and padded bounds, each link's
+// prism in its own frame. Immutable once built; built once per world and shared (also
+// between threads) by every evaluation in a world with the same obstacles and arm.
+class OpticsScene {
+ public:
+  explicit OpticsScene(const models::World& world);
+  ~OpticsScene();
+  OpticsScene(OpticsScene&&) noexcept;
+  OpticsScene& operator=(OpticsScene&&) noexcept;
+  // True when `world` has exactly the obstacle parts, depths and link sizes it was built
+  // from (an evaluation's precondition).
+  bool matches(const models::World& world) const;
+
+ private:
+  friend class Optics;
+  struct Impl;
+  std::unique_ptr<const Impl> impl_;
+};
+
+// The scratch of coupling evaluations: per-ray buffers that keep their capacity between
+// calls (no allocation per call). Mutable data owned by the caller, one per thread of
+// evaluation; an evaluation's result never depends on what the workspace held before.
+class OpticsWorkspace {
+ public:
+  OpticsWorkspace();
+  ~OpticsWorkspace();
+  OpticsWorkspace(OpticsWorkspace&&) noexcept;
+  OpticsWorkspace& operator=(OpticsWorkspace&&) noexcept;
+
+ private:
+  friend class Optics;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The optics model: parameters and the ray bundle, immutable after construction (shared
+// read-only); the world's culling data and the scratch are passed in (OpticsScene,
+// OpticsWorkspace).
 class Optics {
  public:
   // Validates the parameters (InputError) and builds the ray bundle.
@@ -71,6 +111,12 @@ class Optics {
   // Light from `led` reaching `detector` via the surfaces the rays of `targets` see
   // (obstacles and, with kRayArm bits, the links at world.arm_pose()), plus the direct
   // line of sight when `direct` is true. Shadow and line-of-sight rays see everything.
+  // `scene` must match `world` (OpticsScene::matches); `workspace` is scratch.
+  Coupling coupling(const models::World& world, const OpticsScene& scene,
+                    OpticsWorkspace& workspace, const OrientedPoint& led,
+                    const OrientedPoint& detector, std::uint8_t targets = models::kRayAll,
+                    bool direct = true) const;
+  // The same for one evaluation: builds the world's scene and a workspace for this call.
   Coupling coupling(const models::World& world, const OrientedPoint& led,
                     const OrientedPoint& detector, std::uint8_t targets = models::kRayAll,
                     bool direct = true) const;
@@ -96,18 +142,19 @@ class Optics {
   double detector_half_angle_rad() const { return det_half_angle_; }
 
  private:
-  double reflected(const models::World& world, const OrientedPoint& led, const OrientedPoint& det,
-                   std::uint8_t targets, int& hit, int& counted) const;
+  double reflected(const models::World& world, const OpticsScene& scene, OpticsWorkspace& workspace,
+                   const OrientedPoint& led, const OrientedPoint& det, std::uint8_t targets,
+                   int& hit, int& counted) const;
   // The targets the bundle's cone may reach, their padded bounding boxes, and the boxes of
   // the links among `targets` at the world's arm pose.
-  std::uint8_t reachable_targets(const models::World& world, const Eigen::Vector3d& origin,
-                                 const Eigen::Vector3d& a, std::uint8_t targets,
-                                 std::vector<detail::OpticsAabb>& boxes,
+  std::uint8_t reachable_targets(const models::World& world, const OpticsScene& scene,
+                                 const Eigen::Vector3d& origin, const Eigen::Vector3d& a,
+                                 std::uint8_t targets, std::vector<detail::OpticsAabb>& boxes,
                                  std::array<models::LinkBox, 2>& links) const;
   // True when the rays' origin and the detector lie deep inside one link the rays see, no
   // obstacle reaches into it and the cone misses the other link: no ray can then count
   // (optics.cpp says why).
-  bool buried(const models::World& world, const Eigen::Vector3d& origin,
+  bool buried(const OpticsScene& scene, const Eigen::Vector3d& origin,
               const Eigen::Vector3d& detector, std::uint8_t targets,
               const std::array<models::LinkBox, 2>& links) const;
 

@@ -16,6 +16,7 @@
 #include "skinsim/hardware_models/hardware_params.h"
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/receiver.h"
+#include "skinsim/hardware_models/receiver_model.h"
 
 namespace skinsim::hardware_models {
 
@@ -56,19 +57,26 @@ struct OpticsCalibration {
 std::vector<double> range_table_distances_m();
 
 // The optical scale and IC4 gain of calibrate_optics (everything but the range table) for
-// a module with parameters `module`; the interference bench needs no range table.
+// a module with parameters `module`, with the bench pair's `optics` (hw.optics,
+// hw.layout); the interference bench needs no range table.
 OpticsCalibration calibrate_optical_scale(const HardwareParams& hw, const ModuleParams& module,
-                                          std::uint64_t seed = kDefaultOpticsSeed);
+                                          const Optics& optics);
 
-// Calibrates as described above for `module` at `fidelity`; the range table uses the
-// calibration target (white paper, on axis) at range_table_distances_m().
+// The range table of `cal`: the calibration target (white paper, on axis) at
+// range_table_distances_m(), seen by `receiver` (compiled from cal.receiver).
+std::vector<ResponseRow> range_table(const HardwareParams& hw, const OpticsCalibration& cal,
+                                     const ReceiverModel& receiver, const Optics& optics);
+
+// Calibrates as described above for `module` at `fidelity` (its own ray bundle and
+// receiver model, both built once).
 OpticsCalibration calibrate_optics(const HardwareParams& hw, int module, Fidelity fidelity,
                                    std::uint64_t seed = kDefaultOpticsSeed);
 
-// Settled analog out and ADC code of the calibrated receiver for each target (Fig. 5).
+// Settled analog out and ADC code of `receiver` (compiled from cal.receiver) for each
+// target (Fig. 5).
 std::vector<ResponseRow> response_curve(const HardwareParams& hw, const OpticsCalibration& cal,
-                                        int module, Fidelity fidelity,
+                                        const ReceiverModel& receiver,
                                         const std::vector<BenchTarget>& targets,
-                                        std::uint64_t seed = kDefaultOpticsSeed);
+                                        const Optics& optics);
 
 }  // namespace skinsim::hardware_models

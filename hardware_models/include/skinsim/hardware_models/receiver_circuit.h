@@ -31,6 +31,10 @@
 
 namespace skinsim::hardware_models {
 
+namespace envelope {
+struct EnvelopeTables;
+}
+
 class CircuitReceiver final : public Receiver {
  public:
   // The states CVODE integrates (see the file comment).
@@ -38,9 +42,12 @@ class CircuitReceiver final : public Receiver {
   static const std::array<const char*, kSize>& state_names();
   static const char* block_of(std::size_t index);
 
-  // Starts at t = 0 in the DC operating point of `input` with the LED off.
+  // Starts at t = 0 in the DC operating point of `input` with the LED off. `tables` (those
+  // of params and module) give settled_analog_out_v; without them they are loaded on its
+  // first call (envelope::load_tables).
   CircuitReceiver(const ReceiverParams& params, const ModuleParams& module,
-                  const ReceiverInput& input = {});
+                  const ReceiverInput& input = {},
+                  std::shared_ptr<const envelope::EnvelopeTables> tables = nullptr);
   ~CircuitReceiver() override;
   // A copy in the present state with a fresh integrator (continues within tolerance).
   std::unique_ptr<Receiver> clone() const override;
@@ -138,6 +145,7 @@ class CircuitReceiver final : public Receiver {
   bool digital_ = false;
   long pulses_ = 0;
   mutable std::optional<double> settled_cache_;
+  mutable std::shared_ptr<const envelope::EnvelopeTables> tables_;  // this receiver's own
   numerics::CvodeStats stats_done_;
   long restarts_ = 0;
   friend class System;

@@ -84,6 +84,22 @@ struct WorldPart {
 // with polygon_problem(), so the two cannot disagree.
 Polygon2d polygon_outline(const ObstacleParams& o);
 
+// Scratch of World::cast_rays and World::rays_blocked: the rays' lanes and box lists, kept
+// by the caller (one per thread) so a batch allocates nothing; no answer depends on what it
+// held before.
+class RayWorkspace {
+ public:
+  RayWorkspace();
+  ~RayWorkspace();
+  RayWorkspace(RayWorkspace&&) noexcept;
+  RayWorkspace& operator=(RayWorkspace&&) noexcept;
+
+ private:
+  friend class World;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 class World {
  public:
   // Builds the ODE geoms. Throws skinsim::InputError for an unknown shape, non-positive
@@ -112,11 +128,18 @@ class World {
   // (hits.size() must equal dirs.size()).
   // When everything among `targets` is a box (box obstacles, the links) the rays are cast
   // four at a time with the same arithmetic, so the answers are cast_ray's, bit for bit.
+  // `workspace` is the batch's scratch (kept by the caller to save allocations).
+  void cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Vector3d> dirs,
+                 double max_length_m, std::span<std::optional<RayHit>> hits, std::uint8_t targets,
+                 RayWorkspace& workspace) const;
   void cast_rays(const Eigen::Vector3d& origin_m, std::span<const Eigen::Vector3d> dirs,
                  double max_length_m, std::span<std::optional<RayHit>> hits,
                  std::uint8_t targets = kRayObstacles) const;
   // blocked[i] = 1 when cast_ray(origins[i], dirs[i], lengths_m[i], targets) meets
   // anything (all spans of one size); batched like cast_rays.
+  void rays_blocked(std::span<const Eigen::Vector3d> origins, std::span<const Eigen::Vector3d> dirs,
+                    std::span<const double> lengths_m, std::span<std::uint8_t> blocked,
+                    std::uint8_t targets, RayWorkspace& workspace) const;
   void rays_blocked(std::span<const Eigen::Vector3d> origins, std::span<const Eigen::Vector3d> dirs,
                     std::span<const double> lengths_m, std::span<std::uint8_t> blocked,
                     std::uint8_t targets = kRayAll) const;
@@ -133,9 +156,6 @@ class World {
   std::size_t obstacle_count() const;
   // All convex parts, ordered by obstacle then part.
   const std::vector<WorldPart>& parts() const;
-  // A number no other world built in this process has (each copy gets its own), fixed for
-  // the world's life, as are its parts and params: a cheap key for caches derived from them.
-  std::uint64_t serial() const;
 
   struct Impl;
 

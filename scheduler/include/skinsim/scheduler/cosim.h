@@ -27,6 +27,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,8 @@ class OutputDir;
 }
 
 namespace skinsim::scheduler {
+
+struct CompiledModel;
 
 struct CosimOptions {
   std::optional<std::string> fidelity;        // overrides scenario.sim.fidelity
@@ -157,9 +160,13 @@ struct CosimResult {
 
 // Runs the scenario. With `out`, the traces go into it (signals.csv, adc_samples.csv,
 // planner.csv, trace.events, digital.vcd); the caller writes the summary and commits.
+// `model` is the scenario's compiled model (compile(), compiled_model.h) at the run's
+// fidelity, shared read-only; without it the run compiles its own. A model compiled from
+// other inputs is a std::logic_error.
 // Bad scenario values throw skinsim::InputError before the run starts; a failure during the
 // run ends it with status.reason == kError and result "aborted".
 CosimResult run_cosimulation(const scenario::Scenario& scenario, const CosimOptions& options,
-                             traces::OutputDir* out);
+                             traces::OutputDir* out,
+                             std::shared_ptr<const CompiledModel> model = nullptr);
 
 }  // namespace skinsim::scheduler

@@ -1,0 +1,30 @@
+// The compiled hardware of one scenario (MuJoCo's model/data split): what the parameters
+// and the seed fix and the co-simulation only reads: the ray bundle, the optical
+// calibration with its range table, and every module's receiver model (calibrated gain,
+// envelope tables). Built once by compile_hardware and shared read-only, also between
+// threads; each run's receivers, optics scratch and world are its own data.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "skinsim/hardware_models/hardware_params.h"
+#include "skinsim/hardware_models/optics.h"
+#include "skinsim/hardware_models/optics_calibration.h"
+#include "skinsim/hardware_models/receiver.h"
+#include "skinsim/hardware_models/receiver_model.h"
+
+namespace skinsim::hardware_models {
+
+struct HardwareModel {
+  Optics optics;                         // the LED's ray bundle (seeded)
+  OpticsCalibration calibration;         // of module 0, with the range table
+  std::vector<ReceiverModel> receivers;  // one per module, from calibration.receiver
+};
+
+// Builds the bundle once, calibrates the optical scale and IC4's gain on module 0, compiles
+// each module's receiver at `fidelity` and measures the range table with module 0's.
+// Throws InputError for bad parameters (hw.modules must have hw.layout.modules entries).
+HardwareModel compile_hardware(const HardwareParams& hw, Fidelity fidelity, std::uint64_t seed);
+
+}  // namespace skinsim::hardware_models
