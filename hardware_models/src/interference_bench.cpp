@@ -2,12 +2,14 @@
 // circuit runs (see interference.h).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "interference_internal.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/interference.h"
+#include "skinsim/hardware_models/interference_calibration.h"
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/hardware_models/receiver_blocks.h"
@@ -118,9 +120,12 @@ VictimTrace circuit_victim_trace(const ReceiverParams& params, const ModuleParam
   return tr;
 }
 
-InterferenceResult run_interference(const InterferenceParams& p, const HardwareParams& hw,
-                                    const models::ArmParams& arm, const models::WorldParams& world,
-                                    std::uint64_t seed) {
+namespace {
+
+// The whole bench, calibrated here unless `given` holds calibrate_interference's result.
+InterferenceResult run_bench(const InterferenceParams& p, const HardwareParams& hw,
+                             const models::ArmParams& arm, const models::WorldParams& world,
+                             std::uint64_t seed, const OpticsCalibration* given) {
   validate_interference(p, hw);
   InterferenceResult r;
   ModuleParams victim = hw.modules[static_cast<std::size_t>(p.victim_module)];
@@ -134,7 +139,9 @@ InterferenceResult run_interference(const InterferenceParams& p, const HardwareP
 
   // One ray bundle for the calibration, the geometry and both pairs' own light.
   const Optics optics(hw.optics, hw.layout, seed);
-  const OpticsCalibration cal = calibrate_optical_scale(hw, victim, optics);
+  std::optional<OpticsCalibration> own;
+  const OpticsCalibration& cal =
+      given ? *given : own.emplace(calibrate_optical_scale(hw, victim, optics));
   r.receiver = cal.receiver;
   r.responsivity_a = cal.responsivity_a;
   r.lock_threshold_a = cal.lock_threshold_a;
@@ -178,6 +185,27 @@ InterferenceResult run_interference(const InterferenceParams& p, const HardwareP
   // zero coupling giving zero error is a property of the runs, not of this function.
   r.with_aggressor = circuit_victim_trace(r.receiver, victim, in, t_s);
   return r;
+}
+
+}  // namespace
+
+InterferenceResult run_interference(const InterferenceParams& p, const HardwareParams& hw,
+                                    const models::ArmParams& arm, const models::WorldParams& world,
+                                    std::uint64_t seed) {
+  return run_bench(p, hw, arm, world, seed, nullptr);
+}
+
+InterferenceResult run_interference(const InterferenceParams& p, const HardwareParams& hw,
+                                    const models::ArmParams& arm, const models::WorldParams& world,
+                                    std::uint64_t seed, const OpticsCalibration& calibration) {
+  return run_bench(p, hw, arm, world, seed, &calibration);
+}
+
+OpticsCalibration calibrate_interference(const InterferenceParams& p, const HardwareParams& hw,
+                                         std::uint64_t seed) {
+  validate_interference(p, hw);
+  return calibrate_optical_scale(hw, hw.modules[static_cast<std::size_t>(p.victim_module)],
+                                 Optics(hw.optics, hw.layout, seed));
 }
 
 }  // namespace skinsim::hardware_models

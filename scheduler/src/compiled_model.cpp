@@ -17,12 +17,6 @@ scenario::Scenario hardware_inputs(const scenario::Scenario& sc,
   return inputs;
 }
 
-std::shared_ptr<const hardware_models::HardwareModel> shared_hardware(
-    const scenario::Scenario& sc, hardware_models::Fidelity fidelity) {
-  return std::make_shared<const hardware_models::HardwareModel>(
-      hardware_models::compile_hardware(sc.hardware, fidelity, sc.sim.seed));
-}
-
 }  // namespace
 
 std::string hardware_key(const scenario::Scenario& sc, hardware_models::Fidelity fidelity) {
@@ -39,7 +33,10 @@ std::string compile_key(const scenario::Scenario& sc, hardware_models::Fidelity 
 std::shared_ptr<const CompiledModel> compile(const scenario::Scenario& sc,
                                              hardware_models::Fidelity fidelity,
                                              HardwareCache* cache) {
-  auto hardware = cache ? cache->get(sc, fidelity) : shared_hardware(sc, fidelity);
+  auto hardware = cache
+                      ? cache->get(sc, fidelity)
+                      : std::make_shared<const hardware_models::HardwareModel>(
+                            hardware_models::compile_hardware(sc.hardware, fidelity, sc.sim.seed));
   return std::make_shared<const CompiledModel>(
       CompiledModel{compile_key(sc, fidelity), std::move(hardware),
                     hardware_models::OpticsScene(models::World(sc.world, sc.arm.geometry))});
@@ -47,18 +44,9 @@ std::shared_ptr<const CompiledModel> compile(const scenario::Scenario& sc,
 
 std::shared_ptr<const hardware_models::HardwareModel> HardwareCache::get(
     const scenario::Scenario& sc, hardware_models::Fidelity fidelity) {
-  const std::string key = hardware_key(sc, fidelity);
-  std::shared_ptr<Entry> entry;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto& slot = entries_[key];
-    if (!slot) slot = std::make_shared<Entry>();
-    entry = slot;
-  }
-  // One compile per key; a compile that throws leaves none: the next caller tries again.
-  std::lock_guard<std::mutex> lock(entry->mutex);
-  if (!entry->hardware) entry->hardware = shared_hardware(sc, fidelity);
-  return entry->hardware;
+  return hardware_.get(hardware_key(sc, fidelity), [&] {
+    return hardware_models::compile_hardware(sc.hardware, fidelity, sc.sim.seed);
+  });
 }
 
 }  // namespace skinsim::scheduler

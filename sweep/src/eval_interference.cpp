@@ -1,15 +1,19 @@
 // Study kind "interference": the module-interference bench (hardware_models/interference.h)
 // of the case's scenario section `interference`, its comparison with the baseline as metrics.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "evaluators.h"
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/interference.h"
+#include "skinsim/hardware_models/interference_calibration.h"
+#include "skinsim/scheduler/compiled_model.h"
 
 namespace skinsim::sweep {
 
-CaseMetrics evaluate_interference_case(const CaseInput& input) {
+CaseMetrics evaluate_interference_case(const CaseInput& input,
+                                       OnceMap<hardware_models::OpticsCalibration>* calibrations) {
   // The envelope model is a settled-output table driven by one pulse photocurrent: it has
   // no second pulse train, so it cannot represent two frequencies beating.
   if (!input.fidelity.empty() && input.fidelity != "circuit")
@@ -19,8 +23,19 @@ CaseMetrics evaluate_interference_case(const CaseInput& input) {
   const scenario::Scenario& s = input.scenario;
   // The optics seed is the scenario's run seed, not the case seed, so every case of a
   // study sees the same ray bundle (the bench itself draws no random numbers).
-  const hardware_models::InterferenceResult r =
-      hardware_models::run_interference(s.interference, s.hardware, s.arm, s.world, s.sim.seed);
+  // The calibration depends on the hardware, the seed and the victim module only: with the
+  // study's map, once per distinct triple.
+  auto calibrate = [&] {
+    return hardware_models::calibrate_interference(s.interference, s.hardware, s.sim.seed);
+  };
+  const auto calibration =
+      calibrations
+          ? calibrations->get(scheduler::hardware_key(s, hardware_models::Fidelity::kCircuit) +
+                                  "victim_module: " + std::to_string(s.interference.victim_module),
+                              calibrate)
+          : std::make_shared<const hardware_models::OpticsCalibration>(calibrate());
+  const hardware_models::InterferenceResult r = hardware_models::run_interference(
+      s.interference, s.hardware, s.arm, s.world, s.sim.seed, *calibration);
   const hardware_models::InterferenceMetrics m =
       hardware_models::interference_metrics(r, s.hardware.adc);
   const double coupling = r.geometry.coupling_direct_per_m2 + r.geometry.coupling_reflected_per_m2;

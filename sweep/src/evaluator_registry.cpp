@@ -18,7 +18,12 @@ CaseEvaluator evaluator_for(const std::string& kind) {
     auto hardware = std::make_shared<scheduler::HardwareCache>();
     return [hardware](const CaseInput& in) { return evaluate_worlds_case(in, hardware.get()); };
   }
-  if (kind == "interference") return &evaluate_interference_case;
+  if (kind == "interference") {  // likewise the bench's calibration
+    auto calibrations = std::make_shared<OnceMap<hardware_models::OpticsCalibration>>();
+    return [calibrations](const CaseInput& in) {
+      return evaluate_interference_case(in, calibrations.get());
+    };
+  }
   if (kind == "selftest") return &evaluate_selftest_case;
   if (kind == "timing") return &evaluate_timing_case;
   throw InputError("unknown study kind '" + kind + "'");

@@ -3,6 +3,8 @@
 
 #include <memory>
 
+#include "skinsim/core/once_map.h"
+#include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/scheduler/compiled_model.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/sweep/case_evaluator.h"
@@ -18,8 +20,11 @@ std::shared_ptr<const scheduler::CompiledModel> case_model(const scenario::Scena
 // kind "run": the co-simulation of the case's scenario; metrics from its result. The
 // compiled hardware comes from `hardware` (the study's, shared by its cases) when given.
 CaseMetrics evaluate_run_case(const CaseInput& input, scheduler::HardwareCache* hardware = nullptr);
-// kind "interference": the module-interference bench of the case's scenario.
-CaseMetrics evaluate_interference_case(const CaseInput& input);
+// kind "interference": the module-interference bench of the case's scenario; its
+// calibration from `calibrations` (the study's, keyed by hardware, seed and victim module)
+// when given.
+CaseMetrics evaluate_interference_case(
+    const CaseInput& input, OnceMap<hardware_models::OpticsCalibration>* calibrations = nullptr);
 // The value and label names evaluate_interference_case reports, in its order.
 const std::vector<std::string>& interference_metric_names();
 // kind "timing": the timing verification of the case (one run, phases as given).

@@ -8,11 +8,10 @@
 // data").
 #pragma once
 
-#include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 
+#include "skinsim/core/once_map.h"
 #include "skinsim/hardware_models/hardware_model.h"
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/receiver.h"
@@ -43,9 +42,9 @@ std::shared_ptr<const CompiledModel> compile(const scenario::Scenario& sc,
                                              HardwareCache* cache = nullptr);
 
 // Compiled hardware by hardware_key, each compiled once, for a caller that runs many
-// scenarios sharing it (a study's cases: the calibration's circuit runs take seconds, the
-// rest of a compile microseconds). Owned by that caller; thread-safe; keeps every
-// hardware it compiled until it is destroyed.
+// scenarios sharing it (a study's cases: the calibration's circuit runs and, without the
+// disk cache, the envelope tables' are most of a compile). Owned by that caller;
+// thread-safe; keeps every hardware it compiled until it is destroyed.
 class HardwareCache {
  public:
   // The hardware of `sc` at `fidelity`: compiled now, or the one compiled before for the
@@ -54,12 +53,7 @@ class HardwareCache {
                                                             hardware_models::Fidelity fidelity);
 
  private:
-  struct Entry {
-    std::mutex mutex;  // held while compiling
-    std::shared_ptr<const hardware_models::HardwareModel> hardware;
-  };
-  std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<Entry>> entries_;
+  OnceMap<hardware_models::HardwareModel> hardware_;
 };
 
 }  // namespace skinsim::scheduler
