@@ -1,6 +1,6 @@
 // The receiver used from several threads at once on different instances (as a study
-// runner does): calibration caches filled concurrently and circuit runs in parallel must
-// give bit-identical results to the same runs made one after another.
+// runner does): calibrations and circuit runs in parallel must give bit-identical results
+// to the same runs made one after another (nothing is shared between them).
 #include <gtest/gtest.h>
 
 #include <thread>
@@ -12,7 +12,7 @@ namespace hm = skinsim::hardware_models;
 
 namespace {
 
-// One case: calibrate (cold caches on first use), run 1 ms of circuit, report analog out
+// One case: calibrate, run 1 ms of circuit, report analog out
 // every 100 us and the IC4 gain.
 struct CaseResult {
   double gain = 0.0;
@@ -38,7 +38,7 @@ CaseResult run_case(double f0_hz, double pulse_factor) {
 }  // namespace
 
 TEST(ReceiverThreads, ParallelCasesMatchSequentialRunsBitForBit) {
-  // Two parameter sets shared by four threads, so two threads race on each cache key.
+  // Two parameter sets shared by four threads: two threads calibrate each set at once.
   const std::vector<double> f0 = {9.6e3, 10.8e3, 9.6e3, 10.8e3};
   const std::vector<double> factor = {2.0, 3.0, 5.0, 1.5};
   std::vector<CaseResult> parallel(f0.size());

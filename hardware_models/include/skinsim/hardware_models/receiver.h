@@ -71,7 +71,8 @@ void validate_receiver_params(const ReceiverParams& params, const ModuleParams& 
 double digital_threshold_v(const ReceiverParams& params);
 
 // Smallest pulse photocurrent whose settled v1 reaches the comparator threshold under
-// params.calibration_ambient_a, found by bisection over circuit runs. Cached per parameter set.
+// params.calibration_ambient_a, found by bisection over circuit runs (nothing is kept: a
+// caller needing it again keeps the value, see calibrate_receiver in receiver_model.h).
 double lock_threshold_photocurrent_a(const ReceiverParams& params, const ModuleParams& module = {});
 
 // The IC4 gain for which the settled analog out is 3 V at nominal_photocurrent_a (under
