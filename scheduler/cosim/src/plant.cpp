@@ -1,17 +1,21 @@
-// The plant of a run, built from the scenario (the calibration first: the receivers and the
-// optics take its gains).
+// The plant of a run, built from the scenario and its compiled model (the receivers and the
+// optics take the model's gains, tables, bundle and scene).
 #include "plant.h"
+
+#include <utility>
 
 namespace skinsim::scheduler::cosim {
 
 namespace hw = hardware_models;
 
-Plant::Plant(const scenario::Scenario& sc, hw::Fidelity fidelity, int arm_rk4_substeps)
-    : calibration(hw::calibrate_optics(sc.hardware, 0, fidelity, sc.sim.seed)),
+Plant::Plant(const scenario::Scenario& sc, std::shared_ptr<const CompiledModel> compiled,
+             int arm_rk4_substeps)
+    : model(std::move(compiled)),
+      calibration(model->hardware->calibration),
       arm(sc.arm, models::from_degrees(sc.host.start_theta1_deg, sc.host.start_theta2_deg),
           arm_rk4_substeps),
-      skin(calibration.receiver, sc.hardware.modules, fidelity, sc.hardware.optics),
-      optics(sc, calibration.responsivity_a, sc.sim.seed),
+      skin(model->hardware->receivers, sc.hardware.optics),
+      optics(sc, *model),
       truth(sc.world, sc.arm.geometry) {}
 
 Eigen::Vector2d Plant::reported() const {

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
-#include "skinsim/core/error.h"
+#include "skinsim/scheduler/compiled_model.h"
 #include "skinsim/scheduler/stall_watch.h"
 
 namespace skinsim::scheduler::cosim {
@@ -19,23 +21,26 @@ Kernel::Options kernel_options(const CosimOptions& o) {
   return k;
 }
 
-// The scenario, once its module list matches the layout (the plant is built from both).
-const scenario::Scenario& with_modules_checked(const scenario::Scenario& sc) {
-  if (sc.hardware.modules.size() != static_cast<std::size_t>(sc.hardware.layout.modules))
-    throw InputError("hardware.modules: expected one entry per module (" +
-                     std::to_string(sc.hardware.layout.modules) + ")");
-  return sc;
+// The scenario's model at `fidelity`: the given one, refused when compiled from other
+// inputs, or compiled now (which throws InputError for bad parameters).
+std::shared_ptr<const CompiledModel> model_for(const scenario::Scenario& sc, hw::Fidelity fidelity,
+                                               std::shared_ptr<const CompiledModel> model) {
+  if (!model) return compile(sc, fidelity);
+  if (model->key != compile_key(sc, fidelity))
+    throw std::logic_error("co-simulation: the compiled model is of other parameters");
+  return model;
 }
 }  // namespace
 
-Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out)
+Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out,
+         std::shared_ptr<const CompiledModel> model)
     : sc_(sc),
       options_(options),
       fidelity_(hw::parse_fidelity(options.fidelity.value_or(sc.sim.fidelity))),
       kernel_(kernel_options(options)),
       cost_model_(sc.hardware.costs),
       owners_(kernel_),
-      plant_(with_modules_checked(sc), fidelity_, options.arm_rk4_substeps),
+      plant_(sc, model_for(sc, fidelity_, std::move(model)), options.arm_rk4_substeps),
       senscon_(kernel_, owners_.senscon, sc, options_, cost_model_, plant_, buses_, report_),
       planner_(kernel_, owners_.planner, sc, options_, cost_model_, buses_, report_),
       puma_(kernel_, owners_.puma, owners_.servo, sc, options_, plant_, buses_, planner_, report_),
@@ -88,12 +93,12 @@ CosimResult Run::execute() {
 namespace skinsim::scheduler {
 
 CosimResult run_cosimulation(const scenario::Scenario& scenario, const CosimOptions& options,
-                             traces::OutputDir* out) {
+                             traces::OutputDir* out, std::shared_ptr<const CompiledModel> model) {
   cosim::refuse_beyond_limits(scenario, options, out != nullptr);
   std::optional<StallWatch> watch;
   if (options.stall_timeout_s > 0 && options.on_stall)
     watch.emplace(options.stall_timeout_s, options.on_stall);
-  cosim::Run run(scenario, options, out);
+  cosim::Run run(scenario, options, out, std::move(model));
   // Detaches before `run` (and its kernel) goes, also when execute() throws.
   struct Detach {
     std::optional<StallWatch>& w;

@@ -20,6 +20,8 @@
 #include "skinsim/core/error.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/envelope_model.h"
+#include "skinsim/hardware_models/envelope_tables.h"
+#include "skinsim/hardware_models/receiver_model.h"
 
 namespace skinsim::scheduler::cosim {
 
@@ -163,9 +165,10 @@ void SensconProcess::note_sample(const hardware_models::AdcSample& smp, bool sen
 void SensconProcess::check_optics(int module, double settled_v) {
   const double exact_a =
       plant_.optics.exact_photocurrent_a(module, buses_.mux_address, plant_.true_angles());
+  const hardware_models::ReceiverModel& rx =
+      plant_.model->hardware->receivers[static_cast<std::size_t>(module)];
   const double exact_v = hardware_models::envelope::settled_analog_out_v(
-      plant_.calibration.receiver, sc_.hardware.modules[static_cast<std::size_t>(module)], exact_a,
-      sc_.hardware.optics.ambient_dc_a);
+      *rx.tables, rx.params, exact_a, sc_.hardware.optics.ambient_dc_a);
   const double err = std::abs(settled_v - exact_v) / interface_.adc().lsb_v();
   auto& st = report_.samples;
   st.optics_max_error_counts = std::max(st.optics_max_error_counts, err);
