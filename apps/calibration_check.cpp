@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "skinsim/core/error.h"
+#include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/optics_calibration.h"
 
 namespace skinsim::apps {
@@ -54,8 +55,9 @@ std::optional<scenario::Diagnostic> check_calibration(const std::string& file,
   if (!at) at = first_key_in_file(file);
   if (!at || s.hardware.modules.empty()) return std::nullopt;
   try {
+    const hardware_models::Optics optics(s.hardware.optics, s.hardware.layout, s.sim.seed);
     (void)hardware_models::calibrate_optical_scale(s.hardware, s.hardware.modules.front(),
-                                                   s.sim.seed);
+                                                   optics);
   } catch (const NumericalError& e) {
     at->message =
         at->key_path + ": the receiver cannot be calibrated with these values (" + e.what() + ")";

@@ -13,7 +13,7 @@
 
 namespace skinsim::sweep {
 
-CaseMetrics evaluate_worlds_case(const CaseInput& input) {
+CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCache* hardware) {
   if (!input.world) throw InputError("study kind worlds: the case names no world");
   worlds::WorldGenParams p = input.world->params;
   p.threads = 1;  // cases already run on every core
@@ -28,7 +28,8 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input) {
     scheduler::stop_on_stall(options, input.stall_timeout_s,
                              "skinsim study: case " + std::to_string(input.index));
   options.record_path = true;
-  const scheduler::CosimResult r = scheduler::run_cosimulation(sc, options, nullptr);
+  const scheduler::CosimResult r =
+      scheduler::run_cosimulation(sc, options, nullptr, case_model(sc, options, hardware));
 
   const std::string expected = worlds::label_name(w.label);
   const std::string outcome = detail::world_outcome(expected, r);

@@ -2,15 +2,20 @@
 // the true geometry the host watches. The processes act on it; it schedules nothing.
 #pragma once
 
+#include <memory>
+
 #include "cosim_parts.h"
 #include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/models/world.h"
 #include "skinsim/scenario/scenario.h"
+#include "skinsim/scheduler/compiled_model.h"
 
 namespace skinsim::scheduler::cosim {
 
 struct Plant {
-  Plant(const scenario::Scenario& sc, hardware_models::Fidelity fidelity, int arm_rk4_substeps);
+  // `model`: the scenario's compiled model (not null), kept alive by the plant.
+  Plant(const scenario::Scenario& sc, std::shared_ptr<const CompiledModel> model,
+        int arm_rk4_substeps);
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 
@@ -18,7 +23,8 @@ struct Plant {
   // The position the PUMA reports for the arm's state now.
   Eigen::Vector2d reported() const;
 
-  hardware_models::OpticsCalibration calibration;
+  std::shared_ptr<const CompiledModel> model;             // immutable, maybe shared
+  const hardware_models::OpticsCalibration& calibration;  // model's
   ArmPlant arm;
   SkinModel skin;
   SkinOptics optics;

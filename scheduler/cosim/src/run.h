@@ -37,7 +37,9 @@ void refuse_beyond_limits(const scenario::Scenario& sc, const CosimOptions& opti
 
 class Run {
  public:
-  Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out);
+  // `model`: the scenario's compiled model (null: compiled here).
+  Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out,
+      std::shared_ptr<const CompiledModel> model);
   CosimResult execute();
   const Kernel& kernel() const { return kernel_; }
 
