@@ -43,7 +43,7 @@ nlohmann::json arm_report(const models::ArmParams& p, double theta1_deg, double 
   j["elbow_tail_m"] = vec(kin.elbow_tail(q));
   j["wrist_jacobian_m_per_rad"] = mat(kin.wrist_jacobian(q));
   j["within_limits"] = kin.within_limits(q);
-  j["rotor_set"] = p.dynamics.rotor_set;
+  j["rotor_set"] = name_of(models::kRotorSetNames, p.dynamics.rotor_set);
   j["mass_matrix_kgm2"] = mat(dyn.mass_matrix(q));
   j["gravity_torque_nm"] = vec(dyn.gravity(q));
   j["torque_limit_nm"] = vec(dyn.torque_limit());

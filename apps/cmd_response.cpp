@@ -58,7 +58,7 @@ double detection_distance_m(const std::vector<hw::ResponseRow>& rows, double thr
 int run_response(const ResponseOptions& o) {
   const scenario::Scenario s = load_from_options(o.scenario);
   const hw::HardwareParams& hwp = s.hardware;
-  const hw::Fidelity fid = hw::parse_fidelity(s.sim.fidelity);
+  const hw::Fidelity fid = s.sim.fidelity;
   const double albedo = o.albedo >= 0 ? o.albedo : hwp.optics.calibration_albedo;
   const double size =
       o.target_size_m > 0 ? o.target_size_m : units::in_to_m(hwp.optics.calibration_size_in);

@@ -54,7 +54,7 @@ BENCHMARK(BM_ServoHold)->Unit(benchmark::kMillisecond);
 // Sensitivity rotor set (Armstrong 1986), moving.
 void BM_ServoArmstrong(benchmark::State& state) {
   ArmParams p;
-  p.dynamics.rotor_set = "armstrong1986";
+  p.dynamics.rotor_set = RotorSet::kArmstrong1986;
   run(state, p, PumaServo::default_cvode_options(), moving);
 }
 BENCHMARK(BM_ServoArmstrong)->Unit(benchmark::kMillisecond);

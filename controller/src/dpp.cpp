@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 
 namespace skinsim::controller {
 namespace {
@@ -54,18 +55,21 @@ const char* dpp_mode_name(DppMode m) {
   return "?";
 }
 
-Dpp::Dpp(const PlannerParams& p) : p_(p), dir_(parse_local_direction(p.local_direction)) {
+Dpp::Dpp(const PlannerParams& p) : p_(p), dir_(p.local_direction) {
+  // What the schema guarantees (keys_controller.cpp).
   auto positive = [](double x) { return std::isfinite(x) && x > 0; };
-  if (!positive(p.target_tolerance_deg) || !positive(p.mline_tolerance_deg) ||
-      !positive(p.hit_return_tolerance_deg) || !positive(p.max_speed_deg_s) ||
-      !positive(p.stop_radius_deg) || !positive(p.hit_return_window_deg) ||
-      !std::isfinite(p.lost_contact_turn_rate) || !std::isfinite(p.crossing_tolerance) ||
-      !std::isfinite(p.target_capture_deg) || p.target_capture_deg < 0 || p.crossing_tolerance < 0)
-    throw InputError("dpp: tolerances, speeds and rates must be finite and positive");
-  if (!p.torus &&
-      (!positive(p.limit_follow_deg) || !(p.limit_sense_deg > p.limit_follow_deg) ||
-       !(p.theta1_min_deg < p.theta1_max_deg) || !(p.theta2_min_deg < p.theta2_max_deg)))
-    throw InputError("dpp: joint limits need min < max and 0 < limit_follow < limit_sense");
+  SKINSIM_INVARIANT(positive(p.target_tolerance_deg) && positive(p.mline_tolerance_deg) &&
+                        positive(p.hit_return_tolerance_deg) && positive(p.max_speed_deg_s) &&
+                        positive(p.stop_radius_deg) && positive(p.hit_return_window_deg) &&
+                        std::isfinite(p.lost_contact_turn_rate) &&
+                        std::isfinite(p.crossing_tolerance) &&
+                        std::isfinite(p.target_capture_deg) && p.target_capture_deg >= 0 &&
+                        p.crossing_tolerance >= 0,
+                    "planner tolerances, speeds and rates finite and positive");
+  SKINSIM_INVARIANT(
+      p.torus || (positive(p.limit_follow_deg) && p.limit_sense_deg > p.limit_follow_deg &&
+                  p.theta1_min_deg < p.theta1_max_deg && p.theta2_min_deg < p.theta2_max_deg),
+      "planner joint limits with min < max and 0 < limit_follow < limit_sense");
   target_tol_ = p.target_tolerance_deg * kDeg;
   mline_tol_ = p.mline_tolerance_deg * kDeg;
   return_tol_ = p.hit_return_tolerance_deg * kDeg;

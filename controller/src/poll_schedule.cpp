@@ -6,6 +6,7 @@
 
 #include "skinsim/controller/sensor_site.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 
 namespace skinsim::controller {
 
@@ -25,28 +26,23 @@ SelectFields decode_select_byte(std::uint8_t byte) {
 // The (module, pair) list of one poll, with select bytes and address-change flags.
 std::vector<PollEntry> make_poll_schedule(const SensconParams& p) {
   std::vector<std::pair<int, int>> order;
-  if (p.poll_order == "pair_major") {
+  if (p.poll_order == PollOrder::kPairMajor) {
     for (int pair = 0; pair < kPairsPerModule; ++pair)
       for (int m = 0; m < kModules; ++m) order.emplace_back(m, pair);
-  } else if (p.poll_order == "module_major") {
+  } else if (p.poll_order == PollOrder::kModuleMajor) {
     for (int m = 0; m < kModules; ++m)
       for (int pair = 0; pair < kPairsPerModule; ++pair) order.emplace_back(m, pair);
-  } else if (p.poll_order == "custom") {
-    if (p.custom_order.empty() || p.custom_order.size() % 2 != 0)
-      throw InputError(
-          "custom poll order: expected a non-empty list of (module, pair) pairs, got " +
-          std::to_string(p.custom_order.size()) + " numbers");
+  } else {
+    // What the schema guarantees (keys_controller.cpp).
+    SKINSIM_INVARIANT(!p.custom_order.empty() && p.custom_order.size() % 2 == 0,
+                      "senscon.custom_order: a non-empty list of (module, pair) pairs");
     for (std::size_t i = 0; i < p.custom_order.size(); i += 2) {
       const double m = p.custom_order[i], q = p.custom_order[i + 1];
-      if (!std::isfinite(m) || !std::isfinite(q) || m != std::floor(m) || q != std::floor(q) ||
-          m < 0 || m >= kModules || q < 0 || q >= kPairsPerModule)
-        throw InputError("custom poll order: entry " + std::to_string(i / 2) +
-                         " is not a (module 0..4, pair 0..15) pair");
+      SKINSIM_INVARIANT(m == std::floor(m) && q == std::floor(q) && m >= 0 && m < kModules &&
+                            q >= 0 && q < kPairsPerModule,
+                        "senscon.custom_order: (module 0..4, pair 0..15) pairs");
       order.emplace_back(static_cast<int>(m), static_cast<int>(q));
     }
-  } else {
-    throw InputError("poll order: expected pair_major, module_major or custom, got '" +
-                     p.poll_order + "'");
   }
   std::vector<PollEntry> out;
   out.reserve(order.size());

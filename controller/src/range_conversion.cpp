@@ -6,6 +6,7 @@
 #include <string>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 
 namespace skinsim::controller {
 
@@ -13,17 +14,15 @@ namespace skinsim::controller {
 RangeCalibration::RangeCalibration(std::vector<double> codes, std::vector<double> distances_m,
                                    int threshold_code, double detect_distance_m)
     : codes_(std::move(codes)), distances_(std::move(distances_m)) {
-  if (codes_.empty() || codes_.size() != distances_.size())
-    throw InputError(
-        "range calibration: expected equally long, non-empty code and distance "
-        "tables, got " +
-        std::to_string(codes_.size()) + " and " + std::to_string(distances_.size()));
+  // A given table is checked by the schema (keys_controller.cpp), a measured one is made so.
+  SKINSIM_INVARIANT(!codes_.empty() && codes_.size() == distances_.size(),
+                    "range calibration: equally long, non-empty code and distance tables");
   for (std::size_t i = 0; i < codes_.size(); ++i) {
-    if (!std::isfinite(codes_[i]) || !std::isfinite(distances_[i]) || distances_[i] < 0)
-      throw InputError("range calibration: entry " + std::to_string(i) + " is not finite/valid");
-    if (i > 0 && !(codes_[i] > codes_[i - 1] && distances_[i] > distances_[i - 1]))
-      throw InputError("range calibration: table not strictly increasing at entry " +
-                       std::to_string(i));
+    SKINSIM_INVARIANT(
+        std::isfinite(codes_[i]) && std::isfinite(distances_[i]) && distances_[i] >= 0,
+        "range calibration: finite entries, distances >= 0");
+    SKINSIM_INVARIANT(i == 0 || (codes_[i] > codes_[i - 1] && distances_[i] > distances_[i - 1]),
+                      "range calibration: a strictly increasing table");
   }
   if (threshold_code > 0) {
     threshold_ = threshold_code;

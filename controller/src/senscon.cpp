@@ -5,6 +5,7 @@
 
 #include "skinsim/controller/self_view.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 
 namespace skinsim::controller {
 
@@ -12,7 +13,7 @@ Senscon::Senscon(const SensconParams& p, const PlannerParams& arm, SensorMap map
                  RangeCalibration calibration)
     : p_(p), arm_(arm), map_(std::move(map)), cal_(std::move(calibration)) {
   validate_sensor_map(map_, arm_);
-  if (!(p_.adc_volts_per_code > 0)) throw InputError("senscon: adc_volts_per_code must be > 0");
+  SKINSIM_INVARIANT(p_.adc_volts_per_code > 0, "senscon.adc_volts_per_code > 0");
 }
 
 // Range, type and tangent of one pair.

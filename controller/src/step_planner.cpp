@@ -11,12 +11,6 @@
 
 namespace skinsim::controller {
 
-LocalDirection parse_local_direction(const std::string& s) {
-  if (s == "left") return LocalDirection::kLeft;
-  if (s == "right") return LocalDirection::kRight;
-  throw InputError("local direction: expected left or right, got '" + s + "'");
-}
-
 LocalDirection opposite(LocalDirection d) {
   return d == LocalDirection::kLeft ? LocalDirection::kRight : LocalDirection::kLeft;
 }

@@ -5,22 +5,19 @@
 #include <string>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 
 namespace skinsim::hardware_models {
 
 Adc::Adc(const AdcParams& p) {
-  // The scenario key has this range (keys_hardware.cpp); this guards other callers.
-  if (p.bits < 1 || p.bits > kMaxAdcBits)
-    throw InputError("adc.bits must be in [1, " + std::to_string(kMaxAdcBits) + "], got " +
-                     std::to_string(p.bits));
-  if (!(p.vref_v > 0.0) || !std::isfinite(p.vref_v))
-    throw InputError("adc.vref_v must be > 0, got " + std::to_string(p.vref_v));
-  if (!(p.conversion_s > 0.0) || !std::isfinite(p.conversion_s))
-    throw InputError("adc.conversion_s must be > 0, got " + std::to_string(p.conversion_s));
+  // What the schema guarantees (keys_hardware.cpp).
+  SKINSIM_INVARIANT(p.bits >= 1 && p.bits <= kMaxAdcBits, "adc.bits in [1, kMaxAdcBits]");
+  SKINSIM_INVARIANT(p.vref_v > 0.0 && std::isfinite(p.vref_v), "adc.vref_v > 0");
+  SKINSIM_INVARIANT(p.conversion_s >= 1e-9 && std::isfinite(p.conversion_s),
+                    "adc.conversion_s >= 1 ns");
   max_code_ = (1 << p.bits) - 1;
   lsb_v_ = p.vref_v / static_cast<double>(1 << p.bits);
   conversion_ = SimTime::from_seconds(p.conversion_s);
-  if (conversion_ <= SimTime::ns(0)) throw InputError("adc.conversion_s is below 1 ns");
 }
 
 int Adc::code(double v) const {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 
 namespace skinsim::hardware_models {
 
@@ -20,19 +21,19 @@ SimTime cost_seconds_to_time(double seconds, bool round_up) {
 
 CostModel::CostModel(const std::vector<CostEntry>& table) {
   for (const auto& e : table) {
-    if (e.op.empty()) throw InputError("cost table: an entry has an empty op name");
-    if (!std::isfinite(e.best_s) || !std::isfinite(e.worst_s) || e.best_s < 0.0 ||
-        e.worst_s < e.best_s)
-      throw InputError("cost table: op '" + e.op + "' needs 0 <= best_s <= worst_s, got " +
-                       std::to_string(e.best_s) + ", " + std::to_string(e.worst_s));
+    // What the schema guarantees (keys_hardware.cpp).
+    SKINSIM_INVARIANT(!e.op.empty(), "hardware.costs: every entry names its op");
+    SKINSIM_INVARIANT(std::isfinite(e.best_s) && std::isfinite(e.worst_s) && e.best_s >= 0.0 &&
+                          e.worst_s >= e.best_s,
+                      "hardware.costs: 0 <= best_s <= worst_s");
     table_.emplace_back(
         e.op, OpCost{cost_seconds_to_time(e.best_s, false), cost_seconds_to_time(e.worst_s, true)});
   }
   std::sort(table_.begin(), table_.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   for (std::size_t i = 1; i < table_.size(); ++i)
-    if (table_[i].first == table_[i - 1].first)
-      throw InputError("cost table: op '" + table_[i].first + "' is listed twice");
+    SKINSIM_INVARIANT(table_[i].first != table_[i - 1].first,
+                      "hardware.costs: each op listed once");
 }
 
 bool CostModel::has(std::string_view op) const {

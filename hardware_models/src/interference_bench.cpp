@@ -65,10 +65,10 @@ double own_photocurrent_a(const InterferenceSignalParams& s, int module, int pai
                           const InterferenceParams& p, const HardwareParams& hw,
                           const models::ArmParams& arm, const models::WorldParams& world_params,
                           double responsivity_a, std::uint64_t seed) {
-  if (s.source == "none") return 0.0;
-  if (s.source == "photocurrent") return s.photocurrent_a;
+  if (s.source == SignalSource::kNone) return 0.0;
+  if (s.source == SignalSource::kPhotocurrent) return s.photocurrent_a;
   const Optics optics(hw.optics, hw.layout, seed);
-  if (s.source == "target") {
+  if (s.source == SignalSource::kTarget) {
     const BenchTarget t{units::in_to_m(s.target_distance_in), units::in_to_m(s.target_size_in),
                         s.target_albedo, 0.0, false};
     return responsivity_a * bench_coupling(optics, hw.layout, t).total();
@@ -179,7 +179,7 @@ InterferenceResult run_interference(const InterferenceParams& p, const HardwareP
       r.receiver, blocks::output_stage_input_v(
                       r.receiver, r.receiver.v1_quiescent_v + digital_threshold_v(r.receiver)));
 
-  if (p.coupling == "optics") {
+  if (p.coupling == CouplingSource::kOptics) {
     r.geometry = interference_geometry(p, hw, arm, world, seed);
     r.foreign_photocurrent_a =
         r.responsivity_a * p.coupling_scale *

@@ -2,7 +2,7 @@
 // (see interference.h).
 #include <string>
 
-#include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/hardware_models/interference.h"
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/skin_layout.h"
@@ -11,53 +11,39 @@
 namespace skinsim::hardware_models {
 namespace {
 
-// Throws unless `source` is a known own-signal source with sane target values.
-void validate_signal(const InterferenceSignalParams& s, const std::string& who) {
-  if (s.source != "none" && s.source != "target" && s.source != "pose" &&
-      s.source != "photocurrent")
-    throw InputError("interference." + who +
-                     ".source must be none, target, pose or photocurrent, got '" + s.source + "'");
-  if (!(s.target_distance_in > 0.0) || !(s.target_size_in > 0.0) || s.target_albedo < 0.0 ||
-      s.target_albedo > 1.0 || s.photocurrent_a < 0.0)
-    throw InputError("interference." + who +
-                     ": target distance and size must be > 0, albedo in [0, 1], photocurrent >= 0");
+// What the schema guarantees of one module's own signal (keys_interference.cpp).
+void validate_signal(const InterferenceSignalParams& s) {
+  SKINSIM_INVARIANT(s.target_distance_in > 0.0 && s.target_size_in > 0.0 &&
+                        s.target_albedo >= 0.0 && s.target_albedo <= 1.0 && s.photocurrent_a >= 0.0,
+                    "interference signal: target distance and size > 0, albedo in [0, 1], "
+                    "photocurrent >= 0");
 }
 
-// Throws unless `pair` is -1 (auto) or a pair of `module`.
-void validate_pair(int module, int pair, const HardwareParams& hw, const std::string& who) {
-  if (module < 0 || module >= hw.layout.modules || module >= static_cast<int>(hw.modules.size()))
-    throw InputError("interference." + who + "_module must be a module of the layout (0.." +
-                     std::to_string(hw.layout.modules - 1) + "), got " + std::to_string(module));
-  if (pair < -1 || pair >= hw.layout.pairs_per_module)
-    throw InputError("interference." + who + "_pair must be -1 (auto) or 0.." +
-                     std::to_string(hw.layout.pairs_per_module - 1) + ", got " +
-                     std::to_string(pair));
+// `pair` is -1 (auto) or a pair of `module`, a module of the layout.
+void validate_pair(int module, int pair, const HardwareParams& hw) {
+  SKINSIM_INVARIANT(
+      module >= 0 && module < hw.layout.modules && module < static_cast<int>(hw.modules.size()),
+      "interference: the victim and aggressor modules are modules of the layout");
+  SKINSIM_INVARIANT(pair >= -1 && pair < hw.layout.pairs_per_module,
+                    "interference: the victim and aggressor pairs are -1 (auto) or pairs");
 }
 
 }  // namespace
 
 void validate_interference(const InterferenceParams& p, const HardwareParams& hw) {
-  validate_pair(p.victim_module, p.victim_pair, hw, "victim");
-  validate_pair(p.aggressor_module, p.aggressor_pair, hw, "aggressor");
-  if (p.victim_module == p.aggressor_module)
-    throw InputError(
-        "interference: victim and aggressor must be different modules (one module "
-        "lights one pair at a time), both are " +
-        std::to_string(p.victim_module));
-  if (p.coupling != "optics" && p.coupling != "photocurrent")
-    throw InputError("interference.coupling must be optics or photocurrent, got '" + p.coupling +
-                     "'");
-  if (p.coupling_scale < 0.0 || p.foreign_photocurrent_a < 0.0)
-    throw InputError("interference.coupling_scale and foreign_photocurrent_a must be >= 0");
-  validate_signal(p.victim_signal, "victim_signal");
-  validate_signal(p.aggressor_signal, "aggressor_signal");
-  if (!(p.settle >= SimTime::ns(0)) || !(p.duration > p.settle) ||
-      !(p.sample_period > SimTime::ns(0)))
-    throw InputError("interference: need 0 <= settle < duration and sample_period > 0");
+  validate_pair(p.victim_module, p.victim_pair, hw);
+  validate_pair(p.aggressor_module, p.aggressor_pair, hw);
+  SKINSIM_INVARIANT(p.victim_module != p.aggressor_module,
+                    "interference: victim and aggressor are different modules");
+  SKINSIM_INVARIANT(p.coupling_scale >= 0.0 && p.foreign_photocurrent_a >= 0.0,
+                    "interference.coupling_scale and foreign_photocurrent_a >= 0");
+  validate_signal(p.victim_signal);
+  validate_signal(p.aggressor_signal);
+  SKINSIM_INVARIANT(
+      p.settle >= SimTime::ns(0) && p.duration > p.settle && p.sample_period > SimTime::ns(0),
+      "interference: 0 <= settle < duration, sample_period > 0");
   const double f_v = hw.modules[static_cast<std::size_t>(p.victim_module)].f0_hz;
-  if (!(f_v + p.df_hz > 0.0))
-    throw InputError("interference.df_hz: the aggressor's f0 (victim f0 " + std::to_string(f_v) +
-                     " Hz + df) must be > 0");
+  SKINSIM_INVARIANT(f_v + p.df_hz > 0.0, "interference: the aggressor's f0 (victim f0 + df) > 0");
 }
 
 InterferenceGeometry interference_geometry(const InterferenceParams& p, const HardwareParams& hw,

@@ -13,6 +13,7 @@
 
 #include "optics_ray_filter.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/core/rng.h"
 #include "skinsim/core/units.h"
 
@@ -302,23 +303,21 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
       sin_half_(std::sin(half_angle_)),
       cos_det_(std::cos(det_half_angle_)),
       cos_spec_(std::cos(units::deg_to_rad(optics.specular_tolerance_deg))) {
-  // The scenario key has this range (keys_hardware.cpp); this guards other callers.
-  if (p_.rays_per_beam < 1 || p_.rays_per_beam > kMaxRaysPerBeam)
-    throw InputError("optics.rays_per_beam must be in [1, " + std::to_string(kMaxRaysPerBeam) +
-                     "], got " + std::to_string(p_.rays_per_beam));
-  // The scenario keys have these ranges (keys_hardware.cpp); this guards other callers.
-  if (!(layout.beam_half_angle_deg >= kMinConeHalfAngleDeg && layout.beam_half_angle_deg < 90.0))
-    throw InputError("layout.beam_half_angle_deg must be in [0.1, 90)");
-  if (!(optics.detector_half_angle_deg >= kMinConeHalfAngleDeg &&
-        optics.detector_half_angle_deg < 90.0))
-    throw InputError("optics.detector_half_angle_deg must be in [0.1, 90)");
-  if (!(optics.beam_profile_sigma_deg > 0.0))
-    throw InputError("optics.beam_profile_sigma_deg must be > 0");
-  if (!(optics.specular_tolerance_deg >= 0.0 && optics.specular_tolerance_deg < 90.0))
-    throw InputError("optics.specular_tolerance_deg must be in [0, 90)");
-  if (optics.responsivity_a < 0.0) throw InputError("optics.responsivity_a must be >= 0");
-  if (optics.ambient_dc_a < 0.0 || optics.ambient_ripple_a < 0.0 || optics.ambient_ripple_hz < 0.0)
-    throw InputError("optics ambient values must be >= 0");
+  // What the schema guarantees (keys_hardware.cpp) and the bundle and cone maths need.
+  SKINSIM_INVARIANT(p_.rays_per_beam >= 1 && p_.rays_per_beam <= kMaxRaysPerBeam,
+                    "optics.rays_per_beam in [1, kMaxRaysPerBeam]");
+  SKINSIM_INVARIANT(
+      layout.beam_half_angle_deg >= kMinConeHalfAngleDeg && layout.beam_half_angle_deg < 90.0,
+      "layout.beam_half_angle_deg in [0.1, 90)");
+  SKINSIM_INVARIANT(optics.detector_half_angle_deg >= kMinConeHalfAngleDeg &&
+                        optics.detector_half_angle_deg < 90.0,
+                    "optics.detector_half_angle_deg in [0.1, 90)");
+  SKINSIM_INVARIANT(optics.beam_profile_sigma_deg > 0.0, "optics.beam_profile_sigma_deg > 0");
+  SKINSIM_INVARIANT(optics.specular_tolerance_deg >= 0.0 && optics.specular_tolerance_deg < 90.0,
+                    "optics.specular_tolerance_deg in [0, 90)");
+  SKINSIM_INVARIANT(optics.responsivity_a >= 0.0 && optics.ambient_dc_a >= 0.0 &&
+                        optics.ambient_ripple_a >= 0.0 && optics.ambient_ripple_hz >= 0.0,
+                    "optics responsivity and ambient values >= 0");
 
   // Normalisation of the profile: Z = 2 pi int_0^theta_max exp(-t^2/2s^2) sin t dt (Simpson).
   const int n = 2000;
@@ -335,15 +334,17 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
   Rng rng(seed, "optics");
   const double r0 = rng.uniform();
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-  if (p_.bundle == "rings")
-    build_rings(r0, golden);
-  else if (p_.bundle == "profile_spiral")
-    build_profile_spiral(r0, golden);
-  else if (p_.bundle == "spiral")
-    build_spiral(r0, golden);
-  else
-    throw InputError("optics.bundle must be spiral, profile_spiral or rings, got '" + p_.bundle +
-                     "'");
+  switch (p_.bundle) {
+    case Bundle::kRings:
+      build_rings(r0, golden);
+      break;
+    case Bundle::kProfileSpiral:
+      build_profile_spiral(r0, golden);
+      break;
+    case Bundle::kSpiral:
+      build_spiral(r0, golden);
+      break;
+  }
   // The bundle's components in structure-of-arrays form, zero-padded to whole groups of 4.
   const std::size_t n4 = (dirs_.size() + 3) / 4 * 4;
   for (auto* v : {&bundle_x_, &bundle_y_, &bundle_z_}) v->assign(n4, 0.0);
@@ -434,11 +435,9 @@ std::vector<std::pair<double, double>> profile_gauss_nodes(int n, double half_an
 // from the seeded r0; ray weight W_j / n_j.
 void Optics::build_rings(double r0, double golden) {
   const int rings = p_.bundle_rings, total = p_.rays_per_beam;
-  if (rings < 1 || total < 3 * rings)
-    throw InputError(
-        "optics.bundle rings needs bundle_rings >= 1 and rays_per_beam >= 3 x "
-        "bundle_rings, got " +
-        std::to_string(rings) + " rings and " + std::to_string(total) + " rays");
+  SKINSIM_INVARIANT(rings >= 1 && total >= 3 * rings,
+                    "optics: the rings bundle has bundle_rings >= 1 and rays_per_beam >= 3 x "
+                    "bundle_rings");
   const auto nodes = profile_gauss_nodes(rings, half_angle_, sigma_);
   std::vector<double> sines;
   double sum_s = 0.0;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/hardware_models/envelope_model.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_circuit.h"
@@ -11,29 +12,25 @@
 namespace skinsim::hardware_models {
 namespace {
 
-// Throws InputError unless value > 0 and finite.
+// Invariants of the schema's ranges (keys_hardware.cpp).
 void require_positive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value))
-    throw InputError(std::string("receiver: ") + name + " must be positive and finite, got " +
-                     std::to_string(value));
+  SKINSIM_INVARIANT(value > 0.0 && std::isfinite(value),
+                    std::string("receiver.") + name + " > 0 and finite");
 }
 
-// Throws InputError unless value >= 0 and finite.
 void require_non_negative(double value, const char* name) {
-  if (!(value >= 0.0) || !std::isfinite(value))
-    throw InputError(std::string("receiver: ") + name + " must be >= 0 and finite, got " +
-                     std::to_string(value));
+  SKINSIM_INVARIANT(value >= 0.0 && std::isfinite(value),
+                    std::string("receiver.") + name + " >= 0 and finite");
 }
 
 }  // namespace
 
 Fidelity parse_fidelity(const std::string& name) {
-  if (name == "circuit") return Fidelity::kCircuit;
-  if (name == "envelope") return Fidelity::kEnvelope;
+  if (const auto f = value_of(kFidelityNames, name)) return *f;
   throw InputError("receiver: fidelity must be 'circuit' or 'envelope', got '" + name + "'");
 }
 
-const char* fidelity_name(Fidelity f) { return f == Fidelity::kCircuit ? "circuit" : "envelope"; }
+const char* fidelity_name(Fidelity f) { return name_of(kFidelityNames, f).data(); }
 
 void validate_receiver_params(const ReceiverParams& p, const ModuleParams& m) {
   require_positive(p.is_a, "is_a");
@@ -52,7 +49,7 @@ void validate_receiver_params(const ReceiverParams& p, const ModuleParams& m) {
   require_positive(p.limiter_v, "limiter_v");
   require_non_negative(p.kv_per_v, "kv_per_v");
   require_positive(p.vco_clamp, "vco_clamp");
-  if (p.vco_clamp >= 1.0) throw InputError("receiver: vco_clamp must be below 1");
+  SKINSIM_INVARIANT(p.vco_clamp < 1.0, "receiver.vco_clamp < 1");
   require_positive(p.pulse_width_s, "pulse_width_s");
   require_non_negative(p.led_current_a, "led_current_a");
   require_positive(p.gm_a_v, "gm_a_v");
@@ -61,12 +58,11 @@ void validate_receiver_params(const ReceiverParams& p, const ModuleParams& m) {
   require_positive(p.r3_ohm, "r3_ohm");
   require_positive(p.c3_f, "c3_f");
   require_positive(p.out_corner_hz, "out_corner_hz");
-  if (p.out_order != 1 && p.out_order != 2)
-    throw InputError("receiver: out_order must be 1 or 2, got " + std::to_string(p.out_order));
+  SKINSIM_INVARIANT(p.out_order == 1 || p.out_order == 2, "receiver.out_order 1 or 2");
   require_non_negative(p.out_gain, "out_gain");
-  if (!(p.out_max_v > p.out_min_v)) throw InputError("receiver: out_max_v must exceed out_min_v");
-  if (!(p.digital_hysteresis >= 0.0 && p.digital_hysteresis < 1.0))
-    throw InputError("receiver: digital_hysteresis must be in [0, 1)");
+  SKINSIM_INVARIANT(p.out_max_v > p.out_min_v, "receiver.out_max_v > out_min_v");
+  SKINSIM_INVARIANT(p.digital_hysteresis >= 0.0 && p.digital_hysteresis < 1.0,
+                    "receiver.digital_hysteresis in [0, 1)");
   require_positive(p.lock_input_vrms, "lock_input_vrms");
   require_non_negative(p.nominal_photocurrent_a, "nominal_photocurrent_a");
   require_non_negative(p.calibration_ambient_a, "calibration_ambient_a");
@@ -74,11 +70,9 @@ void validate_receiver_params(const ReceiverParams& p, const ModuleParams& m) {
   require_positive(p.abs_tol, "abs_tol");
   require_positive(m.f0_hz, "module f0_hz");
   const double fastest_period_s = 1.0 / (m.f0_hz * (1.0 + p.vco_clamp));
-  if (p.pulse_width_s >= fastest_period_s)
-    throw InputError("receiver: pulse_width_s (" + std::to_string(p.pulse_width_s) +
-                     " s) must be shorter than the fastest VCO period (" +
-                     std::to_string(fastest_period_s) + " s)");
-  if (!std::isfinite(m.phase0)) throw InputError("receiver: module phase0 must be finite");
+  SKINSIM_INVARIANT(p.pulse_width_s < fastest_period_s,
+                    "receiver.pulse_width_s below the module's fastest VCO period");
+  SKINSIM_INVARIANT(std::isfinite(m.phase0), "module phase0 finite");
 }
 
 double digital_threshold_v(const ReceiverParams& p) {

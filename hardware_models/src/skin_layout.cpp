@@ -5,6 +5,7 @@
 #include <string>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/core/units.h"
 
 namespace skinsim::hardware_models {
@@ -25,23 +26,22 @@ const char* face_name(Face f) {
 
 SkinLayout::SkinLayout(const SkinLayoutParams& p, const models::ArmGeometryParams& arm)
     : p_(p), arm_(arm), half_angle_rad_(units::deg_to_rad(p.beam_half_angle_deg)) {
-  if (p.modules != 5)
-    throw InputError("skin layout: the reference layout has 5 modules, got " +
-                     std::to_string(p.modules));
-  if (p.pairs_per_module < 1 || p.pairs_per_module > 16)
-    throw InputError("skin layout: pairs_per_module must be 1..16 (4-bit address), got " +
-                     std::to_string(p.pairs_per_module));
-  if (p.tip_fan_pairs < 1 || 2 * p.tip_fan_pairs != p.pairs_per_module)
-    throw InputError("skin layout: module 4 needs 2 * tip_fan_pairs == pairs_per_module");
-  if (!(p.beam_half_angle_deg >= kMinConeHalfAngleDeg && p.beam_half_angle_deg < 90.0))
-    throw InputError("skin layout: beam_half_angle_deg must be in [0.1, 90)");
-  if (!(p.tip_fan_span_deg >= 0.0 && p.tip_fan_span_deg <= 360.0))
-    throw InputError("skin layout: tip_fan_span_deg must be in [0, 360]");
-  if (p.standoff_m < 0.0 || p.led_detector_gap_m < 0.0)
-    throw InputError("skin layout: standoff_m and led_detector_gap_m must be >= 0");
-  if (!(arm.l1_m > 0 && arm.l2_m > 0 && arm.elbow_tail_m >= 0 && arm.upper_width_m > 0 &&
-        arm.fore_width_m > 0))
-    throw InputError("skin layout: arm lengths and widths must be positive");
+  // What the schema guarantees (keys_hardware.cpp, keys_models.cpp) and the layout needs.
+  SKINSIM_INVARIANT(p.modules == 5, "layout.modules == 5 (the reference layout)");
+  SKINSIM_INVARIANT(p.pairs_per_module >= 1 && p.pairs_per_module <= 16,
+                    "layout.pairs_per_module in 1..16 (4-bit address)");
+  SKINSIM_INVARIANT(p.tip_fan_pairs >= 1 && 2 * p.tip_fan_pairs == p.pairs_per_module,
+                    "layout: 2 * tip_fan_pairs == pairs_per_module");
+  SKINSIM_INVARIANT(p.beam_half_angle_deg >= kMinConeHalfAngleDeg && p.beam_half_angle_deg < 90.0,
+                    "layout.beam_half_angle_deg in [0.1, 90)");
+  SKINSIM_INVARIANT(p.tip_fan_span_deg >= 0.0 && p.tip_fan_span_deg <= 360.0,
+                    "layout.tip_fan_span_deg in [0, 360]");
+  SKINSIM_INVARIANT(
+      p.standoff_m >= 0.0 && p.led_detector_gap_m >= 0.0 && p.led_detector_gap_m < arm.fore_width_m,
+      "layout: standoff_m >= 0, 0 <= led_detector_gap_m < the forearm width");
+  SKINSIM_INVARIANT(arm.l1_m > 0 && arm.l2_m > 0 && arm.elbow_tail_m >= 0 &&
+                        arm.upper_width_m > 0 && arm.fore_width_m > 0,
+                    "arm lengths and widths > 0");
 
   const int n = p.pairs_per_module;
   // Modules 0-3: the four faces.
@@ -66,8 +66,6 @@ SkinLayout::SkinLayout(const SkinLayoutParams& p, const models::ArmGeometryParam
   // Module 4: the two tip fans of the forearm.
   const double span = units::deg_to_rad(p.tip_fan_span_deg);
   const double half_w = 0.5 * arm.fore_width_m;
-  if (p.led_detector_gap_m >= arm.fore_width_m)
-    throw InputError("skin layout: led_detector_gap_m must be below the forearm width");
   for (int i = 0; i < n; ++i) {
     const bool wrist = i < p.tip_fan_pairs;
     const int k = wrist ? i : i - p.tip_fan_pairs;

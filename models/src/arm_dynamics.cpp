@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/core/units.h"
 
 namespace skinsim::models {
@@ -51,20 +51,13 @@ Eigen::Vector2d coriolis_from(const ArmDynamicsParams& p, double cos_c2, double 
 
 ArmDynamics::ArmDynamics(const ArmDynamicsParams& p, const ArmGeometryParams& geometry)
     : p_(p), offset_(units::deg_to_rad(geometry.wrist_offset_deg)) {
-  if (p.rotor_set == "corke1994") {
-    rotor1_ = p.rotor1_kgm2;
-    rotor2_ = p.rotor2_kgm2;
-  } else if (p.rotor_set == "armstrong1986") {
-    rotor1_ = p.rotor1_armstrong_kgm2;
-    rotor2_ = p.rotor2_armstrong_kgm2;
-  } else {
-    throw InputError("arm dynamics: unknown rotor_set '" + p.rotor_set +
-                     "' (expected corke1994 or armstrong1986)");
-  }
-  if (!(p.coulomb_smoothing_rad_s > 0))
-    throw InputError("arm dynamics: coulomb_smoothing_rad_s must be > 0");
-  if (!(p.gear1 > 0) || !(p.gear2 > 0) || !(p.motor_torque_limit_nm > 0))
-    throw InputError("arm dynamics: gear ratios and motor torque limit must be > 0");
+  const bool corke = p.rotor_set == RotorSet::kCorke1994;
+  rotor1_ = corke ? p.rotor1_kgm2 : p.rotor1_armstrong_kgm2;
+  rotor2_ = corke ? p.rotor2_kgm2 : p.rotor2_armstrong_kgm2;
+  // What the schema guarantees (keys_models.cpp).
+  SKINSIM_INVARIANT(p.coulomb_smoothing_rad_s > 0, "arm.dynamics.coulomb_smoothing_rad_s > 0");
+  SKINSIM_INVARIANT(p.gear1 > 0 && p.gear2 > 0 && p.motor_torque_limit_nm > 0,
+                    "arm.dynamics gear ratios and motor torque limit > 0");
   torque_limit_ = {p.motor_torque_limit_nm * p.gear1, p.motor_torque_limit_nm * p.gear2};
 }
 

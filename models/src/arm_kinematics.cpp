@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/core/units.h"
 
 namespace skinsim::models {
@@ -55,13 +55,12 @@ ArmKinematics::ArmKinematics(const ArmGeometryParams& p)
       t2_min_(units::deg_to_rad(p.theta2_min_deg)),
       t2_max_(units::deg_to_rad(p.theta2_max_deg)),
       wrist_offset_(units::deg_to_rad(p.wrist_offset_deg)) {
-  if (!(p.l1_m > 0) || !(p.l2_m > 0) || !(p.elbow_tail_m >= 0) || !(p.upper_width_m > 0) ||
-      !(p.fore_width_m > 0)) {
-    throw InputError("arm geometry: lengths and widths must be positive");
-  }
-  if (!(t1_min_ < t1_max_) || !(t2_min_ < t2_max_)) {
-    throw InputError("arm geometry: joint limits must satisfy min < max");
-  }
+  // What the schema guarantees (keys_models.cpp).
+  SKINSIM_INVARIANT(
+      p.l1_m > 0 && p.l2_m > 0 && p.elbow_tail_m >= 0 && p.upper_width_m > 0 && p.fore_width_m > 0,
+      "arm.geometry lengths and widths > 0");
+  SKINSIM_INVARIANT(t1_min_ < t1_max_ && t2_min_ < t2_max_,
+                    "arm.geometry joint limits with min < max");
 }
 
 Eigen::Vector2d ArmKinematics::elbow(const JointAngles& q) const {

@@ -7,15 +7,15 @@
 #include <string>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/core/units.h"
 
 namespace skinsim::models {
 
 namespace {
-// Raises InputError when a servo parameter is not a positive finite number.
+// What the schema guarantees of a servo parameter (keys_models.cpp).
 void require_positive(double v, const char* name) {
-  if (!(v > 0) || !std::isfinite(v))
-    throw InputError(std::string("servo: ") + name + " must be a positive number");
+  SKINSIM_INVARIANT(v > 0 && std::isfinite(v), std::string("arm.servo.") + name + " > 0");
 }
 }  // namespace
 
@@ -50,11 +50,11 @@ PumaServo::PumaServo(const ArmParams& p, numerics::CvodeOptions cvode)
   require_positive(p_.velocity_scale_deg_s, "velocity_scale_deg_s");
   require_positive(p_.encoder_resolution_deg, "encoder_resolution_deg");
   for (double g : {p_.kp1_nm_rad, p_.kd1_nms_rad, p_.kp2_nm_rad, p_.kd2_nms_rad})
-    if (!(g >= 0) || !std::isfinite(g)) throw InputError("servo: gains must be >= 0");
+    SKINSIM_INVARIANT(g >= 0 && std::isfinite(g), "arm.servo gains >= 0");
   inner_period_ = SimTime::from_seconds(1.0 / p_.inner_rate_hz);
   command_period_ = SimTime::from_seconds(p_.command_period_s);
-  if (inner_period_ <= SimTime() || command_period_ <= SimTime())
-    throw InputError("servo: periods must be at least 1 ns");
+  SKINSIM_INVARIANT(inner_period_ > SimTime() && command_period_ > SimTime(),
+                    "arm.servo periods of at least 1 ns");
   vel_per_count_rad_s_ = units::deg_to_rad(p_.velocity_scale_deg_s);
   enc_res_rad_ = units::deg_to_rad(p_.encoder_resolution_deg);
   kp_ = {p_.kp1_nm_rad, p_.kp2_nm_rad};

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/core/units.h"
 #include "world_internal.h"
 
@@ -149,8 +150,8 @@ std::uint64_t next_world_serial() {
 World::Impl::Impl(const WorldParams& world, const ArmGeometryParams& arm)
     : params(world), kin(arm), serial(next_world_serial()) {
   ensure_ode_thread();
-  if (!(world.arm_albedo >= 0.0 && world.arm_albedo <= 1.0))
-    throw InputError("world.arm_albedo must be in [0, 1]");
+  SKINSIM_INVARIANT(world.arm_albedo >= 0.0 && world.arm_albedo <= 1.0,
+                    "world.arm_albedo in [0, 1]");
   const double t = kLinkThickness_m;
   double max_depth_m = t;
   for (std::size_t i = 0; i < world.obstacles.size(); ++i) {

@@ -2,12 +2,15 @@
 #include <cmath>
 #include <string>
 
+#include "interval_check.h"
+#include "skinsim/controller/sensor_site.h"
 #include "skinsim/scenario/keys.h"
 #include "text_util.h"
 
 namespace skinsim::controller {
 using scenario::ParamVisitor;
 using scenario::Range;
+using scenario::detail::check_less;
 using scenario::detail::format_number;
 
 namespace {
@@ -15,12 +18,36 @@ namespace {
 const Range kCone{hardware_models::kMinConeHalfAngleDeg, 90.0, false, true};
 // The largest ADC code (hardware.adc.bits is at most hardware_models::kMaxAdcBits).
 constexpr double kMaxAdcCode = (1 << hardware_models::kMaxAdcBits) - 1;
+
+// A given calibration table as controller::RangeCalibration takes it: codes and distances
+// strictly increasing, the detection threshold (given, or derived at detect_distance_m) on
+// the table.
+void check_calibration_table(ParamVisitor& v, const SensconParams& p) {
+  const auto& codes = p.calibration_code;
+  const auto& distances = p.calibration_distance_m;
+  if (codes.empty()) return;  // measured at run time
+  for (const auto& [key, list] :
+       {std::pair{"calibration_code", &codes}, std::pair{"calibration_distance_m", &distances}})
+    for (std::size_t i = 1; i < list->size(); ++i)
+      if (!((*list)[i] > (*list)[i - 1])) {
+        v.error(key, std::string("expected strictly increasing entries, got ") +
+                         format_number((*list)[i]) + " after " + format_number((*list)[i - 1]));
+        return;
+      }
+  if (p.detect_code_threshold > 0 && p.detect_code_threshold < codes.front())
+    v.error("detect_code_threshold", "expected at least the table's first code (" +
+                                         format_number(codes.front()) + "), got " +
+                                         std::to_string(p.detect_code_threshold));
+  if (p.detect_code_threshold == 0 && p.detect_distance_m < distances.front())
+    v.error("detect_distance_m", "expected at least the table's first distance (" +
+                                     format_number(distances.front()) + " m), got " +
+                                     format_number(p.detect_distance_m));
+}
 }  // namespace
 
 // Senscon's poll loop and its ADC-code-to-distance table.
 void visit(ParamVisitor& v, SensconParams& p) {
-  v.text("poll_order", p.poll_order, {"pair_major", "module_major", "custom"},
-         "order in which the 80 pairs are read");
+  v.choice("poll_order", p.poll_order, kPollOrderNames, "order in which the 80 pairs are read");
   v.numbers("custom_order", p.custom_order, Range::closed(0, 15), std::nullopt, "",
             "for custom: flattened (module, pair) pairs");
   v.number("dwell_s", p.dwell_s, Range::closed(1e-6, 1), "s", "a pair address is held this long");
@@ -35,27 +62,40 @@ void visit(ParamVisitor& v, SensconParams& p) {
   v.number("adc_volts_per_code", p.adc_volts_per_code, {0.0, 1000.0, true, false}, "V",
            "Vs = code * this (the ADC's LSB)");
   if (!v.reading()) return;
-  if (p.poll_order == "custom" && (p.custom_order.empty() || p.custom_order.size() % 2 != 0))
+  if (p.poll_order == PollOrder::kCustom &&
+      (p.custom_order.empty() || p.custom_order.size() % 2 != 0))
     v.error("custom_order",
             "expected a non-empty list of (module, pair) pairs when poll_order is "
             "custom, got " +
                 std::to_string(p.custom_order.size()) + " numbers");
-  for (double x : p.custom_order)
+  for (std::size_t i = 0; i < p.custom_order.size(); ++i) {
+    const double x = p.custom_order[i];
     if (x != std::floor(x)) {
       v.error("custom_order", "expected whole numbers, got " + format_number(x));
       break;
     }
-  if (p.calibration_code.size() != p.calibration_distance_m.size())
+    // Even positions name a module of the layout (Senscon polls modules 0..4).
+    if (i % 2 == 0 && x >= kModules) {
+      v.error("custom_order", "expected module numbers 0.." + std::to_string(kModules - 1) +
+                                  " at even positions, got " + format_number(x));
+      break;
+    }
+  }
+  if (p.calibration_code.size() != p.calibration_distance_m.size()) {
     v.error("calibration_distance_m", "expected as many entries as calibration_code (" +
                                           std::to_string(p.calibration_code.size()) + "), got " +
                                           std::to_string(p.calibration_distance_m.size()));
+    return;
+  }
+  check_calibration_table(v, p);
 }
 
 // The step planner and DPP, with the arm dimensions the controller assumes.
 void visit(ParamVisitor& v, PlannerParams& p) {
   v.number("kp_deg_per_v", p.kp_deg_per_v, {0.0, 1e4, true, false}, "deg/V", "Rot = Kp (3 - Vs)");
   v.number("reference_v", p.reference_v, Range::closed(0, 5), "V", "analog out to follow at");
-  v.text("local_direction", p.local_direction, {"left", "right"}, "direction of contour following");
+  v.choice("local_direction", p.local_direction, kLocalDirectionNames,
+           "direction of contour following");
   v.number("max_speed_deg_s", p.max_speed_deg_s, {0.0, 1e4, true, false}, "deg/s",
            "joint speed of a step");
   v.number("target_tolerance_deg", p.target_tolerance_deg, {0.0, 360.0, true, false}, "deg",
@@ -104,18 +144,12 @@ void visit(ParamVisitor& v, PlannerParams& p) {
   v.number("self_view_range_m", p.self_view_range_m, {0.0, 10.0, true, false}, "m",
            "a beam meeting the arm's other link within this is ignored");
   if (!v.reading()) return;
-  if (!(p.theta1_min_deg < p.theta1_max_deg))
-    v.error("theta1_min_deg", "expected less than theta1_max_deg (" +
-                                  format_number(p.theta1_max_deg) + "), got " +
-                                  format_number(p.theta1_min_deg));
+  check_less(v, "theta1_min_deg", p.theta1_min_deg, "theta1_max_deg", p.theta1_max_deg);
   if (!p.torus && !(p.limit_sense_deg > p.limit_follow_deg))
     v.error("limit_sense_deg", "expected more than limit_follow_deg (" +
                                    format_number(p.limit_follow_deg) + "), got " +
                                    format_number(p.limit_sense_deg));
-  if (!(p.theta2_min_deg < p.theta2_max_deg))
-    v.error("theta2_min_deg", "expected less than theta2_max_deg (" +
-                                  format_number(p.theta2_max_deg) + "), got " +
-                                  format_number(p.theta2_min_deg));
+  check_less(v, "theta2_min_deg", p.theta2_min_deg, "theta2_max_deg", p.theta2_max_deg);
 }
 
 void visit(ParamVisitor& v, ControllerParams& p) {

@@ -3,12 +3,14 @@
 #include <set>
 #include <string>
 
+#include "interval_check.h"
 #include "skinsim/scenario/keys.h"
 #include "text_util.h"
 
 namespace skinsim::hardware_models {
 using scenario::ParamVisitor;
 using scenario::Range;
+using scenario::detail::check_less;
 using scenario::detail::format_number;
 
 namespace {
@@ -43,7 +45,7 @@ void visit(ParamVisitor& v, SkinLayoutParams& p) {
 void visit(ParamVisitor& v, OpticsParams& p) {
   v.integer("rays_per_beam", p.rays_per_beam, Range::closed(1, kMaxRaysPerBeam),
             "rays sampled per beam");
-  v.text("bundle", p.bundle, {"spiral", "profile_spiral", "rings"}, "ray bundle layout");
+  v.choice("bundle", p.bundle, kBundleNames, "ray bundle layout");
   v.integer("bundle_rings", p.bundle_rings, Range::closed(1, 32), "rings of the rings bundle");
   v.number("beam_profile_sigma_deg", p.beam_profile_sigma_deg, {0.0, 180.0, true, false}, "deg",
            "Gaussian LED profile off axis");
@@ -66,10 +68,13 @@ void visit(ParamVisitor& v, OpticsParams& p) {
            "following distance (analog out 3 V)");
   v.number("responsivity_a", p.responsivity_a, Range::closed(0, 1e6), "A",
            "photocurrent per unit collected light; 0 = calibrate");
-  if (v.reading() && !(p.nominal_distance_in < p.detection_distance_in))
-    v.error("nominal_distance_in", "expected less than detection_distance_in (" +
-                                       format_number(p.detection_distance_in) + "), got " +
-                                       format_number(p.nominal_distance_in));
+  // Gauss rings of at least 3 rays each (Optics::build_rings).
+  if (v.reading() && p.bundle == Bundle::kRings && p.rays_per_beam < 3 * p.bundle_rings)
+    v.error("rays_per_beam", "expected at least 3 rays per ring of the rings bundle (3 x " +
+                                 std::to_string(p.bundle_rings) + "), got " +
+                                 std::to_string(p.rays_per_beam));
+  check_less(v, "nominal_distance_in", p.nominal_distance_in, "detection_distance_in",
+             p.detection_distance_in);
 }
 
 // Section 5: the receiver chain, blocks 1-11 in signal order.
@@ -116,12 +121,10 @@ void visit(ParamVisitor& v, ReceiverParams& p) {
            "ambient DC under which lock threshold and 3 V are defined");
   v.number("digital_hysteresis", p.digital_hysteresis, {0.0, 1.0, false, true}, "",
            "comparator hysteresis, fraction of threshold");
-  v.text("fidelity", p.fidelity, {"circuit", "envelope"}, "receiver model");
+  v.choice("fidelity", p.fidelity, kFidelityNames, "receiver model");
   v.number("rel_tol", p.rel_tol, {0.0, 1.0, true, true}, "", "integrator relative tolerance");
   v.number("abs_tol", p.abs_tol, {0.0, 1.0, true, false}, "", "integrator absolute tolerance");
-  if (v.reading() && !(p.out_min_v < p.out_max_v))
-    v.error("out_min_v", "expected less than out_max_v (" + format_number(p.out_max_v) + "), got " +
-                             format_number(p.out_min_v));
+  check_less(v, "out_min_v", p.out_min_v, "out_max_v", p.out_max_v);
 }
 
 // One module's PLL: its free-running VCO frequency and initial phase.
@@ -141,6 +144,7 @@ void visit(ParamVisitor& v, AdcParams& p) {
 void visit(ParamVisitor& v, CostEntry& p) {
   v.require("op");
   v.text("op", p.op, {}, "operation name (used by timing.tasks operations)");
+  if (v.reading() && p.op.empty()) v.error("op", "expected an operation name, got ''");
   v.number("best_s", p.best_s, Range::closed(0, 1), "s", "best-case execution time");
   v.number("worst_s", p.worst_s, Range::closed(0, 1), "s", "worst-case execution time");
   if (v.reading() && p.worst_s < p.best_s)

@@ -10,8 +10,8 @@ using scenario::Range;
 
 // What a module's own pair sees during the bench.
 void visit(ParamVisitor& v, InterferenceSignalParams& p) {
-  v.text("source", p.source, {"none", "target", "pose", "photocurrent"},
-         "own signal: none, a square target on axis, the pose's own coupling, or a photocurrent");
+  v.choice("source", p.source, kSignalSourceNames,
+           "own signal: none, a square target on axis, the pose's own coupling, or a photocurrent");
   v.number("target_distance_in", p.target_distance_in, {0.0, 1000.0, true, false}, "in",
            "for target: distance on the pair's axis");
   v.number("target_size_in", p.target_size_in, {0.0, 1000.0, true, false}, "in",
@@ -36,8 +36,8 @@ void visit(ParamVisitor& v, InterferenceParams& p) {
            "aggressor f0 minus victim f0 (overrides the aggressor's hardware.modules f0)");
   v.number("aggressor_phase_cycles", p.aggressor_phase_cycles, Range::closed(-1e3, 1e3), "cycles",
            "aggressor's initial VCO phase minus the victim's");
-  v.text("coupling", p.coupling, {"optics", "photocurrent"},
-         "foreign light from the optics at the pose, or foreign_photocurrent_a");
+  v.choice("coupling", p.coupling, kCouplingSourceNames,
+           "foreign light from the optics at the pose, or foreign_photocurrent_a");
   v.number("coupling_scale", p.coupling_scale, Range::closed(0, 1e6), "",
            "multiplies the optical coupling (occlusion, what-if)");
   v.number("foreign_photocurrent_a", p.foreign_photocurrent_a, Range::closed(0, 1), "A",

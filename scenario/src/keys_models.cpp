@@ -2,6 +2,7 @@
 #include <cmath>
 #include <string>
 
+#include "interval_check.h"
 #include "skinsim/models/world.h"
 #include "skinsim/scenario/keys.h"
 #include "text_util.h"
@@ -9,6 +10,7 @@
 namespace skinsim::models {
 using scenario::ParamVisitor;
 using scenario::Range;
+using scenario::detail::check_less;
 
 namespace {
 // The bounds of the arm's and the world's keys (docs/scenarios.md, "Physical bounds"): the
@@ -32,7 +34,7 @@ const Range kSize{0.0, kWorldHalfSize_m, true, false};
 // smallest at b = +-r (det is concave in b), so the two ends decide.
 void check_mass_matrix(ParamVisitor& v, const ArmDynamicsParams& p) {
   if (!v.reading()) return;
-  const bool corke = p.rotor_set == "corke1994";
+  const bool corke = p.rotor_set == RotorSet::kCorke1994;
   const double a = p.m11_link_kgm2 + (corke ? p.rotor1_kgm2 : p.rotor1_armstrong_kgm2);
   const double d = p.m22_link_kgm2 + (corke ? p.rotor2_kgm2 : p.rotor2_armstrong_kgm2);
   const double c = p.m12_const_kgm2, r = std::hypot(p.m_cos_kgm2, p.m_sin_kgm2);
@@ -56,14 +58,6 @@ void check_polygon(ParamVisitor& v, const ObstacleParams& p) {
     v.error("points_m", "expected a simple outline with non-zero area, got: " + why);
 }
 
-// Reports `min_key` when the interval [min, max] is empty or a single point.
-void check_interval(ParamVisitor& v, const char* min_key, double lo, const char* max_key,
-                    double hi) {
-  if (v.reading() && !(lo < hi))
-    v.error(min_key, std::string("expected less than ") + max_key + " (" +
-                         scenario::detail::format_number(hi) + "), got " +
-                         scenario::detail::format_number(lo));
-}
 }  // namespace
 
 // Link lengths, widths and joint limits (SYSTEM.md section 2).
@@ -84,13 +78,13 @@ void visit(ParamVisitor& v, ArmGeometryParams& p) {
            "elbow lower limit");
   v.number("theta2_max_deg", p.theta2_max_deg, Range::closed(-360, 360), "deg",
            "elbow upper limit");
-  check_interval(v, "theta1_min_deg", p.theta1_min_deg, "theta1_max_deg", p.theta1_max_deg);
-  check_interval(v, "theta2_min_deg", p.theta2_min_deg, "theta2_max_deg", p.theta2_max_deg);
+  check_less(v, "theta1_min_deg", p.theta1_min_deg, "theta1_max_deg", p.theta1_max_deg);
+  check_less(v, "theta2_min_deg", p.theta2_min_deg, "theta2_max_deg", p.theta2_max_deg);
 }
 
 // Rigid-body, friction and motor constants (Corke & Armstrong-Helouvry 1994).
 void visit(ParamVisitor& v, ArmDynamicsParams& p) {
-  v.text("rotor_set", p.rotor_set, {"corke1994", "armstrong1986"}, "reflected rotor inertia set");
+  v.choice("rotor_set", p.rotor_set, kRotorSetNames, "reflected rotor inertia set");
   v.number("m11_link_kgm2", p.m11_link_kgm2, kInertia, "kg m^2", "M11 without rotor");
   v.number("m22_link_kgm2", p.m22_link_kgm2, kInertia, "kg m^2", "M22 without rotor");
   v.number("m12_const_kgm2", p.m12_const_kgm2, kSignedInertia, "kg m^2", "constant part of M12");

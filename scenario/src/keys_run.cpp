@@ -147,11 +147,12 @@ void visit(ParamVisitor& v, SimParams& p) {
   v.integer("seed", p.seed, Range::non_negative(), "seed of every random stream");
   v.duration("max_time", p.max_time, {0.0, kMaxTime_s, true, false},
              "stop the run at this simulated time");
-  v.text("fidelity", p.fidelity, {"circuit", "envelope"}, "receiver model fidelity of the run");
+  v.choice("fidelity", p.fidelity, hardware_models::kFidelityNames,
+           "receiver model fidelity of the run");
   v.duration("trace_signal_period", p.trace_signal_period,
              Range::closed(kMinTracePeriod_s, kMaxTime_s), "sampling period of the signal traces");
-  v.text("cost_mode", p.cost_mode, {"best", "worst", "nominal", "random"},
-         "execution time of each 68020 operation: best, worst, midpoint, or uniform random");
+  v.choice("cost_mode", p.cost_mode, kCostModeNames,
+           "execution time of each 68020 operation: best, worst, midpoint, or uniform random");
   v.duration("watchdog_period", p.watchdog_period, Range::closed(kMinWatchdogPeriod_s, kMaxTime_s),
              "period of the host's true-geometry contact watchdog");
   v.duration("leg_settle", p.leg_settle, Range::closed(0, kMaxTime_s),
@@ -211,6 +212,14 @@ void visit(ParamVisitor& v, Scenario& s) {
       v.error(key, "expected a module of hardware.layout (0.." +
                        std::to_string(s.hardware.layout.modules - 1) + "), got " +
                        std::to_string(module));
+  // The aggressor's VCO runs at the victim's f0 + df_hz.
+  const auto victim = static_cast<std::size_t>(s.interference.victim_module);
+  if (victim < s.hardware.modules.size() &&
+      !(s.hardware.modules[victim].f0_hz + s.interference.df_hz > 0))
+    v.error("interference.df_hz", "expected more than -hardware.modules[" + std::to_string(victim) +
+                                      "].f0_hz (-" +
+                                      detail::format_number(s.hardware.modules[victim].f0_hz) +
+                                      " Hz), got " + detail::format_number(s.interference.df_hz));
   if (!s.expect.leg_results.empty() && s.expect.leg_results.size() != s.host.targets.size())
     v.error("expect.leg_results", "expected one result per host target (" +
                                       std::to_string(s.host.targets.size()) + "), got " +

@@ -15,6 +15,14 @@
 namespace skinsim::scenario {
 
 void check_sensor_sites(ParamVisitor& v, const Scenario& s) {
+  // The tip fans place LED and detector side by side across the forearm's end.
+  const double gap = s.hardware.layout.led_detector_gap_m, width = s.arm.geometry.fore_width_m;
+  if (!(gap < width)) {
+    v.error("hardware.layout.led_detector_gap_m", "expected less than arm.geometry.fore_width_m (" +
+                                                      detail::format_number(width) + " m), got " +
+                                                      detail::format_number(gap));
+    return;
+  }
   std::optional<hardware_models::SkinLayout> layout;
   try {
     layout.emplace(s.hardware.layout, s.arm.geometry);

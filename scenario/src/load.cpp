@@ -3,7 +3,6 @@
 #include "skinsim/scenario/load.h"
 
 #include <openssl/evp.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -11,12 +10,10 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
-#include <tuple>
 
 #include "pose_checks.h"
 #include "skinsim/core/error.h"
 #include "skinsim/scenario/keys.h"
-#include "skinsim/scenario/yaml_documents.h"
 #include "yaml_reader.h"
 
 namespace skinsim::scenario {
@@ -33,59 +30,10 @@ bool same_check(const Diagnostic& a, const Diagnostic& b) {
   return a.key_path == b.key_path && a.message == b.message;
 }
 
-// Position of a yaml-cpp mark as (line, col), 1-based; (0, 0) when unknown.
-Diagnostic at_mark(const std::string& file, const YAML::Mark& m, std::string message) {
-  return file_error(file, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1,
-                    std::move(message));
-}
-
-// The root node of the single document of `text`, or nullopt after reporting why not.
-// Documents are counted with a Parser first, not with YAML::LoadAll: yaml-cpp 0.7 loops
-// forever there on a token that starts no node (a leading ','; jbeder/yaml-cpp#1040, fixed
-// upstream by PR #1319). A document that does not advance the parser is malformed.
-std::optional<YAML::Node> parse_document(const std::string& text, const std::string& file,
-                                         std::vector<Diagnostic>& out) {
-  const std::vector<YAML::Mark> starts = yaml_document_starts(text, 2);
-  if (starts.size() >= 2) {
-    const YAML::Mark first = starts[0], second = starts[1];
-    if (second.pos == first.pos) {
-      const std::size_t at = static_cast<std::size_t>(std::max(0, first.pos));
-      const std::string what = at < text.size() ? "'" + text.substr(at, 1) + "'" : "end of input";
-      out.push_back(at_mark(file, first, "malformed YAML: unexpected " + what));
-    } else {
-      out.push_back(at_mark(file, second, "expected one YAML document, found several"));
-    }
-    return std::nullopt;
-  }
-  YAML::Node root = YAML::Load(text);
-  if (starts.empty() || root.IsNull()) {
-    out.push_back(file_error(file, 0, 0,
-                             "empty scenario: expected a map of sections (write {} to take every "
-                             "default)"));
-    return std::nullopt;
-  }
-  if (!root.IsMap()) {
-    out.push_back(at_mark(file, root.Mark(),
-                          "expected a map of sections (name, arm, world, hardware, ...) at the "
-                          "top level, got " +
-                              detail::describe(root)));
-    return std::nullopt;
-  }
-  return root;
-}
-
-// The YAML root of `text`, or nullopt after adding the reason to `out`.
-std::optional<YAML::Node> parse_root(std::string_view text, const std::string& file,
-                                     std::vector<Diagnostic>& out) {
-  try {
-    return parse_document(std::string(text), file, out);
-  } catch (const YAML::ParserException& e) {
-    out.push_back(at_mark(file, e.mark, "malformed YAML: " + e.msg));
-  } catch (const std::exception& e) {
-    out.push_back(file_error(file, 0, 0, std::string("malformed YAML: ") + e.what()));
-  }
-  return std::nullopt;
-}
+// What the loader says of a file that is no scenario at all.
+const YamlFileKind kScenarioFile{
+    "empty scenario: expected a map of sections (write {} to take every default)",
+    "expected a map of sections (name, arm, world, hardware, ...) at the top level"};
 
 // One parsed --set: the overlay tree {a: {b: {"[2]": {c: value}}}}, or an error message.
 struct SetOverride {
@@ -150,13 +98,6 @@ SetOverride parse_set(const std::string& text) {
   return s;
 }
 
-// Sorts a file's diagnostics into file order (line, column); stable for equal positions.
-void sort_by_position(std::vector<Diagnostic>& ds) {
-  std::stable_sort(ds.begin(), ds.end(), [](const Diagnostic& a, const Diagnostic& b) {
-    return std::tie(a.line, a.col) < std::tie(b.line, b.col);
-  });
-}
-
 // Visits `s` with a reader over `root`; value problems and checks go to the two lists.
 void read_into(Scenario& s, const YAML::Node& root, Origin origin, std::vector<Diagnostic>& values,
                std::vector<Diagnostic>& checks) {
@@ -170,10 +111,10 @@ void apply_sets(LoadResult& result, const std::vector<std::string>& sets,
                 std::vector<Diagnostic> file_checks) {
   if (sets.empty()) {
     result.diagnostics.insert(result.diagnostics.end(), file_checks.begin(), file_checks.end());
-    sort_by_position(result.diagnostics);
+    detail::sort_by_position(result.diagnostics);
     return;
   }
-  sort_by_position(result.diagnostics);
+  detail::sort_by_position(result.diagnostics);
   std::vector<std::vector<Diagnostic>> set_checks;
   std::vector<std::string> origins;
   for (const std::string& text : sets) {
@@ -245,7 +186,8 @@ std::string format(const std::vector<Diagnostic>& ds) {
 LoadResult load_scenario_from_string(std::string_view yaml_text, const std::string& file_name,
                                      const std::vector<std::string>& sets) {
   LoadResult result;
-  const std::optional<YAML::Node> root = parse_root(yaml_text, file_name, result.diagnostics);
+  const std::optional<YAML::Node> root =
+      detail::parse_root(yaml_text, file_name, kScenarioFile, result.diagnostics);
   if (!root) return result;
   std::vector<Diagnostic> checks;
   try {

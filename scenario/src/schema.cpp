@@ -8,7 +8,8 @@ namespace {
 
 class SchemaCollector final : public ParamVisitor {
  public:
-  explicit SchemaCollector(std::vector<SchemaKey>& out) : out_(out) {}
+  SchemaCollector(std::vector<SchemaKey>& out, std::vector<std::string>& sections)
+      : out_(out), sections_(sections) {}
   bool reading() const override { return false; }
   void number(std::string_view key, double& value, const Range& range, std::string_view unit,
               std::string_view) override {
@@ -43,15 +44,18 @@ class SchemaCollector final : public ParamVisitor {
  protected:
   bool enter_section(std::string_view key) override {
     path_.push_back(join(key));
+    sections_.push_back(path_.back());
     return true;
   }
   void leave_section() override { path_.pop_back(); }
   std::optional<std::size_t> enter_list(std::string_view key, std::size_t current) override {
     path_.push_back(join(key));
+    sections_.push_back(path_.back());
     return current;
   }
   void enter_element(std::size_t index) override {
     path_.push_back(path_.back() + "[" + std::to_string(index) + "]");
+    sections_.push_back(path_.back());
   }
   void leave_element() override { path_.pop_back(); }
   void leave_list() override { path_.pop_back(); }
@@ -66,17 +70,33 @@ class SchemaCollector final : public ParamVisitor {
     return out_.back();
   }
   std::vector<SchemaKey>& out_;
+  std::vector<std::string>& sections_;
   std::vector<std::string> path_;
 };
 
 }  // namespace
 
+namespace {
+// Both tables of `s`.
+void collect(const Scenario& s, std::vector<SchemaKey>& keys, std::vector<std::string>& sections) {
+  Scenario copy = s;  // visit() takes a mutable reference; never write to `s`
+  SchemaCollector c(keys, sections);
+  visit(c, copy);
+}
+}  // namespace
+
 std::vector<SchemaKey> schema_keys(const Scenario& s) {
   std::vector<SchemaKey> keys;
-  Scenario copy = s;  // visit() takes a mutable reference; never write to `s`
-  SchemaCollector c(keys);
-  visit(c, copy);
+  std::vector<std::string> sections;
+  collect(s, keys, sections);
   return keys;
+}
+
+std::vector<std::string> schema_sections(const Scenario& s) {
+  std::vector<SchemaKey> keys;
+  std::vector<std::string> sections;
+  collect(s, keys, sections);
+  return sections;
 }
 
 }  // namespace skinsim::scenario

@@ -1,10 +1,10 @@
 // The loading visitor (see yaml_reader.h).
 #include "yaml_reader.h"
 
-#include <charconv>
 #include <cmath>
 
 #include "skinsim/scenario/duration.h"
+#include "skinsim/scenario/number_text.h"
 #include "text_util.h"
 
 namespace skinsim::scenario::detail {
@@ -26,26 +26,6 @@ std::string clip(const std::string& text) {
 // " (unit)" or "".
 std::string unit_note(std::string_view unit) {
   return unit.empty() ? std::string() : " (" + std::string(unit) + ")";
-}
-
-// Strict decimal number: the whole text, finite. A leading '+' is allowed.
-std::optional<double> parse_number(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty() || s.front() == '+') return std::nullopt;
-  double x = 0;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), x, std::chars_format::general);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(x)) return std::nullopt;
-  return x;
-}
-
-// Strict decimal integer: the whole text. A leading '+' is allowed.
-std::optional<std::int64_t> parse_integer(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty() || s.front() == '+') return std::nullopt;
-  std::int64_t x = 0;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size()) return std::nullopt;
-  return x;
 }
 
 bool in_range(double x, const Range& r) {
@@ -224,14 +204,12 @@ void YamlReader::integer(std::string_view key, std::int64_t& value, const Range&
 void YamlReader::boolean(std::string_view key, bool& value, std::string_view) {
   Entry* e = take(key);
   if (!e) return;
-  const std::string s = e->value.IsScalar() ? e->value.Scalar() : "";
-  if (s == "true" || s == "True" || s == "TRUE") {
-    value = true;
-  } else if (s == "false" || s == "False" || s == "FALSE") {
-    value = false;
-  } else {
+  const std::optional<bool> b =
+      e->value.IsScalar() ? parse_boolean(e->value.Scalar()) : std::nullopt;
+  if (b)
+    value = *b;
+  else
     report_value(e->value, path_of(key), "expected true or false, got " + describe(e->value));
-  }
 }
 
 std::optional<std::string> YamlReader::scalar_text(const YAML::Node& node,
@@ -355,6 +333,43 @@ void YamlReader::texts(std::string_view key, std::vector<std::string>& values,
     out.push_back(std::move(*s));
   }
   if (ok) values = std::move(out);
+}
+
+void YamlReader::yaml_values(std::string_view key, std::vector<std::string>& values,
+                             std::string_view) {
+  Entry* e = take(key);
+  if (!e) return;
+  const std::string path = path_of(key);
+  const std::string expected =
+      "expected a non-empty list of values (scalars, or flat lists for list keys)";
+  if (!e->value.IsSequence() || e->value.size() == 0) {
+    report_value(e->value, path, expected + ", got " + describe(e->value));
+    return;
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < e->value.size(); ++i) {
+    const YAML::Node item = e->value[i];
+    bool flat = item.IsScalar() || item.IsSequence();
+    if (item.IsSequence())
+      for (const auto& x : item) flat = flat && x.IsScalar();
+    if (!flat) {
+      report_value(
+          item, path + "[" + std::to_string(i) + "]",
+          "expected a value (a scalar, or a flat list for a list key), got " + describe(item));
+      continue;
+    }
+    YAML::Emitter text;
+    if (item.IsScalar())
+      text << item.Scalar();
+    else
+      text << YAML::Flow << item;
+    out.emplace_back(text.c_str());
+  }
+  if (out.size() == e->value.size()) values = std::move(out);
+}
+
+bool YamlReader::given(std::string_view key) const {
+  return frames_.back().index.count(std::string(key)) > 0;
 }
 
 void YamlReader::require(std::string_view key) { frames_.back().required.emplace_back(key); }

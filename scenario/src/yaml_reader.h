@@ -11,6 +11,7 @@
 
 #include "skinsim/scenario/load.h"
 #include "skinsim/scenario/visitor.h"
+#include "skinsim/scenario/yaml_file.h"
 
 namespace skinsim::scenario::detail {
 
@@ -48,6 +49,9 @@ class YamlReader final : public ParamVisitor {
                std::string_view doc) override;
   void texts(std::string_view key, std::vector<std::string>& values,
              const std::vector<std::string>& choices, std::string_view doc) override;
+  void yaml_values(std::string_view key, std::vector<std::string>& values,
+                   std::string_view doc) override;
+  bool given(std::string_view key) const override;
   void require(std::string_view key) override;
   void error(std::string_view key, const std::string& message) override;
   using ParamVisitor::integer;
@@ -110,6 +114,13 @@ class YamlReader final : public ParamVisitor {
   std::vector<Frame> frames_;
   std::vector<ListState> lists_;
 };
+
+// The root map of the single YAML document of `text`, or nullopt after adding the reason
+// (malformed, several documents, empty, not a map) to `out`.
+std::optional<YAML::Node> parse_root(std::string_view text, const std::string& file,
+                                     const YamlFileKind& kind, std::vector<Diagnostic>& out);
+// Sorts a file's diagnostics into file order (line, column); stable for equal positions.
+void sort_by_position(std::vector<Diagnostic>& ds);
 
 // How a node is described in "got ..." ("a map", "a list", "nothing", "'abc'").
 std::string describe(const YAML::Node& node);

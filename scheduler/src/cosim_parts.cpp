@@ -14,19 +14,8 @@ namespace skinsim::scheduler::cosim {
 
 namespace hw = hardware_models;
 
-CostSampler::CostSampler(const hw::CostModel& model, const std::string& mode, Rng rng)
-    : model_(model), rng_(rng) {
-  if (mode == "best")
-    mode_ = Mode::kBest;
-  else if (mode == "worst")
-    mode_ = Mode::kWorst;
-  else if (mode == "nominal")
-    mode_ = Mode::kNominal;
-  else if (mode == "random")
-    mode_ = Mode::kRandom;
-  else
-    throw InputError("sim.cost_mode: expected best, worst, nominal or random, got '" + mode + "'");
-}
+CostSampler::CostSampler(const hw::CostModel& model, scenario::CostMode mode, Rng rng)
+    : model_(model), mode_(mode), rng_(rng) {}
 
 const hw::OpCost& CostSampler::cost(std::string_view op) {
   const auto addr = reinterpret_cast<std::uintptr_t>(op.data());
@@ -49,13 +38,13 @@ SimTime CostSampler::operator()(std::string_view op) {
   const hw::OpCost& c = cost(op);
   const std::int64_t lo = c.best.count_ns(), hi = c.worst.count_ns();
   switch (mode_) {
-    case Mode::kBest:
+    case scenario::CostMode::kBest:
       return c.best;
-    case Mode::kWorst:
+    case scenario::CostMode::kWorst:
       return c.worst;
-    case Mode::kNominal:
+    case scenario::CostMode::kNominal:
       return SimTime::ns(lo + (hi - lo) / 2);
-    case Mode::kRandom:
+    case scenario::CostMode::kRandom:
       break;
   }
   return SimTime::ns(

@@ -43,7 +43,7 @@ enum Priority : int {
 // Execution times of 68020 operations as drawn in a run (cost_mode of SimParams).
 class CostSampler {
  public:
-  CostSampler(const hardware_models::CostModel& model, const std::string& mode, Rng rng);
+  CostSampler(const hardware_models::CostModel& model, scenario::CostMode mode, Rng rng);
   // The time the next execution of `op` takes.
   SimTime operator()(std::string_view op);
 
@@ -55,7 +55,7 @@ class CostSampler {
   const hardware_models::OpCost& cost(std::string_view op);
 
   const hardware_models::CostModel& model_;
-  enum class Mode { kBest, kWorst, kNominal, kRandom } mode_;
+  scenario::CostMode mode_;
   Rng rng_;
   struct Known {
     std::uintptr_t data = 0;  // an address only compared, never followed

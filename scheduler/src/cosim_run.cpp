@@ -27,7 +27,7 @@ Kernel::Options kernel_options(const CosimOptions& o) {
 Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::OutputDir* out)
     : sc_(sc),
       options_(options),
-      fidelity_(hw::parse_fidelity(options.fidelity.value_or(sc.sim.fidelity))),
+      fidelity_(options.fidelity ? hw::parse_fidelity(*options.fidelity) : sc.sim.fidelity),
       kernel_(kernel_options(options)),
       cost_model_(sc.hardware.costs),
       interface_(sc.hardware.adc, sc.hardware.layout.modules, sc.hardware.layout.pairs_per_module) {

@@ -1,29 +1,16 @@
 // Case enumeration, seeds and hashes (see cases.h).
 #include "skinsim/sweep/cases.h"
 
-#include <charconv>
 #include <cmath>
 
 #include "skinsim/core/rng.h"
-#include "skinsim/scenario/duration.h"
+#include "skinsim/scenario/number_text.h"
 #include "skinsim/traces/hash.h"
 
 namespace skinsim::sweep {
 namespace {
 
-std::string number_text(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
-// The scenario text of a random draw `x` for parameter `p` (rounded to the key's grain).
-std::string random_value_text(const Parameter& p, double x) {
-  if (p.type == "integer") return std::to_string(std::llround(x));
-  if (p.type == "duration")
-    return scenario::format_duration(SimTime::ns(static_cast<std::int64_t>(std::round(x * 1e9))));
-  return number_text(x);
-}
+using scenario::format_number;
 
 std::size_t grid_size(const Study& s) {
   std::size_t n = 1;
@@ -70,7 +57,7 @@ std::vector<Case> enumerate_cases(const Study& s) {
       for (std::size_t k = 0; k < s.parameters.size(); ++k) {
         const Parameter& p = s.parameters[k];
         c.sets.emplace_back(p.key, p.mode == Parameter::Mode::kRandom
-                                       ? random_value_text(p, random.uniform(p.min, p.max))
+                                       ? parameter_value_text(p, random.uniform(p.min, p.max))
                                        : p.values[digit[k]]);
       }
       if (s.worlds) c.world = s.worlds->params.first + w;
@@ -96,8 +83,8 @@ std::string study_hash(const Study& s) {
   for (const Parameter& p : s.parameters) {
     field(text, p.key);
     field(text, std::to_string(static_cast<int>(p.mode)));
-    field(text, number_text(p.min));
-    field(text, number_text(p.max));
+    field(text, format_number(p.min));
+    field(text, format_number(p.max));
     for (const std::string& v : p.values) field(text, v);
     text += "|";
   }
@@ -107,7 +94,7 @@ std::string study_hash(const Study& s) {
     for (const std::string& f :
          {std::to_string(s.worlds->seed), std::to_string(w.count), std::to_string(w.first),
           std::to_string(w.min_obstacles), std::to_string(w.max_obstacles),
-          number_text(w.grid_step_deg), std::to_string(w.attempts)})
+          format_number(w.grid_step_deg), std::to_string(w.attempts)})
       field(text, f);
   }
   return traces::sha256_hex(text);

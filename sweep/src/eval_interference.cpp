@@ -52,7 +52,7 @@ CaseMetrics evaluate_interference_case(const CaseInput& input) {
       {"foreign_over_lock_threshold", r.foreign_photocurrent_a / r.lock_threshold_a},
   };
   std::string path = "none";
-  if (s.interference.coupling == "photocurrent")
+  if (s.interference.coupling == hardware_models::CouplingSource::kPhotocurrent)
     path = "given";
   else if (r.geometry.coupling_direct_per_m2 > 0.0)
     path = r.geometry.coupling_reflected_per_m2 > 0.0 ? "direct+reflected" : "direct";

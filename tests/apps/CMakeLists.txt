@@ -60,3 +60,10 @@ app_script_test(outputs_not_lost outputs_check.sh)
 # Issue 21: out-of-range keys refused alike by validate and run; output, event and stall
 # guards; an edited study case file recomputed on --resume.
 app_script_test(plausibility_and_guards plausibility_check.sh)
+# The schema's ranges refused alike by every command that loads a scenario (gtest, driving
+# the skinsim command): a sample in the default suite, every key in the long one.
+skinsim_test_folder(LIBS skinsim::scenario)
+foreach(t apps_tests apps_long_tests)
+  add_dependencies(${t} skinsim)
+  target_compile_definitions(${t} PRIVATE SKINSIM_EXE="$<TARGET_FILE:skinsim>")
+endforeach()

@@ -13,6 +13,7 @@
 #include "skinsim/controller/step_planner.h"
 #include "skinsim/controller/tangent.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 
 namespace skinsim::controller {
 namespace {
@@ -53,21 +54,20 @@ TEST(BadInput, ImpossibleTangentRequests) {
 }
 
 TEST(BadInput, TablesSchedulesMaps) {
-  EXPECT_THROW(RangeCalibration({}, {}, 0, 0.127), InputError);
-  EXPECT_THROW(RangeCalibration({10, 5}, {0.01, 0.02}, 0, 0.127), InputError);  // codes down
-  EXPECT_THROW(RangeCalibration({5, 10}, {0.02, 0.01}, 0, 0.127), InputError);  // dist down
-  EXPECT_THROW(RangeCalibration({5, 10}, {0.01, kNaN}, 0, 0.127), InputError);
+  // Tables the schema refuses (or a measurement never makes) break invariants.
+  EXPECT_THROW(RangeCalibration({}, {}, 0, 0.127), InternalError);
+  EXPECT_THROW(RangeCalibration({10, 5}, {0.01, 0.02}, 0, 0.127), InternalError);  // codes down
+  EXPECT_THROW(RangeCalibration({5, 10}, {0.02, 0.01}, 0, 0.127), InternalError);  // dist down
+  EXPECT_THROW(RangeCalibration({5, 10}, {0.01, kNaN}, 0, 0.127), InternalError);
   EXPECT_THROW(RangeCalibration({5, 10}, {0.2, 0.3}, 0, 0.127), InputError);  // 5 in below
   SensconParams sp;
-  sp.poll_order = "spiral";
-  EXPECT_THROW(make_poll_schedule(sp), InputError);
-  sp.poll_order = "custom";
+  sp.poll_order = PollOrder::kCustom;
   sp.custom_order = {0, 1, 2};
-  EXPECT_THROW(make_poll_schedule(sp), InputError);
+  EXPECT_THROW(make_poll_schedule(sp), InternalError);
   sp.custom_order = {5, 1};
-  EXPECT_THROW(make_poll_schedule(sp), InputError);
+  EXPECT_THROW(make_poll_schedule(sp), InternalError);
   sp.custom_order = {1, 1.5};
-  EXPECT_THROW(make_poll_schedule(sp), InputError);
+  EXPECT_THROW(make_poll_schedule(sp), InternalError);
   EXPECT_THROW(select_byte(0, 16), InputError);
   const PlannerParams arm;
   EXPECT_THROW(validate_sensor_map(SensorMap(79), arm), InputError);
@@ -88,13 +88,9 @@ TEST(BadInput, PlannerAndDpp) {
   EXPECT_THROW(choose_step(std::span<const Contact>(&not_unit, 1), LocalDirection::kLeft, p),
                InputError);
   EXPECT_THROW(velocity_bytes(Vector2d(kNaN, 0), 10, p), InputError);
-  EXPECT_THROW(parse_local_direction("up"), InputError);
   PlannerParams q = p;
-  q.local_direction = "sideways";
-  EXPECT_THROW(Dpp{q}, InputError);
-  q = p;
-  q.limit_sense_deg = 1.0;  // below the follow distance
-  EXPECT_THROW(Dpp{q}, InputError);
+  q.limit_sense_deg = 1.0;  // below the follow distance: the schema refuses it
+  EXPECT_THROW(Dpp{q}, InternalError);
   const Dpp dpp(p);
   EXPECT_THROW(dpp.start(Vector2d(kNaN, 0), Vector2d(0, 0)), InputError);
   DppState s = dpp.start(Vector2d(0, 0), Vector2d(0.5, 0.5));

@@ -45,7 +45,7 @@ const Setup kTorus{2.0, -180.0, true};
 PlannerParams grid_params(const Setup& s, const char* dir = "left") {
   PlannerParams p;
   p.torus = s.torus;
-  p.local_direction = dir;
+  p.local_direction = *value_of(kLocalDirectionNames, dir);
   p.theta1_min_deg = p.theta2_min_deg = s.lo_deg;
   p.theta1_max_deg = p.theta2_max_deg = s.lo_deg + kN * s.cell_deg;
   p.target_tolerance_deg = 0.5 * s.cell_deg;

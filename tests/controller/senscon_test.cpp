@@ -33,7 +33,7 @@ TEST(PollSchedule, PairMajorReferenceOrder) {
 
 TEST(PollSchedule, ModuleMajorAndCustom) {
   SensconParams p;
-  p.poll_order = "module_major";
+  p.poll_order = PollOrder::kModuleMajor;
   const auto s = make_poll_schedule(p);
   ASSERT_EQ(s.size(), 80u);
   std::set<int> seen;
@@ -48,7 +48,7 @@ TEST(PollSchedule, ModuleMajorAndCustom) {
     seen.insert(s[k].select_byte);
   }
   EXPECT_EQ(seen.size(), 80u);
-  p.poll_order = "custom";
+  p.poll_order = PollOrder::kCustom;
   p.custom_order = {4, 15, 0, 15, 2, 3};
   const auto c = make_poll_schedule(p);
   ASSERT_EQ(c.size(), 3u);

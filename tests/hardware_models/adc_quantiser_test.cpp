@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/hardware_models/adc.h"
 
 namespace hw = skinsim::hardware_models;
@@ -38,11 +39,11 @@ TEST(Adc, SampleRecordsErrorInCounts) {
 }
 
 TEST(Adc, BadParams) {
-  EXPECT_THROW(hw::Adc({0, 5.0, 1e-5}), skinsim::InputError);
-  EXPECT_THROW(hw::Adc({8, 0.0, 1e-5}), skinsim::InputError);
-  EXPECT_THROW(hw::Adc({8, 5.0, 0.0}), skinsim::InputError);
+  EXPECT_THROW(hw::Adc({0, 5.0, 1e-5}), skinsim::InternalError);
+  EXPECT_THROW(hw::Adc({8, 0.0, 1e-5}), skinsim::InternalError);
+  EXPECT_THROW(hw::Adc({8, 5.0, 0.0}), skinsim::InternalError);
   // Senscon reads one byte: 8 bits at the most (hardware_models::kMaxAdcBits).
-  EXPECT_THROW(hw::Adc({9, 5.0, 1e-5}), skinsim::InputError);
+  EXPECT_THROW(hw::Adc({9, 5.0, 1e-5}), skinsim::InternalError);
   const hw::Adc six({6, 5.0, 1e-5});
   EXPECT_EQ(six.max_code(), 63);
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/hardware_models/cpu_cost.h"
 
 namespace hw = skinsim::hardware_models;
@@ -32,10 +33,11 @@ TEST(CpuCost, UnknownOpIsInputErrorNamingKnownOps) {
 }
 
 TEST(CpuCost, BadTablesRejected) {
-  EXPECT_THROW(hw::CostModel({{"a", 2e-6, 1e-6}}), skinsim::InputError);
-  EXPECT_THROW(hw::CostModel({{"a", -1e-6, 1e-6}}), skinsim::InputError);
-  EXPECT_THROW(hw::CostModel({{"a", 1e-6, 1e-6}, {"a", 1e-6, 2e-6}}), skinsim::InputError);
-  EXPECT_THROW(hw::CostModel({{"", 1e-6, 1e-6}}), skinsim::InputError);
+  // Tables the schema refuses break the model's invariants.
+  EXPECT_THROW(hw::CostModel({{"a", 2e-6, 1e-6}}), skinsim::InternalError);
+  EXPECT_THROW(hw::CostModel({{"a", -1e-6, 1e-6}}), skinsim::InternalError);
+  EXPECT_THROW(hw::CostModel({{"a", 1e-6, 1e-6}, {"a", 1e-6, 2e-6}}), skinsim::InternalError);
+  EXPECT_THROW(hw::CostModel({{"", 1e-6, 1e-6}}), skinsim::InternalError);
 }
 
 TEST(CpuCost, RoundingContainsTheRealInterval) {

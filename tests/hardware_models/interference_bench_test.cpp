@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/hardware_models/interference.h"
 #include "skinsim/hardware_models/optics.h"
 
@@ -20,9 +21,9 @@ constexpr double kLsbV = 5.0 / 256.0;
 // A bench with a given foreign photocurrent and a given own photocurrent of the victim.
 InterferenceParams given_light(double own_a, double foreign_a, double df_hz) {
   InterferenceParams p;
-  p.coupling = "photocurrent";
+  p.coupling = CouplingSource::kPhotocurrent;
   p.foreign_photocurrent_a = foreign_a;
-  p.victim_signal.source = own_a > 0.0 ? "photocurrent" : "none";
+  p.victim_signal.source = own_a > 0.0 ? SignalSource::kPhotocurrent : SignalSource::kNone;
   p.victim_signal.photocurrent_a = own_a;
   p.df_hz = df_hz;
   return p;
@@ -70,7 +71,7 @@ TEST(InterferenceBench, ZeroCouplingGivesZeroErrorBitExactly) {
   // A pose where nothing faces (optics coupling 0) and a facing pose scaled to 0.
   InterferenceParams a;
   a.theta2_deg = 90.0;
-  a.victim_signal.source = "target";
+  a.victim_signal.source = SignalSource::kTarget;
   a.duration = SimTime::ms(8);
   a.settle = SimTime::ms(3);
   InterferenceParams b = a;
@@ -208,7 +209,7 @@ TEST(InterferenceBench, InPhaseAtEqualRateEqualsAddingThePhotocurrent) {
   const models::WorldParams world;
   const double own_a = 100e-9, foreign_a = 60e-9;
   InterferenceParams p = given_light(own_a, foreign_a, 0.0);
-  p.aggressor_signal.source = "photocurrent";
+  p.aggressor_signal.source = SignalSource::kPhotocurrent;
   p.aggressor_signal.photocurrent_a = own_a + foreign_a;
   p.settle = SimTime::ms(1);
   p.duration = SimTime::ms(6);
@@ -227,23 +228,21 @@ TEST(InterferenceBench, InPhaseAtEqualRateEqualsAddingThePhotocurrent) {
   EXPECT_NEAR(r.with_aggressor.mean_vco_hz, ref.mean_vco_hz, 0.05);
 }
 
-TEST(InterferenceBench, BadParametersAreInputErrors) {
+// Parameters the schema refuses break the bench's invariants (an internal error).
+TEST(InterferenceBench, BadParametersBreakInvariants) {
   HardwareParams hw;
   InterferenceParams p;
   p.aggressor_module = 0;
-  EXPECT_THROW(validate_interference(p, hw), InputError);
+  EXPECT_THROW(validate_interference(p, hw), InternalError);
   p = {};
   p.victim_pair = 16;
-  EXPECT_THROW(validate_interference(p, hw), InputError);
+  EXPECT_THROW(validate_interference(p, hw), InternalError);
   p = {};
   p.df_hz = -9000.0;
-  EXPECT_THROW(validate_interference(p, hw), InputError);
-  p = {};
-  p.victim_signal.source = "mirror";
-  EXPECT_THROW(validate_interference(p, hw), InputError);
+  EXPECT_THROW(validate_interference(p, hw), InternalError);
   p = {};
   p.duration = p.settle;
-  EXPECT_THROW(validate_interference(p, hw), InputError);
+  EXPECT_THROW(validate_interference(p, hw), InternalError);
 }
 
 }  // namespace

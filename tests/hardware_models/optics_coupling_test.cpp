@@ -65,7 +65,7 @@ double bench(const hw::Optics& o, double d, double size, double rho, double tilt
 
 TEST(Optics, BundleIsAnEqualSolidAngleSampleOfTheCone) {
   hw::OpticsParams p;
-  p.bundle = "spiral";
+  p.bundle = hw::Bundle::kSpiral;
   p.rays_per_beam = 64;
   const hw::Optics o(p, hw::SkinLayoutParams{});
   ASSERT_EQ(o.bundle_dirs().size(), 64u);

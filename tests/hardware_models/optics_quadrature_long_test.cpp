@@ -40,7 +40,7 @@ struct Case {
 
 hw::Optics make_optics(const Scheme& s) {
   hw::HardwareParams h;
-  h.optics.bundle = s.bundle;
+  h.optics.bundle = *skinsim::value_of(hw::kBundleNames, s.bundle);
   h.optics.rays_per_beam = s.rays;
   h.optics.bundle_rings = s.rings;
   return hw::Optics(h.optics, h.layout);

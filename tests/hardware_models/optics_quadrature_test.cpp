@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/models/world.h"
@@ -16,7 +17,7 @@ using skinsim::units::deg_to_rad;
 
 namespace {
 
-hw::Optics make(const std::string& bundle, int rays, int rings) {
+hw::Optics make(hw::Bundle bundle, int rays, int rings) {
   hw::HardwareParams h;
   h.optics.bundle = bundle;
   h.optics.rays_per_beam = rays;
@@ -58,7 +59,7 @@ models::World face_world(double d, double edge_y = -0.25) {
 
 TEST(OpticsRings, IntegratesProfileMomentsExactly) {
   for (int rings : {2, 3, 4, 6}) {
-    const hw::Optics o = make("rings", 8 * rings, rings);
+    const hw::Optics o = make(hw::Bundle::kRings, 8 * rings, rings);
     ASSERT_EQ(o.bundle_dirs().size(), static_cast<std::size_t>(8 * rings));
     for (int k = 0; k < 2 * rings; ++k) {  // Gauss: exact up to degree 2n - 1 in cos(theta)
       double sum = 0;
@@ -87,12 +88,14 @@ TEST(OpticsRings, PlaneAtNormalIncidenceMatchesClosedForm) {
   const hw::OrientedPoint p{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
   const double exact =
       rho * profile_mean([](double u) { return u * u * u * u; }) / (skinsim::units::kPi * d * d);
-  const hw::Coupling rings = make("rings", 18, 3).coupling(w, p, p, models::kRayAll, false);
+  const hw::Coupling rings =
+      make(hw::Bundle::kRings, 18, 3).coupling(w, p, p, models::kRayAll, false);
   EXPECT_EQ(rings.rays_counted, 18);
   // Degree 4 < 2 x 3: exact but for the rays' 10 um start off the LED (~1e-5 relative).
   EXPECT_NEAR(rings.total() / exact, 1.0, 5e-5);
   // The 64-ray spiral is only approximately right there.
-  const hw::Coupling spiral = make("spiral", 64, 1).coupling(w, p, p, models::kRayAll, false);
+  const hw::Coupling spiral =
+      make(hw::Bundle::kSpiral, 64, 1).coupling(w, p, p, models::kRayAll, false);
   EXPECT_NEAR(spiral.total() / exact, 1.0, 2e-2);
 }
 
@@ -103,12 +106,12 @@ TEST(OpticsRings, ConvergesToTheDenseSpiralOnAPartlyLitFace) {
   for (double edge : {-0.01, 0.0, 0.007}) {  // the face's edge crosses the beam at 2.5 in
     const models::World w = face_world(0.0635, edge);
     const double ref =
-        make("spiral", 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
+        make(hw::Bundle::kSpiral, 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
     ASSERT_GT(ref, 0.0);
     const double coarse =
-        make("rings", 32, 4).coupling(w, led, det, models::kRayAll, false).total();
+        make(hw::Bundle::kRings, 32, 4).coupling(w, led, det, models::kRayAll, false).total();
     const double fine =
-        make("rings", 4096, 32).coupling(w, led, det, models::kRayAll, false).total();
+        make(hw::Bundle::kRings, 4096, 32).coupling(w, led, det, models::kRayAll, false).total();
     EXPECT_NEAR(fine / ref, 1.0, 1e-2) << "edge " << edge;  // both resolve the edge to ~0.5 %
     EXPECT_NEAR(coarse / ref, 1.0, 0.3) << "edge " << edge;
   }
@@ -118,7 +121,7 @@ TEST(OpticsProfileSpiral, RayDensityFollowsTheProfile) {
   // Equal weights; the share of rays within theta* is the profile's power within theta*
   // (Simpson in theta) to within one ray.
   const int n = 200;
-  const hw::Optics o = make("profile_spiral", n, 1);
+  const hw::Optics o = make(hw::Bundle::kProfileSpiral, n, 1);
   for (double w : o.bundle_weights()) EXPECT_DOUBLE_EQ(w, 1.0 / n);
   for (double deg : {2.0, 5.0, 7.5, 10.0, 14.0}) {
     const double c = std::cos(deg_to_rad(deg));
@@ -135,16 +138,20 @@ TEST(OpticsProfileSpiral, PlaneAndPartlyLitFaceMatchReferences) {
   const double exact =
       rho * profile_mean([](double u) { return u * u * u * u; }) / (skinsim::units::kPi * d * d);
   const models::World plane = face_world(d);
-  EXPECT_NEAR(
-      make("profile_spiral", 64, 1).coupling(plane, p, p, models::kRayAll, false).total() / exact,
-      1.0, 2e-3);
+  EXPECT_NEAR(make(hw::Bundle::kProfileSpiral, 64, 1)
+                      .coupling(plane, p, p, models::kRayAll, false)
+                      .total() /
+                  exact,
+              1.0, 2e-3);
   const double gap = hw::SkinLayoutParams{}.led_detector_gap_m;
   const hw::OrientedPoint led{{0.0, -0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
   const hw::OrientedPoint det{{0.0, 0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
   const models::World w = face_world(0.0635, 0.0);
-  const double ref = make("spiral", 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
-  const double got =
-      make("profile_spiral", 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
+  const double ref =
+      make(hw::Bundle::kSpiral, 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
+  const double got = make(hw::Bundle::kProfileSpiral, 4096, 1)
+                         .coupling(w, led, det, models::kRayAll, false)
+                         .total();
   EXPECT_NEAR(got / ref, 1.0, 1e-2);
 }
 
@@ -153,7 +160,7 @@ TEST(OpticsProfileSpiral, PlaneAndPartlyLitFaceMatchReferences) {
 // the analytic value, the half-lit face within 5 % of the 4096-ray reference.
 TEST(OpticsProfileSpiral, DefaultBundleIsTheProfileSpiralOf48) {
   const hw::OpticsParams defaults;
-  EXPECT_EQ(defaults.bundle, "profile_spiral");
+  EXPECT_EQ(defaults.bundle, hw::Bundle::kProfileSpiral);
   EXPECT_EQ(defaults.rays_per_beam, 48);
   const hw::Optics o(defaults, hw::SkinLayoutParams{});
   const double d = 0.05, rho = 0.8;
@@ -165,13 +172,13 @@ TEST(OpticsProfileSpiral, DefaultBundleIsTheProfileSpiralOf48) {
   const hw::OrientedPoint led{{0.0, -0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
   const hw::OrientedPoint det{{0.0, 0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
   const models::World w = face_world(0.0635, 0.0);
-  const double ref = make("spiral", 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
+  const double ref =
+      make(hw::Bundle::kSpiral, 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
   EXPECT_NEAR(o.coupling(w, led, det, models::kRayAll, false).total() / ref, 1.0, 5e-2);
 }
 
-TEST(OpticsRings, RejectsBadSettings) {
-  EXPECT_THROW(make("grid", 64, 3), skinsim::InputError);
-  EXPECT_THROW(make("rings", 8, 3), skinsim::InputError);  // fewer than 3 rays per ring
+TEST(OpticsRings, FewerThanThreeRaysPerRingBreakAnInvariant) {
+  EXPECT_THROW(make(hw::Bundle::kRings, 8, 3), skinsim::InternalError);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/hardware_models/envelope_model.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_circuit.h"
@@ -84,13 +85,15 @@ TEST(ReceiverCalibration, NoReflectionGivesFiveVoltsAndOutFallsWithSignal) {
   }
 }
 
-TEST(ReceiverBadInput, NonPhysicalParametersAreInputErrors) {
+// The schema refuses these (keys_hardware.cpp); handed to the model anyway, they break its
+// invariants: an internal error, not a bad-input message.
+TEST(ReceiverBadInput, NonPhysicalParametersBreakInvariants) {
   hm::ReceiverParams p;
   p.c3_f = -1e-9;
-  EXPECT_THROW(hm::validate_receiver_params(p, {}), skinsim::InputError);
+  EXPECT_THROW(hm::validate_receiver_params(p, {}), skinsim::InternalError);
   hm::ReceiverParams q;
   q.pulse_width_s = 200e-6;  // longer than the period
-  EXPECT_THROW(hm::validate_receiver_params(q, {}), skinsim::InputError);
+  EXPECT_THROW(hm::validate_receiver_params(q, {}), skinsim::InternalError);
   EXPECT_THROW(hm::parse_fidelity("spice"), skinsim::InputError);
 }
 

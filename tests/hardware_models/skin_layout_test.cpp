@@ -5,6 +5,7 @@
 #include <set>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/hardware_models/skin_layout_coverage.h"
@@ -111,16 +112,17 @@ TEST(SkinLayout, PosesMoveRigidlyWithTheLinks) {
     EXPECT_NEAR((p3[i].led.position - p1[i].led.position).norm(), 0.0, 1e-12);
 }
 
+// Parameters the schema refuses break the layout's invariants (an internal error).
 TEST(SkinLayout, BadParameters) {
   hw::SkinLayoutParams p;
   p.pairs_per_module = 17;
-  EXPECT_THROW(hw::SkinLayout(p, kArm), skinsim::InputError);
+  EXPECT_THROW(hw::SkinLayout(p, kArm), skinsim::InternalError);
   p = {};
   p.beam_half_angle_deg = 0.0;
-  EXPECT_THROW(hw::SkinLayout(p, kArm), skinsim::InputError);
+  EXPECT_THROW(hw::SkinLayout(p, kArm), skinsim::InternalError);
   p = {};
   p.tip_fan_pairs = 7;
-  EXPECT_THROW(hw::SkinLayout(p, kArm), skinsim::InputError);
+  EXPECT_THROW(hw::SkinLayout(p, kArm), skinsim::InternalError);
   EXPECT_THROW((void)layout().site(5, 0), skinsim::InputError);
 }
 

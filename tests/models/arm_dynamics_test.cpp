@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/models/arm_dynamics.h"
 
 namespace skinsim::models {
@@ -24,7 +25,7 @@ Eigen::Matrix2d published_m(double q3, double r1, double r2) {
 
 ArmDynamics make(const std::string& rotor_set) {
   ArmDynamicsParams p;
-  p.rotor_set = rotor_set;
+  p.rotor_set = *value_of(kRotorSetNames, rotor_set);
   return ArmDynamics(p, ArmGeometryParams{});
 }
 
@@ -154,10 +155,10 @@ TEST(ArmDynamics, ForwardDynamicsSatisfiesEquationOfMotion) {
   }
 }
 
-TEST(ArmDynamics, RejectsUnknownRotorSet) {
+TEST(ArmDynamics, ParametersTheSchemaRefusesBreakInvariants) {
   ArmDynamicsParams p;
-  p.rotor_set = "nonsense";
-  EXPECT_THROW(ArmDynamics(p, ArmGeometryParams{}), InputError);
+  p.gear1 = 0.0;
+  EXPECT_THROW(ArmDynamics(p, ArmGeometryParams{}), InternalError);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 ArmDynamicsParams frictionless(const std::string& rotor_set) {
   ArmDynamicsParams p;
-  p.rotor_set = rotor_set;
+  p.rotor_set = *value_of(kRotorSetNames, rotor_set);
   p.viscous1_nms = p.viscous2_nms = 0;
   p.coulomb1_pos_nm = p.coulomb1_neg_nm = p.coulomb2_pos_nm = p.coulomb2_neg_nm = 0;
   return p;

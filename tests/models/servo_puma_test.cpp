@@ -15,7 +15,7 @@ constexpr double kT = 0.036;  // command period, s
 
 ArmParams params(const std::string& rotor_set = "corke1994") {
   ArmParams p;
-  p.dynamics.rotor_set = rotor_set;
+  p.dynamics.rotor_set = *value_of(kRotorSetNames, rotor_set);
   return p;
 }
 

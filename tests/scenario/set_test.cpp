@@ -21,7 +21,7 @@ TEST(Set, ScalarsOfEveryKind) {
   EXPECT_EQ(s.arm.geometry.l1_m, 0.42);
   EXPECT_EQ(s.hardware.adc.bits, 6);
   EXPECT_FALSE(s.arm.servo.gravity_compensation);
-  EXPECT_EQ(s.controller.planner.local_direction, "right");
+  EXPECT_EQ(s.controller.planner.local_direction, controller::LocalDirection::kRight);
   EXPECT_EQ(s.computers.planner.period.count_ns(), 2'000'000);
   EXPECT_EQ(s.name, "my run");
 }

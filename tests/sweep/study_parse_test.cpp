@@ -104,8 +104,8 @@ TEST(StudyParse, UnknownStudyKeysAndBadChoices) {
                       "  - {key: sim.seed, values: [1], stesp: 2}\n"
                       "plot: []\n"),
             // A missing key is reported at its map (the first key of a block map).
-            "study.yaml:2:3: error: study.name: missing required key\n"
             "study.yaml:2:3: error: study.nmae: unknown key; did you mean 'name'?\n"
+            "study.yaml:2:3: error: study.name: missing required key\n"
             "study.yaml:3:9: error: study.kind: expected one of 'interference', 'run', "
             "'selftest', 'timing', 'worlds', got 'rnu'; did you mean 'run'?\n"
             "study.yaml:6:34: error: parameters[0].stesp: unknown key; did you mean 'steps'?\n"
@@ -200,8 +200,7 @@ TEST(StudyParse, ShuffleIsAFlagOfTheStudy) {
                              "study: {name: s, kind: run, base_scenario: base.yaml, shuffle: "
                              "yes}\nparameters:\n  - {key: sim.seed, values: [1]}\n");
   const std::string e = scenario::format(load_study(bad).diagnostics);
-  EXPECT_NE(e.find("study.shuffle: expected one of 'false', 'true', got 'yes'"), std::string::npos)
-      << e;
+  EXPECT_NE(e.find("study.shuffle: expected true or false, got 'yes'"), std::string::npos) << e;
 }
 
 // The case count is bounded before anything is allocated: 10^11 samples, or a grid whose

@@ -74,14 +74,14 @@ TEST(WorldsKind, WorldsSectionDiagnostics) {
   EXPECT_EQ(errors_of(dir,
                       "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
                       "worlds: {seed: 1, count: 0, obstacles: 1-4}\n"),
-            "study.yaml:2:26: error: worlds.count: expected an integer >= 1, got '0'\n"
+            "study.yaml:2:26: error: worlds.count: expected an integer in [1, 1e+05], got 0\n"
             "study.yaml:2:40: error: worlds.obstacles: worlds: obstacles: expected MIN..MAX or "
             "N (whole numbers), got '1-4'");
   EXPECT_EQ(errors_of(dir,
                       "study: {name: w, kind: run, base_scenario: base.yaml}\n"
                       "worlds: {seed: 1, count: 2}\n"
                       "parameters:\n  - {key: sim.seed, values: [1]}\n"),
-            "study.yaml:2:1: error: worlds: only with kind 'worlds'");
+            "study.yaml:2:9: error: worlds: only with kind 'worlds'");
   EXPECT_EQ(errors_of(dir,
                       "study: {name: w, kind: worlds, base_scenario: base.yaml}\n"
                       "worlds: {seed: 1, count: 2, cuont: 3}\n"

@@ -5,12 +5,24 @@
 #include <string>
 #include <vector>
 
+#include "skinsim/core/names.h"
+
 namespace skinsim::controller {
 
+// The order in which Senscon polls the 80 pairs.
+enum class PollOrder { kPairMajor, kModuleMajor, kCustom };
+inline constexpr NameTable<PollOrder, 3> kPollOrderNames{{{"pair_major", PollOrder::kPairMajor},
+                                                          {"module_major", PollOrder::kModuleMajor},
+                                                          {"custom", PollOrder::kCustom}}};
+// The side on which DPP keeps an obstacle it follows.
+enum class LocalDirection { kLeft, kRight };
+inline constexpr NameTable<LocalDirection, 2> kLocalDirectionNames{
+    {{"left", LocalDirection::kLeft}, {"right", LocalDirection::kRight}}};
+
 struct SensconParams {
-  std::string poll_order = "pair_major";  // "pair_major" | "module_major" | "custom"
-  std::vector<double> custom_order;       // flattened (module, pair) for "custom"
-  double dwell_s = 1.25e-3;               // a pair address is held this long before reading
+  PollOrder poll_order = PollOrder::kPairMajor;
+  std::vector<double> custom_order;  // flattened (module, pair) for "custom"
+  double dwell_s = 1.25e-3;          // a pair address is held this long before reading
   // ADC code -> distance calibration table (white paper, on axis); empty = measure it.
   std::vector<double> calibration_code;
   std::vector<double> calibration_distance_m;
@@ -23,8 +35,8 @@ struct SensconParams {
 struct PlannerParams {
   double kp_deg_per_v = 10.0;  // Rot = Kp (3 - Vs)
   double reference_v = 3.0;
-  std::string local_direction = "left";  // "left" | "right"
-  double max_speed_deg_s = 20.0;         // joint-space speed of a step
+  LocalDirection local_direction = LocalDirection::kLeft;
+  double max_speed_deg_s = 20.0;  // joint-space speed of a step
   double target_tolerance_deg = 0.5;
   double mline_tolerance_deg = 0.5;       // how close to S-T counts as on the M-line
   double hit_return_tolerance_deg = 1.0;  // back at H means unreachable

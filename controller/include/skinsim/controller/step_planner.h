@@ -29,9 +29,6 @@
 
 namespace skinsim::controller {
 
-enum class LocalDirection { kLeft, kRight };
-// "left" / "right" -> LocalDirection (InputError otherwise).
-LocalDirection parse_local_direction(const std::string& s);
 LocalDirection opposite(LocalDirection d);
 
 struct Contact {

@@ -6,7 +6,20 @@
 #include <string>
 #include <vector>
 
+#include "skinsim/core/names.h"
+
 namespace skinsim::hardware_models {
+
+// The receiver model: waveform-resolving circuit, or the envelope calibrated from it.
+enum class Fidelity { kCircuit, kEnvelope };
+inline constexpr NameTable<Fidelity, 2> kFidelityNames{
+    {{"circuit", Fidelity::kCircuit}, {"envelope", Fidelity::kEnvelope}}};
+// The ray bundle of a beam (optics.h): equal solid angle with profile weights, ray density
+// following the profile with equal weights, or Gauss rings.
+enum class Bundle { kSpiral, kProfileSpiral, kRings };
+inline constexpr NameTable<Bundle, 3> kBundleNames{{{"spiral", Bundle::kSpiral},
+                                                    {"profile_spiral", Bundle::kProfileSpiral},
+                                                    {"rings", Bundle::kRings}}};
 
 // Section 3: 5 modules x 16 pairs.
 struct SkinLayoutParams {
@@ -25,7 +38,7 @@ struct OpticsParams {
   // Bundle layout: "spiral" (equal solid angle, profile-weighted), "profile_spiral" (ray
   // density follows the profile, equal weights) or "rings" (Gauss nodes in cos(theta) for
   // the profile-weighted measure, bundle_rings rings, evenly spaced azimuths); optics.h.
-  std::string bundle = "profile_spiral";
+  Bundle bundle = Bundle::kProfileSpiral;
   int bundle_rings = 3;
   double beam_profile_sigma_deg = 7.5;    // Gaussian profile of LED intensity off axis
   double specular_tolerance_deg = 2.0;    // a mirror returns light only this close to normal
@@ -95,8 +108,7 @@ struct ReceiverParams {
   // Ambient DC photocurrent under which the lock threshold and the 3 V level are defined
   // (the phototransistor is faster in more light); keep equal to optics.ambient_dc_a.
   double calibration_ambient_a = 2e-6;
-  // Fidelity: "circuit" (waveform-resolving) or "envelope" (calibrated from circuit)
-  std::string fidelity = "envelope";
+  Fidelity fidelity = Fidelity::kEnvelope;
   // Circuit integrator tolerances (deviation states): analog out within 1 mV of a run
   // 100x tighter (bench/hardware_models/receiver_bench, docs/receiver.md).
   double rel_tol = 1e-5, abs_tol = 1e-7;

@@ -27,11 +27,23 @@
 
 namespace skinsim::hardware_models {
 
+// Where a module's own signal comes from: none, a square on the pair's axis (the
+// calibration bench), the pair's own coupling at the bench pose (obstacles and links), or
+// a given photocurrent.
+enum class SignalSource { kNone, kTarget, kPose, kPhotocurrent };
+inline constexpr NameTable<SignalSource, 4> kSignalSourceNames{
+    {{"none", SignalSource::kNone},
+     {"target", SignalSource::kTarget},
+     {"pose", SignalSource::kPose},
+     {"photocurrent", SignalSource::kPhotocurrent}}};
+// The foreign light: from the optics at the bench pose, or a given photocurrent.
+enum class CouplingSource { kOptics, kPhotocurrent };
+inline constexpr NameTable<CouplingSource, 2> kCouplingSourceNames{
+    {{"optics", CouplingSource::kOptics}, {"photocurrent", CouplingSource::kPhotocurrent}}};
+
 // What a module's own pair sees (its own LED's light coming back).
 struct InterferenceSignalParams {
-  // "none", "target" (a square on the pair's axis, the calibration bench), "pose" (the
-  // pair's own coupling at the bench pose: obstacles and links), "photocurrent" (given).
-  std::string source = "none";
+  SignalSource source = SignalSource::kNone;
   double target_distance_in = 2.5;
   double target_size_in = 2.0;
   double target_albedo = 0.8;
@@ -50,8 +62,7 @@ struct InterferenceParams {
   // Aggressor f0 = victim f0 + df_hz (overrides the module table's aggressor f0).
   double df_hz = 0.0;
   double aggressor_phase_cycles = 0.0;  // aggressor's initial VCO phase minus the victim's
-  // "optics" (coupling from the pose) or "photocurrent" (foreign_photocurrent_a).
-  std::string coupling = "optics";
+  CouplingSource coupling = CouplingSource::kOptics;  // photocurrent: foreign_photocurrent_a
   double coupling_scale = 1.0;  // multiplies the optical coupling (occlusion, what-if)
   double foreign_photocurrent_a = 0.0;
   InterferenceSignalParams victim_signal;
@@ -62,7 +73,8 @@ struct InterferenceParams {
   SimTime sample_period = SimTime::us(50);
 };
 
-// Throws InputError naming the first bad field (modules and pairs against the layout).
+// Asserts what the schema guarantees (modules and pairs against the layout, the time line);
+// InternalError naming the first broken invariant.
 void validate_interference(const InterferenceParams& p, const HardwareParams& hw);
 
 // The pairs the bench uses and the light between them.

@@ -30,9 +30,7 @@ struct ReceiverInput {
   std::vector<ForeignPulse> foreign;  // sorted by start_s, non-overlapping (circuit only)
 };
 
-enum class Fidelity { kCircuit, kEnvelope };
-
-// Parses "circuit" / "envelope"; throws InputError otherwise.
+// Parses "circuit" / "envelope" (a command-line option); throws InputError otherwise.
 Fidelity parse_fidelity(const std::string& name);
 const char* fidelity_name(Fidelity f);
 
@@ -59,11 +57,12 @@ class Receiver {
 // Builds a receiver at t = 0 with `initial` as its input: the circuit starts in the DC
 // operating point of the initial ambient with v1, v2 at their quiescent levels, the
 // envelope settled for no signal. params.out_gain == 0 is calibrated first
-// (with_calibrated_gain). Throws InputError for non-physical parameters.
+// (with_calibrated_gain). Asserts validate_receiver_params.
 std::unique_ptr<Receiver> make_receiver(const ReceiverParams& params, const ModuleParams& module,
                                         Fidelity fidelity, const ReceiverInput& initial = {});
 
-// Throws InputError naming the first non-physical receiver or module parameter.
+// Asserts what the schema guarantees of the receiver and module parameters (InternalError
+// naming the first that breaks it).
 void validate_receiver_params(const ReceiverParams& params, const ModuleParams& module);
 
 // The comparator threshold on v1 - v1_quiescent: the v1 rise an in-phase sine of

@@ -5,7 +5,15 @@
 
 #include <string>
 
+#include "skinsim/core/names.h"
+
 namespace skinsim::models {
+
+// The reflected rotor inertias: Corke & Armstrong-Helouvry 1994, or Armstrong, Khatib &
+// Burdick 1986 (a sensitivity case).
+enum class RotorSet { kCorke1994, kArmstrong1986 };
+inline constexpr NameTable<RotorSet, 2> kRotorSetNames{
+    {{"corke1994", RotorSet::kCorke1994}, {"armstrong1986", RotorSet::kArmstrong1986}}};
 
 struct ArmGeometryParams {
   double l1_m = 0.4318;            // shoulder to elbow (DH a2)
@@ -20,7 +28,7 @@ struct ArmGeometryParams {
 
 // Corke & Armstrong-Helouvry 1994 closed forms (wrist lumped into the forearm).
 struct ArmDynamicsParams {
-  std::string rotor_set = "corke1994";  // "corke1994" | "armstrong1986" (sensitivity case)
+  RotorSet rotor_set = RotorSet::kCorke1994;
   // Mass matrix M(theta2) without reflected rotor inertia, kg m^2.
   double m11_link_kgm2 = 4.4347 - 2.325;
   double m22_link_kgm2 = 0.93865 - 0.577;

@@ -6,9 +6,19 @@
 #include <string>
 #include <vector>
 
+#include "skinsim/core/names.h"
 #include "skinsim/core/sim_time.h"
+#include "skinsim/hardware_models/hardware_params.h"
 
 namespace skinsim::scenario {
+
+// Execution time of each 68020 operation in a run: best, worst, the midpoint, or uniform
+// in [best, worst] (one seeded stream per computer).
+enum class CostMode { kBest, kWorst, kNominal, kRandom };
+inline constexpr NameTable<CostMode, 4> kCostModeNames{{{"best", CostMode::kBest},
+                                                        {"worst", CostMode::kWorst},
+                                                        {"nominal", CostMode::kNominal},
+                                                        {"random", CostMode::kRandom}}};
 
 // One computer's clock: its activation period, its phase against simulated time zero,
 // and its drift (parts per million; a positive drift runs the computer's clock fast).
@@ -88,11 +98,9 @@ struct ExpectParams {
 struct SimParams {
   std::uint64_t seed = 1;
   SimTime max_time = SimTime::s(600);
-  std::string fidelity = "envelope";  // "circuit" | "envelope"
+  hardware_models::Fidelity fidelity = hardware_models::Fidelity::kEnvelope;
   SimTime trace_signal_period = SimTime::ms(36);
-  // Execution time of each 68020 operation in a run: "best", "worst", "nominal" (the
-  // midpoint) or "random" (uniform in [best, worst], one seeded stream per computer).
-  std::string cost_mode = "random";
+  CostMode cost_mode = CostMode::kRandom;
   SimTime watchdog_period = SimTime::ms(1);  // true-geometry clearance check (host watchdog)
   SimTime leg_settle = SimTime::ms(72);      // pause after a leg ends before the next starts
   bool event_trace = true;                   // write the full event trace (trace.events)

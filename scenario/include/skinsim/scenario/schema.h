@@ -24,5 +24,8 @@ struct SchemaKey {
 
 // The keys of `s`, in visit order.
 std::vector<SchemaKey> schema_keys(const Scenario& s);
+// The sections, lists and list elements of `s` ("hardware", "world.obstacles",
+// "hardware.modules[0]"), in visit order: key paths that hold keys, not values.
+std::vector<std::string> schema_sections(const Scenario& s);
 
 }  // namespace skinsim::scenario

@@ -22,8 +22,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include "skinsim/core/names.h"
 #include "skinsim/core/sim_time.h"
 
 namespace skinsim::scenario {
@@ -85,6 +87,32 @@ class ParamVisitor {
   // A flow list of strings; when `choices` is non-empty each must be one of them.
   virtual void texts(std::string_view key, std::vector<std::string>& values,
                      const std::vector<std::string>& choices, std::string_view doc) = 0;
+  // A choice stored as an enum: `names` maps each spelling to its value (the table in the
+  // parameter header, so the text is parsed here, once, at load). Goes through text().
+  template <class E, std::size_t N>
+  void choice(std::string_view key, E& value, const NameTable<E, N>& names, std::string_view doc) {
+    std::vector<std::string> choices;
+    std::string current;
+    for (const auto& [name, e] : names) {
+      choices.emplace_back(name);
+      if (e == value) current = name;
+    }
+    text(key, current, choices, doc);
+    for (const auto& [name, e] : names)
+      if (name == current) value = e;
+  }
+  // A non-empty flow list of values as YAML text, each a scalar or a flat list (what
+  // `--set key=VALUE` takes): a study's swept values. Other visitors see a list of strings.
+  virtual void yaml_values(std::string_view key, std::vector<std::string>& values,
+                           std::string_view doc) {
+    texts(key, values, {}, doc);
+  }
+  // While reading: whether the current map spells out `key` (for keys whose presence
+  // chooses what the others mean). Does not count as reading the key.
+  virtual bool given(std::string_view key) const {
+    (void)key;
+    return false;
+  }
   // Marks `key` of the current map as required: a list element read from the file must
   // spell it out (no default applies). Call it next to the key's own visit call.
   virtual void require(std::string_view key) { (void)key; }

@@ -77,6 +77,10 @@ StudyLoadResult load_study_from_string(std::string_view text, const std::string&
 // load_study, throwing skinsim::InputError (every diagnostic) on any problem.
 Study load_study_or_throw(const std::filesystem::path& file);
 
+// The scenario text of the number `x` as a value of `p` (a number, an integer key's
+// rounded value, a duration key's rounded to the nanosecond): range and random values.
+std::string parameter_value_text(const Parameter& p, double x);
+
 // The numeric value of a parameter value for tables and plots: a number as such, a
 // duration in seconds, true/false as 1/0; false if the value is not numeric.
 bool numeric_value(const Parameter& p, const std::string& value, double& out);

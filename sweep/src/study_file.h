@@ -1,0 +1,56 @@
+// A study file as written (private to sweep/src): the raw sections, read by visit() with
+// the scenario loader's own visitor (study_keys.cpp), checked and turned into a Study by
+// study_load.cpp.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "skinsim/scenario/visitor.h"
+#include "skinsim/worlds/params.h"
+
+namespace skinsim::sweep::detail {
+
+struct HeaderFile {
+  std::string name, kind, base_scenario;
+  std::string fidelity;  // "" = each case's sim.fidelity
+  bool shuffle = false;
+  std::uint64_t seed = 0;
+  std::uint64_t samples = 0;  // 0 = not given
+};
+
+struct WorldsFile {
+  std::uint64_t seed = 0;
+  worlds::WorldGenParams params;  // obstacles come from `obstacles`
+  std::string obstacles;          // "MIN..MAX" or "N"; "" = the default range
+};
+
+struct ParameterFile {
+  std::string key;
+  std::vector<std::string> values;  // values: scenario text
+  std::vector<double> range;        // range: [lo, hi]
+  std::int64_t steps = 0;           // range: the number of values
+  double min = 0, max = 0;          // random
+  bool has_values = false, has_range = false, has_steps = false, has_random = false;
+};
+
+struct PlotFile {
+  std::string type, x, y, z, series;
+};
+
+struct StudyFile {
+  HeaderFile study;
+  WorldsFile worlds;
+  std::vector<ParameterFile> parameters;
+  std::vector<PlotFile> plots;
+  bool has_worlds = false, has_parameters = false;
+};
+
+void visit(scenario::ParamVisitor& v, HeaderFile& h);
+void visit(scenario::ParamVisitor& v, WorldsFile& w);
+void visit(scenario::ParamVisitor& v, ParameterFile& p);
+void visit(scenario::ParamVisitor& v, PlotFile& p);
+void visit(scenario::ParamVisitor& v, StudyFile& f);
+
+}  // namespace skinsim::sweep::detail
