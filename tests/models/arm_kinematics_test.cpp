@@ -6,6 +6,7 @@
 #include <complex>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/models/arm_kinematics.h"
 
 namespace skinsim::models {
@@ -129,14 +130,15 @@ TEST(ArmKinematics, JointLimitsInclusive) {
   EXPECT_FALSE(k.within_limits(from_degrees(0, -135.01)));
 }
 
+// Geometry the schema refuses breaks the model's invariants (an internal error).
 TEST(ArmKinematics, RejectsBadGeometry) {
   ArmGeometryParams p;
   p.l1_m = 0;
-  EXPECT_THROW(ArmKinematics{p}, InputError);
+  EXPECT_THROW(ArmKinematics{p}, InternalError);
   p = {};
   p.theta2_min_deg = 10;
   p.theta2_max_deg = -10;
-  EXPECT_THROW(ArmKinematics{p}, InputError);
+  EXPECT_THROW(ArmKinematics{p}, InternalError);
 }
 
 }  // namespace

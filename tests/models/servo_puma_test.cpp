@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/models/servo_simulate.h"
 
 namespace skinsim::models {
@@ -165,8 +166,8 @@ TEST(PumaServo, Deterministic) {
 
 TEST(PumaServo, RejectsBadParameters) {
   ArmParams p = params();
-  p.servo.command_period_s = 0;
-  EXPECT_THROW(PumaServo{p}, InputError);
+  p.servo.command_period_s = 0;  // the schema refuses it: an invariant of the servo
+  EXPECT_THROW(PumaServo{p}, InternalError);
 }
 
 }  // namespace
