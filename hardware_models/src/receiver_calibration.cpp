@@ -122,6 +122,10 @@ double calibrate_output_gain(const ReceiverParams& params, double nominal_a,
                          "the nominal photocurrent gives no v1 rise; cannot set IC4's gain");
   constexpr double kNominalOutV = 3.0;
   const double gain = (params.out_offset_v - kNominalOutV) / rise;
+  if (!(gain > 0.0) || !std::isfinite(gain))
+    throw NumericalError("receiver calibration", 0.0,
+                         "IC4's gain comes out " + std::to_string(gain) + " for a v1 rise of " +
+                             std::to_string(rise) + " V; cannot set it");
   std::lock_guard<std::mutex> lock(mutex);
   cache[key] = gain;
   return gain;

@@ -125,6 +125,12 @@ void visit(ParamVisitor& v, ReceiverParams& p) {
   v.number("rel_tol", p.rel_tol, {0.0, 1.0, true, true}, "", "integrator relative tolerance");
   v.number("abs_tol", p.abs_tol, {0.0, 1.0, true, false}, "", "integrator absolute tolerance");
   check_less(v, "out_min_v", p.out_min_v, "out_max_v", p.out_max_v);
+  // Calibration sets IC4's gain so that analog out falls from out_offset_v to 3 V.
+  if (v.reading() && p.out_gain == 0.0 && !(p.out_offset_v > 3.0))
+    v.error("out_offset_v",
+            "expected more than 3 V when out_gain is 0 (calibrated to 3 V at the nominal "
+            "distance), got " +
+                format_number(p.out_offset_v));
 }
 
 // One module's PLL: its free-running VCO frequency and initial phase.

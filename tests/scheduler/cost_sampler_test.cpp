@@ -13,8 +13,9 @@ using skinsim::scheduler::cosim::CostSampler;
 TEST(CostSampler, CollidingAddressesKeepTheirOwnCosts) {
   const hw::CostModel model(
       {{"alpha", 1e-6, 2e-6}, {"beta", 3e-6, 4e-6}, {"gamma", 5e-6, 6e-6}, {"delta", 7e-6, 8e-6}});
-  CostSampler best(model, "best", skinsim::Rng(1, "cost-sampler-test"));
-  CostSampler worst(model, "worst", skinsim::Rng(1, "cost-sampler-test"));
+  CostSampler best(model, skinsim::scenario::CostMode::kBest, skinsim::Rng(1, "cost-sampler-test"));
+  CostSampler worst(model, skinsim::scenario::CostMode::kWorst,
+                    skinsim::Rng(1, "cost-sampler-test"));
   // Four names 128 bytes apart: the same slot of the 16-entry table for all of them.
   alignas(128) static char text[4 * 128] = {};
   const char* names[4] = {"alpha", "beta", "gamma", "delta"};
