@@ -6,6 +6,7 @@
 #include <string>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/core/units.h"
 #include "world_internal.h"
 
@@ -140,8 +141,8 @@ void set_planar_pose(dGeomID g, const Eigen::Vector2d& centre, const Eigen::Vect
 World::Impl::Impl(const WorldParams& world, const ArmGeometryParams& arm)
     : params(world), kin(arm) {
   ensure_ode_thread();
-  if (!(world.arm_albedo >= 0.0 && world.arm_albedo <= 1.0))
-    throw InputError("world.arm_albedo must be in [0, 1]");
+  SKINSIM_INVARIANT(world.arm_albedo >= 0.0 && world.arm_albedo <= 1.0,
+                    "world.arm_albedo in [0, 1]");
   const double t = kLinkThickness_m;
   double max_depth_m = t;
   for (std::size_t i = 0; i < world.obstacles.size(); ++i) {

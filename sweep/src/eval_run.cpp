@@ -8,7 +8,8 @@ namespace skinsim::sweep {
 std::shared_ptr<const scheduler::CompiledModel> case_model(const scenario::Scenario& sc,
                                                            const scheduler::CosimOptions& options,
                                                            scheduler::HardwareCache* hardware) {
-  const auto fidelity = hardware_models::parse_fidelity(options.fidelity.value_or(sc.sim.fidelity));
+  const auto fidelity =
+      options.fidelity ? hardware_models::parse_fidelity(*options.fidelity) : sc.sim.fidelity;
   return scheduler::compile(sc, fidelity, hardware);
 }
 

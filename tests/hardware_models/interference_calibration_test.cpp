@@ -11,7 +11,7 @@ namespace {
 // optics at a facing elbow angle (every input of the result enters).
 InterferenceParams facing_bench() {
   InterferenceParams p;
-  p.victim_signal.source = "target";
+  p.victim_signal.source = SignalSource::kTarget;
   p.theta2_deg = 153.0;
   p.coupling_scale = 0.01;
   p.df_hz = 1200.0;

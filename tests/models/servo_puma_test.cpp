@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/invariant.h"
 #include "skinsim/models/servo_simulate.h"
 
 namespace skinsim::models {
@@ -15,7 +16,7 @@ constexpr double kT = 0.036;  // command period, s
 
 ArmParams params(const std::string& rotor_set = "corke1994") {
   ArmParams p;
-  p.dynamics.rotor_set = rotor_set;
+  p.dynamics.rotor_set = *value_of(kRotorSetNames, rotor_set);
   return p;
 }
 
@@ -165,8 +166,8 @@ TEST(PumaServo, Deterministic) {
 
 TEST(PumaServo, RejectsBadParameters) {
   ArmParams p = params();
-  p.servo.command_period_s = 0;
-  EXPECT_THROW(PumaServo{p}, InputError);
+  p.servo.command_period_s = 0;  // the schema refuses it: an invariant of the servo
+  EXPECT_THROW(PumaServo{p}, InternalError);
 }
 
 }  // namespace

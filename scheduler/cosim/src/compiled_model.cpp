@@ -13,7 +13,7 @@ scenario::Scenario hardware_inputs(const scenario::Scenario& sc,
   scenario::Scenario inputs;
   inputs.hardware = sc.hardware;
   inputs.sim.seed = sc.sim.seed;
-  inputs.sim.fidelity = hardware_models::fidelity_name(fidelity);
+  inputs.sim.fidelity = fidelity;
   return inputs;
 }
 

@@ -36,7 +36,7 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
          std::shared_ptr<const CompiledModel> model)
     : sc_(sc),
       options_(options),
-      fidelity_(hw::parse_fidelity(options.fidelity.value_or(sc.sim.fidelity))),
+      fidelity_(options.fidelity ? hw::parse_fidelity(*options.fidelity) : sc.sim.fidelity),
       kernel_(kernel_options(options)),
       cost_model_(sc.hardware.costs),
       owners_(kernel_),

@@ -57,7 +57,7 @@ TEST(CosimIndependence, SharedModelGivesTheTracesOfAnOwnCompile) {
   const auto a = paper("rectangle", {"sim.max_time=1.0"});
   const fs::path base = fs::temp_directory_path() / "skinsim_cosim_shared_model";
   const std::string own = run_hash(a, base / "own");
-  const auto model = compile(a, hw::parse_fidelity(a.sim.fidelity));
+  const auto model = compile(a, a.sim.fidelity);
   std::string h1, h2;
   std::thread t1([&] { h1 = run_hash(a, base / "t1", model); });
   std::thread t2([&] { h2 = run_hash(a, base / "t2", model); });
@@ -72,7 +72,7 @@ TEST(CosimIndependence, ModelOfOtherParametersIsRefused) {
   const auto a = paper("rectangle", {"sim.max_time=0.1"});
   auto other = a;
   other.sim.seed = a.sim.seed + 1;
-  const auto model = compile(other, hw::parse_fidelity(a.sim.fidelity));
+  const auto model = compile(other, a.sim.fidelity);
   EXPECT_THROW(run_cosimulation(a, {}, nullptr, model), std::logic_error);
 }
 
@@ -82,7 +82,7 @@ TEST(CosimIndependence, HardwareCacheCompilesOncePerKey) {
   world.world.obstacles.pop_back();
   auto seed = a;  // another seed: another ray bundle
   seed.sim.seed = a.sim.seed + 1;
-  const hw::Fidelity f = hw::parse_fidelity(a.sim.fidelity);
+  const hw::Fidelity f = a.sim.fidelity;
   HardwareCache cache;
   const auto ha = cache.get(a, f);
   EXPECT_EQ(cache.get(world, f), ha);
