@@ -1,7 +1,10 @@
 // Study kind "run": one co-simulation per case (no output files), its result as metrics.
+#include <optional>
+
 #include "evaluators.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/scheduler/stall_stop.h"
+#include "skinsim/scheduler/stall_watch.h"
 
 namespace skinsim::sweep {
 
@@ -10,6 +13,11 @@ std::shared_ptr<const scheduler::CompiledModel> case_model(const scenario::Scena
                                                            scheduler::HardwareCache* hardware) {
   const auto fidelity =
       options.fidelity ? hardware_models::parse_fidelity(*options.fidelity) : sc.sim.fidelity;
+  // The compile is the case's setup: watched as run_cosimulation watches its own.
+  std::optional<scheduler::StallWatch> watch;
+  if (options.stall_timeout_s > 0 && options.on_stall)
+    watch.emplace(options.stall_timeout_s, options.on_stall, options.stall_grace_s,
+                  options.on_stall_stuck);
   return scheduler::compile(sc, fidelity, hardware);
 }
 
