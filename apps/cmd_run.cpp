@@ -16,6 +16,7 @@
 #include <iostream>
 #include <memory>
 
+#include "calibration_check.h"
 #include "command.h"
 #include "number_checks.h"
 #include "run_plots.h"
@@ -49,6 +50,11 @@ struct RunOptions {
 
 int run_run(const RunOptions& o) {
   scenario::Scenario s = load_from_options(o.scenario);
+  // A receiver that cannot be calibrated is bad input at its key, as in validate.
+  if (const auto d = check_calibration(o.scenario.file, o.scenario.sets, s)) {
+    std::cerr << scenario::format(*d) << "\n";
+    return kBadInput;
+  }
   scheduler::CosimOptions co;
   if (!o.fidelity.empty()) co.fidelity = o.fidelity;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
