@@ -56,8 +56,7 @@ std::optional<scenario::Diagnostic> check_calibration(const std::string& file,
   if (!at || s.hardware.modules.empty()) return std::nullopt;
   try {
     const hardware_models::Optics optics(s.hardware.optics, s.hardware.layout, s.sim.seed);
-    (void)hardware_models::calibrate_optical_scale(s.hardware, s.hardware.modules.front(),
-                                                   optics);
+    (void)hardware_models::calibrate_optical_scale(s.hardware, s.hardware.modules.front(), optics);
   } catch (const NumericalError& e) {
     at->message =
         at->key_path + ": the receiver cannot be calibrated with these values (" + e.what() + ")";
