@@ -1,25 +1,9 @@
 // Study kind "run": one co-simulation per case (no output files), its result as metrics.
-#include <optional>
-
 #include "evaluators.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/scheduler/stall_stop.h"
-#include "skinsim/scheduler/stall_watch.h"
 
 namespace skinsim::sweep {
-
-std::shared_ptr<const scheduler::CompiledModel> case_model(const scenario::Scenario& sc,
-                                                           const scheduler::CosimOptions& options,
-                                                           scheduler::HardwareCache* hardware) {
-  const auto fidelity =
-      options.fidelity ? hardware_models::parse_fidelity(*options.fidelity) : sc.sim.fidelity;
-  // The compile is the case's setup: watched as run_cosimulation watches its own.
-  std::optional<scheduler::StallWatch> watch;
-  if (options.stall_timeout_s > 0 && options.on_stall)
-    watch.emplace(options.stall_timeout_s, options.on_stall, options.stall_grace_s,
-                  options.on_stall_stuck);
-  return scheduler::compile(sc, fidelity, hardware);
-}
 
 CaseMetrics evaluate_run_case(const CaseInput& input, scheduler::HardwareCache* hardware) {
   scheduler::CosimOptions options;
@@ -28,8 +12,8 @@ CaseMetrics evaluate_run_case(const CaseInput& input, scheduler::HardwareCache* 
   if (input.stall_timeout_s > 0)
     scheduler::stop_on_stall(options, input.stall_timeout_s,
                              "skinsim study: case " + std::to_string(input.index));
-  const scheduler::CosimResult r = scheduler::run_cosimulation(
-      input.scenario, options, nullptr, case_model(input.scenario, options, hardware));
+  options.hardware = hardware;
+  const scheduler::CosimResult r = scheduler::run_cosimulation(input.scenario, options, nullptr);
   int reached = 0;
   for (const auto& leg : r.legs) reached += leg.result == "reached";
   CaseMetrics m;

@@ -28,8 +28,8 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
     scheduler::stop_on_stall(options, input.stall_timeout_s,
                              "skinsim study: case " + std::to_string(input.index));
   options.record_path = true;
-  const scheduler::CosimResult r =
-      scheduler::run_cosimulation(sc, options, nullptr, case_model(sc, options, hardware));
+  options.hardware = hardware;
+  const scheduler::CosimResult r = scheduler::run_cosimulation(sc, options, nullptr);
 
   const std::string expected = worlds::label_name(w.label);
   const std::string outcome = detail::world_outcome(expected, r);

@@ -11,12 +11,6 @@
 
 namespace skinsim::sweep {
 
-// The compiled model of `sc` (a case's scenario) for a run with `options`, its hardware
-// from `hardware` when given.
-std::shared_ptr<const scheduler::CompiledModel> case_model(const scenario::Scenario& sc,
-                                                           const scheduler::CosimOptions& options,
-                                                           scheduler::HardwareCache* hardware);
-
 // kind "run": the co-simulation of the case's scenario; metrics from its result. The
 // compiled hardware comes from `hardware` (the study's, shared by its cases) when given.
 CaseMetrics evaluate_run_case(const CaseInput& input, scheduler::HardwareCache* hardware = nullptr);

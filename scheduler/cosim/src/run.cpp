@@ -22,10 +22,12 @@ Kernel::Options kernel_options(const CosimOptions& o) {
 }
 
 // The scenario's model at `fidelity`: the given one, refused when compiled from other
-// inputs, or compiled now (which throws InputError for bad parameters).
+// inputs, or compiled now (its hardware from `hardware` when given) (which throws InputError for
+// bad parameters).
 std::shared_ptr<const CompiledModel> model_for(const scenario::Scenario& sc, hw::Fidelity fidelity,
-                                               std::shared_ptr<const CompiledModel> model) {
-  if (!model) return compile(sc, fidelity);
+                                               std::shared_ptr<const CompiledModel> model,
+                                               HardwareCache* hardware) {
+  if (!model) return compile(sc, fidelity, hardware);
   if (model->key != compile_key(sc, fidelity))
     throw std::logic_error("co-simulation: the compiled model is of other parameters");
   return model;
@@ -40,7 +42,8 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
       kernel_(kernel_options(options)),
       cost_model_(sc.hardware.costs),
       owners_(kernel_),
-      plant_(sc, model_for(sc, fidelity_, std::move(model)), options.arm_rk4_substeps),
+      plant_(sc, model_for(sc, fidelity_, std::move(model), options.hardware),
+             options.arm_rk4_substeps),
       senscon_(kernel_, owners_.senscon, sc, options_, cost_model_, plant_, buses_, report_),
       planner_(kernel_, owners_.planner, sc, options_, cost_model_, buses_, report_),
       puma_(kernel_, owners_.puma, owners_.servo, sc, options_, plant_, buses_, planner_, report_),

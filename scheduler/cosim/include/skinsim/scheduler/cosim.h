@@ -43,6 +43,7 @@ class OutputDir;
 namespace skinsim::scheduler {
 
 struct CompiledModel;
+class HardwareCache;
 
 struct CosimOptions {
   std::optional<std::string> fidelity;        // overrides scenario.sim.fidelity
@@ -87,6 +88,9 @@ struct CosimOptions {
   std::function<void(const std::string&)> on_stall;
   std::function<void()> on_stall_stuck;
   double stall_grace_s = 10;
+  // Compiled hardware shared by runs (a study's cases; compiled_model.h), used when no
+  // model is given: the run compiles inside its own stall watch. Changes no result.
+  HardwareCache* hardware = nullptr;
 };
 
 // What a run will cost at most, from its scenario alone: simulated seconds (sim.max_time,
