@@ -2,8 +2,9 @@
 # theta2 limits), the follower came back up past H 3.6 deg on the obstacle's side: outside
 # the return tolerance and the +-2 deg gate, and not behind H. It went on, closed on its own
 # path, turned back and went round the other way: unreachable only at 87.5 s. Now on the
-# first loop round the gate through H is 12 deg long each side and counts a crossing the
-# way the point left H: unreachable at 45 s (sim.max_time 60 s makes the old way fail).
+# first loop round, after a path of 4 pi windows, an M-line crossing up to 2 windows (6 deg)
+# beyond H also counts as the return: unreachable at 45 s (sim.max_time 60 s makes the old
+# way fail).
 # (Generated: skinsim worlds generate --seed 2 --first 132 --count 1.)
 name: "return-beside-h"
 world:

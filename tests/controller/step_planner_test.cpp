@@ -202,7 +202,7 @@ TEST(StepPlanner, TwinContactsSettleAtTheFollowingDistance) {
 // veto_lookahead_v times the rate at which that move approaches it; with an unbounded
 // look-ahead (the paper's rule, every sensed contact vetoes) the follower turns back.
 TEST(StepPlanner, FarWallOfAPassageVetoesOnlyWhenNearForItsSlant) {
-  PlannerParams p;  // veto_lookahead_v = 1 V
+  PlannerParams p;  // veto_lookahead_v = 0.75 V
   const Contact near_wall{Vector2d(0, -1), 3.0, 0};
   for (double slant_deg : {5.0, 17.0, 30.0, 60.0})
     for (double far_vs : {3.1, 3.4, 3.8, 4.3, 4.9}) {

@@ -58,7 +58,7 @@ struct PlannerParams {
   // A sensed contact vetoes a move that crosses its tangent only when its margin beyond
   // the reference, Vs - reference_v, is within veto_lookahead_v times the crossing rate
   // d . N (a far surface met at a slant is not yet in the way). 1e9: every crossing vetoes.
-  double veto_lookahead_v = 1.0;
+  double veto_lookahead_v = 0.75;
   // Following goes on along the surface followed at the last step: contacts whose normal is
   // within follow_continuity_deg of its normal are tried first (0: off, nearest first only).
   double follow_continuity_deg = 90.0;
