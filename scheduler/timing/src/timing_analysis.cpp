@@ -2,57 +2,15 @@
 #include "skinsim/scheduler/timing_analysis.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 #include "skinsim/core/error.h"
-#include "skinsim/hardware_models/adc.h"
-#include "skinsim/hardware_models/receiver.h"
 
 namespace skinsim::scheduler::timing {
 namespace {
 
 std::string fmt(SimTime t) { return format_time(t); }
-
-// The residual |1 - s(t)| of the envelope chain's unit step on a grid of step h from 0.
-std::vector<double> step_residuals(double tau3_s, double corner_hz, int order, double t_end_s,
-                                   double h_s) {
-  const double w = 2 * std::numbers::pi * corner_hz;
-  // x = [e, y, yd]: e' = (1 - e)/tau3; order 2: y'' = w^2 (e - y) - sqrt2 w y'; order 1: y' = w (e
-  // - y).
-  auto f = [&](const std::array<double, 3>& x) {
-    std::array<double, 3> d{(1.0 - x[0]) / tau3_s, 0, 0};
-    if (order == 1) {
-      d[1] = w * (x[0] - x[1]);
-    } else {
-      d[1] = x[2];
-      d[2] = w * w * (x[0] - x[1]) - std::numbers::sqrt2 * w * x[2];
-    }
-    return d;
-  };
-  std::array<double, 3> x{0, 0, 0};
-  const auto n = static_cast<std::size_t>(std::ceil(t_end_s / h_s));
-  std::vector<double> r(n + 1);
-  r[0] = 1.0;
-  for (std::size_t i = 1; i <= n; ++i) {
-    auto add = [](std::array<double, 3> a, const std::array<double, 3>& b, double k) {
-      for (int j = 0; j < 3; ++j) a[j] += k * b[j];
-      return a;
-    };
-    const auto k1 = f(x), k2 = f(add(x, k1, h_s / 2)), k3 = f(add(x, k2, h_s / 2)),
-               k4 = f(add(x, k3, h_s));
-    for (int j = 0; j < 3; ++j) x[j] += h_s / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-    r[i] = std::abs(1.0 - x[1]);
-  }
-  return r;
-}
-
-double horizon_s(double tau3_s, double corner_hz, double t0_s) {
-  const double w = 2 * std::numbers::pi * corner_hz;
-  return t0_s + 40.0 * std::max(tau3_s, std::numbers::sqrt2 / w);
-}
 
 // Task bounds from the model: intervals, response (with blocking), latency, read window.
 TaskBounds task_bounds(const TimingModel& m, const Task& t, double bound_ppm) {
@@ -106,51 +64,6 @@ TaskBounds task_bounds(const TimingModel& m, const Task& t, double bound_ppm) {
   return b;
 }
 
-// Largest settled step of analog out before the clamp, in volts: the quadrature detector's
-// settled rise is at most R3 gm V_L in magnitude (|v_in| <= V_L), times IC4's gain, both ways.
-double swing_v(const scenario::Scenario& sc) {
-  hardware_models::ReceiverParams rp = sc.hardware.receiver;
-  if (rp.out_gain == 0.0) rp = hardware_models::with_calibrated_gain(rp, sc.hardware.modules.at(0));
-  const double rise = rp.r3_ohm * rp.gm_a_v * rp.limiter_v;
-  return std::max(rp.out_max_v - rp.out_min_v, 2.0 * std::abs(rp.out_gain) * rise);
-}
-
-SettlingBound settling_bound(const scenario::Scenario& sc, const TaskBounds& sampler,
-                             double counts) {
-  SettlingBound s;
-  const auto& rp = sc.hardware.receiver;
-  const double lsb = hardware_models::Adc(sc.hardware.adc).lsb_v();
-  const double tau3 = rp.r3_ohm * rp.c3_f;
-  s.window_min = sampler.read_window.best;
-  const double swing = swing_v(sc);
-  s.swing_counts = swing / lsb;
-  const double t0 = s.window_min.seconds();
-  const double h = 1e-7;
-  const auto r = step_residuals(tau3, rp.out_corner_hz, rp.out_order,
-                                horizon_s(tau3, rp.out_corner_hz, t0), h);
-  const auto i0 = static_cast<std::size_t>(std::floor(t0 / h));
-  double worst = 0;
-  for (std::size_t i = std::min(i0, r.size() - 1); i < r.size(); ++i) worst = std::max(worst, r[i]);
-  s.transient_counts = worst * s.swing_counts;
-  std::size_t last_bad = 0;
-  for (std::size_t i = 0; i < r.size(); ++i)
-    if (r[i] * s.swing_counts > counts) last_bad = i + 1;
-  s.settle_time = SimTime::from_seconds(static_cast<double>(last_bad) * h);
-  char buf[1024];
-  std::snprintf(
-      buf, sizeof buf,
-      "window from the address latch to the earliest sample = %s (%s)\n"
-      "swing = max(out range, 2 x IC4 gain x R3 gm V_L) = %.3f V = %.1f counts (LSB %.2f mV)\n"
-      "step response: tau3 = R3 C3 = %.1f us, IC4 order %d at %.0f Hz (RK4, h = 0.1 us)\n"
-      "worst residual after the window = %.3g x %.1f counts = %.3f counts\n"
-      "settling to within %.3g counts takes %s",
-      fmt(s.window_min).c_str(), sampler.read_window.derivation.c_str(), swing, s.swing_counts,
-      lsb * 1e3, tau3 * 1e6, rp.out_order, rp.out_corner_hz, worst, s.swing_counts,
-      s.transient_counts, counts, fmt(s.settle_time).c_str());
-  s.derivation = buf;
-  return s;
-}
-
 }  // namespace
 
 std::pair<SimTime, SimTime> periodic_interval(SimTime period, double drift_ppm, double bound_ppm) {
@@ -163,12 +76,12 @@ std::pair<SimTime, SimTime> periodic_interval(SimTime period, double drift_ppm, 
 }
 
 double step_residual_after(double tau3_s, double corner_hz, int order, double t0_s) {
-  const double h = 1e-7;
-  const auto r = step_residuals(tau3_s, corner_hz, order, horizon_s(tau3_s, corner_hz, t0_s), h);
-  double worst = 0;
-  for (auto i = static_cast<std::size_t>(std::floor(t0_s / h)); i < r.size(); ++i)
-    worst = std::max(worst, r[i]);
-  return worst;
+  SettlingChain c;
+  c.taus_s = {tau3_s};
+  c.names = {"tau3"};
+  c.corner_hz = corner_hz;
+  c.order = order;
+  return chain_residual_after(c, t0_s);
 }
 
 HopBound hop_bound(const Task* writer, const TaskBounds* wb, const Task& reader,
@@ -315,10 +228,12 @@ TimingAnalysis analyze_timing(const scenario::Scenario& sc, const TimingModel& m
         break;
       }
       case ConstraintKind::kSettling: {
-        const SettlingBound s = settling_bound(sc, a.task(c.target), c.counts);
+        const TaskBounds& sampler = a.task(c.target);
+        const SettlingBound s =
+            settling_bound(sc, sampler.read_window.best, sampler.read_window.derivation, c.counts);
         a.settling.push_back(s);
         cb.unit = "counts";
-        cb.analytic = s.transient_counts;
+        cb.analytic = s.bound_counts;
         cb.limit = c.counts;
         cb.derivation = s.derivation;
         break;

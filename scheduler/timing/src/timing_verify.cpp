@@ -215,7 +215,9 @@ std::vector<ConstraintVerdict> judge(const TimingModel& model, const TimingAnaly
       v.analysis_error = cb.pass && v.observed > 0;
       v.slack = cb.limit - cb.analytic;
     } else if (settling) {
-      v.slack = cb.limit - std::max(cb.analytic, v.observed);
+      // A held error above the analytic bound means the bound is wrong, as for every kind.
+      v.analysis_error = v.monitored && v.occurrences > 0 && v.observed > cb.analytic;
+      v.slack = cb.limit - std::max(cb.analytic, v.monitored ? v.observed : 0.0);
       bool held = false;
       double tracking = 0;
       int tracking_run = -1;
@@ -238,8 +240,8 @@ std::vector<ConstraintVerdict> judge(const TimingModel& model, const TimingAnaly
             std::string(buf) + " from their settled values, which no timing constraint bounds";
       else if (v.monitored && v.observed > cb.analytic)
         v.note =
-            "measured error includes ripple and the arm's motion during the dwell, which the "
-            "transient bound of the address step does not cover";
+            "measured on the sampled values (no held-input reference): the error includes the "
+            "arm's motion during the dwell, which the bound of the address step does not cover";
     } else {
       v.analysis_error = v.monitored && v.occurrences > 0 && v.observed > cb.analytic;
       v.slack = cb.limit - std::max(cb.analytic, v.monitored ? v.observed : 0.0);

@@ -56,7 +56,7 @@ TEST(HeldReference, LeavesTheRunUnchangedAndBoundsTheAddressStep) {
   const timing::TimingModel model = timing::scenario_timing_model(s);
   const timing::TimingAnalysis an = timing::analyze_timing(s, model, {});
   ASSERT_FALSE(an.settling.empty());
-  const double bound = an.settling.front().transient_counts;
+  const double bound = an.settling.front().bound_counts;
   int changed = 0, changed_beyond_bound = 0;
   double worst_held = 0;
   for (std::size_t k = 0; k < pa.size(); ++k) {

@@ -17,6 +17,7 @@
 #include "skinsim/core/sim_time.h"
 #include "skinsim/scheduler/timing_model.h"
 #include "skinsim/scheduler/timing_safety.h"
+#include "skinsim/scheduler/timing_settling.h"
 
 namespace skinsim::scheduler::timing {
 
@@ -50,16 +51,6 @@ struct ChainBound {
 struct DataAgeBound {
   std::string item, writer;
   Bound age;
-};
-
-// Settling of the receiver after an address change, from its linear envelope chain (pin-1
-// filter tau3 = R3 C3, then IC4's low-pass), against the shortest latch-to-sample window.
-struct SettlingBound {
-  SimTime window_min;           // shortest time from the address latch to a sample
-  double swing_counts = 0;      // largest step of analog out (before the clamp) in counts
-  double transient_counts = 0;  // worst |sampled - settled| at or after window_min
-  SimTime settle_time;          // time for the transient to stay within N counts
-  std::string derivation;
 };
 
 struct ConstraintBound {

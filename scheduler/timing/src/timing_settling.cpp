@@ -1,0 +1,280 @@
+// The settling bound at the fidelity in force (timing_settling.h, docs/timing.md).
+#include "skinsim/scheduler/timing_settling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <numbers>
+
+#include "skinsim/hardware_models/adc.h"
+#include "skinsim/hardware_models/envelope_tables.h"
+#include "skinsim/hardware_models/hardware_model.h"
+#include "skinsim/hardware_models/optics.h"
+#include "skinsim/hardware_models/receiver_blocks.h"
+#include "skinsim/scenario/scenario.h"
+#include "skinsim/scheduler/timing_model.h"
+
+namespace skinsim::scheduler::timing {
+namespace {
+
+namespace hw = skinsim::hardware_models;
+constexpr double kStep = 1e-7;  // RK4 step of the chain's unit step (s)
+
+double largest_tau_s(const SettlingChain& c) {
+  const double w = 2 * std::numbers::pi * c.corner_hz;
+  double t = c.order == 1 ? 1.0 / w : std::numbers::sqrt2 / w;
+  for (double x : c.taus_s) t = std::max(t, x);
+  return t;
+}
+
+// |1 - s(t)| of the chain's unit step on the grid t = i h, i = 0..n.
+std::vector<double> chain_residuals(const SettlingChain& c, double t_end_s) {
+  const double w = 2 * std::numbers::pi * c.corner_hz;
+  const std::size_t np = c.taus_s.size(), nx = np + 2;
+  // x = [p_1..p_n, y, y']: p_i' = (p_{i-1} - p_i)/tau_i (p_0 = 1); IC4 driven by p_n.
+  auto f = [&](const std::vector<double>& x, std::vector<double>& d) {
+    double in = 1.0;
+    for (std::size_t i = 0; i < np; ++i) {
+      d[i] = (in - x[i]) / c.taus_s[i];
+      in = x[i];
+    }
+    const double y = x[np], yd = x[np + 1];
+    if (c.order == 1) {
+      d[np] = w * (in - y);
+      d[np + 1] = 0;
+    } else {
+      d[np] = yd;
+      d[np + 1] = w * w * (in - y) - std::numbers::sqrt2 * w * yd;
+    }
+  };
+  const auto n = static_cast<std::size_t>(std::ceil(t_end_s / kStep));
+  std::vector<double> r(n + 1), x(nx, 0.0), k1(nx), k2(nx), k3(nx), k4(nx), t(nx);
+  r[0] = 1.0;
+  for (std::size_t i = 1; i <= n; ++i) {
+    f(x, k1);
+    for (std::size_t j = 0; j < nx; ++j) t[j] = x[j] + kStep / 2 * k1[j];
+    f(t, k2);
+    for (std::size_t j = 0; j < nx; ++j) t[j] = x[j] + kStep / 2 * k2[j];
+    f(t, k3);
+    for (std::size_t j = 0; j < nx; ++j) t[j] = x[j] + kStep * k3[j];
+    f(t, k4);
+    for (std::size_t j = 0; j < nx; ++j)
+      x[j] += kStep / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    r[i] = std::abs(1.0 - x[np]);
+  }
+  return r;
+}
+
+// Largest settled step of analog out before the clamp, in volts: the quadrature detector's
+// settled rise is at most R3 gm V_L in magnitude (|v_in| <= V_L), times IC4's gain, both ways.
+double swing_v(const hw::ReceiverParams& rp) {
+  const double rise = rp.r3_ohm * rp.gm_a_v * rp.limiter_v;
+  return std::max(rp.out_max_v - rp.out_min_v, 2.0 * std::abs(rp.out_gain) * rise);
+}
+
+std::string us(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f us", s * 1e6);
+  return b;
+}
+
+}  // namespace
+
+double phototransistor_slow_tau_s(const hw::ReceiverParams& rp, double i_ph_a) {
+  const hw::blocks::PhototransistorDc dc = hw::blocks::phototransistor_dc(rp, i_ph_a);
+  // Central differences of the node equations (their Jacobian is smooth in vb, ve).
+  const double h = 1e-6;
+  double j[2][2];
+  for (int c = 0; c < 2; ++c) {
+    double up[2], dn[2];
+    const double db = c == 0 ? h : 0.0, de = c == 1 ? h : 0.0;
+    hw::blocks::phototransistor_rates(rp, dc.vb + db, dc.ve + de, i_ph_a, up[0], up[1]);
+    hw::blocks::phototransistor_rates(rp, dc.vb - db, dc.ve - de, i_ph_a, dn[0], dn[1]);
+    for (int r = 0; r < 2; ++r) j[r][c] = (up[r] - dn[r]) / (2 * h);
+  }
+  const double tr = j[0][0] + j[1][1], det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+  const std::complex<double> disc = std::sqrt(std::complex<double>(tr * tr - 4 * det));
+  const double re1 = std::abs(((tr + disc) / 2.0).real()),
+               re2 = std::abs(((tr - disc) / 2.0).real());
+  return 1.0 / std::min(re1, re2);
+}
+
+SettlingChain settling_chain(const hw::ReceiverParams& rp, hw::Fidelity fidelity,
+                             double weakest_light_a) {
+  SettlingChain c;
+  c.corner_hz = rp.out_corner_hz;
+  c.order = rp.out_order;
+  if (fidelity == hw::Fidelity::kCircuit) {
+    // The drive of the pin-1 filter reaches its new level through the front end (each pulse
+    // starts from the state the previous ones left) and the VCO's rate (v2 through tau2):
+    // taken in cascade, every part of the step passes all of them (slower than any mix).
+    c.taus_s.push_back(phototransistor_slow_tau_s(rp, weakest_light_a));
+    char b[96];
+    std::snprintf(b, sizeof b, "phototransistor slow mode at %.4g uA", weakest_light_a * 1e6);
+    c.names.push_back(b);
+    c.taus_s.push_back(1.0 / (2 * std::numbers::pi * rp.highpass_hz));
+    c.names.push_back("high-pass 1/(2 pi f_hp)");
+    c.taus_s.push_back(1.0 / (2 * std::numbers::pi * rp.amp_pole_hz));
+    c.names.push_back("amplifier pole");
+    c.taus_s.push_back(rp.r2_ohm * rp.c2_f);
+    c.names.push_back("loop filter tau2 = R2 C2");
+  }
+  c.taus_s.push_back(rp.r3_ohm * rp.c3_f);
+  c.names.push_back("tau3 = R3 C3");
+  return c;
+}
+
+double chain_residual_after(const SettlingChain& chain, double t0_s) {
+  const auto r = chain_residuals(chain, t0_s + 40.0 * largest_tau_s(chain));
+  double worst = 0;
+  for (auto i = std::min(static_cast<std::size_t>(std::floor(t0_s / kStep)), r.size() - 1);
+       i < r.size(); ++i)
+    worst = std::max(worst, r[i]);
+  return worst;
+}
+
+double chain_settle_time_s(const SettlingChain& chain, double residual) {
+  const auto r = chain_residuals(chain, 60.0 * largest_tau_s(chain));
+  std::size_t last_bad = 0;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (r[i] > residual) last_bad = i + 1;
+  return static_cast<double>(last_bad) * kStep;
+}
+
+SteadyDeviation steady_deviation(const hw::ReceiverModel& model, const hw::OpticsParams& optics,
+                                 double lsb_v, double lock_threshold_a, double top_a,
+                                 double settle_s) {
+  SteadyDeviation d;
+  const hw::ReceiverParams& rp = model.params;
+  const double f_max = model.module.f0_hz * (1.0 + rp.vco_clamp);
+  d.settle_s = settle_s;
+  d.sample_step_s = std::min(5e-6, 1.0 / (20.0 * f_max));
+  const bool ripple = optics.ambient_ripple_a != 0.0 && optics.ambient_ripple_hz > 0.0;
+  d.window_s = ripple ? 1.0 / optics.ambient_ripple_hz : 20.0 / model.module.f0_hz;
+  d.pulse_a.push_back(0.0);
+  for (int k = -18;; ++k) {  // from 1/8 of the lock threshold, 2^(1/6) apart
+    const double p = lock_threshold_a * std::pow(2.0, k / 6.0);
+    d.pulse_a.push_back(p);
+    if (p >= top_a) break;
+  }
+  const auto steps = static_cast<long>(std::ceil(d.window_s / d.sample_step_s));
+  for (double p : d.pulse_a) {
+    auto rx = hw::make_receiver(model, hw::receiver_input(optics, p));
+    const double settled = rx->settled_analog_out_v();
+    double worst = 0, lo = 1e300, hi = -1e300;
+    for (long i = 0; i <= steps; ++i) {
+      rx->advance_to(settle_s + static_cast<double>(i) * d.sample_step_s);
+      const double e = (rx->analog_out_v() - settled) / lsb_v;
+      worst = std::max(worst, std::abs(e));
+      lo = std::min(lo, e);
+      hi = std::max(hi, e);
+    }
+    d.deviation.push_back(worst);
+    d.peak_to_peak.push_back(hi - lo);
+    if (worst > d.worst) {
+      d.worst = worst;
+      d.worst_pulse_a = p;
+    }
+    // A sampled maximum misses the true one by at most (1 - cos(pi f dt)) of the swing.
+    d.sampling_margin =
+        std::max(d.sampling_margin,
+                 (1.0 - std::cos(std::numbers::pi * f_max * d.sample_step_s)) * (hi - lo));
+  }
+  for (std::size_t k = 0; k + 1 < d.deviation.size(); ++k)
+    d.grid_margin = std::max(d.grid_margin, std::abs(d.deviation[k + 1] - d.deviation[k]) / 2);
+  d.bound = d.worst + d.grid_margin + d.sampling_margin;
+  return d;
+}
+
+ReceiverSettling receiver_settling(const hw::ReceiverModel& model, const hw::OpticsParams& optics,
+                                   double lsb_v, double lock_threshold_a, double top_a,
+                                   double window_s) {
+  ReceiverSettling r;
+  const hw::ReceiverParams& rp = model.params;
+  r.swing_counts = swing_v(rp) / lsb_v;
+  // Between pulses the phototransistor sees dark current and the ambient at its lowest.
+  r.weakest_light_a =
+      rp.dark_current_a + std::max(0.0, optics.ambient_dc_a - std::abs(optics.ambient_ripple_a));
+  r.chain = settling_chain(rp, model.fidelity, r.weakest_light_a);
+  r.residual = chain_residual_after(r.chain, window_s);
+  r.transient_counts = r.residual * r.swing_counts;
+  // The steady term's runs start once the transient of a full swing is below 0.01 counts.
+  const double settle_s = std::max(2e-3, chain_settle_time_s(r.chain, 0.01 / r.swing_counts));
+  r.steady = steady_deviation(model, optics, lsb_v, lock_threshold_a, top_a, settle_s);
+  r.bound_counts = r.transient_counts + r.steady.bound;
+  return r;
+}
+
+SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
+                             const std::string& window_derivation, double counts) {
+  SettlingBound s;
+  const hw::Fidelity fidelity = sc.sim.fidelity;
+  s.fidelity = hw::fidelity_name(fidelity);
+  s.window_min = window_min;
+  const hw::HardwareModel hwm = hw::compile_hardware(sc.hardware, fidelity, sc.sim.seed);
+  const double lsb = hw::Adc(sc.hardware.adc).lsb_v();
+  const auto& op = sc.hardware.optics;
+  // Pulse photocurrents up to the strongest of the range table (white paper on axis from
+  // 0.25 in) scaled to albedo 1, and at least the top of the calibration tables (beyond it
+  // the settled value is the tables' end value).
+  const double lock = hwm.calibration.lock_threshold_a;
+  double top = 64.0 * lock;
+  if (const auto& t = hwm.receivers.at(0).tables; t && !t->pulse_grid_a.empty())
+    top = std::max(top, t->pulse_grid_a.back());
+  for (const auto& row : hwm.calibration.range_table)
+    top = std::max(top, row.photocurrent_a / std::max(op.calibration_albedo, 1e-9));
+  std::string per_module;
+  int worst_module = 0;
+  ReceiverSettling w;
+  for (std::size_t m = 0; m < hwm.receivers.size(); ++m) {
+    ReceiverSettling r =
+        receiver_settling(hwm.receivers[m], op, lsb, lock, top, window_min.seconds());
+    char b[160];
+    std::snprintf(b, sizeof b, "%s%zu: %.3f (worst %.3f at %.2f x lock)", m ? ", " : "", m,
+                  r.steady.bound, r.steady.worst, r.steady.worst_pulse_a / lock);
+    per_module += b;
+    if (m == 0 || r.bound_counts > w.bound_counts) {
+      w = std::move(r);
+      worst_module = static_cast<int>(m);
+    }
+  }
+  s.swing_counts = w.swing_counts;
+  s.residual = w.residual;
+  s.transient_counts = w.transient_counts;
+  s.steady_counts = w.steady.bound;
+  s.bound_counts = w.bound_counts;
+  s.settle_time = SimTime::from_seconds(chain_settle_time_s(w.chain, counts / s.swing_counts));
+
+  const SettlingChain& chain = w.chain;
+  const SteadyDeviation& d = w.steady;
+  std::string poles;
+  for (std::size_t i = 0; i < chain.taus_s.size(); ++i)
+    poles += (i ? ", " : "") + chain.names[i] + " " + us(chain.taus_s[i]);
+  char buf[2048];
+  std::snprintf(
+      buf, sizeof buf,
+      "fidelity %s\n"
+      "window from the address latch to the earliest sample = %s (%s)\n"
+      "swing = max(out range, 2 x IC4 gain x R3 gm V_L) = %.1f counts (LSB %.2f mV)\n"
+      "transient: unit step of the chain %s, then IC4 order %d at %.0f Hz (RK4, h = 0.1 us)\n"
+      "  worst residual after the window = %.3g x %.1f counts = %.3f counts\n"
+      "  settling to within %.3g counts takes %s\n"
+      "steady: |analog out - settled| of each module's %s model from %.2f ms after a quiescent "
+      "start, every %.2f us over %.3f ms, at %zu pulse photocurrents (0, then 2^(1/6) apart "
+      "from 1/8 of the lock threshold %.4g nA to %.1f x it)\n"
+      "  per module (bound = worst + grid margin + sampling margin): %s\n"
+      "  module %d: %.3f + %.3f + %.3f = %.3f counts\n"
+      "bound = transient %.3f + steady %.3f = %.3f counts",
+      s.fidelity.c_str(), format_time(window_min).c_str(), window_derivation.c_str(),
+      s.swing_counts, lsb * 1e3, poles.c_str(), chain.order, chain.corner_hz, s.residual,
+      s.swing_counts, s.transient_counts, counts, format_time(s.settle_time).c_str(),
+      s.fidelity.c_str(), d.settle_s * 1e3, d.sample_step_s * 1e6, d.window_s * 1e3,
+      d.pulse_a.size(), lock * 1e9, d.pulse_a.back() / lock, per_module.c_str(), worst_module,
+      d.worst, d.grid_margin, d.sampling_margin, d.bound, s.transient_counts, s.steady_counts,
+      s.bound_counts);
+  s.derivation = buf;
+  return s;
+}
+
+}  // namespace skinsim::scheduler::timing
