@@ -230,7 +230,8 @@ TimingAnalysis analyze_timing(const scenario::Scenario& sc, const TimingModel& m
       case ConstraintKind::kSettling: {
         const TaskBounds& sampler = a.task(c.target);
         const SettlingBound s =
-            settling_bound(sc, sampler.read_window.best, sampler.read_window.derivation, c.counts);
+            settling_bound(sc, sampler.read_window.best, sampler.read_window.derivation, c.counts,
+                           options.threads);
         a.settling.push_back(s);
         cb.unit = "counts";
         cb.analytic = s.bound_counts;

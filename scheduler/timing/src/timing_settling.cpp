@@ -1,11 +1,16 @@
 // The settling bound at the fidelity in force (timing_settling.h, docs/timing.md).
 #include "skinsim/scheduler/timing_settling.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <exception>
 #include <numbers>
+#include <thread>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "skinsim/hardware_models/adc.h"
 #include "skinsim/hardware_models/envelope_tables.h"
@@ -19,7 +24,7 @@ namespace skinsim::scheduler::timing {
 namespace {
 
 namespace hw = skinsim::hardware_models;
-constexpr double kStep = 1e-7;  // RK4 step of the chain's unit step (s)
+constexpr double kStep = 1e-7;  // grid of the chain's unit step (s)
 
 double largest_tau_s(const SettlingChain& c) {
   const double w = 2 * std::numbers::pi * c.corner_hz;
@@ -28,40 +33,40 @@ double largest_tau_s(const SettlingChain& c) {
   return t;
 }
 
-// |1 - s(t)| of the chain's unit step on the grid t = i h, i = 0..n.
-std::vector<double> chain_residuals(const SettlingChain& c, double t_end_s) {
+// Grid of the unit step: 0.1 us, coarser only for a horizon beyond 2e6 steps.
+double grid_step_s(double t_end_s) { return std::max(kStep, t_end_s / 2e6); }
+
+// |1 - s(t)| of the chain's unit step on the grid t = i h, i = 0..n, by the exact
+// discretisation x_{k+1} = e^{Ah} x_k + (e^{Ah} - I) A^-1 b (stiff poles need no small step).
+std::vector<double> chain_residuals(const SettlingChain& c, double t_end_s, double h) {
   const double w = 2 * std::numbers::pi * c.corner_hz;
-  const std::size_t np = c.taus_s.size(), nx = np + 2;
-  // x = [p_1..p_n, y, y']: p_i' = (p_{i-1} - p_i)/tau_i (p_0 = 1); IC4 driven by p_n.
-  auto f = [&](const std::vector<double>& x, std::vector<double>& d) {
-    double in = 1.0;
-    for (std::size_t i = 0; i < np; ++i) {
-      d[i] = (in - x[i]) / c.taus_s[i];
-      in = x[i];
-    }
-    const double y = x[np], yd = x[np + 1];
-    if (c.order == 1) {
-      d[np] = w * (in - y);
-      d[np + 1] = 0;
-    } else {
-      d[np] = yd;
-      d[np + 1] = w * w * (in - y) - std::numbers::sqrt2 * w * yd;
-    }
-  };
-  const auto n = static_cast<std::size_t>(std::ceil(t_end_s / kStep));
-  std::vector<double> r(n + 1), x(nx, 0.0), k1(nx), k2(nx), k3(nx), k4(nx), t(nx);
+  const auto np = static_cast<Eigen::Index>(c.taus_s.size()), nx = np + 2;
+  // x = [p_1..p_n, y, y', 1]: p_i' = (p_{i-1} - p_i)/tau_i (p_0 = 1); IC4 driven by p_n.
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(nx + 1, nx + 1);
+  for (Eigen::Index i = 0; i < np; ++i) {
+    const double k = 1.0 / c.taus_s[static_cast<std::size_t>(i)];
+    m(i, i) = -k;
+    m(i, i == 0 ? nx : i - 1) = k;  // from the unit input or the pole before
+  }
+  const Eigen::Index in = np == 0 ? nx : np - 1, y = np, yd = np + 1;
+  if (c.order == 1) {
+    m(y, in) += w;
+    m(y, y) = -w;
+  } else {
+    m(y, yd) = 1;
+    m(yd, in) += w * w;
+    m(yd, y) = -w * w;
+    m(yd, yd) = -std::numbers::sqrt2 * w;
+  }
+  const Eigen::MatrixXd phi = (m * h).exp();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(nx + 1);
+  x(nx) = 1.0;
+  const auto n = static_cast<std::size_t>(std::ceil(t_end_s / h));
+  std::vector<double> r(n + 1);
   r[0] = 1.0;
   for (std::size_t i = 1; i <= n; ++i) {
-    f(x, k1);
-    for (std::size_t j = 0; j < nx; ++j) t[j] = x[j] + kStep / 2 * k1[j];
-    f(t, k2);
-    for (std::size_t j = 0; j < nx; ++j) t[j] = x[j] + kStep / 2 * k2[j];
-    f(t, k3);
-    for (std::size_t j = 0; j < nx; ++j) t[j] = x[j] + kStep * k3[j];
-    f(t, k4);
-    for (std::size_t j = 0; j < nx; ++j)
-      x[j] += kStep / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-    r[i] = std::abs(1.0 - x[np]);
+    x = phi * x;
+    r[i] = std::abs(1.0 - x(y));
   }
   return r;
 }
@@ -126,20 +131,22 @@ SettlingChain settling_chain(const hw::ReceiverParams& rp, hw::Fidelity fidelity
 }
 
 double chain_residual_after(const SettlingChain& chain, double t0_s) {
-  const auto r = chain_residuals(chain, t0_s + 40.0 * largest_tau_s(chain));
+  const double t_end = t0_s + 40.0 * largest_tau_s(chain), h = grid_step_s(t_end);
+  const auto r = chain_residuals(chain, t_end, h);
   double worst = 0;
-  for (auto i = std::min(static_cast<std::size_t>(std::floor(t0_s / kStep)), r.size() - 1);
+  for (auto i = std::min(static_cast<std::size_t>(std::floor(t0_s / h)), r.size() - 1);
        i < r.size(); ++i)
     worst = std::max(worst, r[i]);
   return worst;
 }
 
 double chain_settle_time_s(const SettlingChain& chain, double residual) {
-  const auto r = chain_residuals(chain, 60.0 * largest_tau_s(chain));
+  const double t_end = 60.0 * largest_tau_s(chain), h = grid_step_s(t_end);
+  const auto r = chain_residuals(chain, t_end, h);
   std::size_t last_bad = 0;
   for (std::size_t i = 0; i < r.size(); ++i)
     if (r[i] > residual) last_bad = i + 1;
-  return static_cast<double>(last_bad) * kStep;
+  return static_cast<double>(last_bad) * h;
 }
 
 SteadyDeviation steady_deviation(const hw::ReceiverModel& model, const hw::OpticsParams& optics,
@@ -207,7 +214,7 @@ ReceiverSettling receiver_settling(const hw::ReceiverModel& model, const hw::Opt
 }
 
 SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
-                             const std::string& window_derivation, double counts) {
+                             const std::string& window_derivation, double counts, int threads) {
   SettlingBound s;
   const hw::Fidelity fidelity = sc.sim.fidelity;
   s.fidelity = hw::fidelity_name(fidelity);
@@ -227,9 +234,26 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
   std::string per_module;
   int worst_module = 0;
   ReceiverSettling w;
-  for (std::size_t m = 0; m < hwm.receivers.size(); ++m) {
-    ReceiverSettling r =
-        receiver_settling(hwm.receivers[m], op, lsb, lock, top, window_min.seconds());
+  // Each module's runs are independent: threads take the next module, results keep their slot.
+  std::vector<ReceiverSettling> per(hwm.receivers.size());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> failed(per.size());
+  auto work = [&] {
+    for (std::size_t m; (m = next.fetch_add(1)) < per.size();) try {
+        per[m] = receiver_settling(hwm.receivers[m], op, lsb, lock, top, window_min.seconds());
+      } catch (...) {
+        failed[m] = std::current_exception();  // rethrown below, the lowest module first
+      }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(threads, static_cast<int>(per.size())); ++t)
+    pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+  for (std::size_t m = 0; m < per.size(); ++m) {
+    ReceiverSettling& r = per[m];
     char b[160];
     std::snprintf(b, sizeof b, "%s%zu: %.3f (worst %.3f at %.2f x lock)", m ? ", " : "", m,
                   r.steady.bound, r.steady.worst, r.steady.worst_pulse_a / lock);
@@ -257,7 +281,8 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
       "fidelity %s\n"
       "window from the address latch to the earliest sample = %s (%s)\n"
       "swing = max(out range, 2 x IC4 gain x R3 gm V_L) = %.1f counts (LSB %.2f mV)\n"
-      "transient: unit step of the chain %s, then IC4 order %d at %.0f Hz (RK4, h = 0.1 us)\n"
+      "transient: unit step of the chain %s, then IC4 order %d at %.0f Hz (exact discretisation, "
+      "0.1 us grid)\n"
       "  worst residual after the window = %.3g x %.1f counts = %.3f counts\n"
       "  settling to within %.3g counts takes %s\n"
       "steady: |analog out - settled| of each module's %s model from %.2f ms after a quiescent "
@@ -274,6 +299,9 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
       d.worst, d.grid_margin, d.sampling_margin, d.bound, s.transient_counts, s.steady_counts,
       s.bound_counts);
   s.derivation = buf;
+  if (s.steady_counts > counts)
+    s.derivation += "\nthe steady term alone exceeds " + std::to_string(counts) +
+                    " counts: no dwell meets the constraint at this fidelity";
   return s;
 }
 

@@ -259,6 +259,7 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
   v.model = scenario_timing_model(sc);
   AnalysisOptions ao;
   ao.drift_ppm_bound = o.runs > 1 ? o.drift_ppm : 0.0;
+  ao.threads = o.threads;
   v.analysis = analyze_timing(sc, v.model, ao);
   const std::vector<RunSetup> setups = sweep_setups(sc, o);
   check_guards(sc, setups, o);

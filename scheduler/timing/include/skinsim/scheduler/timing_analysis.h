@@ -64,6 +64,7 @@ struct ConstraintBound {
 
 struct AnalysisOptions {
   double drift_ppm_bound = 0;  // extra |drift| beyond the scenario's, e.g. a sweep's amplitude
+  int threads = 1;             // for the settling bound's receiver runs (one module each)
 };
 
 struct TimingAnalysis {
@@ -91,7 +92,7 @@ HopBound hop_bound(const Task* writer, const TaskBounds* writer_bounds, const Ta
 std::pair<SimTime, SimTime> periodic_interval(SimTime period, double drift_ppm, double bound_ppm);
 
 // Unit step response of the envelope chain (tau3 first order, then IC4 of `order` with
-// corner `corner_hz`), evaluated by fine RK4; returns max over t >= t0 of |1 - s(t)|.
+// corner `corner_hz`), exact on a 0.1 us grid; returns max over t >= t0 of |1 - s(t)|.
 double step_residual_after(double tau3_s, double corner_hz, int order, double t0_s);
 
 }  // namespace skinsim::scheduler::timing

@@ -37,7 +37,7 @@ struct SettlingChain {
 SettlingChain settling_chain(const hardware_models::ReceiverParams& rp,
                              hardware_models::Fidelity fidelity, double weakest_light_a);
 
-// max over t >= t0 of |1 - s(t)| for the chain's unit step s (RK4, h = 0.1 us).
+// max over t >= t0 of |1 - s(t)| for the chain's unit step s (exact on a 0.1 us grid).
 double chain_residual_after(const SettlingChain& chain, double t0_s);
 // The first time after which |1 - s(t)| stays within `residual`.
 double chain_settle_time_s(const SettlingChain& chain, double residual);
@@ -95,8 +95,9 @@ struct SettlingBound {
 };
 
 // The bound for the scenario at sc.sim.fidelity; `window_derivation` explains window_min.
-// Compiles the scenario's hardware at that fidelity (the receiver models are run).
+// Compiles the scenario's hardware at that fidelity and runs every module's receiver model
+// (on up to `threads` threads, one module each; the result does not depend on them).
 SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
-                             const std::string& window_derivation, double counts);
+                             const std::string& window_derivation, double counts, int threads = 1);
 
 }  // namespace skinsim::scheduler::timing
