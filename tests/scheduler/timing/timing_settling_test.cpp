@@ -73,9 +73,9 @@ TEST(SettlingBound, DependsOnTheFidelity) {
   auto sc = scenario::load_scenario_or_throw(std::string(SKINSIM_SOURCE_DIR) +
                                              "/scenarios/faults/motion.yaml");
   const SimTime window = SimTime::us(1252);
-  const SettlingBound env = settling_bound(sc, window, "w", 2.0);
+  const SettlingBound env = settling_bound(sc, window, "w", 2.0, 2);
   sc.sim.fidelity = hw::Fidelity::kCircuit;
-  const SettlingBound cir = settling_bound(sc, window, "w", 2.0);
+  const SettlingBound cir = settling_bound(sc, window, "w", 2.0, 2);
   EXPECT_EQ(env.fidelity, "envelope");
   EXPECT_EQ(cir.fidelity, "circuit");
   EXPECT_NE(cir.derivation.find("loop filter tau2"), std::string::npos);
