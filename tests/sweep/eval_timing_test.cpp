@@ -43,22 +43,22 @@ TEST(EvalTiming, FaultFailsItsConstraintAndBoundsHold) {
   EXPECT_DOUBLE_EQ(b.at(poll + ".limit_s"), 0.036);
   EXPECT_EQ(lb.at("verdict"), "fail");
   // The analysis is an upper bound of what the simulation measures, for every deadline,
-  // data-age and reaction constraint. Not for adc_after_settling (its bound covers the
-  // address step only, not ripple and motion: docs/timing.md) nor planner_no_overrun
-  // (observed in events, bounded in time).
+  // data-age, reaction and settling constraint (settling on the held-input references, its
+  // bound with the model's ripple: docs/timing.md). Not for planner_no_overrun (observed in
+  // events, bounded in time).
   int compared = 0;
   for (const auto* m : {&ok, &slow})
     for (const auto& [name, value] : m->values) {
       const auto dot = name.find(".observed");
       if (dot == std::string::npos) continue;
       const std::string base = name.substr(0, dot);
-      if (base == "adc_after_settling" || base == "planner_no_overrun") continue;
+      if (base == "planner_no_overrun") continue;
       const std::string unit = name.substr(dot + 9);
       std::map<std::string, double> all(m->values.begin(), m->values.end());
       EXPECT_LE(value, all.at(base + ".analytic" + unit) * (1 + 1e-12)) << name;
       ++compared;
     }
-  EXPECT_GE(compared, 6);  // planner step, poll and data ages in both cases
+  EXPECT_GE(compared, 8);  // planner step, poll, data age and settling in both cases
 }
 
 }  // namespace
