@@ -17,6 +17,7 @@
 #include "skinsim/core/sim_time.h"
 #include "skinsim/scheduler/timing_model.h"
 #include "skinsim/scheduler/timing_safety.h"
+#include "skinsim/scheduler/timing_settling.h"
 
 namespace skinsim::scheduler::timing {
 
@@ -52,16 +53,6 @@ struct DataAgeBound {
   Bound age;
 };
 
-// Settling of the receiver after an address change, from its linear envelope chain (pin-1
-// filter tau3 = R3 C3, then IC4's low-pass), against the shortest latch-to-sample window.
-struct SettlingBound {
-  SimTime window_min;           // shortest time from the address latch to a sample
-  double swing_counts = 0;      // largest step of analog out (before the clamp) in counts
-  double transient_counts = 0;  // worst |sampled - settled| at or after window_min
-  SimTime settle_time;          // time for the transient to stay within N counts
-  std::string derivation;
-};
-
 struct ConstraintBound {
   Constraint constraint;
   std::string unit;     // "ns" or "counts"
@@ -73,6 +64,7 @@ struct ConstraintBound {
 
 struct AnalysisOptions {
   double drift_ppm_bound = 0;  // extra |drift| beyond the scenario's, e.g. a sweep's amplitude
+  int threads = 1;             // for the settling bound's receiver runs (one module each)
 };
 
 struct TimingAnalysis {
@@ -100,7 +92,7 @@ HopBound hop_bound(const Task* writer, const TaskBounds* writer_bounds, const Ta
 std::pair<SimTime, SimTime> periodic_interval(SimTime period, double drift_ppm, double bound_ppm);
 
 // Unit step response of the envelope chain (tau3 first order, then IC4 of `order` with
-// corner `corner_hz`), evaluated by fine RK4; returns max over t >= t0 of |1 - s(t)|.
+// corner `corner_hz`), exact on a 0.1 us grid; returns max over t >= t0 of |1 - s(t)|.
 double step_residual_after(double tau3_s, double corner_hz, int order, double t0_s);
 
 }  // namespace skinsim::scheduler::timing
