@@ -4,10 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
 
 #include "skinsim/scheduler/periodic_clock.h"
 
 namespace skinsim::scheduler::cosim {
+
+namespace {
+constexpr double kDeadZoneHistory_s = 0.5;  // how far back a contact's point is looked for
+}  // namespace
 
 // The link boxes: upper arm [0, l1] x +-w1/2, forearm [-tail, l2] x +-w2/2.
 Watchdog::Watchdog(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, Plant& plant,
@@ -21,8 +28,18 @@ Watchdog::Watchdog(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, 
       fore_reach_m_(std::max(sc.arm.geometry.l2_m, sc.arm.geometry.elbow_tail_m) +
                     0.5 * sc.arm.geometry.fore_width_m),
       elbow_radius_m_(sc.arm.geometry.l1_m),
+      kin_(sc.arm.geometry),
+      // The beam's cone out to the paper's detection range of about 5 in (2 x the following
+      // distance): a point beyond it or outside every cone could not have been seen.
+      beam_{sc.hardware.layout.beam_half_angle_deg * std::numbers::pi / 180.0,
+            2.0 * sc.hardware.optics.nominal_distance_in * 0.0254},
+      history_size_(static_cast<std::size_t>(
+          std::clamp(kDeadZoneHistory_s / sc.sim.watchdog_period.seconds(), 1.0, 2000.0))),
+      history_spacing_s_(sc.sim.watchdog_period.seconds()),
       task_(PeriodicClock(SimTime::ns(0), sc.sim.watchdog_period), kPrioHost, owner,
-            "host.watchdog", [this](Kernel&, std::int64_t) { check(); }) {}
+            "host.watchdog", [this](Kernel&, std::int64_t) { check(); }) {
+  for (const auto& o : sc.world.obstacles) obstacle_names_.push_back(o.name);
+}
 
 void Watchdog::start() {
   last_q_ = plant_.true_angles();
@@ -36,6 +53,8 @@ void Watchdog::check() {
   const double step =
       std::hypot(q.theta1_rad - last_q_.theta1_rad, q.theta2_rad - last_q_.theta2_rad);
   last_q_ = q;
+  history_.push_back(q);
+  if (history_.size() > history_size_) history_.pop_front();
   report_.path_length_rad += step;
   if (buses_.leg_active) report_.legs.back().path_length_rad += step;
   // Exact skip: since the last computed clearance no point of the upper arm has moved more
@@ -56,7 +75,8 @@ void Watchdog::check() {
     last_clearance_ = {SimTime::ns(-1), 0.0};
     return;
   }
-  const double c = plant_.truth.clearance_m(q);
+  const models::Clearance cl = plant_.truth.clearance(q);
+  const double c = cl.clearance_m;
   clear_ref_valid_ = std::isfinite(c);
   clear_ref_q_ = q;
   clear_ref_m_ = c;
@@ -64,8 +84,25 @@ void Watchdog::check() {
   report_.min_clearance_m = std::min(report_.min_clearance_m, c);
   if (c <= 0) {
     ++report_.contact_count;
-    host_.stop("collision", "the arm touched an obstacle");
+    host_.stop("collision", contact_text(cl));
   }
+}
+
+std::string Watchdog::contact_text(const models::Clearance& c) {
+  const bool fore = c.link == models::ArmLink::kForearm;
+  for (const models::WorldPart& part : plant_.truth.parts())
+    if (part.obstacle_index == c.obstacle_index && part.part_index == c.part_index) {
+      const std::vector<models::JointAngles> poses(history_.begin(), history_.end());
+      const ContactCause cause =
+          contact_cause(kin_, plant_.optics.layout(), beam_, part, fore, poses, history_spacing_s_);
+      const std::string name =
+          c.obstacle_index >= 0 && c.obstacle_index < static_cast<int>(obstacle_names_.size())
+              ? obstacle_names_[static_cast<std::size_t>(c.obstacle_index)]
+              : std::string("?");
+      return contact_reason(cause, name, fore,
+                            static_cast<double>(poses.size() - 1) * history_spacing_s_);
+    }
+  return "the arm touched an obstacle";
 }
 
 }  // namespace skinsim::scheduler::cosim

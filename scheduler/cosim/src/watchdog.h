@@ -2,10 +2,12 @@
 // C-space path of the true joint angles; the run stops at the first contact.
 #pragma once
 
+#include <deque>
 #include <optional>
 #include <utility>
 
 #include "buses.h"
+#include "contact_cause.h"
 #include "host_process.h"
 #include "plant.h"
 #include "skinsim/scheduler/cosim.h"
@@ -28,6 +30,8 @@ class Watchdog {
 
  private:
   void check();
+  // The reason text of a contact found at pose q (contact_cause.h).
+  std::string contact_text(const models::Clearance& c);
 
   Kernel& kernel_;
   Plant& plant_;
@@ -43,6 +47,13 @@ class Watchdog {
   // Bounds on how far a point of the arm is from its joint: upper arm from the shoulder,
   // forearm from the elbow; and the shoulder-elbow distance.
   double upper_reach_m_, fore_reach_m_, elbow_radius_m_;
+  // The poses of the last checks, for the dead-zone test of a contact (contact_cause.h).
+  models::ArmKinematics kin_;
+  BeamReach beam_;
+  std::deque<models::JointAngles> history_;
+  std::size_t history_size_;
+  double history_spacing_s_;
+  std::vector<std::string> obstacle_names_;
   PeriodicTask task_;
 };
 
