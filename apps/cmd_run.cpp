@@ -49,14 +49,16 @@ struct RunOptions {
 };
 
 int run_run(const RunOptions& o) {
-  scenario::Scenario s = load_from_options(o.scenario);
+  // --fidelity X is --set sim.fidelity=X after the others: one channel, one error message.
+  ScenarioOptions so = o.scenario;
+  if (!o.fidelity.empty()) so.sets.push_back("sim.fidelity=" + o.fidelity);
+  scenario::Scenario s = load_from_options(so);
   // A receiver that cannot be calibrated is bad input at its key, as in validate.
-  if (const auto d = check_calibration(o.scenario.file, o.scenario.sets, s)) {
+  if (const auto d = check_calibration(so.file, so.sets, s)) {
     std::cerr << scenario::format(*d) << "\n";
     return kBadInput;
   }
   scheduler::CosimOptions co;
-  if (!o.fidelity.empty()) co.fidelity = o.fidelity;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
   co.held_reference = o.held_reference;
   co.max_output_bytes = o.max_output_gb * 1e9;
@@ -117,8 +119,8 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
   auto o = std::make_shared<RunOptions>();
   add_scenario_options(sub, o->scenario);
   sub.add_option("-o,--out", o->out_dir, "Output folder")->required();
-  sub.add_option("--fidelity", o->fidelity, "Receiver fidelity (overrides sim.fidelity)")
-      ->check(CLI::IsMember({"circuit", "envelope"}));
+  sub.add_option("--fidelity", o->fidelity,
+                 "Receiver fidelity, circuit or envelope: the same as --set sim.fidelity=X");
   sub.add_option("--shuffle", o->shuffle,
                  "Permute simultaneous equal-priority events with this seed")
       ->check(non_negative_number());

@@ -39,6 +39,9 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
   j["software_version"] = SKINSIM_VERSION;
   j["result"] = r.result;
   j["fidelity"] = r.fidelity;
+  // The speed approximations the traces were computed with (docs/cosim.md).
+  j["arm_rk4_substeps"] = s.sim.arm_rk4_substeps;
+  j["optics_reuse_below_m"] = s.sim.optics_reuse_below_m;
   j["shuffle_seed"] = shuffle_seed ? nlohmann::json(*shuffle_seed) : nlohmann::json(nullptr);
   // No obstacle: the clearance is infinite, which JSON cannot hold; null says "none".
   j["min_clearance_m"] = std::isfinite(r.min_clearance_m) ? nlohmann::json(r.min_clearance_m)

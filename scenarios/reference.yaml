@@ -237,6 +237,8 @@ sim:
   watchdog_period: 1 ms                 # period of the host's true-geometry contact watchdog
   leg_settle: 72 ms                     # pause after a leg ends before the next target is sent
   event_trace: true                     # write the full event trace
+  arm_rk4_substeps: 2                   # arm integrator: RK4 steps per servo interval; 0 = CVODE Adams (the reference)
+  optics_reuse_below_m: 0.00015         # [m] re-evaluate a module's coupling at a servo tick once its pair moved this far; 0 = at every tick (the reference)
 interference:
   victim_module: 0                      # module whose reading is hit
   victim_pair: -1                       # victim pair; -1 = auto (the pair the aggressor couples into most)

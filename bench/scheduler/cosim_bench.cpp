@@ -3,11 +3,12 @@
 // one core, no output files. The first iteration pays the receiver calibration (cached in
 // memory afterwards), so the benchmark runs a warm-up first; set SKINSIM_CACHE_DIR to cache
 // it on disk too. The *Reference benchmarks run without the speed approximations of
-// CosimOptions (CVODE arm, optics at every servo tick), for comparison.
+// sim.* (sim.arm_rk4_substeps=0: CVODE arm; sim.optics_reuse_below_m=0: optics at every
+// servo tick), for comparison.
 // Environment, for measurements: COSIM_BENCH_SIM_S overrides the simulated time of the
-// envelope runs (s); COSIM_BENCH_REUSE_M sets optics_reuse_below_m of the default runs;
+// envelope runs (s); COSIM_BENCH_REUSE_M sets sim.optics_reuse_below_m of the default runs;
 // COSIM_BENCH_CHECK (any value) turns on the optics check mode and reports its errors;
-// COSIM_BENCH_SUBSTEPS sets arm_rk4_substeps of the default runs; COSIM_BENCH_SET adds
+// COSIM_BENCH_SUBSTEPS sets sim.arm_rk4_substeps of the default runs; COSIM_BENCH_SET adds
 // scenario overrides (key=value, separated by spaces) to every run.
 #include <benchmark/benchmark.h>
 
@@ -30,19 +31,30 @@ double cpu_s() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s,
-                   const skinsim::scheduler::CosimOptions& base) {
+// The approximations of sim.* at their defaults (fast) or off (the reference).
+enum class Mode { kFast, kReference };
+
+void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s, Mode mode) {
   if (const char* e = std::getenv("COSIM_BENCH_SIM_S"); e && std::string(fidelity) == "envelope")
     sim_s = std::atof(e);
   const std::string file = std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml";
-  std::vector<std::string> sets = {"sim.max_time=" + std::to_string(sim_s)};
+  std::vector<std::string> sets = {"sim.max_time=" + std::to_string(sim_s),
+                                   std::string("sim.fidelity=") + fidelity};
+  skinsim::scheduler::CosimOptions o;
+  if (mode == Mode::kReference) {
+    sets.insert(sets.end(), {"sim.arm_rk4_substeps=0", "sim.optics_reuse_below_m=0"});
+  } else {
+    if (const char* e = std::getenv("COSIM_BENCH_REUSE_M"))
+      sets.push_back(std::string("sim.optics_reuse_below_m=") + e);
+    if (const char* e = std::getenv("COSIM_BENCH_SUBSTEPS"))
+      sets.push_back(std::string("sim.arm_rk4_substeps=") + e);
+    if (std::getenv("COSIM_BENCH_CHECK")) o.optics_check = true;
+  }
   if (const char* e = std::getenv("COSIM_BENCH_SET")) {
     std::istringstream words(e);
     for (std::string w; words >> w;) sets.push_back(w);
   }
   const skinsim::scenario::Scenario s = skinsim::scenario::load_scenario_or_throw(file, sets);
-  skinsim::scheduler::CosimOptions o = base;
-  o.fidelity = fidelity;
   {  // warm-up: calibration and envelope tables
     skinsim::scenario::Scenario warm = s;
     warm.sim.max_time = skinsim::SimTime::ms(10);
@@ -69,31 +81,17 @@ void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s,
   }
 }
 
-// The defaults of CosimOptions (with the speed approximations).
-skinsim::scheduler::CosimOptions fast() {
-  skinsim::scheduler::CosimOptions o;
-  if (const char* e = std::getenv("COSIM_BENCH_REUSE_M")) o.optics_reuse_below_m = std::atof(e);
-  if (std::getenv("COSIM_BENCH_CHECK")) o.optics_check = true;
-  if (const char* e = std::getenv("COSIM_BENCH_SUBSTEPS")) o.arm_rk4_substeps = std::atoi(e);
-  return o;
-}
-// Without them: the exact reference computation.
-skinsim::scheduler::CosimOptions reference() {
-  skinsim::scheduler::CosimOptions o;
-  o.arm_rk4_substeps = 0;
-  o.optics_reuse_below_m = 0.0;
-  return o;
-}
-
 void BM_RectangleEnvelope(benchmark::State& state) {
-  run_rectangle(state, "envelope", 10.0, fast());
+  run_rectangle(state, "envelope", 10.0, Mode::kFast);
 }
-void BM_RectangleCircuit(benchmark::State& state) { run_rectangle(state, "circuit", 0.05, fast()); }
+void BM_RectangleCircuit(benchmark::State& state) {
+  run_rectangle(state, "circuit", 0.05, Mode::kFast);
+}
 void BM_RectangleEnvelopeReference(benchmark::State& state) {
-  run_rectangle(state, "envelope", 10.0, reference());
+  run_rectangle(state, "envelope", 10.0, Mode::kReference);
 }
 void BM_RectangleCircuitReference(benchmark::State& state) {
-  run_rectangle(state, "circuit", 0.05, reference());
+  run_rectangle(state, "circuit", 0.05, Mode::kReference);
 }
 
 BENCHMARK(BM_RectangleEnvelope)->Unit(benchmark::kSecond)->Iterations(1);

@@ -158,6 +158,13 @@ void visit(ParamVisitor& v, SimParams& p) {
   v.duration("leg_settle", p.leg_settle, Range::closed(0, kMaxTime_s),
              "pause after a leg ends before the next target is sent");
   v.boolean("event_trace", p.event_trace, "write the full event trace");
+  // The servo's own bound (PumaServo::with_fixed_step): 1000 steps of 1 us at 1 kHz.
+  v.integer("arm_rk4_substeps", p.arm_rk4_substeps, Range::closed(0, 1000),
+            "arm integrator: RK4 steps per servo interval; 0 = CVODE Adams (the reference)");
+  // Beyond 1 cm a reused coupling is a different pose's (the skin's beams are cm wide).
+  v.number("optics_reuse_below_m", p.optics_reuse_below_m, Range::closed(0, 0.01), "m",
+           "re-evaluate a module's coupling at a servo tick once its pair moved this far; "
+           "0 = at every tick (the reference)");
 }
 
 namespace {

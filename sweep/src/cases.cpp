@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "skinsim/core/rng.h"
+#include "skinsim/hardware_models/receiver.h"
 #include "skinsim/scenario/number_text.h"
 #include "skinsim/traces/hash.h"
 
@@ -75,7 +76,7 @@ std::uint64_t case_seed(std::uint64_t study_seed, std::size_t index) {
 std::string study_hash(const Study& s) {
   std::string text = "skinsim-study-v1;";
   field(text, s.kind);
-  field(text, s.fidelity);
+  field(text, s.fidelity ? hardware_models::fidelity_name(*s.fidelity) : "");  // "" as before
   if (s.shuffle) field(text, "shuffle");  // absent when off: older studies keep their hash
   field(text, std::to_string(s.seed));
   field(text, std::to_string(s.samples));

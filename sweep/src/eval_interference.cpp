@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "evaluators.h"
-#include "skinsim/core/error.h"
 #include "skinsim/hardware_models/interference.h"
 #include "skinsim/hardware_models/interference_calibration.h"
 #include "skinsim/scheduler/compiled_model.h"
@@ -14,12 +13,8 @@ namespace skinsim::sweep {
 
 CaseMetrics evaluate_interference_case(const CaseInput& input,
                                        OnceMap<hardware_models::OpticsCalibration>* calibrations) {
-  // The envelope model is a settled-output table driven by one pulse photocurrent: it has
-  // no second pulse train, so it cannot represent two frequencies beating.
-  if (!input.fidelity.empty() && input.fidelity != "circuit")
-    throw InputError("study kind 'interference' needs fidelity circuit, got '" + input.fidelity +
-                     "': the envelope model has no foreign pulse train and cannot represent the "
-                     "beat between two modules' frequencies (docs/interference.md)");
+  // Always the circuit model, whatever sim.fidelity says (study.fidelity envelope is
+  // refused at load, study_load.cpp).
   const scenario::Scenario& s = input.scenario;
   // The optics seed is the scenario's run seed, not the case seed, so every case of a
   // study sees the same ray bundle (the bench itself draws no random numbers).

@@ -7,7 +7,6 @@ namespace skinsim::sweep {
 
 CaseMetrics evaluate_run_case(const CaseInput& input, scheduler::HardwareCache* hardware) {
   scheduler::CosimOptions options;
-  if (!input.fidelity.empty()) options.fidelity = input.fidelity;
   if (input.shuffle) options.shuffle_seed = input.seed;
   if (input.stall_timeout_s > 0)
     scheduler::stop_on_stall(options, input.stall_timeout_s,

@@ -10,7 +10,6 @@
 
 #include "evaluators.h"
 #include "skinsim/core/error.h"
-#include "skinsim/hardware_models/receiver.h"
 #include "skinsim/scheduler/timing_verify.h"
 
 namespace skinsim::sweep {
@@ -47,8 +46,7 @@ double in_report_unit(double value, const std::string& unit) {
 }  // namespace
 
 CaseMetrics evaluate_timing_case(const CaseInput& input) {
-  scenario::Scenario sc = input.scenario;
-  if (!input.fidelity.empty()) sc.sim.fidelity = hardware_models::parse_fidelity(input.fidelity);
+  const scenario::Scenario& sc = input.scenario;
   const CaseWorkDir work(input.index);
   scheduler::timing::VerifyOptions o;
   o.runs = 1;  // run 0 is the scenario as given

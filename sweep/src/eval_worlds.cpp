@@ -22,7 +22,6 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
   scenario::Scenario sc = input.scenario;
   worlds::apply_world(w, sc);
   scheduler::CosimOptions options;
-  if (!input.fidelity.empty()) options.fidelity = input.fidelity;
   if (input.shuffle) options.shuffle_seed = input.seed;
   if (input.stall_timeout_s > 0)
     scheduler::stop_on_stall(options, input.stall_timeout_s,

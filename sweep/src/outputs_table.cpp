@@ -3,6 +3,7 @@
 #include <map>
 
 #include "outputs.h"
+#include "skinsim/hardware_models/receiver.h"
 #include "skinsim/scenario/duration.h"
 #include "skinsim/traces/hash.h"
 #include "skinsim/traces/number_format.h"
@@ -119,7 +120,7 @@ nlohmann::json summary_json(const Study& study, const std::string& study_hash,
   j["study"] = study.name;
   j["study_hash"] = study_hash;
   j["kind"] = study.kind;
-  j["fidelity"] = study.fidelity.empty() ? "scenario" : study.fidelity;
+  j["fidelity"] = study.fidelity ? hardware_models::fidelity_name(*study.fidelity) : "scenario";
   j["seed"] = study.seed;
   j["shuffle"] = study.shuffle;
   j["samples"] = study.samples;

@@ -104,7 +104,6 @@ class Progress {
 std::string case_over_limits(const Study& s, const scenario::Scenario& sc, const RunnerOptions& o) {
   if (s.kind != "run" && s.kind != "worlds" && s.kind != "timing") return "";
   scheduler::CosimOptions co;
-  if (!s.fidelity.empty()) co.fidelity = s.fidelity;
   co.held_reference = s.kind == "timing";
   const scheduler::RunEstimate e = scheduler::estimate_run(sc, co, s.kind == "timing");
   auto text = [](double x) {
@@ -320,13 +319,13 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
     in.index = c.index;
     in.seed = c.seed;
     in.sets = c.sets;
-    in.fidelity = s.fidelity;
     in.shuffle = s.shuffle;
     in.stall_timeout_s = o.stall_timeout_s;
     if (c.world) in.world = WorldCase{s.worlds->params, s.worlds->seed, *c.world};
     in.scenario = scenario::load_scenario_from_string(s.base_scenario_text,
                                                       s.base_scenario.string(), set_strings(c.sets))
                       .scenario;
+    if (s.fidelity) in.scenario.sim.fidelity = *s.fidelity;
     return CaseRecord{c, evaluate(in)};
   };
   // Rank 0: saves a finished record (from any thread).

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "skinsim/hardware_models/hardware_params.h"
 #include "skinsim/scenario/visitor.h"
 #include "skinsim/worlds/params.h"
 
@@ -14,7 +16,7 @@ namespace skinsim::sweep::detail {
 
 struct HeaderFile {
   std::string name, kind, base_scenario;
-  std::string fidelity;  // "" = each case's sim.fidelity
+  std::optional<hardware_models::Fidelity> fidelity;  // nullopt = each case's sim.fidelity
   bool shuffle = false;
   std::uint64_t seed = 0;
   std::uint64_t samples = 0;  // 0 = not given

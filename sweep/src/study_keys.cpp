@@ -17,8 +17,8 @@ void visit(ParamVisitor& v, HeaderFile& h) {
   v.text("kind", h.kind, evaluator_kinds(), "what each case evaluates");
   v.require("base_scenario");
   v.text("base_scenario", h.base_scenario, {}, "scenario file, relative to the study file");
-  v.text("fidelity", h.fidelity, {"circuit", "envelope"},
-         "receiver fidelity of every case; absent = each case's sim.fidelity");
+  v.choice("fidelity", h.fidelity, hardware_models::kFidelityNames,
+           "receiver fidelity of every case (its sim.fidelity); absent = each case's own");
   v.boolean("shuffle", h.shuffle, "kinds run, worlds: permute simultaneous events per case");
   v.integer("seed", h.seed, Range::non_negative(), "random samples and case seeds");
   v.integer("samples", h.samples, Range::at_least(1), "random samples per grid point");

@@ -78,6 +78,13 @@ class StudyChecker {
     s_.name = h.name;
     s_.kind = h.kind;
     s_.fidelity = h.fidelity;
+    // The envelope model is a settled-output table driven by one pulse photocurrent: it has
+    // no second pulse train, so it cannot represent two frequencies beating.
+    if (s_.kind == "interference" && s_.fidelity == hardware_models::Fidelity::kEnvelope)
+      v_.error("study.fidelity",
+               "kind 'interference' needs fidelity circuit: the envelope model has no foreign "
+               "pulse train and cannot represent the beat between two modules' frequencies "
+               "(docs/interference.md)");
     s_.shuffle = h.shuffle;
     s_.seed = h.seed;
     s_.samples = h.samples;

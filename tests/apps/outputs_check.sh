@@ -12,6 +12,16 @@ fail() { echo "FAIL: $*"; exit 1; }
 rc=$?; [ $rc -le 1 ] || fail "no-obstacle run: exit $rc"
 grep -q '"min_clearance_m": null' "$tmp/ref/summary.json" || fail "min_clearance_m: $(grep min_clearance "$tmp/ref/summary.json")"
 grep -q 'no obstacle' "$tmp/ref.txt" || fail "run line: $(cat "$tmp/ref.txt")"
+# The settings that change results are scenario keys: in summary.json and in scenario_hash.
+grep -q '"arm_rk4_substeps": 2,' "$tmp/ref/summary.json" || fail "default arm_rk4_substeps: $(grep arm_rk4 "$tmp/ref/summary.json")"
+"$skinsim" run "$root/scenarios/reference.yaml" -o "$tmp/exact" -q --no-plot --set sim.max_time=0.05 \
+  --set sim.arm_rk4_substeps=0 --set sim.optics_reuse_below_m=0 --fidelity circuit > /dev/null
+rc=$?; [ $rc -le 1 ] || fail "reference-approximation run: exit $rc"
+for kv in '"arm_rk4_substeps": 0,' '"optics_reuse_below_m": 0.0,' '"fidelity": "circuit",'; do
+  grep -qF "$kv" "$tmp/exact/summary.json" || fail "summary.json lacks $kv"
+done
+hash() { grep '"scenario_hash"' "$1/summary.json"; }
+[ "$(hash "$tmp/ref")" != "$(hash "$tmp/exact")" ] || fail "scenario_hash ignores sim.*"
 [ "$(cat "$tmp/ref/.skinsim-output")" = "skinsim run" ] || fail "marker of run"
 
 "$skinsim" run "$root/tests/apps/hostile/files/bad-utf8-name.yaml" -o "$tmp/utf8" -q --no-plot > /dev/null

@@ -87,7 +87,7 @@ TEST(ServoFixedStep, ClosedLoopWithinAMicroradian) {
   const ArmParams p;
   const ServoRun ref = simulate(PumaServo(p), {0.0, 0.0}, SimTime::ms(1500), profile);
   const double count_rad = p.servo.encoder_resolution_deg * 3.141592653589793 / 180.0;
-  // 2 substeps is the co-simulation's default (CosimOptions::arm_rk4_substeps).
+  // 2 substeps is the co-simulation's default (scenario key sim.arm_rk4_substeps).
   for (const auto& [substeps, limit_rad] : {std::pair{2, 2e-6}, std::pair{4, 1e-6}}) {
     const ServoRun fix =
         simulate(PumaServo::with_fixed_step(p, substeps), {0.0, 0.0}, SimTime::ms(1500), profile);

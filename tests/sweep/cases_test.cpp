@@ -101,7 +101,8 @@ TEST(Cases, IdsAndHashesChangeWithWhatDeterminesResults) {
   t.plots.push_back(Plot{"line", "a", "sum", "", ""});
   EXPECT_EQ(study_hash(t), h);  // name and plots do not change the cases
   for (auto change : std::vector<std::function<void(Study&)>>{
-           [](Study& x) { x.seed = 1; }, [](Study& x) { x.fidelity = "circuit"; },
+           [](Study& x) { x.seed = 1; },
+           [](Study& x) { x.fidelity = hardware_models::Fidelity::kCircuit; },
            [](Study& x) { x.base_scenario_hash = "abd"; }, [](Study& x) { x.kind = "run"; },
            [](Study& x) { x.shuffle = true; }, [](Study& x) { x.parameters[0].values[1] = "3"; }}) {
     Study u = s;

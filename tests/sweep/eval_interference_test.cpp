@@ -1,5 +1,6 @@
 // Study kind "interference" (sweep/src/eval_interference.cpp): cases built from scenario
-// key paths give the bench's metrics, deterministically; envelope is refused.
+// key paths give the bench's metrics, deterministically, with the circuit model whatever
+// sim.fidelity says (study.fidelity envelope is refused at load: study_parse_test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,7 +26,6 @@ CaseInput make_case(std::vector<std::pair<std::string, std::string>> sets) {
   CaseInput in;
   in.sets = std::move(sets);
   in.scenario = r.scenario;
-  in.fidelity = "circuit";
   return in;
 }
 
@@ -76,19 +76,6 @@ TEST(EvalInterference, SameCaseSameMetrics) {
     EXPECT_EQ(a.values[i].second, b.values[i].second) << a.values[i].first;
   }
   EXPECT_EQ(a.labels, b.labels);
-}
-
-TEST(EvalInterference, EnvelopeIsRefusedWithTheReason) {
-  CaseInput in = make_case({});
-  in.fidelity = "envelope";
-  try {
-    evaluator_for("interference")(in);
-    FAIL() << "envelope accepted";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("envelope"), std::string::npos) << what;
-    EXPECT_NE(what.find("beat"), std::string::npos) << what;
-  }
 }
 
 TEST(EvalInterference, BadKeysAreScenarioErrors) {

@@ -22,7 +22,7 @@ CaseInput make_case(std::size_t index, const std::string& dwell) {
   in.sets = {{"controller.senscon.dwell_s", dwell}, {"sim.max_time", "0.15 s"}};
   in.scenario = scenario::load_scenario_or_throw(
       kMotion, {"controller.senscon.dwell_s=" + dwell, "sim.max_time=0.15 s"});
-  in.fidelity = "envelope";
+  in.scenario.sim.fidelity = hardware_models::Fidelity::kEnvelope;
   return in;
 }
 

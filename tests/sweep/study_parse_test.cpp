@@ -46,7 +46,7 @@ TEST(StudyParse, ReadsEveryKindOfParameterAndPlot) {
   const Study& s = r.study;
   EXPECT_EQ(s.name, "demo");
   EXPECT_EQ(s.kind, "selftest");
-  EXPECT_EQ(s.fidelity, "circuit");
+  EXPECT_EQ(s.fidelity, hardware_models::Fidelity::kCircuit);
   EXPECT_EQ(s.seed, 42u);
   EXPECT_EQ(s.samples, 3u);
   EXPECT_EQ(s.base_scenario, (dir.path() / "base.yaml").lexically_normal());
@@ -110,6 +110,37 @@ TEST(StudyParse, UnknownStudyKeysAndBadChoices) {
             "'selftest', 'timing', 'worlds', got 'rnu'; did you mean 'run'?\n"
             "study.yaml:6:34: error: parameters[0].stesp: unknown key; did you mean 'steps'?\n"
             "study.yaml:7:1: error: plot: unknown key; did you mean 'plots'?");
+}
+
+// study.fidelity is a choice read once at load; kind interference refuses envelope at it
+// (the envelope model cannot represent the beat between two modules).
+TEST(StudyParse, FidelityIsAChoiceAndInterferenceNeedsCircuit) {
+  TempDir dir;
+  EXPECT_EQ(errors_of(dir,
+                      "study: {name: s, kind: run, base_scenario: base.yaml, fidelity: envlope}\n"
+                      "parameters:\n"
+                      "  - {key: sim.seed, values: [1]}\n"),
+            "study.yaml:1:65: error: study.fidelity: expected one of 'circuit', 'envelope', got "
+            "'envlope'; did you mean 'envelope'?");
+  const std::string interference =
+      "study:\n"
+      "  name: s\n"
+      "  kind: interference\n"
+      "  base_scenario: base.yaml\n"
+      "  fidelity: ";
+  const std::string params = "\nparameters:\n  - {key: interference.df_hz, values: [300]}\n";
+  EXPECT_EQ(errors_of(dir, interference + "envelope" + params),
+            "study.yaml:5:13: error: study.fidelity: kind 'interference' needs fidelity circuit: "
+            "the envelope model has no foreign pulse train and cannot represent the beat between "
+            "two modules' frequencies (docs/interference.md)");
+  EXPECT_EQ(errors_of(dir, interference + "circuit" + params), "");
+  dir.write("base.yaml", "name: base\n");
+  const StudyLoadResult none =
+      load_study(dir.write("study.yaml",
+                           "study: {name: s, kind: run, base_scenario: base.yaml}\nparameters:\n"
+                           "  - {key: sim.seed, values: [1]}\n"));
+  ASSERT_TRUE(none.ok()) << scenario::format(none.diagnostics);
+  EXPECT_FALSE(none.study.fidelity.has_value());  // each case's own sim.fidelity
 }
 
 TEST(StudyParse, RangeRandomAndPlotRules) {

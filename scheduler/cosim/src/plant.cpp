@@ -8,12 +8,11 @@ namespace skinsim::scheduler::cosim {
 
 namespace hw = hardware_models;
 
-Plant::Plant(const scenario::Scenario& sc, std::shared_ptr<const CompiledModel> compiled,
-             int arm_rk4_substeps)
+Plant::Plant(const scenario::Scenario& sc, std::shared_ptr<const CompiledModel> compiled)
     : model(std::move(compiled)),
       calibration(model->hardware->calibration),
       arm(sc.arm, models::from_degrees(sc.host.start_theta1_deg, sc.host.start_theta2_deg),
-          arm_rk4_substeps),
+          sc.sim.arm_rk4_substeps),
       skin(model->hardware->receivers, sc.hardware.optics),
       optics(sc, *model),
       truth(sc.world, sc.arm.geometry) {}

@@ -14,8 +14,7 @@ namespace skinsim::scheduler::cosim {
 
 struct Plant {
   // `model`: the scenario's compiled model (not null), kept alive by the plant.
-  Plant(const scenario::Scenario& sc, std::shared_ptr<const CompiledModel> model,
-        int arm_rk4_substeps);
+  Plant(const scenario::Scenario& sc, std::shared_ptr<const CompiledModel> model);
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 

@@ -20,7 +20,7 @@ PumaProcess::PumaProcess(Kernel& kernel, OwnerId puma_owner, OwnerId servo_owner
       planner_(planner),
       report_(report),
       record_path_(options.record_path),
-      optics_reuse_below_m_(options.optics_reuse_below_m),
+      optics_reuse_below_m_(sc.sim.optics_reuse_below_m),
       command_task_(PeriodicClock::from_drift_ppm(sc.computers.puma.phase, sc.computers.puma.period,
                                                   sc.computers.puma.drift_ppm),
                     kPrioComputers, puma_owner, "puma.command_tick",

@@ -35,7 +35,7 @@ class PumaProcess {
   const PlannerProcess& planner_;
   CosimResult& report_;
   bool record_path_;             // CosimOptions::record_path
-  double optics_reuse_below_m_;  // CosimOptions::optics_reuse_below_m
+  double optics_reuse_below_m_;  // sim.optics_reuse_below_m
   Eigen::Vector2d last_follow_cmd_ = Eigen::Vector2d::Zero();
   PeriodicTask command_task_, servo_task_;
 };

@@ -38,12 +38,10 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
          std::shared_ptr<const CompiledModel> model)
     : sc_(sc),
       options_(options),
-      fidelity_(options.fidelity ? hw::parse_fidelity(*options.fidelity) : sc.sim.fidelity),
       kernel_(kernel_options(options)),
       cost_model_(sc.hardware.costs),
       owners_(kernel_),
-      plant_(sc, model_for(sc, fidelity_, std::move(model), options.hardware),
-             options.arm_rk4_substeps),
+      plant_(sc, model_for(sc, sc.sim.fidelity, std::move(model), options.hardware)),
       senscon_(kernel_, owners_.senscon, sc, options_, cost_model_, plant_, buses_, report_),
       planner_(kernel_, owners_.planner, sc, options_, cost_model_, buses_, report_),
       puma_(kernel_, owners_.puma, owners_.servo, sc, options_, plant_, buses_, planner_, report_),
@@ -64,7 +62,7 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
 CosimResult Run::execute() {
   buses_.reported = plant_.reported();
   buses_.position_register = buses_.reported;
-  report_.fidelity = hw::fidelity_name(fidelity_);
+  report_.fidelity = hw::fidelity_name(sc_.sim.fidelity);
 
   kernel_.add_model(plant_.arm);
   kernel_.add_model(plant_.skin);

@@ -46,7 +46,6 @@ class Run {
  private:
   const scenario::Scenario& sc_;
   CosimOptions options_;
-  hardware_models::Fidelity fidelity_;
   Kernel kernel_;
   hardware_models::CostModel cost_model_;
   Owners owners_;

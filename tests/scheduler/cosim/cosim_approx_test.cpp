@@ -1,17 +1,20 @@
-// The co-simulation's speed approximations (CosimOptions) against the exact reference
+// The co-simulation's speed approximations (scenario keys sim.*) against the exact reference
 // computation, on the rectangle experiment up to and through its first contour following
 // (12 s, envelope fidelity):
-//  - optics reuse (optics_reuse_below_m = 0.15 mm, the default): in check mode the settled
+//  - optics reuse (sim.optics_reuse_below_m = 0.15 mm, the default): in check mode the settled
 //    value each ADC sample sees is compared with the settled value of the exact coupling at
 //    that instant; samples more than 2 counts off stay under 0.2 % of all and within 3x
 //    (+5) of the reference's (optics at every servo tick, which is also up to a servo
 //    period stale), the mean within 0.02 counts, and the reuse does save evaluations;
-//  - the RK4 arm (arm_rk4_substeps = 2) with both: the legs end the same way, the minimum
+//  - the RK4 arm (sim.arm_rk4_substeps = 2, the default) with both: the legs end the same way, the
+//  minimum
 //    clearance agrees within 0.5 mm and the path length within 0.5 %.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/cosim.h"
@@ -19,20 +22,22 @@
 namespace skinsim::scheduler {
 namespace {
 
-scenario::Scenario rectangle(double max_time_s) {
+// The rectangle experiment with `sets` after the test's own.
+scenario::Scenario rectangle(double max_time_s, std::vector<std::string> sets = {}) {
+  sets.insert(sets.begin(),
+              {"sim.max_time=" + std::to_string(max_time_s), "sim.fidelity=envelope"});
   return scenario::load_scenario_or_throw(
-      std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml",
-      {"sim.max_time=" + std::to_string(max_time_s), "sim.fidelity=envelope"});
+      std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml", sets);
 }
 
 TEST(CosimApprox, OpticsReuseKeepsTheSampledSettledValues) {
-  const auto s = rectangle(12.0);
-  CosimOptions exact, reuse;
-  exact.optics_reuse_below_m = 0.0;
-  exact.optics_check = reuse.optics_check = true;
-  reuse.optics_reuse_below_m = CosimOptions{}.optics_reuse_below_m;  // the default
-  const CosimResult a = run_cosimulation(s, exact, nullptr);
-  const CosimResult b = run_cosimulation(s, reuse, nullptr);
+  const auto exact = rectangle(12.0, {"sim.optics_reuse_below_m=0"});
+  const auto reuse = rectangle(12.0);  // the default
+  ASSERT_EQ(reuse.sim.optics_reuse_below_m, 1.5e-4);
+  CosimOptions check;
+  check.optics_check = true;
+  const CosimResult a = run_cosimulation(exact, check, nullptr);
+  const CosimResult b = run_cosimulation(reuse, check, nullptr);
   ASSERT_GT(a.samples.sensing_samples, 100);  // the run does sense the obstacle
   EXPECT_EQ(a.samples.optics_reuses, 0);
   EXPECT_GT(b.samples.optics_reuses, b.samples.optics_evaluations / 4);
@@ -54,12 +59,11 @@ TEST(CosimApprox, OpticsReuseKeepsTheSampledSettledValues) {
 }
 
 TEST(CosimApprox, ApproximatedRunMatchesTheReferenceRun) {
-  const auto s = rectangle(12.0);
-  CosimOptions ref;
-  ref.arm_rk4_substeps = 0;
-  ref.optics_reuse_below_m = 0.0;
-  const CosimResult a = run_cosimulation(s, ref, nullptr);
-  const CosimResult b = run_cosimulation(s, CosimOptions{}, nullptr);
+  const auto ref = rectangle(12.0, {"sim.arm_rk4_substeps=0", "sim.optics_reuse_below_m=0"});
+  const auto fast = rectangle(12.0);
+  ASSERT_EQ(fast.sim.arm_rk4_substeps, 2);
+  const CosimResult a = run_cosimulation(ref, CosimOptions{}, nullptr);
+  const CosimResult b = run_cosimulation(fast, CosimOptions{}, nullptr);
   ASSERT_EQ(a.legs.size(), b.legs.size());
   for (std::size_t i = 0; i < a.legs.size(); ++i) {
     EXPECT_EQ(a.legs[i].result, b.legs[i].result);

@@ -56,8 +56,8 @@ inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
       continue;
     }
     scenario::Scenario s = loaded.scenario;
+    s.sim.fidelity = hardware_models::Fidelity::kEnvelope;
     scheduler::CosimOptions co;
-    co.fidelity = "envelope";
     // A short run: at most 5e4 kernel events by the run's own estimate.
     const scheduler::RunEstimate e = scheduler::estimate_run(s, co, false);
     const double rate = e.events / std::max(e.sim_seconds, 1e-9);

@@ -104,6 +104,15 @@ struct SimParams {
   SimTime watchdog_period = SimTime::ms(1);  // true-geometry clearance check (host watchdog)
   SimTime leg_settle = SimTime::ms(72);      // pause after a leg ends before the next starts
   bool event_trace = true;                   // write the full event trace (trace.events)
+  // Approximations for speed (docs/cosim.md gives each one's measured error). The arm's
+  // integrator: fixed-step RK4 with this many steps per servo interval (the torque is
+  // constant over it); 0 = CVODE Adams at rel 1e-8 (the reference).
+  int arm_rk4_substeps = 2;
+  // At a servo tick, a module's coupling is re-evaluated only when its addressed pair has
+  // moved at least this far since its last evaluation (LED or detector displacement + 5 in
+  // x the LED's turn); 0 = at every tick (the reference). Pair-address changes always
+  // re-evaluate.
+  double optics_reuse_below_m = 1.5e-4;
 };
 
 }  // namespace skinsim::scenario

@@ -101,6 +101,20 @@ class ParamVisitor {
     for (const auto& [name, e] : names)
       if (name == current) value = e;
   }
+  // An optional choice: absent (nullopt) unless the file spells one of `names`.
+  template <class E, std::size_t N>
+  void choice(std::string_view key, std::optional<E>& value, const NameTable<E, N>& names,
+              std::string_view doc) {
+    std::vector<std::string> choices;
+    std::string current;
+    for (const auto& [name, e] : names) {
+      choices.emplace_back(name);
+      if (value && e == *value) current = name;
+    }
+    text(key, current, choices, doc);
+    for (const auto& [name, e] : names)
+      if (name == current) value = e;
+  }
   // A non-empty flow list of values as YAML text, each a scalar or a flat list (what
   // `--set key=VALUE` takes): a study's swept values. Other visitors see a list of strings.
   virtual void yaml_values(std::string_view key, std::vector<std::string>& values,

@@ -30,8 +30,7 @@ struct CaseInput {
   std::size_t index = 0;   // 0-based position of the case in the study's case list
   std::uint64_t seed = 0;  // derived from the study seed and the index only
   std::vector<std::pair<std::string, std::string>> sets;  // key path -> value, study order
-  scenario::Scenario scenario;     // the base scenario with `sets` applied and checked
-  std::string fidelity;            // "circuit" | "envelope" (the study's choice)
+  scenario::Scenario scenario;     // the base scenario with `sets` (and study.fidelity) applied
   bool shuffle = false;            // run and worlds: --shuffle with the case's seed
   std::optional<WorldCase> world;  // kind "worlds" only
   double stall_timeout_s = 0;      // co-simulating kinds: stall_stop.h (0 = no watch)

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "skinsim/hardware_models/hardware_params.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/worlds/params.h"
 
@@ -47,7 +48,8 @@ struct WorldsSpec {
 struct Study {
   std::string file;  // the study file as named (diagnostics)
   std::string name, kind;
-  std::string fidelity;  // "" = each case's scenario sim.fidelity
+  // Set into every case's scenario sim.fidelity; nullopt = each case's own.
+  std::optional<hardware_models::Fidelity> fidelity;
   // Kinds run and worlds: each case's co-simulation permutes its simultaneous events of
   // equal priority (`skinsim run --shuffle`) with the case's seed.
   bool shuffle = false;

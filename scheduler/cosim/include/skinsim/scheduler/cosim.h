@@ -21,7 +21,7 @@
 // kernel's time when read or when their input changes; their inputs (torque, photocurrents)
 // change only at events: the optical coupling of each module's addressed pair is
 // re-evaluated at every pair-address change and at a 1 kHz joint-loop tick once the pair
-// has moved optics_reuse_below_m since its last evaluation (the arm moves at most about
+// has moved sim.optics_reuse_below_m since its last evaluation (the arm moves at most about
 // 0.5 mm in 1 ms). Speed approximations and their measured errors: docs/cosim.md.
 #pragma once
 
@@ -45,20 +45,13 @@ namespace skinsim::scheduler {
 struct CompiledModel;
 class HardwareCache;
 
+// How a run is permuted, watched and checked: the shuffle seed (summary.json records it),
+// progress, check modes, records and guards. Every other choice that changes results is a
+// scenario key (sim.*: fidelity, arm_rk4_substeps, optics_reuse_below_m), in scenario_hash.
 struct CosimOptions {
-  std::optional<std::string> fidelity;        // overrides scenario.sim.fidelity
   std::optional<std::uint64_t> shuffle_seed;  // --shuffle SEED
   // Called now and then with (simulated time, planned maximum), for progress on stderr.
   std::function<void(SimTime, SimTime)> progress;
-  // --- Approximations for speed (docs/cosim.md gives each one's measured error) ---
-  // The arm's integrator: fixed-step RK4 with this many steps per 1 ms servo interval
-  // (the torque is constant over it); 0 = CVODE Adams at rel 1e-8 (the reference).
-  int arm_rk4_substeps = 2;
-  // At a 1 kHz servo tick, a module's coupling is re-evaluated only when its addressed pair
-  // has moved at least this far since its last evaluation (LED or detector displacement +
-  // 5 in x the LED's turn); 0 = at every tick (the reference). Pair-address changes always
-  // re-evaluate.
-  double optics_reuse_below_m = 1.5e-4;
   // Check mode: at every ADC sample, also evaluate the exact coupling of the sampled pair at
   // the true pose and record how far (ADC counts) the settled value of the receiver's input
   // is from the settled value of the exact input (SampleStats::optics_*). Slow.
@@ -124,7 +117,7 @@ struct SampleStats {
   double max_error_counts = 0;  // |sampled - settled| in ADC counts, worst
   double mean_error_counts = 0;
   std::int64_t sensing_samples = 0;  // samples at or below the detection threshold
-  // Optics work: couplings evaluated, and reused at servo ticks (optics_reuse_below_m).
+  // Optics work: couplings evaluated, and reused at servo ticks (sim.optics_reuse_below_m).
   std::int64_t optics_evaluations = 0, optics_reuses = 0;
   // With CosimOptions::optics_check: |settled(input) - settled(exact input)|, ADC counts.
   double optics_max_error_counts = 0, optics_mean_error_counts = 0;
