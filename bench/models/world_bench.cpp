@@ -21,7 +21,7 @@ using skinsim::models::WorldParams;
 // One rectangle in the arm's way, as in the paper's Fig. 15 experiment.
 WorldParams rectangle_world() {
   ObstacleParams box;
-  box.shape = "box";
+  box.shape = skinsim::models::ObstacleShape::kBox;
   box.x_m = 0.55;
   box.y_m = 0.45;
   box.size_x_m = 0.25;
@@ -36,13 +36,13 @@ WorldParams rectangle_world() {
 WorldParams mixed_world() {
   WorldParams wp = rectangle_world();
   ObstacleParams cyl;
-  cyl.shape = "cylinder";
+  cyl.shape = skinsim::models::ObstacleShape::kCylinder;
   cyl.x_m = -0.45;
   cyl.y_m = 0.5;
   cyl.radius_m = 0.08;
   wp.obstacles.push_back(cyl);
   ObstacleParams c;
-  c.shape = "polygon";
+  c.shape = skinsim::models::ObstacleShape::kPolygon;
   c.x_m = 0.2;
   c.y_m = -0.8;
   c.points_m = {0, 0, 0.4, 0, 0.4, 0.08, 0.08, 0.08, 0.08, 0.42, 0.4, 0.42, 0.4, 0.5, 0, 0.5};

@@ -37,7 +37,7 @@ Coupling bench_coupling(const Optics& optics, const SkinLayoutParams& layout,
   const double tilt = units::deg_to_rad(t.tilt_deg);
   models::ObstacleParams ob;
   ob.name = "bench_target";
-  ob.shape = "box";
+  ob.shape = models::ObstacleShape::kBox;
   ob.x_m = t.distance_m + 0.5 * kTargetThickness_m / std::cos(tilt);
   ob.y_m = kBenchHeight_m;
   ob.angle_deg = t.tilt_deg;

@@ -161,57 +161,62 @@ World::Impl::Impl(const WorldParams& world, const ArmGeometryParams& arm)
       p.specular = o.specular;
       return p;
     };
-    if (o.shape == "box") {
-      if (!(o.size_x_m > 0.0) || !(o.size_y_m > 0.0) || !std::isfinite(o.size_x_m * o.size_y_m))
-        bad_obstacle(i, o, "box sizes must be > 0");
-      const Eigen::Vector2d a = 0.5 * o.size_x_m * axis, b = 0.5 * o.size_y_m * normal;
-      const Polygon2d outline = {centre - a - b, centre + a - b, centre + a + b, centre - a + b};
-      auto& p = add_part(0);
-      bound_outline(p, outline);
-      p.interior_point = centre;
-      p.geom.reset(dCreateBox(nullptr, o.size_x_m, o.size_y_m, o.depth_m));
-      detail::set_planar_pose(p.geom.get(), centre, axis);
-      p.is_box = true;
-      p.box_centre = centre;
-      p.box_axis = axis;
-      p.box_half_x_m = 0.5 * o.size_x_m;
-      p.box_half_y_m = 0.5 * o.size_y_m;
-      p.ray_geom = p.geom.get();
-      part_info.push_back({p.obstacle_index, 0, false, centre, 0.0, outline});
-    } else if (o.shape == "cylinder") {
-      if (!(o.radius_m > 0.0) || !std::isfinite(o.radius_m))
-        bad_obstacle(i, o, "cylinder radius_m must be > 0");
-      auto& p = add_part(0);
-      p.lo2 = centre.array() - o.radius_m;
-      p.hi2 = centre.array() + o.radius_m;
-      p.interior_point = centre;
-      // Capsule stand-in for collisions: straight part covers the links' z range.
-      p.geom.reset(dCreateCapsule(nullptr, o.radius_m, std::max(o.depth_m, t) + t));
-      dGeomSetPosition(p.geom.get(), centre.x(), centre.y(), 0.0);
-      p.own_ray_geom.reset(dCreateCylinder(nullptr, o.radius_m, o.depth_m));  // axis along z
-      dGeomSetPosition(p.own_ray_geom.get(), centre.x(), centre.y(), 0.0);
-      p.ray_geom = p.own_ray_geom.get();
-      part_info.push_back({p.obstacle_index, 0, true, centre, o.radius_m, {}});
-    } else if (o.shape == "polygon") {
-      if (o.points_m.size() < 6 || o.points_m.size() % 2 != 0)
-        bad_obstacle(i, o, "polygon needs points_m as >= 3 flattened x,y pairs");
-      const Polygon2d outline = polygon_outline(o);
-      std::vector<Polygon2d> convex;
-      try {
-        convex = convex_decomposition(outline);
-      } catch (const InputError& e) {
-        bad_obstacle(i, o, e.what());
-      }
-      for (std::size_t k = 0; k < convex.size(); ++k) {
-        auto& p = add_part(static_cast<int>(k));
-        bound_outline(p, convex[k]);
-        make_convex_prism(p, convex[k], o.depth_m);
+    switch (o.shape) {
+      case ObstacleShape::kBox: {
+        if (!(o.size_x_m > 0.0) || !(o.size_y_m > 0.0) || !std::isfinite(o.size_x_m * o.size_y_m))
+          bad_obstacle(i, o, "box sizes must be > 0");
+        const Eigen::Vector2d a = 0.5 * o.size_x_m * axis, b = 0.5 * o.size_y_m * normal;
+        const Polygon2d outline = {centre - a - b, centre + a - b, centre + a + b, centre - a + b};
+        auto& p = add_part(0);
+        bound_outline(p, outline);
+        p.interior_point = centre;
+        p.geom.reset(dCreateBox(nullptr, o.size_x_m, o.size_y_m, o.depth_m));
+        detail::set_planar_pose(p.geom.get(), centre, axis);
+        p.is_box = true;
+        p.box_centre = centre;
+        p.box_axis = axis;
+        p.box_half_x_m = 0.5 * o.size_x_m;
+        p.box_half_y_m = 0.5 * o.size_y_m;
         p.ray_geom = p.geom.get();
-        part_info.push_back(
-            {p.obstacle_index, p.part_index, false, p.interior_point, 0.0, convex[k]});
+        part_info.push_back({p.obstacle_index, 0, false, centre, 0.0, outline});
+        break;
       }
-    } else {
-      bad_obstacle(i, o, "unknown shape '" + o.shape + "' (box, cylinder, polygon)");
+      case ObstacleShape::kCylinder: {
+        if (!(o.radius_m > 0.0) || !std::isfinite(o.radius_m))
+          bad_obstacle(i, o, "cylinder radius_m must be > 0");
+        auto& p = add_part(0);
+        p.lo2 = centre.array() - o.radius_m;
+        p.hi2 = centre.array() + o.radius_m;
+        p.interior_point = centre;
+        // Capsule stand-in for collisions: straight part covers the links' z range.
+        p.geom.reset(dCreateCapsule(nullptr, o.radius_m, std::max(o.depth_m, t) + t));
+        dGeomSetPosition(p.geom.get(), centre.x(), centre.y(), 0.0);
+        p.own_ray_geom.reset(dCreateCylinder(nullptr, o.radius_m, o.depth_m));  // axis along z
+        dGeomSetPosition(p.own_ray_geom.get(), centre.x(), centre.y(), 0.0);
+        p.ray_geom = p.own_ray_geom.get();
+        part_info.push_back({p.obstacle_index, 0, true, centre, o.radius_m, {}});
+        break;
+      }
+      case ObstacleShape::kPolygon: {
+        if (o.points_m.size() < 6 || o.points_m.size() % 2 != 0)
+          bad_obstacle(i, o, "polygon needs points_m as >= 3 flattened x,y pairs");
+        const Polygon2d outline = polygon_outline(o);
+        std::vector<Polygon2d> convex;
+        try {
+          convex = convex_decomposition(outline);
+        } catch (const InputError& e) {
+          bad_obstacle(i, o, e.what());
+        }
+        for (std::size_t k = 0; k < convex.size(); ++k) {
+          auto& p = add_part(static_cast<int>(k));
+          bound_outline(p, convex[k]);
+          make_convex_prism(p, convex[k], o.depth_m);
+          p.ray_geom = p.geom.get();
+          part_info.push_back(
+              {p.obstacle_index, p.part_index, false, p.interior_point, 0.0, convex[k]});
+        }
+        break;
+      }
     }
   }
   for (auto& p : parts) {

@@ -146,7 +146,7 @@ void visit(ParamVisitor& v, ArmParams& p) {
 void visit(ParamVisitor& v, ObstacleParams& p) {
   v.text("name", p.name, {}, "label in reports");
   v.require("shape");
-  v.text("shape", p.shape, {"box", "cylinder", "polygon"}, "outline in the arm's plane");
+  v.choice("shape", p.shape, models::kObstacleShapeNames, "outline in the arm's plane");
   v.number("x_m", p.x_m, kCoordinate, "m", "centre x (polygon: offset of its points)");
   v.number("y_m", p.y_m, kCoordinate, "m", "centre y (polygon: offset of its points)");
   v.number("angle_deg", p.angle_deg, Range::closed(-360, 360), "deg", "rotation about z");
@@ -157,12 +157,13 @@ void visit(ParamVisitor& v, ObstacleParams& p) {
   v.number("depth_m", p.depth_m, kSize, "m", "extent along z");
   v.number("albedo", p.albedo, Range::unit_interval(), "", "Lambertian reflectance");
   v.boolean("specular", p.specular, "mirror-like surface");
-  if (v.reading() && p.shape == "polygon" && (p.points_m.size() < 6 || p.points_m.size() % 2 != 0))
+  if (v.reading() && p.shape == models::ObstacleShape::kPolygon &&
+      (p.points_m.size() < 6 || p.points_m.size() % 2 != 0))
     v.error("points_m",
             "expected an even number of coordinates for at least 3 points "
             "(x1, y1, x2, y2, ...) when shape is polygon, got " +
                 std::to_string(p.points_m.size()) + " numbers");
-  else if (v.reading() && p.shape == "polygon")
+  else if (v.reading() && p.shape == models::ObstacleShape::kPolygon)
     check_polygon(v, p);
 }
 

@@ -33,12 +33,14 @@ bool out_of_reach(const models::ObstacleParams& o, double reach_m) {
   auto far = [&](double x, double y) {
     return !std::isfinite(x) || !std::isfinite(y) || std::hypot(x, y) > reach_m;
   };
-  if (o.shape == "polygon") {
+  if (o.shape == models::ObstacleShape::kPolygon) {
     for (std::size_t i = 0; i + 1 < o.points_m.size(); i += 2)
       if (!far(o.x_m + o.points_m[i], o.y_m + o.points_m[i + 1])) return false;
     return true;
   }
-  const double r = o.shape == "cylinder" ? o.radius_m : 0.5 * std::hypot(o.size_x_m, o.size_y_m);
+  const double r = o.shape == models::ObstacleShape::kCylinder
+                       ? o.radius_m
+                       : 0.5 * std::hypot(o.size_x_m, o.size_y_m);
   if (!std::isfinite(r)) return true;
   return far(o.x_m, o.y_m) || std::hypot(o.x_m, o.y_m) - std::abs(r) > reach_m;
 }

@@ -19,7 +19,7 @@ namespace {
 md::WorldParams cluttered_world() {
   md::WorldParams w;
   md::ObstacleParams box;
-  box.shape = "box";
+  box.shape = md::ObstacleShape::kBox;
   box.x_m = 0.5;
   box.y_m = 0.58;
   box.size_x_m = box.size_y_m = 0.14;
@@ -31,13 +31,13 @@ md::WorldParams cluttered_world() {
   tilted.depth_m = 0.1;  // thin: rays leaving the plane pass over it
   w.obstacles.push_back(tilted);
   md::ObstacleParams cyl;
-  cyl.shape = "cylinder";
+  cyl.shape = md::ObstacleShape::kCylinder;
   cyl.x_m = 0.6;
   cyl.y_m = -0.3;
   cyl.radius_m = 0.05;
   w.obstacles.push_back(cyl);
   md::ObstacleParams poly;
-  poly.shape = "polygon";
+  poly.shape = md::ObstacleShape::kPolygon;
   poly.points_m = {0.9, 0.2, 1.1, 0.2, 1.1, 0.5, 1.0, 0.3, 0.9, 0.5};  // non-convex
   w.obstacles.push_back(poly);
   md::ObstacleParams far = box;

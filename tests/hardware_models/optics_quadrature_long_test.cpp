@@ -50,7 +50,7 @@ hw::Optics make_optics(const Scheme& s) {
 models::World box_world(double x, double y, double sx, double sy, double angle_deg) {
   models::WorldParams w;
   models::ObstacleParams o;
-  o.shape = "box";
+  o.shape = models::ObstacleShape::kBox;
   o.x_m = x;
   o.y_m = y;
   o.size_x_m = sx;

@@ -45,7 +45,7 @@ md::ObstacleParams box_at(const md::LinkBox& b, double s, double h, double size,
                           double depth) {
   const Eigen::Vector3d c = on_face(b, s, h + 0.5 * size, 0.0);
   md::ObstacleParams o;
-  o.shape = "box";
+  o.shape = md::ObstacleShape::kBox;
   o.x_m = c.x();
   o.y_m = c.y();
   o.size_x_m = o.size_y_m = size;

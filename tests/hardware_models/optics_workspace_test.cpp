@@ -16,7 +16,7 @@ namespace {
 
 md::ObstacleParams box(double x, double y, double size) {
   md::ObstacleParams o;
-  o.shape = "box";
+  o.shape = md::ObstacleShape::kBox;
   o.x_m = x;
   o.y_m = y;
   o.size_x_m = o.size_y_m = size;
@@ -29,7 +29,7 @@ md::WorldParams world_params(double shift_m, bool cylinder) {
   w.obstacles = {box(0.55 + shift_m, 0.25, 0.15), box(0.2, 0.6 + shift_m, 0.1)};
   if (cylinder) {
     md::ObstacleParams c;
-    c.shape = "cylinder";
+    c.shape = md::ObstacleShape::kCylinder;
     c.x_m = 0.45;
     c.y_m = -0.3;
     c.radius_m = 0.08;

@@ -17,7 +17,7 @@ constexpr double kDeg = M_PI / 180.0;
 // A world with one disk obstacle of radius r at c.
 World disk_world(const analytic::Vec& c, double r) {
   ObstacleParams o;
-  o.shape = "cylinder";
+  o.shape = models::ObstacleShape::kCylinder;
   o.x_m = c.x();
   o.y_m = c.y();
   o.radius_m = r;
@@ -101,13 +101,13 @@ TEST(CspaceMap, IdenticalForAnyThreadCount) {
   box.angle_deg = 15;
   wp.obstacles.push_back(box);
   ObstacleParams cyl;
-  cyl.shape = "cylinder";
+  cyl.shape = models::ObstacleShape::kCylinder;
   cyl.x_m = -0.5;
   cyl.y_m = 0.3;
   cyl.radius_m = 0.08;
   wp.obstacles.push_back(cyl);
   ObstacleParams c;
-  c.shape = "polygon";
+  c.shape = models::ObstacleShape::kPolygon;
   c.x_m = 0.3;
   c.y_m = -0.7;
   for (const auto& p : analytic::c_shape({0, 0}, 0.3, 0.4, 0.07))

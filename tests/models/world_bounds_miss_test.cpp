@@ -18,7 +18,7 @@ namespace {
 WorldParams obstacles() {
   WorldParams wp;
   ObstacleParams box;
-  box.shape = "box";
+  box.shape = models::ObstacleShape::kBox;
   box.x_m = 0.6;
   box.y_m = 0.2;
   box.size_x_m = 0.3;
@@ -26,13 +26,13 @@ WorldParams obstacles() {
   box.angle_deg = 27.0;
   wp.obstacles.push_back(box);
   ObstacleParams cyl;
-  cyl.shape = "cylinder";
+  cyl.shape = models::ObstacleShape::kCylinder;
   cyl.x_m = -0.4;
   cyl.y_m = 0.5;
   cyl.radius_m = 0.15;
   wp.obstacles.push_back(cyl);
   ObstacleParams poly;
-  poly.shape = "polygon";
+  poly.shape = models::ObstacleShape::kPolygon;
   poly.x_m = 0.1;
   poly.y_m = -0.6;
   poly.angle_deg = -35.0;

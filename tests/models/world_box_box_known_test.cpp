@@ -23,7 +23,7 @@ WorldParams boxes() {
   const double angles_deg[] = {0.0, 27.0, 90.0, -63.5, 45.0};
   for (int i = 0; i < 5; ++i) {
     ObstacleParams box;
-    box.shape = "box";
+    box.shape = models::ObstacleShape::kBox;
     box.x_m = -0.8 + 0.4 * i;
     box.y_m = 0.3 * (i % 2 ? 1.0 : -1.0);
     box.size_x_m = 0.1 + 0.07 * i;

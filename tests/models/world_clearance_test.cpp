@@ -35,10 +35,10 @@ RandomObstacle random_obstacle(Rng& rng, bool cylinder) {
   o.params.y_m = o.centre.y();
   o.params.depth_m = rng.uniform(0.05, 1.0);
   if (cylinder) {
-    o.params.shape = "cylinder";
+    o.params.shape = models::ObstacleShape::kCylinder;
     o.radius = o.params.radius_m = rng.uniform(0.02, 0.3);
   } else {
-    o.params.shape = "box";
+    o.params.shape = models::ObstacleShape::kBox;
     o.params.size_x_m = rng.uniform(0.02, 0.5);
     o.params.size_y_m = rng.uniform(0.02, 0.5);
     o.params.angle_deg = rng.uniform(-180.0, 180.0);
@@ -136,7 +136,7 @@ TEST(WorldClearance, CShapedPolygonMatchesAnalyticPolygonDistance) {
   const ArmGeometryParams arm;
   const Poly outline = analytic::c_shape({0.0, 0.0}, 0.35, 0.5, 0.08);
   ObstacleParams o;
-  o.shape = "polygon";
+  o.shape = models::ObstacleShape::kPolygon;
   o.x_m = 0.55;
   o.y_m = 0.1;
   o.angle_deg = 20.0;
@@ -178,7 +178,7 @@ TEST(WorldClearance, ArmInsideTheCShapesMouthIsFree) {
   const ArmGeometryParams arm;
   const Poly outline = analytic::c_shape({0.0, 0.0}, 0.4, 0.5, 0.08);
   ObstacleParams o;
-  o.shape = "polygon";
+  o.shape = models::ObstacleShape::kPolygon;
   o.x_m = 0.7;  // the opening faces +x, so mirror it to face the arm
   o.y_m = -0.25;
   o.angle_deg = 0.0;
@@ -224,17 +224,14 @@ TEST(WorldClearance, BadObstaclesAreInputErrors) {
     World w(wp, arm);
   };
   ObstacleParams o;
-  o.shape = "sphere";
-  EXPECT_THROW(build(o), InputError);
-  o = {};
   o.size_x_m = 0.0;
   EXPECT_THROW(build(o), InputError);
   o = {};
-  o.shape = "cylinder";
+  o.shape = models::ObstacleShape::kCylinder;
   o.radius_m = -1.0;
   EXPECT_THROW(build(o), InputError);
   o = {};
-  o.shape = "polygon";
+  o.shape = models::ObstacleShape::kPolygon;
   o.points_m = {0, 0, 1, 1, 1, 0, 0, 1};  // bow tie
   EXPECT_THROW(build(o), InputError);
   o = {};

@@ -18,7 +18,7 @@ World world_with_box_at(double x_m) {
   WorldParams wp;
   ObstacleParams box;
   box.name = "far";
-  box.shape = "box";
+  box.shape = models::ObstacleShape::kBox;
   box.x_m = x_m;
   wp.obstacles.push_back(box);
   return World(wp, ArmGeometryParams{});

@@ -37,7 +37,7 @@ bool same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 WorldParams box_world() {
   WorldParams w;
   ObstacleParams box;
-  box.shape = "box";
+  box.shape = models::ObstacleShape::kBox;
   box.x_m = 0.5;
   box.y_m = 0.58;
   box.size_x_m = box.size_y_m = 0.14;
@@ -59,13 +59,13 @@ WorldParams box_world() {
 WorldParams mixed_world() {
   WorldParams w = box_world();
   ObstacleParams cyl;
-  cyl.shape = "cylinder";
+  cyl.shape = models::ObstacleShape::kCylinder;
   cyl.x_m = 0.6;
   cyl.y_m = -0.3;
   cyl.radius_m = 0.05;
   w.obstacles.push_back(cyl);
   ObstacleParams poly;
-  poly.shape = "polygon";
+  poly.shape = models::ObstacleShape::kPolygon;
   poly.points_m = {0.9, 0.2, 1.1, 0.2, 1.1, 0.5, 1.0, 0.3, 0.9, 0.5};
   w.obstacles.push_back(poly);
   return w;

@@ -131,7 +131,7 @@ TEST(WorldRay, CylindersMatchAnalyticQuadratic) {
   int hits = 0, misses = 0;
   for (int w = 0; w < 40; ++w) {
     ObstacleParams o;
-    o.shape = "cylinder";
+    o.shape = models::ObstacleShape::kCylinder;
     o.x_m = rng.uniform(-1, 1);
     o.y_m = rng.uniform(-1, 1);
     o.radius_m = rng.uniform(0.03, 0.3);
@@ -166,7 +166,7 @@ TEST(WorldRay, CylindersMatchAnalyticQuadratic) {
 TEST(WorldRay, CShapeInPlaneRaysMatchAnalyticEdgeIntersection) {
   const auto outline = analytic::c_shape({0.4, -0.25}, 0.4, 0.5, 0.08);
   ObstacleParams o;
-  o.shape = "polygon";
+  o.shape = models::ObstacleShape::kPolygon;
   o.x_m = o.y_m = 0.0;
   for (const auto& p : outline) o.points_m.insert(o.points_m.end(), {p.x(), p.y()});
   WorldParams wp;
@@ -280,7 +280,7 @@ TEST(WorldRay, BundleEqualsSingleRays) {
   Rng rng(14, "world_ray_test");
   for (int i = 0; i < 5; ++i) {
     ObstacleParams o;
-    o.shape = i % 2 ? "cylinder" : "box";
+    o.shape = i % 2 ? ObstacleShape::kCylinder : ObstacleShape::kBox;
     o.x_m = rng.uniform(-1, 1);
     o.y_m = rng.uniform(-1, 1);
     wp.obstacles.push_back(o);
@@ -313,7 +313,7 @@ TEST(WorldRay, BundleEqualsSingleRays) {
 TEST(WorldRay, PolygonCapsAndExitsHaveOutwardNormals) {
   const auto outline = analytic::c_shape({0.4, -0.25}, 0.4, 0.5, 0.08);
   ObstacleParams o;
-  o.shape = "polygon";
+  o.shape = models::ObstacleShape::kPolygon;
   o.depth_m = 0.3;
   o.albedo = 0.05;
   for (const auto& p : outline) o.points_m.insert(o.points_m.end(), {p.x(), p.y()});
@@ -342,7 +342,8 @@ TEST(WorldRay, CopiesOnOtherThreadsGiveTheSameHits) {
   Rng rng(15, "world_ray_test");
   for (int i = 0; i < 4; ++i) {
     ObstacleParams o;
-    o.shape = i == 3 ? "polygon" : (i % 2 ? "cylinder" : "box");
+    o.shape =
+        i == 3 ? ObstacleShape::kPolygon : (i % 2 ? ObstacleShape::kCylinder : ObstacleShape::kBox);
     o.x_m = rng.uniform(-1, 1);
     o.y_m = rng.uniform(-1, 1);
     if (i == 3) o.points_m = {0, 0, 0.3, 0, 0.3, 0.05, 0.05, 0.05, 0.05, 0.3, 0, 0.3};

@@ -85,7 +85,8 @@ TEST(PoseCheck, AgreesWithTheWorldModelOnRandomCases) {
     models::WorldParams wp;
     models::ObstacleParams o;
     o.name = "o";
-    o.shape = rng.uniform(0, 1) < 0.5 ? "box" : "cylinder";
+    o.shape =
+        rng.uniform(0, 1) < 0.5 ? models::ObstacleShape::kBox : models::ObstacleShape::kCylinder;
     o.x_m = rng.uniform(-0.9, 0.9);
     o.y_m = rng.uniform(-0.9, 0.9);
     if (std::hypot(o.x_m, o.y_m) < 0.2) continue;  // the base always touches
@@ -106,8 +107,8 @@ TEST(PoseCheck, AgreesWithTheWorldModelOnRandomCases) {
                   "world:\n  obstacles:\n    - {name: o, shape: %s, x_m: %.17g, y_m: %.17g, "
                   "size_x_m: %.17g, size_y_m: %.17g, radius_m: %.17g, angle_deg: %.17g}\n"
                   "host:\n  start_theta1_deg: %.17g\n  start_theta2_deg: %.17g\n",
-                  o.shape.c_str(), o.x_m, o.y_m, o.size_x_m, o.size_y_m, o.radius_m, o.angle_deg,
-                  t1, t2);
+                  name_of(models::kObstacleShapeNames, o.shape).data(), o.x_m, o.y_m, o.size_x_m,
+                  o.size_y_m, o.radius_m, o.angle_deg, t1, t2);
     const std::string d = diagnostics_of(yaml);
     if (!limits) {
       ++outside;

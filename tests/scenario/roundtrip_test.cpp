@@ -102,7 +102,7 @@ TEST(RoundTrip, RichScenarioLoadsClean) {
   const Scenario& s = r.scenario;
   ASSERT_EQ(s.world.obstacles.size(), 3u);
   EXPECT_EQ(s.world.obstacles[2].points_m.size(), 12u);
-  EXPECT_EQ(s.world.obstacles[1].shape, "cylinder");
+  EXPECT_EQ(s.world.obstacles[1].shape, models::ObstacleShape::kCylinder);
   EXPECT_TRUE(s.world.obstacles[1].specular);
   EXPECT_EQ(s.host.targets.at(1).kp_deg_per_v, 25.0);
   EXPECT_EQ(s.timing.tasks.at(1).offset.count_ns(), 250);

@@ -24,9 +24,9 @@ struct AnalyticWorld {
     for (const auto& o : w.obstacles) {
       const double ang = units::deg_to_rad(o.angle_deg);
       const an::Vec c(o.x_m, o.y_m);
-      if (o.shape == "box") {
+      if (o.shape == models::ObstacleShape::kBox) {
         polys.push_back(an::box_outline(c, o.size_x_m, o.size_y_m, ang));
-      } else if (o.shape == "cylinder") {
+      } else if (o.shape == models::ObstacleShape::kCylinder) {
         discs.emplace_back(c, o.radius_m);
       } else {
         an::Poly p;

@@ -19,7 +19,7 @@ double metres(double x) { return round_decimal(x, kPerMetre); }
 
 // Flattened, rounded points and the circumscribed radius of the outline.
 void set_points(Shape& s, const std::vector<std::pair<double, double>>& pts) {
-  s.params.shape = "polygon";
+  s.params.shape = models::ObstacleShape::kPolygon;
   s.params.points_m.clear();
   s.extent_m = 0;
   for (const auto& [x, y] : pts) {
@@ -87,7 +87,7 @@ Shape draw_shape(Rng& rng) {
   switch (kind) {
     case 0:
     case 1: {
-      s.params.shape = "box";
+      s.params.shape = models::ObstacleShape::kBox;
       s.params.size_x_m = metres(log_uniform(rng, 0.03, 0.35));
       s.params.size_y_m = metres(log_uniform(rng, 0.03, 0.35));
       s.extent_m = 0.5 * std::hypot(s.params.size_x_m, s.params.size_y_m);
@@ -106,7 +106,7 @@ Shape draw_shape(Rng& rng) {
       break;
     }
     default: {
-      s.params.shape = "cylinder";
+      s.params.shape = models::ObstacleShape::kCylinder;
       s.params.radius_m = metres(log_uniform(rng, 0.015, 0.15));
       s.extent_m = s.params.radius_m;
       s.kind = "cylinder";

@@ -25,12 +25,13 @@ std::string joined(const std::vector<std::string>& v, const char* sep) {
 
 // One obstacle as a flow map with the keys its shape uses.
 std::string obstacle_yaml(const models::ObstacleParams& o) {
-  std::string s = "    - {name: \"" + o.name + "\", shape: \"" + o.shape +
+  std::string s = "    - {name: \"" + o.name + "\", shape: \"" +
+                  std::string(name_of(models::kObstacleShapeNames, o.shape)) +
                   "\", x_m: " + format_double(o.x_m) + ", y_m: " + format_double(o.y_m);
-  if (o.shape == "box") {
+  if (o.shape == models::ObstacleShape::kBox) {
     s += ", angle_deg: " + format_double(o.angle_deg) + ", size_x_m: " + format_double(o.size_x_m) +
          ", size_y_m: " + format_double(o.size_y_m);
-  } else if (o.shape == "cylinder") {
+  } else if (o.shape == models::ObstacleShape::kCylinder) {
     s += ", radius_m: " + format_double(o.radius_m);
   } else {
     s += ", angle_deg: " + format_double(o.angle_deg) + ",\n       points_m: [";

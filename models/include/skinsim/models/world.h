@@ -102,8 +102,8 @@ class RayWorkspace {
 
 class World {
  public:
-  // Builds the ODE geoms. Throws skinsim::InputError for an unknown shape, non-positive
-  // sizes, or a polygon that is not a simple outline.
+  // Builds the ODE geoms. Throws skinsim::InputError for non-positive sizes or a polygon
+  // that is not a simple outline.
   World(const WorldParams& world, const ArmGeometryParams& arm);
   World(const World& other);
   World& operator=(const World& other);

@@ -6,7 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "skinsim/core/names.h"
+
 namespace skinsim::models {
+
+// An obstacle's outline in the arm's plane.
+enum class ObstacleShape { kBox, kCylinder, kPolygon };
+inline constexpr NameTable<ObstacleShape, 3> kObstacleShapeNames{
+    {{"box", ObstacleShape::kBox},
+     {"cylinder", ObstacleShape::kCylinder},
+     {"polygon", ObstacleShape::kPolygon}}};
 
 // The world is the square |x|, |y| <= kWorldHalfSize_m around the shoulder: obstacle
 // centres, polygon points and sizes are bounded by it (scenario keys), so the geometry's
@@ -15,7 +24,7 @@ inline constexpr double kWorldHalfSize_m = 100.0;
 
 struct ObstacleParams {
   std::string name;
-  std::string shape = "box";    // "box" | "cylinder" | "polygon"
+  ObstacleShape shape = ObstacleShape::kBox;
   double x_m = 0.0, y_m = 0.0;  // centre (box, cylinder) or offset of the polygon's points
   double angle_deg = 0.0;       // rotation about z
   double size_x_m = 0.1, size_y_m = 0.1;  // box
