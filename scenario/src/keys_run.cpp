@@ -68,8 +68,8 @@ void visit(ParamVisitor& v, TaskParams& p) {
   v.require("name");
   v.text("name", p.name, {}, "task name");
   v.require("resource");
-  v.text("resource", p.resource, {"senscon", "planner", "puma", "adc", "shm"}, "where it runs");
-  v.text("activation", p.activation, {"periodic", "loop", "event"}, "how it is activated");
+  v.choice("resource", p.resource, kResourceNames, "where it runs");
+  v.choice("activation", p.activation, kActivationNames, "how it is activated");
   v.duration("period", p.period, Range::closed(0, kMaxTime_s), "for periodic");
   v.duration("offset", p.offset, Range::closed(0, kMaxTime_s), "for periodic: first activation");
   v.text("trigger", p.trigger, {}, "for event: the event name");
@@ -83,10 +83,10 @@ void visit(ParamVisitor& v, TaskParams& p) {
   v.text("start_event", p.start_event, {}, "trace event of an activation's start; \"\" = name");
   v.text("end_event", p.end_event, {}, "trace event of an activation's end; \"\" = none");
   if (!v.reading()) return;
-  if (p.activation == "periodic" && p.period < SimTime::us(1))
+  if (p.activation == Activation::kPeriodic && p.period < SimTime::us(1))
     v.error("period", "expected a period >= 1 us for a periodic task, got " +
                           std::to_string(p.period.count_ns()) + " ns");
-  if (p.activation == "event" && p.trigger.empty())
+  if (p.activation == Activation::kEvent && p.trigger.empty())
     v.error("trigger", "expected the triggering event's name for an event-activated task");
 }
 
@@ -103,8 +103,7 @@ void visit(ParamVisitor& v, ConstraintParams& p) {
   v.require("name");
   v.text("name", p.name, {}, "constraint name");
   v.require("kind");
-  v.text("kind", p.kind, {"deadline", "data_age", "reaction", "settling", "no_overrun"},
-         "what is bounded");
+  v.choice("kind", p.kind, kConstraintKindNames, "what is bounded");
   v.require("target");
   v.text("target", p.target, {}, "task, data item or chain it applies to");
   v.duration("bound", p.bound, Range::closed(0, kMaxTime_s), "upper bound");
@@ -127,9 +126,10 @@ void visit(ParamVisitor& v, TimingModelParams& p) {
   for (std::size_t i = 0; i < p.constraints.size(); ++i) {
     const ConstraintParams& c = p.constraints[i];
     const std::string key = "constraints[" + std::to_string(i) + "].target";
-    if ((c.kind == "deadline" || c.kind == "no_overrun") && !tasks.count(c.target))
+    if ((c.kind == ConstraintKind::kDeadline || c.kind == ConstraintKind::kNoOverrun) &&
+        !tasks.count(c.target))
       v.error(key, "expected the name of a task in timing.tasks, got '" + c.target + "'");
-    if (c.kind == "reaction" && !chains.count(c.target))
+    if (c.kind == ConstraintKind::kReaction && !chains.count(c.target))
       v.error(key, "expected the name of a chain in timing.chains, got '" + c.target + "'");
   }
 }

@@ -106,7 +106,7 @@ TEST(RoundTrip, RichScenarioLoadsClean) {
   EXPECT_TRUE(s.world.obstacles[1].specular);
   EXPECT_EQ(s.host.targets.at(1).kp_deg_per_v, 25.0);
   EXPECT_EQ(s.timing.tasks.at(1).offset.count_ns(), 250);
-  EXPECT_EQ(s.timing.tasks.at(0).activation, "loop");
+  EXPECT_EQ(s.timing.tasks.at(0).activation, Activation::kLoop);
   EXPECT_EQ(s.sim.seed, 18446744073709551u);
   EXPECT_EQ(s.sim.max_time.count_ns(), 20'000'000);
   EXPECT_EQ(s.description, "obstacles, targets, tasks: \"quoted\" and a tab\t");

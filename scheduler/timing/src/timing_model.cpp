@@ -11,8 +11,6 @@
 namespace skinsim::scheduler::timing {
 namespace {
 
-const std::vector<std::string> kResources = {"senscon", "planner", "puma", "adc", "shm"};
-
 // The sum of a list of op expressions (one CostTerm).
 CostTerm sum_items(const std::vector<std::string>& items, const hardware_models::CostModel& costs,
                    const scenario::Scenario& sc, const std::string& key) {
@@ -29,10 +27,18 @@ CostTerm sum_items(const std::vector<std::string>& items, const hardware_models:
 }
 
 // Drift of a resource's clock (the computers' clocks; the ADC and memory have none).
-double resource_drift_ppm(const scenario::Scenario& sc, const std::string& r) {
-  if (r == "senscon") return sc.computers.senscon.drift_ppm;
-  if (r == "planner") return sc.computers.planner.drift_ppm;
-  if (r == "puma") return sc.computers.puma.drift_ppm;
+double resource_drift_ppm(const scenario::Scenario& sc, Resource r) {
+  switch (r) {
+    case Resource::kSenscon:
+      return sc.computers.senscon.drift_ppm;
+    case Resource::kPlanner:
+      return sc.computers.planner.drift_ppm;
+    case Resource::kPuma:
+      return sc.computers.puma.drift_ppm;
+    case Resource::kAdc:
+    case Resource::kShm:
+      return 0.0;
+  }
   return 0.0;
 }
 
@@ -49,19 +55,7 @@ std::vector<int> address_groups(const std::vector<controller::PollEntry>& poll) 
 }  // namespace
 
 const char* constraint_kind_name(ConstraintKind k) {
-  switch (k) {
-    case ConstraintKind::kDeadline:
-      return "deadline";
-    case ConstraintKind::kDataAge:
-      return "data_age";
-    case ConstraintKind::kReaction:
-      return "reaction";
-    case ConstraintKind::kSettling:
-      return "settling";
-    case ConstraintKind::kNoOverrun:
-      return "no_overrun";
-  }
-  return "?";
+  return name_of(scenario::kConstraintKindNames, k).data();
 }
 
 const Task* TimingModel::find_task(const std::string& name) const {
@@ -92,8 +86,8 @@ scenario::TimingModelParams default_timing_params(const scenario::Scenario& sc,
   // previous group's tangents are computed and committed inside it), then n_g samples.
   scenario::TaskParams poll_task;
   poll_task.name = "senscon.poll";
-  poll_task.resource = "senscon";
-  poll_task.activation = "loop";
+  poll_task.resource = Resource::kSenscon;
+  poll_task.activation = Activation::kLoop;
   std::vector<std::pair<std::string, int>> runs;  // identical consecutive group terms
   std::set<int> sizes;
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -131,8 +125,8 @@ scenario::TimingModelParams default_timing_params(const scenario::Scenario& sc,
 
   scenario::TaskParams adc;
   adc.name = "adc.sample";
-  adc.resource = "adc";
-  adc.activation = "event";
+  adc.resource = Resource::kAdc;
+  adc.activation = Activation::kEvent;
   adc.trigger = "senscon.adc_start";
   adc.operations = {"adc_conversion"};
   adc.read_window = {"dwell + port_write"};  // latch to the earliest sample (no commits yet)
@@ -143,7 +137,7 @@ scenario::TimingModelParams default_timing_params(const scenario::Scenario& sc,
 
   scenario::TaskParams planner;
   planner.name = "planner.step";
-  planner.resource = "planner";
+  planner.resource = Resource::kPlanner;
   planner.period = sc.computers.planner.period;
   planner.offset = sc.computers.planner.phase;
   planner.operations = {"planner_step"};
@@ -154,7 +148,7 @@ scenario::TimingModelParams default_timing_params(const scenario::Scenario& sc,
 
   scenario::TaskParams puma;
   puma.name = "puma.command_tick";
-  puma.resource = "puma";
+  puma.resource = Resource::kPuma;
   puma.period = sc.computers.puma.period;
   puma.offset = sc.computers.puma.phase;
   puma.reads = {"command"};
@@ -164,7 +158,7 @@ scenario::TimingModelParams default_timing_params(const scenario::Scenario& sc,
 
   scenario::TaskParams servo;
   servo.name = "servo.inner_tick";
-  servo.resource = "puma";
+  servo.resource = Resource::kPuma;
   servo.period = SimTime::from_seconds(1.0 / sc.arm.servo.inner_rate_hz);
   servo.offset = sc.computers.puma.phase;
   servo.reads = {"reference"};
@@ -174,29 +168,31 @@ scenario::TimingModelParams default_timing_params(const scenario::Scenario& sc,
   p.chains.push_back({"obstacle_to_motion",
                       {"obstacle_enters_beam", "senscon.poll", "planner.step", "puma.command_tick",
                        "servo.inner_tick"}});
-  auto constraint = [&](std::string name, std::string kind, std::string target, SimTime bound,
+  auto constraint = [&](std::string name, ConstraintKind kind, std::string target, SimTime bound,
                         double counts = 1.0) {
     scenario::ConstraintParams c;
     c.name = std::move(name);
-    c.kind = std::move(kind);
+    c.kind = kind;
     c.target = std::move(target);
     c.bound = bound;
     c.counts = counts;
     p.constraints.push_back(c);
   };
-  constraint("planner_step_deadline", "deadline", "planner.step", sc.computers.planner.period);
-  constraint("poll_within_servo_cycle", "deadline", "senscon.poll", sc.computers.puma.period);
-  constraint("sensor_data_age", "data_age", "shm", sc.computers.puma.period);
-  constraint("reaction_obstacle_to_motion", "reaction", "obstacle_to_motion", reaction_bound);
-  constraint("adc_after_settling", "settling", "adc.sample", SimTime::ns(0), 2.0);
-  constraint("planner_no_overrun", "no_overrun", "planner.step", SimTime::ns(0));
+  constraint("planner_step_deadline", ConstraintKind::kDeadline, "planner.step",
+             sc.computers.planner.period);
+  constraint("poll_within_servo_cycle", ConstraintKind::kDeadline, "senscon.poll",
+             sc.computers.puma.period);
+  constraint("sensor_data_age", ConstraintKind::kDataAge, "shm", sc.computers.puma.period);
+  constraint("reaction_obstacle_to_motion", ConstraintKind::kReaction, "obstacle_to_motion",
+             reaction_bound);
+  constraint("adc_after_settling", ConstraintKind::kSettling, "adc.sample", SimTime::ns(0), 2.0);
+  constraint("planner_no_overrun", ConstraintKind::kNoOverrun, "planner.step", SimTime::ns(0));
   return p;
 }
 
 TimingModel build_timing_model(const scenario::Scenario& sc, const scenario::TimingModelParams& p) {
   const hardware_models::CostModel costs(sc.hardware.costs);
   TimingModel m;
-  m.resources = kResources;
   std::set<std::string> names;
   for (std::size_t i = 0; i < p.tasks.size(); ++i) {
     const auto& tp = p.tasks[i];
@@ -206,18 +202,7 @@ TimingModel build_timing_model(const scenario::Scenario& sc, const scenario::Tim
     if (!names.insert(t.name).second)
       throw InputError(key + ".name: duplicate task '" + t.name + "'");
     t.resource = tp.resource;
-    bool known = false;
-    for (const auto& r : kResources) known = known || r == t.resource;
-    if (!known) throw InputError(key + ".resource: unknown resource '" + t.resource + "'");
-    if (tp.activation == "periodic")
-      t.activation = Activation::kPeriodic;
-    else if (tp.activation == "loop")
-      t.activation = Activation::kLoop;
-    else if (tp.activation == "event")
-      t.activation = Activation::kEvent;
-    else
-      throw InputError(key + ".activation: expected periodic | loop | event, got '" +
-                       tp.activation + "'");
+    t.activation = tp.activation;
     if (t.activation == Activation::kPeriodic && tp.period <= SimTime::ns(0))
       throw InputError(key + ".period: a periodic task needs a period > 0");
     t.period = tp.period;
@@ -263,19 +248,7 @@ TimingModel build_timing_model(const scenario::Scenario& sc, const scenario::Tim
     c.target = cp.target;
     c.bound = cp.bound;
     c.counts = cp.counts;
-    if (cp.kind == "deadline")
-      c.kind = ConstraintKind::kDeadline;
-    else if (cp.kind == "data_age")
-      c.kind = ConstraintKind::kDataAge;
-    else if (cp.kind == "reaction")
-      c.kind = ConstraintKind::kReaction;
-    else if (cp.kind == "settling")
-      c.kind = ConstraintKind::kSettling;
-    else if (cp.kind == "no_overrun")
-      c.kind = ConstraintKind::kNoOverrun;
-    else
-      throw InputError("timing.constraints[" + std::to_string(i) + "].kind: unknown '" + cp.kind +
-                       "'");
+    c.kind = cp.kind;
     const bool wants_task = c.kind == ConstraintKind::kDeadline ||
                             c.kind == ConstraintKind::kNoOverrun ||
                             c.kind == ConstraintKind::kSettling;

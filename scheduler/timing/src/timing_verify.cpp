@@ -104,7 +104,8 @@ const Measurement* measurement_for(const TimingModel& m, const Constraint& c,
   switch (c.kind) {
     case ConstraintKind::kDeadline: {
       const Task& t = m.task(c.target);
-      if (t.activation == Activation::kLoop && t.resource == "senscon") return &r.poll_duration;
+      if (t.activation == Activation::kLoop && t.resource == Resource::kSenscon)
+        return &r.poll_duration;
       if (t.start_event == "planner.step" && t.end_event == "planner.write_bytes")
         return &r.planner_response;
       return nullptr;
@@ -114,7 +115,7 @@ const Measurement* measurement_for(const TimingModel& m, const Constraint& c,
     case ConstraintKind::kReaction: {
       const Chain& ch = m.chain(c.target);
       const bool senscon = std::any_of(ch.tasks.begin(), ch.tasks.end(), [&](const std::string& n) {
-        return m.task(n).resource == "senscon";
+        return m.task(n).resource == Resource::kSenscon;
       });
       const bool servo =
           std::find(ch.tasks.begin(), ch.tasks.end(), "servo.inner_tick") != ch.tasks.end();

@@ -32,7 +32,8 @@ std::int64_t simulate_reaction(const std::vector<Stage>& st, std::int64_t t0) {
 // A scenario whose timing section is the chain (costs as table ops, one resource each).
 scenario::Scenario chain_scenario(const std::vector<Stage>& st) {
   scenario::Scenario sc;
-  const char* res[3] = {"senscon", "planner", "puma"};
+  const scenario::Resource res[3] = {scenario::Resource::kSenscon, scenario::Resource::kPlanner,
+                                     scenario::Resource::kPuma};
   for (std::size_t i = 0; i < st.size(); ++i) {
     const double c = static_cast<double>(st[i].cost_ns) * 1e-9;
     sc.hardware.costs.push_back({"op" + std::to_string(i), c, c});
@@ -48,7 +49,7 @@ scenario::Scenario chain_scenario(const std::vector<Stage>& st) {
   sc.timing.chains.push_back(ch);
   scenario::ConstraintParams k;
   k.name = "r";
-  k.kind = "reaction";
+  k.kind = scenario::ConstraintKind::kReaction;
   k.target = "c";
   k.bound = SimTime::s(1);
   sc.timing.constraints.push_back(k);

@@ -42,19 +42,14 @@ TEST(TimingModel, ErrorsNameTheKey) {
   }
   EXPECT_THROW(evaluate_expression("max(port_write", costs, sc, "k"), InputError);
   EXPECT_THROW(evaluate_expression("3*", costs, sc, "k"), InputError);
+  // (An unknown resource, activation or constraint kind is the loader's error at its key:
+  // they are enums from load on.)
   scenario::TimingModelParams p;
   scenario::TaskParams t;
   t.name = "a";
-  t.resource = "gpu";
+  t.resource = scenario::Resource::kPlanner;
   t.period = SimTime::ms(1);
   p.tasks.push_back(t);
-  try {
-    build_timing_model(sc, p);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("timing.tasks[0].resource"), std::string::npos);
-  }
-  p.tasks[0].resource = "planner";
   p.chains.push_back({"c", {"cause", "a", "nope"}});
   try {
     build_timing_model(sc, p);

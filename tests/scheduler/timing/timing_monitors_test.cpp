@@ -120,14 +120,14 @@ TEST(TimingJudge, MeasuredAboveBoundIsAnAnalysisError) {
   scenario::Scenario sc;
   scenario::TaskParams t;
   t.name = "planner.step";
-  t.resource = "planner";
+  t.resource = scenario::Resource::kPlanner;
   t.period = SimTime::us(1600);
   t.operations = {"planner_step"};  // worst 1100 us
   t.end_event = "planner.write_bytes";
   sc.timing.tasks.push_back(t);
   scenario::ConstraintParams c;
   c.name = "d";
-  c.kind = "deadline";
+  c.kind = scenario::ConstraintKind::kDeadline;
   c.target = "planner.step";
   c.bound = SimTime::us(1600);
   sc.timing.constraints.push_back(c);

@@ -51,13 +51,24 @@ struct HostParams {
 
 // Section 10. A task runs on a resource; it is activated periodically, in a free-running
 // loop, or by an event; each activation executes a sequence of cost-table operations.
+enum class Resource { kSenscon, kPlanner, kPuma, kAdc, kShm };
+inline constexpr NameTable<Resource, 5> kResourceNames{{{"senscon", Resource::kSenscon},
+                                                        {"planner", Resource::kPlanner},
+                                                        {"puma", Resource::kPuma},
+                                                        {"adc", Resource::kAdc},
+                                                        {"shm", Resource::kShm}}};
+enum class Activation { kPeriodic, kLoop, kEvent };
+inline constexpr NameTable<Activation, 3> kActivationNames{{{"periodic", Activation::kPeriodic},
+                                                            {"loop", Activation::kLoop},
+                                                            {"event", Activation::kEvent}}};
+
 struct TaskParams {
   std::string name;
-  std::string resource;                 // "senscon" | "planner" | "puma" | "adc" | "shm"
-  std::string activation = "periodic";  // "periodic" | "loop" | "event"
+  Resource resource = Resource::kSenscon;  // required in a file
+  Activation activation = Activation::kPeriodic;
   SimTime period = SimTime::ns(0);
   SimTime offset = SimTime::ns(0);
-  std::string trigger;                  // for "event": the event name
+  std::string trigger;                  // for kEvent: the event name
   std::vector<std::string> operations;  // cost-table op names, "op*count" allowed
   std::vector<std::string> reads, writes;
   // Timing analysis details (scheduler/timing_model.h; each item an op expression such as
@@ -75,10 +86,18 @@ struct ChainParams {
   std::vector<std::string> steps;  // task or event names, cause to effect
 };
 
+enum class ConstraintKind { kDeadline, kDataAge, kReaction, kSettling, kNoOverrun };
+inline constexpr NameTable<ConstraintKind, 5> kConstraintKindNames{
+    {{"deadline", ConstraintKind::kDeadline},
+     {"data_age", ConstraintKind::kDataAge},
+     {"reaction", ConstraintKind::kReaction},
+     {"settling", ConstraintKind::kSettling},
+     {"no_overrun", ConstraintKind::kNoOverrun}}};
+
 struct ConstraintParams {
   std::string name;
-  std::string kind;    // "deadline" | "data_age" | "reaction" | "settling" | "no_overrun"
-  std::string target;  // task, data item or chain it applies to
+  ConstraintKind kind = ConstraintKind::kDeadline;  // required in a file
+  std::string target;                               // task, data item or chain it applies to
   SimTime bound = SimTime::ns(0);
   double counts = 1.0;  // for "settling": ADC counts
 };

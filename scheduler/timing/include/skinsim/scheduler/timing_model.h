@@ -22,7 +22,9 @@ namespace skinsim::scheduler::timing {
 
 using hardware_models::OpCost;
 
-enum class Activation { kPeriodic, kLoop, kEvent };
+using scenario::Activation;  // the scenario's choices, read once at load
+using scenario::ConstraintKind;
+using scenario::Resource;
 
 // An evaluated expression: the interval and its derivation ("port_write [2, 3] us + ...").
 struct CostTerm {
@@ -33,7 +35,7 @@ struct CostTerm {
 
 struct Task {
   std::string name;
-  std::string resource;
+  Resource resource = Resource::kSenscon;
   Activation activation = Activation::kPeriodic;
   SimTime period, offset;  // periodic: nominal period and first activation
   double drift_ppm = 0;    // of the resource's clock (computers.<resource>.drift_ppm)
@@ -52,8 +54,7 @@ struct Chain {
   std::vector<std::string> tasks;  // the task steps, cause to effect
 };
 
-enum class ConstraintKind { kDeadline, kDataAge, kReaction, kSettling, kNoOverrun };
-const char* constraint_kind_name(ConstraintKind k);
+const char* constraint_kind_name(ConstraintKind k);  // its scenario spelling
 
 struct Constraint {
   std::string name;
@@ -64,7 +65,6 @@ struct Constraint {
 };
 
 struct TimingModel {
-  std::vector<std::string> resources;  // senscon, planner, puma, adc, shm
   std::vector<Task> tasks;
   std::vector<Chain> chains;
   std::vector<Constraint> constraints;
