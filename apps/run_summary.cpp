@@ -74,6 +74,17 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
                     {"planner_overruns", r.planner_overruns},
                     {"polls", r.polls},
                     {"max_poll_time_s", r.max_poll_time.seconds()}};
+  nlohmann::json faults = nlohmann::json::array();
+  for (const auto& f : r.faults)  // until null: to the end of the run
+    faults.push_back({{"kind", f.kind},
+                      {"target", f.target},
+                      {"from_s", f.from.seconds()},
+                      {"until_s", f.until == SimTime::ns(0) ? nlohmann::json(nullptr)
+                                                            : nlohmann::json(f.until.seconds())},
+                      {"opened", f.opened},
+                      {"closed", f.closed},
+                      {"acted", f.acted}});
+  j["faults"] = faults;
   j["expectations_met"] = e.met;
   j["expectation_failures"] = e.failures;
   j["status"] = {{"reason", scheduler::to_string(r.status.reason)},

@@ -4,6 +4,7 @@
 #include <set>
 #include <string>
 
+#include "fault_checks.h"
 #include "layout_checks.h"
 #include "skinsim/scenario/keys.h"
 #include "text_util.h"
@@ -186,7 +187,9 @@ void visit(ParamVisitor& v, Scenario& s) {
   v.section("expect", [&] { visit(v, s.expect); });
   v.section("sim", [&] { visit(v, s.sim); });
   v.section("interference", [&] { visit(v, s.interference); });
+  v.list("faults", s.faults, [&](FaultParams& f) { visit(v, f); });
   if (!v.reading()) return;
+  check_fault_targets(v, s);
   check_sensor_sites(v, s);
   check_program_costs(v, s);
   std::set<std::string> ops;

@@ -140,6 +140,7 @@ SkinModel::SkinModel(const std::vector<hw::ReceiverModel>& receivers,
     : held_(receivers.size()),
       photocurrent_a_(receivers.size(), 0.0),
       held_photocurrent_a_(receivers.size(), 0.0),
+      detector_gain_(receivers.size(), 1.0),
       optics_(optics) {
   for (const hw::ReceiverModel& m : receivers) {
     rx_.push_back(hw::make_receiver(m));
@@ -171,14 +172,24 @@ bool SkinModel::input_changed_since_hold(int module) const {
   return photocurrent_a_.at(m) != held_photocurrent_a_.at(m);
 }
 
-void SkinModel::set_photocurrent(int module, double photocurrent_a) {
+void SkinModel::set_photocurrent(int module, double photocurrent_a, double detector_gain) {
   auto& current = photocurrent_a_.at(static_cast<std::size_t>(module));
-  if (current == photocurrent_a) return;  // unchanged input: keep the integrator's history
+  auto& gain = detector_gain_[static_cast<std::size_t>(module)];
+  // Unchanged input: keep the integrator's history.
+  if (current == photocurrent_a && gain == detector_gain) return;
   current = photocurrent_a;
+  gain = detector_gain;
   hw::Receiver& r = *rx_[static_cast<std::size_t>(module)];
   const double t_s = t_.seconds();
   if (r.time_s() < t_s) r.advance_to(t_s);  // the old input up to now
-  r.set_input(hw::receiver_input(optics_, photocurrent_a));
+  hw::ReceiverInput in = hw::receiver_input(optics_, photocurrent_a);
+  if (detector_gain != 1.0) {  // a faulty detector passes this part of all its light
+    in.pulse_photocurrent_a *= detector_gain;
+    in.ambient_a *= detector_gain;
+    in.ambient_ripple_a *= detector_gain;
+    for (auto& f : in.foreign) f.amplitude_a *= detector_gain;
+  }
+  r.set_input(in);
 }
 
 namespace {

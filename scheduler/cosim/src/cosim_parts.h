@@ -161,8 +161,9 @@ class SkinModel : public ContinuousModel {
   SimTime time() const override { return t_; }
   void advance_to(SimTime t) override { t_ = t; }  // only notes the time (see above)
 
-  // New pulse photocurrent for `module` from now on (ambient from the optics params).
-  void set_photocurrent(int module, double photocurrent_a);
+  // New pulse photocurrent for `module` from now on (ambient from the optics params), all
+  // of the detector's current times `detector_gain` (0: a dead detector, docs/faults.md).
+  void set_photocurrent(int module, double photocurrent_a, double detector_gain = 1.0);
   // Module m's receiver at time() (advanced to it first).
   const hardware_models::Receiver& receiver(int module) const;
   int modules() const { return static_cast<int>(rx_.size()); }
@@ -179,6 +180,7 @@ class SkinModel : public ContinuousModel {
   std::vector<std::unique_ptr<hardware_models::Receiver>> rx_;
   std::vector<std::unique_ptr<hardware_models::Receiver>> held_;
   std::vector<double> photocurrent_a_, held_photocurrent_a_;
+  std::vector<double> detector_gain_;  // 1 unless a detector fault acts
   hardware_models::OpticsParams optics_;
   SimTime t_;
 };

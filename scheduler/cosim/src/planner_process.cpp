@@ -32,6 +32,8 @@ void PlannerProcess::start_leg(const controller::PlannerParams& p, const Eigen::
 
 void PlannerProcess::activation(std::int64_t /*k*/) {
   const SimTime now = kernel_.now();
+  // A skipped activation never runs: no step, no bytes, no overrun.
+  if (faults_ && faults_->planner_step_skipped(now)) return;
   if (busy_) {
     ++report_.planner_overruns;
     kernel_.schedule(now, kPrioComputers, owner_, "planner.overrun", [] {});
@@ -52,7 +54,8 @@ void PlannerProcess::activation(std::int64_t /*k*/) {
     if (record_path_ && (step.dpp.hit || step.dpp.leave))
       report_.path_events.push_back({now, theta.x(), theta.y(), step.dpp.hit});
   }
-  const SimTime done = now + cost_("planner_step");
+  SimTime done = now + cost_("planner_step");
+  if (faults_) done = done + faults_->planner_step_delay(now);  // a late step stays busy
   const std::uint64_t leg = buses_.leg_generation;
   kernel_.schedule(done, kPrioComputers, owner_, "planner.write_bytes",
                    [this, bytes, mode, leg] { write_bytes(bytes, mode, leg); });

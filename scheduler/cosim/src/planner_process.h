@@ -8,6 +8,7 @@
 
 #include "buses.h"
 #include "cosim_parts.h"
+#include "faults.h"
 #include "run_traces.h"
 #include "skinsim/controller/dpp.h"
 #include "skinsim/controller/planner.h"
@@ -25,6 +26,8 @@ class PlannerProcess {
   // Called when a step ends the current leg: (result, the planner's reason).
   std::function<void(const std::string&, const std::string&)> on_leg_over;
   void trace_to(RunTraces* traces) { traces_ = traces; }
+  // Null: no injected faults.
+  void inject(FaultInjector* faults) { faults_ = faults; }
   void start() { task_.start(kernel_); }
   // A new leg: DPP with parameters `p` from the reported position to `goal`.
   void start_leg(const controller::PlannerParams& p, const Eigen::Vector2d& goal);
@@ -40,6 +43,7 @@ class PlannerProcess {
   Buses& buses_;
   CosimResult& report_;
   RunTraces* traces_ = nullptr;
+  FaultInjector* faults_ = nullptr;
   CostSampler cost_;
   std::unique_ptr<controller::Dpp> dpp_;
   controller::DppState dpp_state_;

@@ -23,4 +23,15 @@ Eigen::Vector2d Plant::reported() const {
   return {r.theta1_rad, r.theta2_rad};
 }
 
+void Plant::light(int module, int pair, const models::JointAngles& q, double reuse_below_m,
+                  SimTime t) {
+  const double photocurrent_a = optics.photocurrent_if_moved(module, pair, q, reuse_below_m);
+  if (!faults) {
+    skin.set_photocurrent(module, photocurrent_a);
+    return;
+  }
+  const PairLight f = faults->pair_light(module, pair, t);
+  skin.set_photocurrent(module, photocurrent_a * f.led, f.detector);
+}
+
 }  // namespace skinsim::scheduler::cosim

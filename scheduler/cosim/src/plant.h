@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cosim_parts.h"
+#include "faults.h"
 #include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/models/world.h"
 #include "skinsim/scenario/scenario.h"
@@ -22,6 +23,10 @@ struct Plant {
   models::JointAngles true_angles() const { return arm.state().angles(); }
   // The position the PUMA reports for the arm's state now.
   Eigen::Vector2d reported() const;
+  // Module m's receiver input from now (t) on: the light of its pair `pair` at q (the
+  // module's last evaluation reused below `reuse_below_m`, SkinOptics), through the pair's
+  // LED and detector faults at t.
+  void light(int module, int pair, const models::JointAngles& q, double reuse_below_m, SimTime t);
 
   std::shared_ptr<const CompiledModel> model;             // immutable, maybe shared
   const hardware_models::OpticsCalibration& calibration;  // model's
@@ -29,6 +34,7 @@ struct Plant {
   SkinModel skin;
   SkinOptics optics;
   models::World truth;  // the host's true geometry (watchdog, clearance)
+  const FaultInjector* faults = nullptr;  // the run's injected faults, if any
 };
 
 }  // namespace skinsim::scheduler::cosim

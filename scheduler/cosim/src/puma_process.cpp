@@ -15,6 +15,7 @@ PumaProcess::PumaProcess(Kernel& kernel, OwnerId puma_owner, OwnerId servo_owner
                          const scenario::Scenario& sc, const CosimOptions& options, Plant& plant,
                          Buses& buses, const PlannerProcess& planner, CosimResult& report)
     : kernel_(kernel),
+      puma_owner_(puma_owner),
       plant_(plant),
       buses_(buses),
       planner_(planner),
@@ -41,7 +42,20 @@ void PumaProcess::command_tick() {
   const models::PumaServo& servo = plant_.arm.servo();
   note_follow_smoothness();
   if (record_path_ && buses_.leg_active) record_path_point();
-  servo.on_command_tick(plant_.arm.state(), kernel_.now(), buses_.command_register);
+  models::CommandBytes bytes = buses_.command_register;
+  // A dropped command never reaches the servo: the cycle it would drive gets none.
+  if (faults_ && faults_->servo_command_dropped(kernel_.now())) bytes = {0, 0};
+  servo.on_command_tick(plant_.arm.state(), kernel_.now(), bytes);
+  buses_.reported = plant_.reported();
+  if (faults_ && faults_->servo_command_duplicated(kernel_.now()))
+    kernel_.schedule(kernel_.now(), kPrioComputers, puma_owner_, "puma.command_duplicate",
+                     [this, bytes] { duplicate_command(bytes); });
+}
+
+// The same command latched a second time at its tick: it drives the cycle starting now (in
+// place of the one latched a tick earlier) and the next one.
+void PumaProcess::duplicate_command(const models::CommandBytes& bytes) {
+  plant_.arm.servo().on_command_tick(plant_.arm.state(), kernel_.now(), bytes);
   buses_.reported = plant_.reported();
 }
 
@@ -81,8 +95,7 @@ void PumaProcess::inner_tick() {
   if (buses_.mux_address < 0) return;
   const models::JointAngles q = plant_.true_angles();
   for (int m = 0; m < plant_.skin.modules(); ++m)
-    plant_.skin.set_photocurrent(
-        m, plant_.optics.photocurrent_if_moved(m, buses_.mux_address, q, optics_reuse_below_m_));
+    plant_.light(m, buses_.mux_address, q, optics_reuse_below_m_, kernel_.now());
 }
 
 }  // namespace skinsim::scheduler::cosim

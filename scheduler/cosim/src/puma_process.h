@@ -18,6 +18,8 @@ class PumaProcess {
               const CosimOptions& options, Plant& plant, Buses& buses,
               const PlannerProcess& planner, CosimResult& report);
 
+  // Null: no injected faults.
+  void inject(FaultInjector* faults) { faults_ = faults; }
   // Starts the inner loop, then the command ticks.
   void start();
   // The host ended the leg: appends its last path point; following restarts from rest.
@@ -26,14 +28,17 @@ class PumaProcess {
  private:
   void command_tick();
   void inner_tick();
+  void duplicate_command(const models::CommandBytes& bytes);
   void note_follow_smoothness();
   void record_path_point();
 
   Kernel& kernel_;
+  OwnerId puma_owner_;
   Plant& plant_;
   Buses& buses_;
   const PlannerProcess& planner_;
   CosimResult& report_;
+  FaultInjector* faults_ = nullptr;
   bool record_path_;             // CosimOptions::record_path
   double optics_reuse_below_m_;  // CosimOptions::optics_reuse_below_m
   Eigen::Vector2d last_follow_cmd_ = Eigen::Vector2d::Zero();

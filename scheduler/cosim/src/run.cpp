@@ -2,6 +2,7 @@
 #include "run.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -53,8 +54,24 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
   planner_.on_leg_over = [this](const std::string& result, const std::string& reason) {
     host_.end_leg(result, reason);
   };
+  if (!sc.faults.empty()) {  // its own owner, registered last: the others' order is kept
+    faults_ = std::make_unique<FaultInjector>(kernel_, kernel_.register_owner("faults"), sc.faults,
+                                              sc.hardware.adc.bits);
+    // A window's edge relights the pair's module when that pair is addressed (the light
+    // itself is the last evaluation's: nothing has moved at this instant).
+    faults_->relight = [this](int module) {
+      if (module < 0 || buses_.mux_address < 0) return;
+      plant_.light(module, buses_.mux_address, plant_.true_angles(),
+                   std::numeric_limits<double>::infinity(), kernel_.now());
+    };
+    plant_.faults = faults_.get();
+    senscon_.inject(faults_.get());
+    planner_.inject(faults_.get());
+    puma_.inject(faults_.get());
+  }
   if (out) {
-    traces_ = std::make_unique<RunTraces>(*out, sc, plant_.skin, options_.held_reference, kernel_);
+    traces_ = std::make_unique<RunTraces>(*out, sc, plant_.skin, options_.held_reference, kernel_,
+                                          faults_.get());
     senscon_.trace_to(traces_.get());
     planner_.trace_to(traces_.get());
     recorder_.trace_to(traces_.get());
@@ -74,6 +91,7 @@ CosimResult Run::execute() {
   recorder_.start();
   senscon_.start();
   host_.start();
+  if (faults_) faults_->start();  // last: the other events keep their sequence numbers
 
   const SimTime max_time = sc_.sim.max_time;
   const SimTime chunk = SimTime::s(1);
@@ -87,6 +105,7 @@ CosimResult Run::execute() {
   host_.run_ended(status);
   report_.sim_time = kernel_.now();
   senscon_.finish();
+  if (faults_) report_.faults = faults_->records();
   if (traces_) traces_->close(kernel_.now());
   return report_;
 }

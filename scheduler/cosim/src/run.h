@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "buses.h"
+#include "faults.h"
 #include "host_process.h"
 #include "planner_process.h"
 #include "plant.h"
@@ -59,7 +60,8 @@ class Run {
   HostProcess host_;
   Watchdog watchdog_;
   Recorder recorder_;
-  std::unique_ptr<RunTraces> traces_;  // with an output folder
+  std::unique_ptr<FaultInjector> faults_;  // with scenario faults
+  std::unique_ptr<RunTraces> traces_;      // with an output folder
 };
 
 }  // namespace skinsim::scheduler::cosim

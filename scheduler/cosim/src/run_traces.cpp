@@ -11,8 +11,16 @@ using traces::ColumnType;
 // Feeds every dispatched event to the event-trace writer.
 class EventTraceObserver : public KernelObserver {
  public:
-  explicit EventTraceObserver(traces::EventSink& sink) : sink_(sink) {}
+  EventTraceObserver(traces::EventSink& sink, const FaultInjector* faults)
+      : sink_(sink), faults_(faults) {}
   void on_dispatch(const DispatchRecord& r) override {
+    if (faults_) {  // a fault window's event says which fault it is
+      const auto* payload = faults_->payload(r.sequence);
+      if (payload)
+        record_.payload = *payload;
+      else
+        record_.payload.clear();
+    }
     record_.time_ns = r.time.count_ns();
     record_.priority = r.priority;
     record_.owner.assign(r.owner_name);
@@ -24,12 +32,13 @@ class EventTraceObserver : public KernelObserver {
 
  private:
   traces::EventSink& sink_;
+  const FaultInjector* faults_;
   traces::EventRecord record_;
 };
 }  // namespace
 
 RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
-                     bool held_reference, Kernel& kernel)
+                     bool held_reference, Kernel& kernel, const FaultInjector* faults)
     : kernel_(kernel), skin_(skin), held_reference_(held_reference) {
   signals_ = std::make_unique<traces::SignalTraceWriter>(
       out.path("signals.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
@@ -88,7 +97,7 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
   for (int m = 0; m < skin_.modules(); ++m)
     digital_.push_back(vcd_->add_signal("modules", "digital_out" + std::to_string(m), 1));
   if (events_) {
-    observer_ = std::make_unique<EventTraceObserver>(*events_);
+    observer_ = std::make_unique<EventTraceObserver>(*events_, faults);
     kernel_.set_observer(observer_.get());
   }
 }

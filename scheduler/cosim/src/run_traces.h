@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "cosim_parts.h"
+#include "faults.h"
 #include "skinsim/controller/planner.h"
 #include "skinsim/scheduler/event_kernel.h"
 #include "skinsim/traces/event_trace.h"
@@ -30,8 +31,9 @@ class RunTraces {
  public:
   // Opens the files in `out` and feeds the kernel's dispatches to trace.events (when
   // sim.event_trace); `held_reference` adds its columns to adc_samples.csv.
+  // `faults` (may be null) adds each fault window event's description to its record.
   RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
-            bool held_reference, Kernel& kernel);
+            bool held_reference, Kernel& kernel, const FaultInjector* faults = nullptr);
   RunTraces(const RunTraces&) = delete;
   RunTraces& operator=(const RunTraces&) = delete;
 

@@ -77,8 +77,7 @@ void SensconProcess::select_latched() {
   buses_.mux_address = w.fields.pair;
   SkinModel& skin = plant_.skin;
   const models::JointAngles q = plant_.true_angles();
-  for (int m = 0; m < skin.modules(); ++m)
-    skin.set_photocurrent(m, plant_.optics.photocurrent_a(m, buses_.mux_address, q));
+  for (int m = 0; m < skin.modules(); ++m) plant_.light(m, buses_.mux_address, q, 0.0, now);
   if (held_reference_)
     for (int m = 0; m < skin.modules(); ++m) skin.hold_reference(m);
   if (traces_) traces_->mux_address(now, buses_.mux_address);
@@ -119,8 +118,13 @@ void SensconProcess::adc_start() {
   interface_.write(interface_state_, now, controller::select_byte(e.module, e.pair, false));
   const auto w = interface_.write(interface_state_, now, e.select_byte);
   const auto& rx = plant_.skin.receiver(e.module);
-  const hardware_models::AdcSample s =
+  hardware_models::AdcSample s =
       interface_.convert(interface_state_, now, w, rx.analog_out_v(), rx.settled_analog_out_v());
+  if (faults_) {  // the faulty ADC gives this byte to Senscon and to the trace
+    faults_->note_sample(e.module, e.pair, now);
+    s.code = faults_->adc_byte(s.code, now);
+    if (interface_state_.pending) interface_state_.pending->code = s.code;
+  }
   const bool sensing = program_.calibration().distance_m(s.code).has_value();
   std::optional<HeldSample> held;
   if (const hardware_models::Receiver* h =

@@ -7,6 +7,7 @@
 
 #include "buses.h"
 #include "cosim_parts.h"
+#include "faults.h"
 #include "plant.h"
 #include "run_traces.h"
 #include "skinsim/controller/poll_schedule.h"
@@ -27,6 +28,8 @@ class SensconProcess {
 
   // Null: no trace files.
   void trace_to(RunTraces* traces) { traces_ = traces; }
+  // Null: no injected faults.
+  void inject(FaultInjector* faults) { faults_ = faults; }
   // Schedules the first poll entry at the computer's phase.
   void start();
   // The run is over: the means of the sample statistics.
@@ -51,6 +54,7 @@ class SensconProcess {
   Buses& buses_;
   CosimResult& report_;
   RunTraces* traces_ = nullptr;
+  FaultInjector* faults_ = nullptr;
   bool held_reference_;  // CosimOptions::held_reference
   bool optics_check_;    // CosimOptions::optics_check
 

@@ -1,5 +1,5 @@
 // The key-by-key description of every parameter struct (one visit() per struct). The
-// definitions live in scenario/src/keys_{models,hardware,controller,run}.cpp; add a line
+// definitions live in scenario/src/keys_{models,hardware,controller,run,faults}.cpp; add a line
 // there for every field you add to a parameter struct.
 #pragma once
 
@@ -46,6 +46,7 @@ void visit(ParamVisitor& v, ConstraintParams& p);
 void visit(ParamVisitor& v, TimingModelParams& p);
 void visit(ParamVisitor& v, ExpectParams& p);
 void visit(ParamVisitor& v, SimParams& p);
+void visit(ParamVisitor& v, FaultParams& p);  // keys_faults.cpp
 // The whole scenario, plus the checks that span sections (task operations vs the cost
 // table, one module entry per layout module, ...).
 void visit(ParamVisitor& v, Scenario& s);

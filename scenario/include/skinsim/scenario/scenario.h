@@ -8,6 +8,7 @@
 #include "skinsim/hardware_models/interference.h"
 #include "skinsim/models/arm_params.h"
 #include "skinsim/models/world_params.h"
+#include "skinsim/scenario/fault_params.h"
 #include "skinsim/scenario/run_params.h"
 
 namespace skinsim::scenario {
@@ -25,6 +26,7 @@ struct Scenario {
   ExpectParams expect;
   SimParams sim;
   hardware_models::InterferenceParams interference;  // the interference bench (studies)
+  FaultList faults;  // injected hardware faults (fault_params.h)
 };
 
 }  // namespace skinsim::scenario

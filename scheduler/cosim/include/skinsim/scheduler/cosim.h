@@ -150,6 +150,16 @@ struct PathEvent {
   bool hit = true;  // false: a leave point
 };
 
+// An injected fault of the run (scenario.faults, docs/faults.md) and how often it acted: the
+// samples of its pair in its window (pair kinds), the ADC bytes it changed, the Planner steps
+// it skipped or delayed, the PUMA commands it dropped or duplicated.
+struct FaultRecord {
+  std::string kind, target;  // "dead_led", "module 2 pair 5"
+  SimTime from, until;       // until 0 = to the end of the run
+  std::int64_t acted = 0;
+  bool opened = false, closed = false;  // whether the run reached its window's ends
+};
+
 struct CosimResult {
   std::string result;  // overall: collision > timeout > aborted > unreachable > reached
   std::vector<LegResult> legs;
@@ -164,6 +174,7 @@ struct CosimResult {
   std::string fidelity;
   std::vector<PathPoint> path;         // with CosimOptions::record_path
   std::vector<PathEvent> path_events;  // with CosimOptions::record_path
+  std::vector<FaultRecord> faults;     // one per scenario.faults entry, in its order
 };
 
 // Runs the scenario. With `out`, the traces go into it (signals.csv, adc_samples.csv,

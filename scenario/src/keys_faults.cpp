@@ -1,0 +1,103 @@
+// Scenario keys of the injected faults (scenario/fault_params.h, docs/faults.md). Each kind
+// reads only the keys it uses; a key of another kind is an error at that key, and targets
+// that the hardware does not have are checked against it in check_fault_targets().
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "fault_checks.h"
+#include "skinsim/scenario/keys.h"
+
+namespace skinsim::scenario {
+
+namespace {
+constexpr double kMaxTime_s = 1e6;  // as the other simulated times (keys_run.cpp)
+
+// Whether `kind` reads `key` (the target and parameter keys; kind, from, until: all).
+bool uses(FaultKind kind, std::string_view key) {
+  if (key == "module" || key == "pair") return fault_targets_pair(kind);
+  if (key == "factor") return kind == FaultKind::kDegradedLed;
+  if (key == "bit") return fault_targets_bit(kind);
+  if (key == "value") return kind == FaultKind::kAdcBitStuck;
+  if (key == "delay") return kind == FaultKind::kPlannerStepLate;
+  return true;
+}
+
+// A key given that the kind does not read: read it anyway (so it is not also "unknown")
+// and say why it is wrong.
+void reject_unused(ParamVisitor& v, FaultKind kind) {
+  for (std::string_view key : {"module", "pair", "factor", "bit", "value", "delay"}) {
+    if (uses(kind, key) || !v.given(key)) continue;
+    std::string ignored;
+    v.text(key, ignored, {}, "");
+    v.error(key, "not a key of a " + std::string(name_of(kFaultKindNames, kind)) +
+                     " fault (it takes " +
+                     (fault_targets_pair(kind)   ? "module, pair"
+                      : fault_targets_bit(kind)  ? "bit"
+                      : kind == FaultKind::kPlannerStepLate ? "delay"
+                                                 : "no target") +
+                     (kind == FaultKind::kDegradedLed   ? ", factor"
+                      : kind == FaultKind::kAdcBitStuck ? ", value"
+                                                        : "") +
+                     ", from, until)");
+  }
+}
+}  // namespace
+
+void visit(ParamVisitor& v, FaultParams& p) {
+  v.require("kind");
+  v.choice("kind", p.kind, kFaultKindNames, "what fails (docs/faults.md)");
+  if (v.reading()) reject_unused(v, p.kind);
+  if (fault_targets_pair(p.kind)) {
+    v.require("module");
+    v.integer("module", p.module, Range::non_negative(), "the pair's module");
+    v.require("pair");
+    v.integer("pair", p.pair, Range::non_negative(), "the pair within its module");
+  }
+  if (p.kind == FaultKind::kDegradedLed) {
+    v.require("factor");
+    v.number("factor", p.factor, {0.0, 1.0, true, true}, "", "fraction of the LED's light left");
+  }
+  if (fault_targets_bit(p.kind)) {
+    v.require("bit");
+    v.integer("bit", p.bit, Range::non_negative(), "ADC output bit; 0 = least significant");
+  }
+  if (p.kind == FaultKind::kAdcBitStuck) {
+    v.require("value");
+    v.integer("value", p.value, Range::closed(0, 1), "the value the bit is stuck at");
+  }
+  if (p.kind == FaultKind::kPlannerStepLate) {
+    v.require("delay");
+    v.duration("delay", p.delay, {0.0, kMaxTime_s, true, false},
+               "each step's command bytes are written this much later");
+  }
+  v.duration("from", p.from, Range::closed(0, kMaxTime_s), "the fault acts from this time on");
+  v.duration("until", p.until, Range::closed(0, kMaxTime_s),
+             "and before this time; 0 = to the end of the run");
+  if (v.reading() && p.until != SimTime::ns(0) && p.until <= p.from)
+    v.error("until", "expected a time after from (" + std::to_string(p.from.count_ns()) +
+                         " ns), or 0 for the end of the run, got " +
+                         std::to_string(p.until.count_ns()) + " ns");
+}
+
+void check_fault_targets(ParamVisitor& v, const Scenario& s) {
+  const int modules = s.hardware.layout.modules, pairs = s.hardware.layout.pairs_per_module;
+  const int bits = s.hardware.adc.bits;
+  for (std::size_t i = 0; i < s.faults.size(); ++i) {
+    const FaultParams& f = s.faults[i];
+    const std::string at = "faults[" + std::to_string(i) + "].";
+    if (fault_targets_pair(f.kind) && f.module >= modules)
+      v.error(at + "module", "expected a module of hardware.layout (0.." +
+                                 std::to_string(modules - 1) + "), got " +
+                                 std::to_string(f.module));
+    if (fault_targets_pair(f.kind) && f.pair >= pairs)
+      v.error(at + "pair", "expected a pair of hardware.layout.pairs_per_module (0.." +
+                               std::to_string(pairs - 1) + "), got " + std::to_string(f.pair));
+    if (fault_targets_bit(f.kind) && f.bit >= bits)
+      v.error(at + "bit", "expected a bit of the " + std::to_string(bits) +
+                              "-bit ADC (hardware.adc.bits: 0.." + std::to_string(bits - 1) +
+                              "), got " + std::to_string(f.bit));
+  }
+}
+
+}  // namespace skinsim::scenario

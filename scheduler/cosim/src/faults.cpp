@@ -1,0 +1,150 @@
+// The injected faults of a run: windows, what each kind does, and the counts.
+#include "faults.h"
+
+namespace skinsim::scheduler::cosim {
+
+using scenario::FaultKind;
+using scenario::FaultParams;
+
+std::string fault_target(const FaultParams& f) {
+  if (scenario::fault_targets_pair(f.kind))
+    return "module " + std::to_string(f.module) + " pair " + std::to_string(f.pair);
+  if (scenario::fault_targets_bit(f.kind)) return "bit " + std::to_string(f.bit);
+  if (f.kind == FaultKind::kPlannerStepSkipped || f.kind == FaultKind::kPlannerStepLate)
+    return "planner";
+  return "puma";
+}
+
+FaultInjector::FaultInjector(Kernel& kernel, OwnerId owner, const scenario::FaultList& faults,
+                             int adc_bits)
+    : kernel_(kernel),
+      owner_(owner),
+      faults_(faults),
+      adc_mask_((1 << adc_bits) - 1),
+      acted_(faults.size(), 0),
+      opened_(faults.size(), false),
+      closed_(faults.size(), false) {
+  for (const FaultParams& f : faults_) {
+    any_pair_ = any_pair_ || scenario::fault_targets_pair(f.kind);
+    any_adc_ = any_adc_ || scenario::fault_targets_bit(f.kind);
+  }
+}
+
+void FaultInjector::start() {
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultParams& f = faults_[i];
+    const std::string kind(name_of(scenario::kFaultKindNames, f.kind));
+    std::string target = fault_target(f);
+    for (char& c : target)
+      if (c == ' ') c = '_';  // one token in the event trace
+    const std::vector<std::pair<std::string, std::string>> what{
+        {"fault", std::to_string(i)}, {"kind", kind}, {"target", target}};
+    const int module = scenario::fault_targets_pair(f.kind) ? f.module : -1;
+    const EventHandle open =
+        kernel_.schedule(f.from, kPriority, owner_, "fault.open", [this, i, module] {
+          opened_[i] = true;
+          if (relight) relight(module);
+        });
+    payloads_[open.sequence] = what;
+    if (f.until == SimTime::ns(0)) continue;
+    const EventHandle close =
+        kernel_.schedule(f.until, kPriority, owner_, "fault.close", [this, i, module] {
+          closed_[i] = true;
+          if (relight) relight(module);
+        });
+    payloads_[close.sequence] = what;
+  }
+}
+
+PairLight FaultInjector::pair_light(int module, int pair, SimTime t) const {
+  PairLight light;
+  if (!any_pair_) return light;
+  for (const FaultParams& f : faults_) {
+    if (!scenario::fault_targets_pair(f.kind) || f.module != module || f.pair != pair ||
+        !f.active(t))
+      continue;
+    if (f.kind == FaultKind::kDeadLed) light.led = 0.0;
+    if (f.kind == FaultKind::kDegradedLed) light.led *= f.factor;
+    if (f.kind == FaultKind::kDeadDetector) light.detector = 0.0;
+  }
+  return light;
+}
+
+void FaultInjector::note_sample(int module, int pair, SimTime t) {
+  if (!any_pair_) return;
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultParams& f = faults_[i];
+    if (scenario::fault_targets_pair(f.kind) && f.module == module && f.pair == pair &&
+        f.active(t))
+      ++acted_[i];
+  }
+}
+
+int FaultInjector::adc_byte(int code, SimTime t) {
+  if (!any_adc_) return code;
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultParams& f = faults_[i];
+    if (!scenario::fault_targets_bit(f.kind) || !f.active(t)) continue;
+    const int mask = 1 << f.bit;
+    int faulty = code;
+    if (f.kind == FaultKind::kAdcBitFlip) faulty = code ^ mask;
+    if (f.kind == FaultKind::kAdcBitStuck) faulty = f.value ? (code | mask) : (code & ~mask);
+    if (faulty != code) ++acted_[i];  // a stuck bit acts only when it differs
+    code = faulty & adc_mask_;
+  }
+  return code;
+}
+
+namespace {
+// Whether a fault of `kind` is active at t, counting it when it is.
+bool acts(const scenario::FaultList& faults, std::vector<std::int64_t>& acted, FaultKind kind,
+          SimTime t) {
+  bool any = false;
+  for (std::size_t i = 0; i < faults.size(); ++i)
+    if (faults[i].kind == kind && faults[i].active(t)) {
+      ++acted[i];
+      any = true;
+    }
+  return any;
+}
+}  // namespace
+
+bool FaultInjector::planner_step_skipped(SimTime t) {
+  return acts(faults_, acted_, FaultKind::kPlannerStepSkipped, t);
+}
+
+SimTime FaultInjector::planner_step_delay(SimTime t) {
+  SimTime delay = SimTime::ns(0);
+  for (std::size_t i = 0; i < faults_.size(); ++i)
+    if (faults_[i].kind == FaultKind::kPlannerStepLate && faults_[i].active(t)) {
+      ++acted_[i];
+      delay = delay + faults_[i].delay;
+    }
+  return delay;
+}
+
+bool FaultInjector::servo_command_dropped(SimTime t) {
+  return acts(faults_, acted_, FaultKind::kServoCommandDropped, t);
+}
+
+bool FaultInjector::servo_command_duplicated(SimTime t) {
+  return acts(faults_, acted_, FaultKind::kServoCommandDuplicated, t);
+}
+
+const std::vector<std::pair<std::string, std::string>>* FaultInjector::payload(
+    std::uint64_t sequence) const {
+  const auto it = payloads_.find(sequence);
+  return it == payloads_.end() ? nullptr : &it->second;
+}
+
+std::vector<FaultRecord> FaultInjector::records() const {
+  std::vector<FaultRecord> out;
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    const FaultParams& f = faults_[i];
+    out.push_back({std::string(name_of(scenario::kFaultKindNames, f.kind)),
+                   fault_target(f), f.from, f.until, acted_[i], opened_[i], closed_[i]});
+  }
+  return out;
+}
+
+}  // namespace skinsim::scheduler::cosim
