@@ -76,14 +76,16 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
                     {"max_poll_time_s", r.max_poll_time.seconds()}};
   nlohmann::json faults = nlohmann::json::array();
   for (const auto& f : r.faults)  // until null: to the end of the run
-    faults.push_back({{"kind", f.kind},
-                      {"target", f.target},
-                      {"from_s", f.from.seconds()},
-                      {"until_s", f.until == SimTime::ns(0) ? nlohmann::json(nullptr)
-                                                            : nlohmann::json(f.until.seconds())},
-                      {"opened", f.opened},
-                      {"closed", f.closed},
-                      {"acted", f.acted}});
+    faults.push_back(
+        {{"kind", f.kind},
+         {"target", f.target},
+         {"from_s", static_cast<double>(f.from.count_ns()) / 1e9},
+         {"until_s", f.until == SimTime::ns(0)
+                         ? nlohmann::json(nullptr)
+                         : nlohmann::json(static_cast<double>(f.until.count_ns()) / 1e9)},
+         {"opened", f.opened},
+         {"closed", f.closed},
+         {"acted", f.acted}});
   j["faults"] = faults;
   j["expectations_met"] = e.met;
   j["expectation_failures"] = e.failures;

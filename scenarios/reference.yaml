@@ -264,3 +264,4 @@ interference:
   settle: 5 ms                          # first sample instant
   duration: 20 ms                       # end of the bench run (last sample)
   sample_period: 50 us                  # time between samples
+faults: []

@@ -12,6 +12,9 @@ namespace skinsim::scenario {
 
 namespace {
 constexpr double kMaxTime_s = 1e6;  // as the other simulated times (keys_run.cpp)
+// Every key of a fault but `kind`.
+constexpr std::array<std::string_view, 8> kKeys{"module", "pair",  "factor", "bit",
+                                                "value",  "delay", "from",   "until"};
 
 // Whether `kind` reads `key` (the target and parameter keys; kind, from, until: all).
 bool uses(FaultKind kind, std::string_view key) {
@@ -26,16 +29,16 @@ bool uses(FaultKind kind, std::string_view key) {
 // A key given that the kind does not read: read it anyway (so it is not also "unknown")
 // and say why it is wrong.
 void reject_unused(ParamVisitor& v, FaultKind kind) {
-  for (std::string_view key : {"module", "pair", "factor", "bit", "value", "delay"}) {
+  for (std::string_view key : kKeys) {
     if (uses(kind, key) || !v.given(key)) continue;
     std::string ignored;
     v.text(key, ignored, {}, "");
     v.error(key, "not a key of a " + std::string(name_of(kFaultKindNames, kind)) +
                      " fault (it takes " +
-                     (fault_targets_pair(kind)   ? "module, pair"
-                      : fault_targets_bit(kind)  ? "bit"
+                     (fault_targets_pair(kind)              ? "module, pair"
+                      : fault_targets_bit(kind)             ? "bit"
                       : kind == FaultKind::kPlannerStepLate ? "delay"
-                                                 : "no target") +
+                                                            : "no target") +
                      (kind == FaultKind::kDegradedLed   ? ", factor"
                       : kind == FaultKind::kAdcBitStuck ? ", value"
                                                         : "") +
@@ -46,7 +49,15 @@ void reject_unused(ParamVisitor& v, FaultKind kind) {
 
 void visit(ParamVisitor& v, FaultParams& p) {
   v.require("kind");
+  std::string given_kind;
+  if (v.reading()) v.text("kind", given_kind, {}, "");  // the spelling, checked just below
   v.choice("kind", p.kind, kFaultKindNames, "what fails (docs/faults.md)");
+  if (v.reading() && !value_of(kFaultKindNames, given_kind)) {
+    // No kind, or not one: its own error says it all; the other keys mean nothing yet.
+    for (std::string_view key : kKeys)
+      if (v.given(key)) v.text(key, given_kind, {}, "");
+    return;
+  }
   if (v.reading()) reject_unused(v, p.kind);
   if (fault_targets_pair(p.kind)) {
     v.require("module");

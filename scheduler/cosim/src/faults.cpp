@@ -74,8 +74,7 @@ void FaultInjector::note_sample(int module, int pair, SimTime t) {
   if (!any_pair_) return;
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     const FaultParams& f = faults_[i];
-    if (scenario::fault_targets_pair(f.kind) && f.module == module && f.pair == pair &&
-        f.active(t))
+    if (scenario::fault_targets_pair(f.kind) && f.module == module && f.pair == pair && f.active(t))
       ++acted_[i];
   }
 }
@@ -141,8 +140,8 @@ std::vector<FaultRecord> FaultInjector::records() const {
   std::vector<FaultRecord> out;
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     const FaultParams& f = faults_[i];
-    out.push_back({std::string(name_of(scenario::kFaultKindNames, f.kind)),
-                   fault_target(f), f.from, f.until, acted_[i], opened_[i], closed_[i]});
+    out.push_back({std::string(name_of(scenario::kFaultKindNames, f.kind)), fault_target(f), f.from,
+                   f.until, acted_[i], opened_[i], closed_[i]});
   }
   return out;
 }

@@ -33,7 +33,7 @@ struct Plant {
   ArmPlant arm;
   SkinModel skin;
   SkinOptics optics;
-  models::World truth;  // the host's true geometry (watchdog, clearance)
+  models::World truth;                    // the host's true geometry (watchdog, clearance)
   const FaultInjector* faults = nullptr;  // the run's injected faults, if any
 };
 

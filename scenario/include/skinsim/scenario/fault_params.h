@@ -44,17 +44,15 @@ constexpr bool fault_targets_bit(FaultKind k) {
 
 struct FaultParams {
   FaultKind kind = FaultKind::kDeadLed;
-  int module = 0, pair = 0;  // pair kinds: the pair `pair` of module `module`
-  double factor = 0.5;       // degraded_led: fraction of the light left, in (0, 1)
-  int bit = 0;               // ADC kinds: 0 = least significant
-  int value = 0;             // adc_bit_stuck: 0 or 1
+  int module = 0, pair = 0;        // pair kinds: the pair `pair` of module `module`
+  double factor = 0.5;             // degraded_led: fraction of the light left, in (0, 1)
+  int bit = 0;                     // ADC kinds: 0 = least significant
+  int value = 0;                   // adc_bit_stuck: 0 or 1
   SimTime delay = SimTime::ms(1);  // planner_step_late
   // Active during [from, until); until 0 = to the end of the run.
   SimTime from = SimTime::ns(0), until = SimTime::ns(0);
 
-  bool active(SimTime t) const {
-    return from <= t && (until == SimTime::ns(0) || t < until);
-  }
+  bool active(SimTime t) const { return from <= t && (until == SimTime::ns(0) || t < until); }
 };
 
 using FaultList = std::vector<FaultParams>;

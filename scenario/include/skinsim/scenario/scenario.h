@@ -26,7 +26,7 @@ struct Scenario {
   ExpectParams expect;
   SimParams sim;
   hardware_models::InterferenceParams interference;  // the interference bench (studies)
-  FaultList faults;  // injected hardware faults (fault_params.h)
+  FaultList faults;                                  // injected hardware faults (fault_params.h)
 };
 
 }  // namespace skinsim::scenario

@@ -1,0 +1,118 @@
+// The faults: section: every kind loads with its keys and prints back to the same values,
+// the hash covers it, and bad faults are errors at the key with file, line and column
+// (positions counted by hand from the YAML of each test, 1-based).
+#include <gtest/gtest.h>
+
+#include "skinsim/scenario/load.h"
+#include "test_util.h"
+
+namespace skinsim::scenario {
+namespace {
+using test::diagnostics_of;
+
+const char* kAllKinds =
+    "faults:\n"
+    "  - { kind: dead_led, module: 1, pair: 3, from: 0.5 s, until: 1 s }\n"
+    "  - { kind: dead_detector, module: 4, pair: 15 }\n"
+    "  - { kind: degraded_led, module: 0, pair: 0, factor: 0.25, from: 2 ms }\n"
+    "  - { kind: adc_bit_stuck, bit: 7, value: 1 }\n"
+    "  - { kind: adc_bit_flip, bit: 0, from: 10 ms, until: 20 ms }\n"
+    "  - { kind: planner_step_skipped, from: 1 s, until: 1.1 s }\n"
+    "  - { kind: planner_step_late, delay: 3 ms }\n"
+    "  - { kind: servo_command_dropped, from: 36 ms, until: 72 ms }\n"
+    "  - { kind: servo_command_duplicated }\n";
+
+TEST(Faults, EveryKindLoadsWithItsKeys) {
+  const LoadResult r = load_scenario_from_string(kAllKinds, "t.yaml", {});
+  ASSERT_TRUE(r.ok()) << format(r.diagnostics);
+  const auto& f = r.scenario.faults;
+  ASSERT_EQ(f.size(), 9u);
+  EXPECT_EQ(f[0].kind, FaultKind::kDeadLed);
+  EXPECT_EQ(f[0].module, 1);
+  EXPECT_EQ(f[0].pair, 3);
+  EXPECT_EQ(f[0].from, SimTime::ms(500));
+  EXPECT_EQ(f[0].until, SimTime::s(1));
+  EXPECT_EQ(f[1].kind, FaultKind::kDeadDetector);
+  EXPECT_EQ(f[1].until, SimTime::ns(0));  // absent: to the end
+  EXPECT_EQ(f[2].factor, 0.25);
+  EXPECT_EQ(f[3].bit, 7);
+  EXPECT_EQ(f[3].value, 1);
+  EXPECT_EQ(f[4].kind, FaultKind::kAdcBitFlip);
+  EXPECT_EQ(f[6].delay, SimTime::ms(3));
+  EXPECT_EQ(f[8].kind, FaultKind::kServoCommandDuplicated);
+  // Active on [from, until).
+  EXPECT_FALSE(f[0].active(SimTime::ns(499999999)));
+  EXPECT_TRUE(f[0].active(SimTime::ms(500)));
+  EXPECT_FALSE(f[0].active(SimTime::s(1)));
+  EXPECT_TRUE(f[1].active(SimTime::s(100000)));
+}
+
+TEST(Faults, PrintedScenarioLoadsBackToTheSameFaultsAndTheHashCoversThem) {
+  const LoadResult r = load_scenario_from_string(kAllKinds, "t.yaml", {});
+  ASSERT_TRUE(r.ok());
+  const LoadResult back = load_scenario_from_string(to_yaml(r.scenario), "back.yaml", {});
+  ASSERT_TRUE(back.ok()) << format(back.diagnostics);
+  EXPECT_EQ(test::flatten(back.scenario), test::flatten(r.scenario));
+  EXPECT_EQ(scenario_hash(back.scenario), scenario_hash(r.scenario));
+  Scenario other = r.scenario;
+  other.faults[5].until = SimTime::ms(1101);
+  EXPECT_NE(scenario_hash(other), scenario_hash(r.scenario));
+  other.faults.clear();
+  EXPECT_EQ(scenario_hash(other), scenario_hash(Scenario{}));
+  EXPECT_NE(scenario_hash(r.scenario), scenario_hash(Scenario{}));
+}
+
+TEST(Faults, APairTheLayoutDoesNotHaveIsAnErrorAtTheKey) {
+  EXPECT_EQ(diagnostics_of("faults:\n  - kind: dead_led\n    module: 2\n    pair: 16\n"),
+            "t.yaml:4:11: error: faults[0].pair: expected a pair of "
+            "hardware.layout.pairs_per_module (0..15), got 16");
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: dead_detector, module: 5, pair: 0}\n"),
+            "t.yaml:2:35: error: faults[0].module: expected a module of hardware.layout "
+            "(0..4), got 5");
+}
+
+TEST(Faults, ABitTheAdcDoesNotHaveIsAnErrorAtTheKey) {
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: adc_bit_flip, bit: 8}\n"),
+            "t.yaml:2:31: error: faults[0].bit: expected a bit of the 8-bit ADC "
+            "(hardware.adc.bits: 0..7), got 8");
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: adc_bit_stuck, bit: 7, value: 1}\n"), "");
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: adc_bit_stuck, bit: 3, value: 2}\n"),
+            "t.yaml:2:42: error: faults[0].value: expected an integer in [0, 1], got 2");
+}
+
+TEST(Faults, AWindowEndingBeforeItStartsIsAnError) {
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: planner_step_skipped, from: 2 s, until: 1 s}\n"),
+            "t.yaml:2:52: error: faults[0].until: expected a time after from (2000000000 ns), "
+            "or 0 for the end of the run, got 1000000000 ns");
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: planner_step_skipped, from: 2 s, until: 2 s}\n"),
+            "t.yaml:2:52: error: faults[0].until: expected a time after from (2000000000 ns), "
+            "or 0 for the end of the run, got 2000000000 ns");
+}
+
+TEST(Faults, KindsTargetsAndParametersAreChecked) {
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: dead_pixel}\n"),
+            "t.yaml:2:12: error: faults[0].kind: expected one of 'dead_led', 'dead_detector', "
+            "'degraded_led', 'adc_bit_stuck', 'adc_bit_flip', 'planner_step_skipped', "
+            "'planner_step_late', 'servo_command_dropped', 'servo_command_duplicated', got "
+            "'dead_pixel'");
+  // A bad kind says nothing of the other keys (which it would not know).
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: dead_pixel, module: 1, bit: 2}\n"),
+            "t.yaml:2:12: error: faults[0].kind: expected one of 'dead_led', 'dead_detector', "
+            "'degraded_led', 'adc_bit_stuck', 'adc_bit_flip', 'planner_step_skipped', "
+            "'planner_step_late', 'servo_command_dropped', 'servo_command_duplicated', got "
+            "'dead_pixel'");
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: dead_led, module: 0}\n"),
+            "t.yaml:2:5: error: faults[0].pair: missing required key");
+  EXPECT_EQ(diagnostics_of("faults:\n  - {module: 0, pair: 1}\n"),
+            "t.yaml:2:5: error: faults[0].kind: missing required key");
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: adc_bit_flip, bit: 1, pair: 3}\n"),
+            "t.yaml:2:40: error: faults[0].pair: not a key of a adc_bit_flip fault (it takes "
+            "bit, from, until)");
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: degraded_led, module: 0, pair: 1, factor: 1}\n"),
+            "t.yaml:2:54: error: faults[0].factor: expected a number in (0, 1), got 1");
+  EXPECT_EQ(diagnostics_of("faults:\n  - {kind: planner_step_late, delay: 0 s}\n"),
+            "t.yaml:2:38: error: faults[0].delay: expected a duration in (0 s, 1e+06 s], got 0 s");
+}
+
+}  // namespace
+}  // namespace skinsim::scenario
