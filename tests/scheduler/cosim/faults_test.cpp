@@ -58,6 +58,12 @@ Traces run(const scenario::Scenario& s, const std::string& name) {
   return t;
 }
 
+// The fault-free run, made once for all tests.
+const Traces& sound() {
+  static const Traces t = run(motion(), "normal");
+  return t;
+}
+
 double at(const traces::SignalTrace& t, std::string_view column, std::size_t row) {
   const int c = t.find(column);
   EXPECT_GE(c, 0) << column;
@@ -92,7 +98,7 @@ std::size_t same_samples_until(const Traces& a, const Traces& b, std::int64_t un
 }
 
 TEST(Faults, ADeadDetectorReadsTheNoLightCodeInItsWindowOnly) {
-  const Traces normal = run(motion(), "normal");
+  const Traces& normal = sound();
   // No light: the same pair in a world without obstacles sees nothing (its usual code).
   const Traces empty = run(motion({"world.obstacles=[]"}), "empty");
   std::map<double, int> empty_codes;
@@ -122,7 +128,14 @@ TEST(Faults, ADeadDetectorReadsTheNoLightCodeInItsWindowOnly) {
         (t < 500 * kMs ? sensing_before : sensing_after) += code < dark - 10 ? 1 : 0;
       }
     }
-    EXPECT_EQ(in_window, 32);  // one sample per poll of about 22 ms over 0.7 s
+    // Senscon's timing does not depend on the codes: as many samples as in the sound run.
+    int normal_in_window = 0;
+    for (std::size_t i = 0; i < normal.samples.rows(); ++i)
+      normal_in_window += of_pair(normal.samples, i, 2, 9) &&
+                          time_ns(normal.samples, i) >= 500 * kMs &&
+                          time_ns(normal.samples, i) < 1200 * kMs;
+    EXPECT_EQ(in_window, normal_in_window);
+    EXPECT_NEAR(in_window, 700 / 22.04, 1);  // one sample per poll of 22.04 ms
     EXPECT_GT(sensing_before, 10);
     EXPECT_GT(sensing_after, 5);  // the box is seen again once the window closes
     ASSERT_EQ(faulty.result.faults.size(), 1u);
@@ -132,7 +145,7 @@ TEST(Faults, ADeadDetectorReadsTheNoLightCodeInItsWindowOnly) {
 }
 
 TEST(Faults, ADegradedLedGivesLessLightThanTheSoundOne) {
-  const Traces normal = run(motion(), "normal");
+  const Traces& normal = sound();
   scenario::Scenario s = motion();
   FaultParams f = fault(FaultKind::kDegradedLed, 200, 0);
   f.module = 2;
@@ -159,7 +172,7 @@ TEST(Faults, ADegradedLedGivesLessLightThanTheSoundOne) {
 }
 
 TEST(Faults, AStuckOrFlippedAdcBitShowsInTheSampleTrace) {
-  const Traces normal = run(motion(), "normal");
+  const Traces& normal = sound();
   FaultParams stuck = fault(FaultKind::kAdcBitStuck, 300, 400);
   stuck.bit = 0;
   stuck.value = 0;
@@ -248,7 +261,7 @@ TEST(Faults, SkippedPlannerStepsWriteNothingAndLateOnesWriteLate) {
 }
 
 TEST(Faults, DroppedServoCommandsLeaveTheArmWhereItIs) {
-  const Traces normal = run(motion(), "normal");
+  const Traces& normal = sound();
   scenario::Scenario s = motion();
   s.faults = {fault(FaultKind::kServoCommandDropped, 0, 400)};
   const Traces faulty = run(s, "dropped");
@@ -269,20 +282,26 @@ TEST(Faults, DroppedServoCommandsLeaveTheArmWhereItIs) {
 }
 
 TEST(Faults, ADuplicatedServoCommandDrivesTwoCyclesOneCycleEarly) {
-  const Traces normal = run(motion(), "normal");
+  const Traces& normal = sound();
   scenario::Scenario s = motion();
-  s.faults = {fault(FaultKind::kServoCommandDuplicated, 100, 500)};
+  s.faults = {fault(FaultKind::kServoCommandDuplicated, 0, 100)};
   const Traces faulty = run(s, "duplicated");
   // Each command tick in the window shows twice in the event trace.
-  const int ticks = count_events(faulty, "puma.command_tick", 100, 500);
-  EXPECT_EQ(ticks, 11);  // 108, 144, ..., 468 ms
-  EXPECT_EQ(count_events(faulty, "puma.command_duplicate", 100, 500), ticks);
-  for (const auto& e : faulty.events)
-    if (e.name == "puma.command_duplicate") EXPECT_EQ(e.time_ns % (36 * kMs), 0);
+  const int ticks = count_events(faulty, "puma.command_tick", 0, 100);
+  EXPECT_EQ(ticks, 3);  // 0, 36, 72 ms
+  EXPECT_EQ(count_events(faulty, "puma.command_duplicate", 0, 100), ticks);
+  EXPECT_EQ(count_events(faulty, "puma.command_duplicate", 100, 1500), 0);
+  for (const auto& e : faulty.events) {
+    if (e.name == "puma.command_duplicate") {
+      EXPECT_EQ(e.time_ns % (36 * kMs), 0);
+    }
+  }
   EXPECT_EQ(faulty.result.faults[0].acted, ticks);
-  // Every command drives the cycle of its own tick: the arm runs one 36 ms cycle ahead of the
-  // sound run (signal rows are 36 ms apart), within a tenth of a cycle's motion.
-  for (std::size_t i = 5; i <= 12; ++i) {  // 180 .. 432 ms
+  // The leg's first command (latched at 36 ms) drives the cycle of its own tick instead of
+  // the next one, so the arm starts one 36 ms cycle early and, the planner commanding its
+  // top speed on free motion, stays one cycle ahead of the sound run (signal rows are 36 ms
+  // apart): within a tenth of a cycle's motion.
+  for (std::size_t i = 5; i <= 10; ++i) {  // 180 .. 360 ms, before the arm slows at the box
     const double ahead = at(normal.signals, "theta1_rad", i + 1);
     const double step = ahead - at(normal.signals, "theta1_rad", i);
     ASSERT_GT(std::abs(step), 1e-3) << "row " << i;
