@@ -33,8 +33,8 @@ void reject_unused(ParamVisitor& v, FaultKind kind) {
     if (uses(kind, key) || !v.given(key)) continue;
     std::string ignored;
     v.text(key, ignored, {}, "");
-    v.error(key, "not a key of a " + std::string(name_of(kFaultKindNames, kind)) +
-                     " fault (it takes " +
+    v.error(key, "not a key of kind " + std::string(name_of(kFaultKindNames, kind)) +
+                     " (it takes " +
                      (fault_targets_pair(kind)              ? "module, pair"
                       : fault_targets_bit(kind)             ? "bit"
                       : kind == FaultKind::kPlannerStepLate ? "delay"

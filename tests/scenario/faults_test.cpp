@@ -106,8 +106,8 @@ TEST(Faults, KindsTargetsAndParametersAreChecked) {
   EXPECT_EQ(diagnostics_of("faults:\n  - {module: 0, pair: 1}\n"),
             "t.yaml:2:5: error: faults[0].kind: missing required key");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: adc_bit_flip, bit: 1, pair: 3}\n"),
-            "t.yaml:2:40: error: faults[0].pair: not a key of a adc_bit_flip fault (it takes "
-            "bit, from, until)");
+            "t.yaml:2:40: error: faults[0].pair: not a key of kind adc_bit_flip (it takes bit, "
+            "from, until)");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: degraded_led, module: 0, pair: 1, factor: 1}\n"),
             "t.yaml:2:54: error: faults[0].factor: expected a number in (0, 1), got 1");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: planner_step_late, delay: 0 s}\n"),
