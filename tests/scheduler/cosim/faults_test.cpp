@@ -3,6 +3,7 @@
 // before the window, and for a while inside it, before the fault can have moved the arm),
 // the same pair in a world without obstacles (no light), the kernel's own event trace.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -41,7 +42,9 @@ struct Traces {
 };
 
 Traces run(const scenario::Scenario& s, const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("skinsim_faults_" + name);
+  // One folder per process: CTest runs the cases of this file in parallel processes.
+  const fs::path dir =
+      fs::temp_directory_path() / ("skinsim_faults_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   Traces t;
   {
