@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
+#include "skinsim/core/units.h"
 #include "skinsim/scheduler/periodic_clock.h"
 
 namespace skinsim::scheduler::cosim {
@@ -31,8 +31,8 @@ Watchdog::Watchdog(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, 
       kin_(sc.arm.geometry),
       // The beam's cone out to the paper's detection range of about 5 in (2 x the following
       // distance): a point beyond it or outside every cone could not have been seen.
-      beam_{sc.hardware.layout.beam_half_angle_deg * std::numbers::pi / 180.0,
-            2.0 * sc.hardware.optics.nominal_distance_in * 0.0254},
+      beam_{units::deg_to_rad(sc.hardware.layout.beam_half_angle_deg),
+            units::in_to_m(2.0 * sc.hardware.optics.nominal_distance_in)},
       history_size_(static_cast<std::size_t>(
           std::clamp(kDeadZoneHistory_s / sc.sim.watchdog_period.seconds(), 1.0, 2000.0))),
       history_spacing_s_(sc.sim.watchdog_period.seconds()),
