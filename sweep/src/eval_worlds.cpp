@@ -6,12 +6,35 @@
 
 #include "evaluators.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/units.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/scheduler/stall_stop.h"
 #include "skinsim/worlds/generate.h"
 #include "worlds_case.h"
 
 namespace skinsim::sweep {
+namespace {
+
+constexpr double kBoundStep_m = 2.5e-3;  // following distances tried for the closing bound
+
+// The distance at which a passage closes for the follower: a wall met head on vetoes a
+// move while its analog out is within veto_lookahead_v of the reference, so the farthest
+// distance of the compiled range table (on axis, the calibration target) whose code is at
+// or below (reference_v + veto_lookahead_v) / LSB. The following distance itself when the
+// table never gets there.
+double closing_distance_m(const scenario::Scenario& sc, scheduler::HardwareCache& hardware,
+                          double following_m) {
+  const auto hw = hardware.get(sc, sc.sim.fidelity);
+  const controller::PlannerParams& p = sc.controller.planner;
+  const double code =
+      (p.reference_v + p.veto_lookahead_v) / sc.controller.senscon.adc_volts_per_code;
+  double d = following_m;
+  for (const auto& row : hw->calibration.range_table)
+    if (row.distance_m > d && row.code <= code) d = row.distance_m;
+  return d;
+}
+
+}  // namespace
 
 CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCache* hardware) {
   if (!input.world) throw InputError("study kind worlds: the case names no world");
@@ -33,9 +56,19 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
   const std::string expected = worlds::label_name(w.label);
   const std::string outcome = detail::world_outcome(expected, r);
   const scheduler::LegResult* leg = r.legs.empty() ? nullptr : &r.legs.back();
+  scheduler::HardwareCache own;
+  const double closing_m =
+      closing_distance_m(sc, hardware ? *hardware : own, w.following_distance_m);
+  const models::JointAngles s_rad{units::deg_to_rad(w.start_theta1_deg),
+                                  units::deg_to_rad(w.start_theta2_deg)};
+  const models::JointAngles t_rad{units::deg_to_rad(w.target_theta1_deg),
+                                  units::deg_to_rad(w.target_theta2_deg)};
+  const double closing_bound = worlds::bug2_bound_over_rad(
+      w.map, s_rad, t_rad, w.following_distance_m, closing_m, kBoundStep_m, w.limit_margin_deg);
   const std::string got = leg ? leg->result : r.result;
   const bool verdict = got == "reached" || got == "unreachable";
-  const double path = leg ? leg->path_length_rad : 0.0;
+  // The planner's path (up to T's tolerance disc), against Bug2's bound for the planner.
+  const double path = leg ? leg->path_to_target_rad : 0.0;
   const double nan = std::nan("");
   CaseMetrics m;
   m.values = {
@@ -48,6 +81,9 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
       {"path_length_rad", path},
       {"bound_rad", w.bound.bound_rad},
       {"path_bound_ratio", path / w.bound.bound_rad},
+      {"closing_distance_m", closing_m},
+      {"closing_bound_rad", closing_bound},
+      {"path_closing_bound_ratio", path / closing_bound},
       {"distance_rad", w.bound.distance_rad},
       {"mline_blocked", w.bound.mline_blocked ? 1.0 : 0.0},
       {"obstacles", static_cast<double>(w.world.obstacles.size())},

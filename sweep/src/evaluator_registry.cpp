@@ -39,12 +39,32 @@ const std::vector<std::string>* known_metrics(const std::string& kind) {
       "planner_steps",    "planner_overruns",  "polls",      "max_poll_time_s", "adc_samples",
       "max_error_counts", "mean_error_counts", "result",     "status"};
   static const std::vector<std::string> selftest = {"sum", "product", "wave", "noise", "sign"};
-  static const std::vector<std::string> worlds = {
-      "correct",           "wrong_verdict",    "timeout",   "contact",          "min_clearance_m",
-      "time_to_verdict_s", "path_length_rad",  "bound_rad", "path_bound_ratio", "distance_rad",
-      "mline_blocked",     "obstacles",        "hits",      "leaves",           "contact_count",
-      "sim_time_s",        "planner_overruns", "world_id",  "expected",         "got",
-      "outcome",           "reason",           "status"};
+  static const std::vector<std::string> worlds = {"correct",
+                                                  "wrong_verdict",
+                                                  "timeout",
+                                                  "contact",
+                                                  "min_clearance_m",
+                                                  "time_to_verdict_s",
+                                                  "path_length_rad",
+                                                  "bound_rad",
+                                                  "path_bound_ratio",
+                                                  "closing_distance_m",
+                                                  "closing_bound_rad",
+                                                  "path_closing_bound_ratio",
+                                                  "distance_rad",
+                                                  "mline_blocked",
+                                                  "obstacles",
+                                                  "hits",
+                                                  "leaves",
+                                                  "contact_count",
+                                                  "sim_time_s",
+                                                  "planner_overruns",
+                                                  "world_id",
+                                                  "expected",
+                                                  "got",
+                                                  "outcome",
+                                                  "reason",
+                                                  "status"};
   if (kind == "run") return &run;
   if (kind == "worlds") return &worlds;
   if (kind == "selftest") return &selftest;

@@ -137,6 +137,33 @@ std::vector<std::uint8_t> solid(const models::CspaceMap& m, const OracleInput& i
   return out;
 }
 
+// Two discs 20 deg apart, the M-line through the gap: open at f (the gap's clearance is
+// f + 10 mm), closed once the following distance passes f + 10 mm, where the discs merge
+// into one obstacle that the M-line crosses twice.
+TEST(Bug2Bound, OverARangeOfDistancesTakesTheClosedPassage) {
+  const auto disc = [](double a, double b, double c1) { return std::hypot(a - c1, b) - 20.0; };
+  const auto m = synthetic(1.0, [&](double a, double b) {
+    return std::min(disc(a, b, -30.0), disc(a, b, 30.0));
+  });
+  const auto s = deg(0, -80), t = deg(0, 80);
+  const double d = deg_to_rad(160);
+  const double open = bug2_bound_rad(m, s, t, kF);
+  EXPECT_NEAR(open, d, 1e-12);
+  EXPECT_DOUBLE_EQ(bug2_bound_over_rad(m, s, t, kF, kF, 1e-3), open);
+  EXPECT_DOUBLE_EQ(bug2_bound_over_rad(m, s, t, kF, kF - 0.01, 1e-3), open);
+  // 12 mm wider: the grown discs (radius 32 deg, centres 60 deg apart) overlap.
+  const Bug2Bound merged = bug2_bound(m, s, t, kF + 0.012);
+  ASSERT_TRUE(merged.mline_blocked);
+  const double over = bug2_bound_over_rad(m, s, t, kF, kF + 0.012, 3e-3);
+  EXPECT_GE(over, merged.bound_rad);
+  // The union's boundary: two arcs of radius 32 deg, each 2 pi - 2 acos(30/32) long;
+  // crossed twice, so the bound adds it once (grid perimeter within 2 %).
+  const double arc = deg_to_rad(32.0) * (2 * M_PI - 2 * std::acos(30.0 / 32.0));
+  EXPECT_NEAR(merged.bound_rad - d, 2 * arc, 0.02 * 2 * arc);
+  // The largest over the steps, never below any one of them.
+  for (int k = 0; k <= 4; ++k) EXPECT_GE(over, bug2_bound_rad(m, s, t, kF + k * 3e-3));
+}
+
 TEST(Oracle, BandSeparatesDiscDoesNot) {
   // Clearance 1 cm per degree of signed distance from the shape (collision inside it).
   OracleInput in;

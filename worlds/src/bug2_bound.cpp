@@ -201,4 +201,17 @@ double bug2_bound_rad(const models::CspaceMap& map, const models::JointAngles& s
   return bug2_bound(map, s, t, f, limit_margin_deg).bound_rad;
 }
 
+double bug2_bound_over_rad(const models::CspaceMap& map, const models::JointAngles& s,
+                           const models::JointAngles& t, double f_lo, double f_hi, double step,
+                           double limit_margin_deg) {
+  double worst = bug2_bound_rad(map, s, t, f_lo, limit_margin_deg);
+  if (!(f_hi > f_lo) || !(step > 0)) return worst;
+  const int n = static_cast<int>(std::ceil((f_hi - f_lo) / step - 1e-9));
+  for (int k = 1; k <= n; ++k) {
+    const double f = k == n ? f_hi : f_lo + k * step;
+    worst = std::max(worst, bug2_bound_rad(map, s, t, f, limit_margin_deg));
+  }
+  return worst;
+}
+
 }  // namespace skinsim::worlds

@@ -36,6 +36,7 @@ Watchdog::Watchdog(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, 
       history_size_(static_cast<std::size_t>(
           std::clamp(kDeadZoneHistory_s / sc.sim.watchdog_period.seconds(), 1.0, 2000.0))),
       history_spacing_s_(sc.sim.watchdog_period.seconds()),
+      target_tolerance_rad_(units::deg_to_rad(sc.controller.planner.target_tolerance_deg)),
       task_(PeriodicClock(SimTime::ns(0), sc.sim.watchdog_period), kPrioHost, owner,
             "host.watchdog", [this](Kernel&, std::int64_t) { check(); }) {
   for (const auto& o : sc.world.obstacles) obstacle_names_.push_back(o.name);
@@ -56,7 +57,16 @@ void Watchdog::check() {
   history_.push_back(q);
   if (history_.size() > history_size_) history_.pop_front();
   report_.path_length_rad += step;
-  if (buses_.leg_active) report_.legs.back().path_length_rad += step;
+  if (buses_.leg_active) {
+    LegResult& leg = report_.legs.back();
+    leg.path_length_rad += step;
+    if (!leg.target_entered) {
+      leg.path_to_target_rad += step;
+      const double d1 = q.theta1_rad - units::deg_to_rad(leg.target_theta1_deg);
+      const double d2 = q.theta2_rad - units::deg_to_rad(leg.target_theta2_deg);
+      leg.target_entered = std::hypot(d1, d2) <= target_tolerance_rad_;
+    }
+  }
   // Exact skip: since the last computed clearance no point of the upper arm has moved more
   // than upper_reach |d theta1| (a turn about the shoulder) and none of the forearm more than
   // l1 |d theta1| (the elbow) + fore_reach |d theta1 + d theta2| (its turn about the elbow);

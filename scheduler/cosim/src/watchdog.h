@@ -53,6 +53,7 @@ class Watchdog {
   std::deque<models::JointAngles> history_;
   std::size_t history_size_;
   double history_spacing_s_;
+  double target_tolerance_rad_;  // the planner's: a leg's path to T ends inside it
   std::vector<std::string> obstacle_names_;
   PeriodicTask task_;
 };

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/units.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/traces/hash.h"
 #include "skinsim/traces/output_dir.h"
@@ -61,6 +63,26 @@ TEST(Cosim, CountsMatchTheClocksAndTheTrace) {
   // A poll of 80 pairs at a 1.25 ms dwell lasts at least 16 dwells.
   EXPECT_GE(r.max_poll_time, SimTime::ms(20));
   fs::remove_all(dir);
+}
+
+// A free leg: the planner's path (to T's tolerance disc) is no shorter than the straight
+// line to that disc and no longer than a servo's bow off it; the leg's whole path adds
+// the arm's stop beyond the disc, after the planner has seen T.
+TEST(Cosim, PathToTargetEndsAtTheTargetDisc) {
+  const auto s = scenario::load_scenario_or_throw(
+      std::string(SKINSIM_SOURCE_DIR) + "/scenarios/reference.yaml",
+      {"host.start_theta1_deg=100", "host.start_theta2_deg=35",
+       "host.targets=[{theta1_deg: 102, theta2_deg: 8}]"});
+  const CosimResult r = run_cosimulation(s, {}, nullptr);
+  ASSERT_EQ(r.legs.size(), 1u);
+  const LegResult& leg = r.legs[0];
+  ASSERT_EQ(leg.result, "reached");
+  EXPECT_TRUE(leg.target_entered);
+  const double d = units::deg_to_rad(std::hypot(2.0, 27.0));
+  const double tol = units::deg_to_rad(s.controller.planner.target_tolerance_deg);
+  EXPECT_GE(leg.path_to_target_rad, d - tol);
+  EXPECT_LE(leg.path_to_target_rad, d * 1.001);
+  EXPECT_GT(leg.path_length_rad, leg.path_to_target_rad);
 }
 
 TEST(Cosim, ModuleCountMismatchIsBadInput) {

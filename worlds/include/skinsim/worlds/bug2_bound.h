@@ -44,6 +44,14 @@ double bug2_bound_rad(const models::CspaceMap& map, const models::JointAngles& s
                       const models::JointAngles& t, double following_distance_m,
                       double limit_margin_deg = 0);
 
+// The largest bound_rad of bug2_bound at the following distances f_lo, f_lo + step, ...,
+// f_hi (f_hi included; f_lo alone when f_hi <= f_lo): the bound for a follower whose
+// distance to the surfaces lies anywhere in [f_lo, f_hi], for which a passage narrower
+// than f_hi may be closed (components merge, the M-line's crossings change).
+double bug2_bound_over_rad(const models::CspaceMap& map, const models::JointAngles& s,
+                           const models::JointAngles& t, double f_lo_m, double f_hi_m,
+                           double step_m, double limit_margin_deg = 0);
+
 // True when the segment s-t meets an obstacle of the bound (a sample of it every quarter
 // cell whose nearest cell has clearance < f or lies outside the joint limits): the
 // M-line is blocked exactly when bug2_bound(...).mline_blocked at limit margin 0.

@@ -103,6 +103,11 @@ struct LegResult {
   double kp_deg_per_v = 0;
   SimTime start, end;
   double path_length_rad = 0;  // C-space path of the true joint angles during the leg
+  // The same path up to the first watchdog check with the true angles within the planner's
+  // target tolerance of the target (the planner's path; what follows is the arm stopping
+  // after the planner has seen T). The whole leg's path when T was never entered.
+  double path_to_target_rad = 0;
+  bool target_entered = false;
   int hits = 0, leaves = 0;
   std::string reason;  // the planner's reason (reached / unreachable)
   // Smoothness of contour following: over consecutive PUMA command cycles spent following,
