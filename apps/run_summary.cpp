@@ -13,23 +13,18 @@ namespace skinsim::apps {
 
 Expectation check_expectations(const scenario::Scenario& s, const scheduler::CosimResult& r) {
   Expectation e;
-  auto fail = [&](std::string why) {
-    e.met = false;
-    e.failures.push_back(std::move(why));
-  };
-  const auto& want = s.expect.leg_results;
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    const std::string got = i < r.legs.size() ? r.legs[i].result : "not run";
-    if (got != want[i]) fail("leg " + std::to_string(i) + ": expected " + want[i] + ", got " + got);
-  }
-  if (!(r.min_clearance_m > s.expect.min_clearance_m))
-    fail("minimum clearance " + std::to_string(r.min_clearance_m) + " m is not above " +
-         std::to_string(s.expect.min_clearance_m) + " m");
-  if (r.contact_count > 0)
-    fail("the arm touched an obstacle " + std::to_string(r.contact_count) + " times");
-  if (r.status.reason == scheduler::RunStatus::kError) fail("the run failed: " + r.status.message);
+  e.details = scheduler::judge_run(s, r).failures;
+  e.met = e.details.empty();
+  for (const auto& f : e.details) e.failures.push_back(f.text);
   return e;
 }
+
+namespace {
+// A number of the summary; null when not finite (JSON has no NaN).
+nlohmann::json finite_or_null(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+}  // namespace
 
 nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimResult& r,
                            const Expectation& e, std::optional<std::uint64_t> shuffle_seed) {
@@ -46,6 +41,19 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
   // No obstacle: the clearance is infinite, which JSON cannot hold; null says "none".
   j["min_clearance_m"] = std::isfinite(r.min_clearance_m) ? nlohmann::json(r.min_clearance_m)
                                                           : nlohmann::json(nullptr);
+  const scheduler::ClosestApproach& c = r.closest;
+  j["closest_approach"] = {{"time_s", c.at.seconds()},
+                           {"clearance_m", finite_or_null(c.clearance_m)},
+                           {"obstacle", c.obstacle},
+                           {"link", c.link},
+                           {"pair", c.pair},
+                           {"pair_in_beam", c.in_beam},
+                           {"pair_true_distance_m", c.pair_true_distance_m},
+                           {"pair_reported", c.pair_reported},
+                           {"pair_sensing", c.pair_sensing},
+                           {"pair_distance_m", c.pair_distance_m},
+                           {"command_deg_s", c.command_deg_s},
+                           {"planner_mode", c.planner_mode}};
   j["contact_count"] = r.contact_count;
   j["path_length_rad"] = r.path_length_rad;
   j["sim_time_s"] = r.sim_time.seconds();
@@ -62,7 +70,9 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
                     {"hits", l.hits},
                     {"leaves", l.leaves},
                     {"follow_cycles", l.follow_cycles},
-                    {"follow_turn_deg_mean", l.follow_turn_deg_mean}});
+                    {"follow_turn_deg_mean", l.follow_turn_deg_mean},
+                    {"follow_turn_deg_max", l.follow_turn_deg_max},
+                    {"lost_contacts", l.lost_contacts}});
   }
   j["legs"] = legs;
   j["adc_samples"] = {{"count", r.samples.samples},
@@ -91,7 +101,16 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
          {"acted", f.acted}});
   j["faults"] = faults;
   j["expectations_met"] = e.met;
-  j["expectation_failures"] = e.failures;
+  nlohmann::json failures = nlohmann::json::array();
+  for (const auto& f : e.details)
+    failures.push_back({{"property", f.property},
+                        {"component", f.component},
+                        {"time_s", f.time_s},
+                        {"value", finite_or_null(f.value)},
+                        {"limit", finite_or_null(f.limit)},
+                        {"unit", f.unit},
+                        {"text", f.text}});
+  j["expectation_failures"] = failures;
   j["status"] = {{"reason", scheduler::to_string(r.status.reason)},
                  {"component", r.status.component},
                  {"message", r.status.message}};

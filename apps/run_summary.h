@@ -11,15 +11,18 @@
 
 #include "skinsim/scenario/scenario.h"
 #include "skinsim/scheduler/cosim.h"
+#include "skinsim/scheduler/verdict.h"
 
 namespace skinsim::apps {
 
 struct Expectation {
   bool met = true;
-  std::vector<std::string> failures;  // one readable line per unmet expectation
+  std::vector<std::string> failures;               // one readable line per unmet expectation
+  std::vector<scheduler::VerdictFailure> details;  // the same, structured (verdict.h)
 };
 
-// Compares the run with expect: (leg results, clearance strictly above the bound, no contact).
+// The run verdict (scheduler::judge_run): expect:'s leg results, clearances, smoothness,
+// losses of contact; no contact, no run error.
 Expectation check_expectations(const scenario::Scenario& s, const scheduler::CosimResult& r);
 
 // Everything but wall_time_s and trace_sha256 (added by the caller once the traces exist).

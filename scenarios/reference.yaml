@@ -227,6 +227,9 @@ timing:
 expect:
   leg_results: []                       # expected result per leg; empty = not checked; one of reached | unreachable | collision | aborted | timeout
   min_clearance_m: 0                    # [m] the run must stay strictly above this clearance
+  min_clearance_fraction: 0.25          # minimum clearance >= this x the following distance; 0 = not checked
+  max_follow_turn_deg_mean: 6           # [deg] each leg's mean turn of the commanded direction per cycle while following
+  max_lost_contacts: 8                  # losses of contact while following, per leg; -1 = not checked
   timing_pass: true                     # timing verification must pass
 sim:
   seed: 1                               # seed of every random stream

@@ -360,6 +360,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
       s.trail_path.clear();
       s.away_from_hit = false;
       s.reversed = false;
+      s.contact_held = false;
       ++s.hits;
       out.hit = true;
     }
@@ -467,6 +468,8 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
     // is lost (its convex corner), not replaced; turn round the corner as with no contact.
     const bool lost = lost_followed(s, contacts);
     if (!lost) out.step = choose_step(contacts, s.dir, p_, s.followed);
+    if (s.contact_held && !out.step.has_contact) ++s.contact_losses;
+    s.contact_held = out.step.has_contact;
     const double sign = s.dir == LocalDirection::kLeft ? -1.0 : 1.0;
     if (out.step.has_contact) {
       s.heading = out.step.direction;

@@ -141,6 +141,13 @@ void visit(ParamVisitor& v, ExpectParams& p) {
           "expected result per leg; empty = not checked");
   v.number("min_clearance_m", p.min_clearance_m, Range::closed(0, 100), "m",
            "the run must stay strictly above this clearance");
+  v.number("min_clearance_fraction", p.min_clearance_fraction, Range::closed(0, 10), "",
+           "minimum clearance >= this x the following distance; 0 = not checked");
+  // A command cycle's turn is at most 180 deg, so 180 never fails.
+  v.number("max_follow_turn_deg_mean", p.max_follow_turn_deg_mean, Range::closed(0, 180), "deg",
+           "each leg's mean turn of the commanded direction per cycle while following");
+  v.integer("max_lost_contacts", p.max_lost_contacts, Range::closed(-1, 1e9),
+            "losses of contact while following, per leg; -1 = not checked");
   v.boolean("timing_pass", p.timing_pass, "timing verification must pass");
 }
 

@@ -31,10 +31,29 @@ std::size_t world_count(const Study& s) { return s.worlds ? s.worlds->params.cou
 }  // namespace
 
 std::size_t case_count(const Study& s) {
+  if (s.kind == "faults") return 1 + s.campaign.size();
   return world_count(s) * grid_size(s) * (s.samples > 0 ? s.samples : 1);
 }
 
+// Kind faults: case 0 is the base scenario with the fixed parameters, case i that with
+// campaign entry i - 1.
+static std::vector<Case> campaign_cases(const Study& s) {
+  const std::string hash = study_hash(s);
+  std::vector<Case> cases;
+  for (std::size_t i = 0; i <= s.campaign.size(); ++i) {
+    Case c;
+    c.index = i;
+    c.seed = case_seed(s.seed, i);
+    for (const Parameter& p : s.parameters) c.sets.emplace_back(p.key, p.values.front());
+    if (i > 0) c.sets.emplace_back(s.campaign[i - 1].key, s.campaign[i - 1].value);
+    c.id = case_id(hash, c.index, c.sets);
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
 std::vector<Case> enumerate_cases(const Study& s) {
+  if (s.kind == "faults") return campaign_cases(s);
   const std::size_t grid = grid_size(s), samples = s.samples > 0 ? s.samples : 1;
   const std::string hash = study_hash(s);
   Rng random(s.seed, "sweep.random");
@@ -88,6 +107,10 @@ std::string study_hash(const Study& s) {
     field(text, format_number(p.max));
     for (const std::string& v : p.values) field(text, v);
     text += "|";
+  }
+  if (!s.campaign.empty()) {  // kind "faults" only: its cases
+    text += "campaign;";
+    for (const CampaignEntry& e : s.campaign) field(text, e.key + "=" + e.value);
   }
   if (s.worlds) {  // only kind "worlds" has the section, so other studies keep their hash
     const worlds::WorldGenParams& w = s.worlds->params;

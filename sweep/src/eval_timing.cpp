@@ -3,40 +3,15 @@
 // drifts exactly as given (no random phases: the study's parameters are the sweep), its
 // trace measured by every monitor. Per constraint: analytic bound, observed worst, limit,
 // slack and verdict. Durations are reported in seconds, settling in ADC counts.
-#include <unistd.h>
-
-#include <filesystem>
 #include <string>
 
+#include "case_work_dir.h"
 #include "evaluators.h"
 #include "skinsim/core/error.h"
 #include "skinsim/scheduler/timing_verify.h"
 
 namespace skinsim::sweep {
 namespace {
-
-namespace fs = std::filesystem;
-
-// A private work folder of this case (cases run on threads of one process).
-class CaseWorkDir {
- public:
-  explicit CaseWorkDir(std::size_t index) {
-    path_ = fs::temp_directory_path() / ("skinsim-study-timing-" + std::to_string(::getpid()) +
-                                         "-case" + std::to_string(index));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~CaseWorkDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  CaseWorkDir(const CaseWorkDir&) = delete;
-  CaseWorkDir& operator=(const CaseWorkDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 // ns -> s for durations; counts stay counts.
 double in_report_unit(double value, const std::string& unit) {
@@ -47,7 +22,7 @@ double in_report_unit(double value, const std::string& unit) {
 
 CaseMetrics evaluate_timing_case(const CaseInput& input) {
   const scenario::Scenario& sc = input.scenario;
-  const CaseWorkDir work(input.index);
+  const detail::CaseWorkDir work("timing", input.index);
   scheduler::timing::VerifyOptions o;
   o.runs = 1;  // run 0 is the scenario as given
   o.sim_time = sc.sim.max_time;

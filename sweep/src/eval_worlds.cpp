@@ -92,6 +92,9 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
       {"contact_count", static_cast<double>(r.contact_count)},
       {"sim_time_s", r.sim_time.seconds()},
       {"planner_overruns", static_cast<double>(r.planner_overruns)},
+      // The run verdict's smoothness and losses of contact (docs/verification.md).
+      {"follow_turn_deg_mean", leg ? leg->follow_turn_deg_mean : 0.0},
+      {"lost_contacts", leg ? static_cast<double>(leg->lost_contacts) : 0.0},
   };
   std::string status = scheduler::to_string(r.status.reason);
   if (!r.status.ok()) status += ": " + r.status.component + ": " + r.status.message;

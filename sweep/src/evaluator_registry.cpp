@@ -24,13 +24,17 @@ CaseEvaluator evaluator_for(const std::string& kind) {
       return evaluate_interference_case(in, calibrations.get());
     };
   }
+  if (kind == "faults") {
+    auto context = std::make_shared<FaultsContext>();
+    return [context](const CaseInput& in) { return evaluate_faults_case(in, *context); };
+  }
   if (kind == "selftest") return &evaluate_selftest_case;
   if (kind == "timing") return &evaluate_timing_case;
   throw InputError("unknown study kind '" + kind + "'");
 }
 
 std::vector<std::string> evaluator_kinds() {
-  return {"interference", "run", "selftest", "timing", "worlds"};
+  return {"faults", "interference", "run", "selftest", "timing", "worlds"};
 }
 
 const std::vector<std::string>* known_metrics(const std::string& kind) {
@@ -59,6 +63,8 @@ const std::vector<std::string>* known_metrics(const std::string& kind) {
                                                   "contact_count",
                                                   "sim_time_s",
                                                   "planner_overruns",
+                                                  "follow_turn_deg_mean",
+                                                  "lost_contacts",
                                                   "world_id",
                                                   "expected",
                                                   "got",

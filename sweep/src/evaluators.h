@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "campaign_check.h"
 #include "skinsim/core/once_map.h"
 #include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/scheduler/compiled_model.h"
@@ -27,6 +28,16 @@ CaseMetrics evaluate_timing_case(const CaseInput& input);
 // judged against its oracle label (eval_worlds.cpp).
 CaseMetrics evaluate_worlds_case(const CaseInput& input,
                                  scheduler::HardwareCache* hardware = nullptr);
+// kind "faults": what the cases of one study run share: the compiled hardware and the
+// fault-free run of each base scenario (by its hash).
+struct FaultsContext {
+  scheduler::HardwareCache hardware;
+  OnceMap<detail::CheckedRun> baselines;
+};
+// kind "faults": the case (a fault or a mutation of CaseInput::baseline, or the baseline
+// itself) through the timing analysis, the timing monitors and the run verdict, classified
+// against the baseline's run (eval_faults.cpp, docs/verification.md).
+CaseMetrics evaluate_faults_case(const CaseInput& input, FaultsContext& context);
 // kind "selftest": a cheap analytic function of the case (eval_selftest.cpp), for testing
 // the runner.
 CaseMetrics evaluate_selftest_case(const CaseInput& input);

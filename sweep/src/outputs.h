@@ -36,6 +36,14 @@ std::vector<std::string> write_gallery(const Study& study, const std::vector<Cas
 // clearance, and the failures (index, world, expected, got, outcome).
 nlohmann::json worlds_tally(const std::vector<CaseRecord>& records);
 
+// Kind "faults": summary.json's "campaign": the cases (the fault-free base apart), their
+// count per class, how many were caught (by the analysis, a monitor or the run verdict),
+// the fractions caught of all and of those with a consequence (caught + missed), the
+// base's class and every case not caught.
+nlohmann::json campaign_tally(const std::vector<CaseRecord>& records);
+// Kind "faults": campaign.md, the score and the table of every case (docs/verification.md).
+std::string campaign_markdown(const Study& study, const std::vector<CaseRecord>& records);
+
 // The unit a metric's name ends with ("min_clearance_m" -> "m"), "" when none is known.
 std::string unit_of_metric(const std::string& name);
 

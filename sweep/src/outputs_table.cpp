@@ -194,6 +194,7 @@ nlohmann::json summary_json(const Study& study, const std::string& study_hash,
         {"attempts", w.attempts}};
     j["tally"] = worlds_tally(records);
   }
+  if (study.kind == "faults") j["campaign"] = campaign_tally(records);
   return j;
 }
 

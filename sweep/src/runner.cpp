@@ -102,10 +102,12 @@ class Progress {
 
 // Why a case that loads is refused by the guards of RunnerOptions, or "".
 std::string case_over_limits(const Study& s, const scenario::Scenario& sc, const RunnerOptions& o) {
-  if (s.kind != "run" && s.kind != "worlds" && s.kind != "timing") return "";
+  if (s.kind != "run" && s.kind != "worlds" && s.kind != "timing" && s.kind != "faults") return "";
+  // Kinds timing and faults write each run's traces for the timing monitors.
+  const bool traced = s.kind == "timing" || s.kind == "faults";
   scheduler::CosimOptions co;
-  co.held_reference = s.kind == "timing";
-  const scheduler::RunEstimate e = scheduler::estimate_run(sc, co, s.kind == "timing");
+  co.held_reference = traced;
+  const scheduler::RunEstimate e = scheduler::estimate_run(sc, co, traced);
   auto text = [](double x) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3g", x);
@@ -218,6 +220,7 @@ std::string write_outputs(const Study& s, const std::string& hash,
   const std::string csv = detail::results_csv(s, records);
   out.write("results.csv", csv);
   nlohmann::json summary = detail::summary_json(s, hash, records, csv, o.software_version);
+  if (s.kind == "faults") out.write("campaign.md", detail::campaign_markdown(s, records));
   if (s.worlds) {
     std::vector<std::string> gallery;
     if (o.plots && traces::gnuplot_available()) {
@@ -312,6 +315,14 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
   std::atomic<std::size_t> next{0}, computed{0};
   Outbox outbox;
 
+  // Kind faults: every case is compared with the base scenario's own run.
+  std::optional<scenario::Scenario> baseline;
+  if (s.kind == "faults") {
+    baseline = scenario::load_scenario_from_string(s.base_scenario_text, s.base_scenario.string(),
+                                                   set_strings(cases.front().sets))
+                   .scenario;
+    if (s.fidelity) baseline->sim.fidelity = *s.fidelity;
+  }
   // Evaluates one case into its record.
   auto evaluate_case = [&](std::size_t index) {
     const Case& c = cases[index];
@@ -326,6 +337,9 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
                                                       s.base_scenario.string(), set_strings(c.sets))
                       .scenario;
     if (s.fidelity) in.scenario.sim.fidelity = *s.fidelity;
+    in.baseline = baseline;
+    if (baseline && c.index > 0)
+      in.change = CampaignChange{s.campaign[c.index - 1].name, s.campaign[c.index - 1].fault};
     return CaseRecord{c, evaluate(in)};
   };
   // Rank 0: saves a finished record (from any thread).

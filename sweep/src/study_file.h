@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "skinsim/hardware_models/hardware_params.h"
+#include "skinsim/scenario/fault_params.h"
 #include "skinsim/scenario/visitor.h"
 #include "skinsim/worlds/params.h"
 
@@ -46,7 +47,11 @@ struct StudyFile {
   WorldsFile worlds;
   std::vector<ParameterFile> parameters;
   std::vector<PlotFile> plots;
-  bool has_worlds = false, has_parameters = false;
+  // Kind "faults": one case per fault (a faults: entry of the scenario) and per mutation
+  // ("key=value", as --set takes it).
+  std::vector<scenario::FaultParams> faults;
+  std::vector<std::string> mutations;
+  bool has_worlds = false, has_parameters = false, has_faults = false, has_mutations = false;
 };
 
 void visit(scenario::ParamVisitor& v, HeaderFile& h);

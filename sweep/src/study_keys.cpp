@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "evaluators.h"
+#include "skinsim/scenario/keys.h"
 #include "study_file.h"
 
 namespace skinsim::sweep::detail {
@@ -77,6 +78,11 @@ void visit(ParamVisitor& v, StudyFile& f) {
   f.has_parameters = v.given("parameters");
   v.list("parameters", f.parameters, [&](ParameterFile& p) { visit(v, p); });
   v.list("plots", f.plots, [&](PlotFile& p) { visit(v, p); });
+  // Kind faults: each entry read by the scenario's own fault keys (keys_faults.cpp).
+  f.has_faults = v.given("faults");
+  v.list("faults", f.faults, [&](scenario::FaultParams& p) { scenario::visit(v, p); });
+  f.has_mutations = v.given("mutations");
+  v.texts("mutations", f.mutations, {}, "kind faults: one case per \"key=value\" (as --set)");
 }
 
 }  // namespace skinsim::sweep::detail

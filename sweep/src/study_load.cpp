@@ -11,6 +11,7 @@
 #include <string>
 #include <tuple>
 
+#include "campaign_text.h"
 #include "evaluators.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/input_file.h"
@@ -91,10 +92,12 @@ class StudyChecker {
     if (!h.base_scenario.empty() && !reported(read_, "study.base_scenario"))
       load_base(h.base_scenario);
     check_worlds(f);
-    if (s_.kind != "worlds" || f.has_parameters) check_parameter_forms(f);
+    check_campaign_forms(f);
+    if ((s_.kind != "worlds" && s_.kind != "faults") || f.has_parameters) check_parameter_forms(f);
     check_plot_forms(f);
     if (!check_case_count(f) || !base_ok_) return;
     check_parameters(f);
+    check_campaign(f);
     check_plots(f);
   }
 
@@ -122,7 +125,71 @@ class StudyChecker {
       leaves_.emplace(std::move(path), std::move(k));
     }
     sections_ = scenario::schema_sections(r.scenario);
+    base_faults_ = r.scenario.faults;
     base_ok_ = true;
+  }
+
+  // Kind faults takes faults: and mutations: (at least one case) and no parameters; the
+  // other kinds take neither.
+  void check_campaign_forms(const detail::StudyFile& f) {
+    if (s_.kind != "faults") {
+      if (f.has_faults) v_.error("faults", "only with kind 'faults'");
+      if (f.has_mutations) v_.error("mutations", "only with kind 'faults'");
+      return;
+    }
+    if (f.faults.empty() && f.mutations.empty() && !reported(read_, "faults") &&
+        !reported(read_, "mutations"))
+      v_.error(f.has_faults ? "faults" : "study.kind",
+               "kind 'faults' needs a non-empty faults: or mutations: list");
+  }
+
+  // Each fault and mutation, loaded into the base scenario as the case's --set: its
+  // problems at its entry. A fault joins the base's own faults.
+  void check_campaign(const detail::StudyFile& f) {
+    if (s_.kind != "faults") return;
+    // Parameters are fixed overrides of the base, the fault-free case included.
+    for (std::size_t i = 0; i < f.parameters.size(); ++i)
+      if (!f.parameters[i].has_values || f.parameters[i].values.size() != 1)
+        v_.error("parameters[" + std::to_string(i) + "]",
+                 "kind 'faults' takes fixed overrides only ({key, values: [one value]}): its "
+                 "cases are the faults: and mutations: entries");
+    std::string base_list;
+    for (const auto& b : base_faults_) base_list += detail::fault_yaml(b) + ", ";
+    for (std::size_t i = 0; i < f.faults.size(); ++i) {
+      const std::string path = "faults[" + std::to_string(i) + "]";
+      if (reported(read_, path)) continue;
+      CampaignEntry e{detail::fault_name(f.faults[i]), "faults",
+                      "[" + base_list + detail::fault_yaml(f.faults[i]) + "]", true};
+      if (check_value(e.key, e.value, path)) s_.campaign.push_back(std::move(e));
+    }
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < f.mutations.size(); ++i) {
+      const std::string path = "mutations[" + std::to_string(i) + "]";
+      const std::string& m = f.mutations[i];
+      const auto eq = m.find('=');
+      const std::string key = eq == std::string::npos ? "" : m.substr(0, eq);
+      if (eq == std::string::npos || key.empty()) {
+        v_.error(path, "expected KEY=VALUE (as --set takes it), got '" + m + "'");
+        continue;
+      }
+      // A value, or a whole section or list (a --set replaces it: "faults=[...]").
+      if (!leaves_.count(key) &&
+          std::find(sections_.begin(), sections_.end(), key) == sections_.end()) {
+        std::vector<std::string> all;
+        for (const auto& [k, info] : leaves_) all.push_back(k);
+        std::string message = "unknown scenario key '" + key + "'";
+        const std::string near = closest(key, all);
+        if (!near.empty()) message += " (did you mean '" + near + "'?)";
+        v_.error(path, message);
+        continue;
+      }
+      if (!seen.insert(m).second) {
+        v_.error(path, "'" + m + "' is given twice");
+        continue;
+      }
+      CampaignEntry e{m, key, m.substr(eq + 1), false};
+      if (check_value(e.key, e.value, path)) s_.campaign.push_back(std::move(e));
+    }
   }
 
   void check_worlds(const detail::StudyFile& f) {
@@ -209,6 +276,9 @@ class StudyChecker {
   bool check_case_count(const detail::StudyFile& f) {
     std::vector<std::pair<double, std::string>> factors;
     if (s_.worlds) factors.emplace_back(double(s_.worlds->params.count), "worlds.count");
+    if (s_.kind == "faults")  // the fault-free case, then one per entry
+      factors.emplace_back(double(1 + f.faults.size() + f.mutations.size()),
+                           f.faults.size() >= f.mutations.size() ? "faults" : "mutations");
     for (std::size_t i = 0; i < f.parameters.size(); ++i) {
       const detail::ParameterFile& p = f.parameters[i];
       const std::string path = "parameters[" + std::to_string(i) + "]";
@@ -387,6 +457,7 @@ class StudyChecker {
   std::vector<Diagnostic>& base_diagnostics_;
   std::map<std::string, scenario::SchemaKey> leaves_;  // the base scenario's keys
   std::vector<std::string> sections_;
+  scenario::FaultList base_faults_;
   bool base_ok_ = false;
   std::vector<bool> valid_, plot_valid_;
 };

@@ -106,7 +106,7 @@ TEST(StudyParse, UnknownStudyKeysAndBadChoices) {
             // A missing key is reported at its map (the first key of a block map).
             "study.yaml:2:3: error: study.nmae: unknown key; did you mean 'name'?\n"
             "study.yaml:2:3: error: study.name: missing required key\n"
-            "study.yaml:3:9: error: study.kind: expected one of 'interference', 'run', "
+            "study.yaml:3:9: error: study.kind: expected one of 'faults', 'interference', 'run', "
             "'selftest', 'timing', 'worlds', got 'rnu'; did you mean 'run'?\n"
             "study.yaml:6:34: error: parameters[0].stesp: unknown key; did you mean 'steps'?\n"
             "study.yaml:7:1: error: plot: unknown key; did you mean 'plots'?");

@@ -98,7 +98,7 @@ OutputRule response_output_rule(bool force) {
 }
 OutputRule study_output_rule(bool force) {
   return make_rule("study", force, {"study.json"},
-                   {".json", ".csv", ".yaml", ".png", ".svg", ".gp", ".dat"});
+                   {".json", ".csv", ".yaml", ".md", ".png", ".svg", ".gp", ".dat"});
 }
 OutputRule worlds_output_rule(bool force) {
   return make_rule("worlds generate", force, {"worlds.csv"}, {".yaml", ".csv"});

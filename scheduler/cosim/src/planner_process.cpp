@@ -46,8 +46,10 @@ void PlannerProcess::activation(std::int64_t /*k*/) {
   controller::DppMode mode = dpp_state_.mode;
   if (buses_.leg_active) {
     const Eigen::Vector2d& theta = buses_.reported;
+    const int losses = dpp_state_.contact_losses;
     const controller::PlannerStep step =
         controller::planner_step(*dpp_, dpp_state_, theta, buses_.shm, now);
+    if (dpp_state_.contact_losses > losses) note_contact_loss(now);
     bytes = step.bytes;
     mode = step.dpp.mode;
     if (traces_) traces_->planner_step(now, buses_.leg, step, theta, dpp_state_.hit);
@@ -59,6 +61,13 @@ void PlannerProcess::activation(std::int64_t /*k*/) {
   const std::uint64_t leg = buses_.leg_generation;
   kernel_.schedule(done, kPrioComputers, owner_, "planner.write_bytes",
                    [this, bytes, mode, leg] { write_bytes(bytes, mode, leg); });
+}
+
+// A loss of contact while following, on the leg's record (the verdict counts them).
+void PlannerProcess::note_contact_loss(SimTime now) {
+  LegResult& leg = report_.legs.back();
+  leg.lost_contacts = dpp_state_.contact_losses;
+  if (leg.lost_contact_at.size() < kLostContactTimesKept) leg.lost_contact_at.push_back(now);
 }
 
 // The step's result reaches the robot interface; a finished leg is reported to the host.

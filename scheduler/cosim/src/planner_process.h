@@ -36,6 +36,7 @@ class PlannerProcess {
  private:
   void activation(std::int64_t k);
   void write_bytes(controller::VelocityBytes bytes, controller::DppMode mode, std::uint64_t leg);
+  void note_contact_loss(SimTime now);
 
   Kernel& kernel_;
   OwnerId owner_;

@@ -81,8 +81,13 @@ void PumaProcess::note_follow_smoothness() {
     const double turn = std::atan2(last_follow_cmd_.x() * cmd.y() - last_follow_cmd_.y() * cmd.x(),
                                    last_follow_cmd_.dot(cmd));
     LegResult& leg = report_.legs.back();
-    leg.follow_turn_deg_mean += units::rad_to_deg(std::abs(turn));  // sum until the leg ends
+    const double turn_deg = units::rad_to_deg(std::abs(turn));
+    leg.follow_turn_deg_mean += turn_deg;  // sum until the leg ends
     ++leg.follow_cycles;
+    if (turn_deg > leg.follow_turn_deg_max) {
+      leg.follow_turn_deg_max = turn_deg;
+      leg.follow_turn_max_at = kernel_.now();
+    }
   }
   last_follow_cmd_ = following ? cmd : Eigen::Vector2d::Zero();
 }

@@ -47,7 +47,7 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
       planner_(kernel_, owners_.planner, sc, options_, cost_model_, buses_, report_),
       puma_(kernel_, owners_.puma, owners_.servo, sc, options_, plant_, buses_, planner_, report_),
       host_(kernel_, owners_.host, sc, buses_, planner_, puma_, report_),
-      watchdog_(kernel_, owners_.host, sc, plant_, buses_, host_, report_),
+      watchdog_(kernel_, owners_.host, sc, plant_, buses_, host_, planner_, report_),
       recorder_(kernel_, owners_.recorder, sc, plant_, buses_, planner_, watchdog_) {
   planner_.on_leg_over = [this](const std::string& result, const std::string& reason) {
     host_.end_leg(result, reason);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,12 +19,16 @@ constexpr double kDeadZoneHistory_s = 0.5;  // how far back a contact's point is
 
 // The link boxes: upper arm [0, l1] x +-w1/2, forearm [-tail, l2] x +-w2/2.
 Watchdog::Watchdog(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, Plant& plant,
-                   const Buses& buses, HostProcess& host, CosimResult& report)
+                   const Buses& buses, HostProcess& host, const PlannerProcess& planner,
+                   CosimResult& report)
     : kernel_(kernel),
       plant_(plant),
       buses_(buses),
       host_(host),
+      planner_(planner),
       report_(report),
+      velocity_scale_deg_s_(sc.arm.servo.velocity_scale_deg_s),
+      planner_velocity_scale_deg_s_(sc.controller.planner.velocity_scale_deg_s),
       upper_reach_m_(sc.arm.geometry.l1_m + 0.5 * sc.arm.geometry.upper_width_m),
       fore_reach_m_(std::max(sc.arm.geometry.l2_m, sc.arm.geometry.elbow_tail_m) +
                     0.5 * sc.arm.geometry.fore_width_m),
@@ -44,7 +49,9 @@ Watchdog::Watchdog(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, 
 
 void Watchdog::start() {
   last_q_ = plant_.true_angles();
-  report_.min_clearance_m = plant_.truth.clearance_m(last_q_);
+  const models::Clearance cl = plant_.truth.clearance(last_q_);
+  report_.min_clearance_m = cl.clearance_m;
+  note_closest(cl, last_q_);
   task_.start(kernel_);
 }
 
@@ -91,10 +98,68 @@ void Watchdog::check() {
   clear_ref_q_ = q;
   clear_ref_m_ = c;
   last_clearance_ = {kernel_.now(), c};
+  if (c < report_.min_clearance_m) note_closest(cl, q);
   report_.min_clearance_m = std::min(report_.min_clearance_m, c);
   if (c <= 0) {
     ++report_.contact_count;
     host_.stop("collision", contact_text(cl));
+  }
+}
+
+const models::WorldPart* Watchdog::part_of(const models::Clearance& c) const {
+  for (const models::WorldPart& part : plant_.truth.parts())
+    if (part.obstacle_index == c.obstacle_index && part.part_index == c.part_index) return &part;
+  return nullptr;
+}
+
+void Watchdog::note_closest(const models::Clearance& c, const models::JointAngles& q) {
+  ClosestApproach& a = report_.closest;
+  a = ClosestApproach{};
+  a.at = kernel_.now();
+  a.clearance_m = c.clearance_m;
+  a.theta1_rad = q.theta1_rad;
+  a.theta2_rad = q.theta2_rad;
+  const models::CommandBytes& cmd = buses_.command_register;
+  const double counts = std::hypot(double(cmd[0]), double(cmd[1]));
+  a.command_deg_s = velocity_scale_deg_s_ * counts;
+  a.command_planner_deg_s = planner_velocity_scale_deg_s_ * counts;
+  a.planner_mode =
+      buses_.leg_active ? controller::dpp_mode_name(planner_.dpp_state().mode) : "idle";
+  const models::WorldPart* part = part_of(c);
+  if (!part) return;
+  const bool fore = c.link == models::ArmLink::kForearm;
+  a.link = fore ? "forearm" : "upper arm";
+  if (c.obstacle_index >= 0 && c.obstacle_index < static_cast<int>(obstacle_names_.size()))
+    a.obstacle = obstacle_names_[static_cast<std::size_t>(c.obstacle_index)];
+  const hardware_models::SkinLayout& layout = plant_.optics.layout();
+  const Eigen::Vector2d p =
+      nearest_point_to_link(*part, fore ? kin_.forearm(q) : kin_.upper_arm(q));
+  const double cos_half = std::cos(beam_.half_angle_rad);
+  double best_beam = std::numeric_limits<double>::infinity(), best_site = best_beam;
+  int in_beam = -1, nearest = -1;
+  for (int i = 0; i < layout.size(); ++i) {
+    const hardware_models::PairPose pose = layout.pose(kin_, q, i);
+    const Eigen::Vector2d v = p - pose.led.position.head<2>();
+    const double r = v.norm();
+    const double site = (p - pose.site.position.head<2>()).norm();
+    if (r > 0 && r <= beam_.range_m &&
+        v.dot(pose.led.normal.head<2>().normalized()) >= cos_half * r && site < best_beam)
+      best_beam = site, in_beam = i;
+    if (site < best_site) best_site = site, nearest = i;
+  }
+  a.in_beam = in_beam >= 0;
+  a.pair = a.in_beam ? in_beam : nearest;
+  if (a.pair < 0) return;
+  const hardware_models::PairSite& site = layout.sites()[static_cast<std::size_t>(a.pair)];
+  a.pair_module = site.module;
+  a.pair_in_module = site.pair;
+  a.pair_true_distance_m = a.in_beam ? best_beam : best_site;
+  if (const controller::PairRecord* rec =
+          buses_.shm.peek(controller::pair_index(site.module, site.pair))) {
+    a.pair_reported = true;
+    a.pair_sensing = rec->sensing;
+    a.pair_distance_m = rec->distance_m;
+    a.pair_record_age_s = (kernel_.now() - rec->written_at).seconds();
   }
 }
 

@@ -18,7 +18,8 @@ namespace skinsim::scheduler::cosim {
 class Watchdog {
  public:
   Watchdog(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, Plant& plant,
-           const Buses& buses, HostProcess& host, CosimResult& report);
+           const Buses& buses, HostProcess& host, const PlannerProcess& planner,
+           CosimResult& report);
 
   // Measures the start pose, then starts the periodic checks.
   void start();
@@ -32,12 +33,18 @@ class Watchdog {
   void check();
   // The reason text of a contact found at pose q (contact_cause.h).
   std::string contact_text(const models::Clearance& c);
+  // A new smallest clearance `c` at pose q: CosimResult::closest (what the skin and the
+  // Planner had then).
+  void note_closest(const models::Clearance& c, const models::JointAngles& q);
+  const models::WorldPart* part_of(const models::Clearance& c) const;
 
   Kernel& kernel_;
   Plant& plant_;
   const Buses& buses_;
   HostProcess& host_;
+  const PlannerProcess& planner_;
   CosimResult& report_;
+  double velocity_scale_deg_s_, planner_velocity_scale_deg_s_;  // per command count
   models::JointAngles last_q_;
   std::pair<SimTime, double> last_clearance_{SimTime::ns(-1), 0.0};  // the last computed check
   // The last computed clearance, for the exact skip (watchdog.cpp).

@@ -117,6 +117,11 @@ struct DppState {
   bool near_hit = false, passed_hit = false;  // the retrace came near H / went past it
   double path_at_turn = 0;                    // path_rad when it turned back
   int hits = 0, leaves = 0, blocked_steps = 0;
+  // Losses of contact while following: steps that chose no contact to follow (none in view,
+  // or the surface followed out of view with only far ones left: lost_followed) right after
+  // a step that followed one. Reset to "no contact held" at each hit.
+  int contact_losses = 0;
+  bool contact_held = false;
   const char* reason = "";  // why reached/unreachable
 };
 

@@ -108,9 +108,18 @@ struct TimingModelParams {
   std::vector<ConstraintParams> constraints;
 };
 
+// The run verdict (docs/verification.md, "Run verdict"); the defaults keep every paper
+// scenario, scenarios/worlds/*.yaml and the reference passing with margin.
 struct ExpectParams {
   std::vector<std::string> leg_results;  // per leg: "reached" | "unreachable" | ...
   double min_clearance_m = 0.0;          // the run must stay strictly above this
+  // The minimum clearance must be at least this fraction of the following distance
+  // (hardware.optics.nominal_distance_in); 0 = not checked.
+  double min_clearance_fraction = 0.25;
+  // Each leg's follow_turn_deg_mean (smoothness of contour following) at most this.
+  double max_follow_turn_deg_mean = 6.0;
+  // Losses of contact while following, per leg, at most this; -1 = not checked.
+  int max_lost_contacts = 8;
   bool timing_pass = true;
 };
 

@@ -26,6 +26,12 @@ struct WorldCase {
   std::size_t index = 0;          // the world's index in the set
 };
 
+// Kind "faults": the change a case makes to the base scenario (docs/verification.md).
+struct CampaignChange {
+  std::string name;    // "dead_led module 2 pair 3", "controller.senscon.dwell_s=0.0025"
+  bool fault = false;  // a faults: entry (its record is the run's last fault), else a mutation
+};
+
 struct CaseInput {
   std::size_t index = 0;   // 0-based position of the case in the study's case list
   std::uint64_t seed = 0;  // derived from the study seed and the index only
@@ -33,7 +39,12 @@ struct CaseInput {
   scenario::Scenario scenario;     // the base scenario with `sets` (and study.fidelity) applied
   bool shuffle = false;            // run and worlds: --shuffle with the case's seed
   std::optional<WorldCase> world;  // kind "worlds" only
-  double stall_timeout_s = 0;      // co-simulating kinds: stall_stop.h (0 = no watch)
+  // Kind "faults": the base scenario without the case's change (the study's fixed
+  // parameters and fidelity applied), the fault-free run every case is compared with; and
+  // the case's change (nullopt: the fault-free case itself).
+  std::optional<scenario::Scenario> baseline;
+  std::optional<CampaignChange> change;
+  double stall_timeout_s = 0;  // co-simulating kinds: stall_stop.h (0 = no watch)
 };
 
 struct CaseMetrics {

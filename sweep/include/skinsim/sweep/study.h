@@ -45,6 +45,14 @@ struct WorldsSpec {
   worlds::WorldGenParams params;  // count, first, obstacles, step_deg, attempts
 };
 
+// Kind "faults": one case of the campaign after the fault-free one, as the --set it makes
+// of the base scenario (a fault: key "faults", the base's faults and this one).
+struct CampaignEntry {
+  std::string name;        // "dead_led module 2 pair 3", "controller.senscon.dwell_s=2.5 ms"
+  std::string key, value;  // the case's set
+  bool fault = false;      // a faults: entry (else a mutation)
+};
+
 struct Study {
   std::string file;  // the study file as named (diagnostics)
   std::string name, kind;
@@ -61,8 +69,9 @@ struct Study {
   std::size_t samples = 0;  // random samples per grid point (needed with random parameters)
   std::vector<Parameter> parameters;
   std::vector<Plot> plots;
-  std::optional<WorldsSpec> worlds;  // kind "worlds" only
-  std::string source_text;           // the study file's bytes (copied into the output folder)
+  std::optional<WorldsSpec> worlds;     // kind "worlds" only
+  std::vector<CampaignEntry> campaign;  // kind "faults" only (case 0: the fault-free base)
+  std::string source_text;              // the study file's bytes (copied into the output folder)
 };
 
 struct StudyLoadResult {

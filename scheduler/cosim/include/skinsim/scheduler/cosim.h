@@ -114,6 +114,37 @@ struct LegResult {
   // the mean absolute turn (deg) of the commanded C-space velocity direction per cycle.
   int follow_cycles = 0;
   double follow_turn_deg_mean = 0;
+  double follow_turn_deg_max = 0;  // the largest turn of one cycle, and when it was made
+  SimTime follow_turn_max_at;
+  // Losses of contact while following (controller::DppState::contact_losses: a step that
+  // followed no contact right after one that did), and the Planner's times of the first
+  // kLostContactTimesKept of them.
+  int lost_contacts = 0;
+  std::vector<SimTime> lost_contact_at;
+};
+inline constexpr std::size_t kLostContactTimesKept = 32;
+
+// The run's smallest true clearance (the watchdog's minimum, or its contact) and what the
+// skin and the Planner had at that instant, for the run verdict's cause (verdict.h).
+struct ClosestApproach {
+  SimTime at;
+  double clearance_m = 0;                 // +infinity without obstacles
+  std::string obstacle;                   // its name ("" when none)
+  std::string link;                       // "upper arm" | "forearm"
+  double theta1_rad = 0, theta2_rad = 0;  // the true pose
+  // The pair whose beam held the obstacle's point nearest the link (the nearest such pair),
+  // or, when none did, the pair whose site was nearest it (in_beam false); -1 without one.
+  int pair = -1, pair_module = -1, pair_in_module = -1;
+  bool in_beam = false;
+  double pair_true_distance_m = 0;  // from that pair's site to the point
+  // The pair's newest record in shared memory (none yet: pair_reported false).
+  bool pair_reported = false, pair_sensing = false;
+  double pair_distance_m = 0;  // its range conversion, when sensing
+  double pair_record_age_s = 0;
+  // The command bytes in force, as joint speed (deg/s, Euclidean) at the servo's velocity
+  // scale and at the one the planner assumes, and the DPP mode.
+  double command_deg_s = 0, command_planner_deg_s = 0;
+  std::string planner_mode;
 };
 
 // The ADC sample statistics of a run (how far samples were from their settled values).
@@ -173,6 +204,7 @@ struct CosimResult {
   std::vector<PathPoint> path;         // with CosimOptions::record_path
   std::vector<PathEvent> path_events;  // with CosimOptions::record_path
   std::vector<FaultRecord> faults;     // one per scenario.faults entry, in its order
+  ClosestApproach closest;             // where min_clearance_m was found
 };
 
 // Runs the scenario. With `out`, the traces go into it (signals.csv, adc_samples.csv,
