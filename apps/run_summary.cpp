@@ -72,7 +72,8 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
                     {"follow_cycles", l.follow_cycles},
                     {"follow_turn_deg_mean", l.follow_turn_deg_mean},
                     {"follow_turn_deg_max", l.follow_turn_deg_max},
-                    {"lost_contacts", l.lost_contacts}});
+                    {"lost_contacts", l.lost_contacts},
+                    {"tracking_error", l.tracking_error}});
   }
   j["legs"] = legs;
   j["adc_samples"] = {{"count", r.samples.samples},

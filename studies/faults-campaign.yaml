@@ -4,8 +4,10 @@
 # classified against the fault-free run (case 0).
 #   build/apps/skinsim study studies/faults-campaign.yaml -o out/faults-campaign -j 2
 # The pairs faulted are those that see the box most (modules 2 and 3, pairs 10-15: the
-# forearm's faces near the wrist); the planner and servo windows fall while the arm follows
-# the box on leg 0 (1.7 s - 9.1 s).
+# forearm's faces near the wrist; pair 46 = module 2 pair 14 is the one nearest the
+# fault-free run's closest approach) and the tip pair with the closest readings (module 4
+# pair 8); the planner and servo windows fall while the arm follows the box on leg 0
+# (1.7 s - 9.1 s).
 study:
   name: faults-campaign
   kind: faults
@@ -21,10 +23,13 @@ faults:
   - {kind: dead_led, module: 2, pair: 12}
   - {kind: dead_detector, module: 3, pair: 11}
   - {kind: dead_detector, module: 2, pair: 13}
+  - {kind: dead_led, module: 2, pair: 14}
+  - {kind: dead_led, module: 4, pair: 8}
   - {kind: degraded_led, module: 3, pair: 12, factor: 0.7}
   - {kind: degraded_led, module: 3, pair: 12, factor: 0.4}
   - {kind: degraded_led, module: 3, pair: 12, factor: 0.1}
   - {kind: degraded_led, module: 2, pair: 12, factor: 0.3}
+  - {kind: degraded_led, module: 2, pair: 14, factor: 0.3}
   - {kind: adc_bit_stuck, bit: 7, value: 1}
   - {kind: adc_bit_stuck, bit: 7, value: 0}
   - {kind: adc_bit_stuck, bit: 6, value: 1}

@@ -145,9 +145,13 @@ void visit(ParamVisitor& v, ExpectParams& p) {
            "minimum clearance >= this x the following distance; 0 = not checked");
   // A command cycle's turn is at most 180 deg, so 180 never fails.
   v.number("max_follow_turn_deg_mean", p.max_follow_turn_deg_mean, Range::closed(0, 180), "deg",
-           "each leg's mean turn of the commanded direction per cycle while following");
+           "each leg's mean turn of the commanded direction per cycle while following (legs "
+           "of at least 50 cycles of following)");
   v.integer("max_lost_contacts", p.max_lost_contacts, Range::closed(-1, 1e9),
             "losses of contact while following, per leg; -1 = not checked");
+  v.number("max_tracking_error", p.max_tracking_error, Range::closed(0, 100), "",
+           "the arm's motion against the planner's commands over 10 command cycles, as a "
+           "fraction of the commanded path, per leg; 0 = not checked");
   v.boolean("timing_pass", p.timing_pass, "timing verification must pass");
 }
 

@@ -182,12 +182,16 @@ std::vector<Effect> effects(const CheckedRun& c, const CheckedRun& base,
   for (std::size_t i = 0; i < std::min(r.legs.size(), b.legs.size()); ++i) {
     const scheduler::LegResult &l = r.legs[i], &m = b.legs[i];
     const std::string leg = format("leg %zu", i);
-    if (l.follow_cycles > 0 && m.follow_cycles > 0)
+    if (l.follow_cycles >= scheduler::kSmoothnessMinCycles &&
+        m.follow_cycles >= scheduler::kSmoothnessMinCycles)
       margin_effect(out, leg + " mean turn while following", m.follow_turn_deg_mean,
                     l.follow_turn_deg_mean, sc.expect.max_follow_turn_deg_mean, true, "deg", 1);
     if (sc.expect.max_lost_contacts >= 0)
       margin_effect(out, leg + " losses of contact", m.lost_contacts, l.lost_contacts,
                     sc.expect.max_lost_contacts, true, "", 1);
+    if (sc.expect.max_tracking_error > 0)
+      margin_effect(out, leg + " servo tracking error", m.tracking_error, l.tracking_error,
+                    sc.expect.max_tracking_error, true, "", 1);
     // A leg's time is bounded by its timeout; its path by nothing but the way it goes.
     margin_effect(out, leg + " duration", (m.end - m.start).seconds(), (l.end - l.start).seconds(),
                   sc.host.leg_timeout.seconds(), true, "s", 1);

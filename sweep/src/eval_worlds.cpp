@@ -94,7 +94,9 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
       {"planner_overruns", static_cast<double>(r.planner_overruns)},
       // The run verdict's smoothness and losses of contact (docs/verification.md).
       {"follow_turn_deg_mean", leg ? leg->follow_turn_deg_mean : 0.0},
+      {"follow_cycles", leg ? static_cast<double>(leg->follow_cycles) : 0.0},
       {"lost_contacts", leg ? static_cast<double>(leg->lost_contacts) : 0.0},
+      {"tracking_error", leg ? leg->tracking_error : 0.0},
   };
   std::string status = scheduler::to_string(r.status.reason);
   if (!r.status.ok()) status += ": " + r.status.component + ": " + r.status.message;

@@ -51,6 +51,9 @@ worlds_planning_test(worlds_shuffle_planning worlds-shuffle.yaml 30 0 0 600)
 worlds_planning_test(worlds_long_planning worlds.yaml 318 1 0 3600 LABELS long)
 worlds_planning_test(worlds_variants_planning worlds-variants.yaml 120 0 0 3600 LABELS long)
 worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 20 0 0 7200 LABELS long)
+# Issue 16 part 4: the fault campaign (44 cases on the rectangle experiment, about a minute
+# on 2 cores): the base raises no alarm, the seeded timing faults are caught, the score.
+app_script_test(faults_campaign faults_campaign_check.sh)
 # Issue 21: the hostile-input corpus (tests/apps/hostile/*.cases, one case per line), the
 # signals (SIGINT/SIGTERM stop run, timing, study cleanly: 130/143, no staging left) and
 # the outputs that used to be lost (no obstacle, invalid UTF-8 in the name).

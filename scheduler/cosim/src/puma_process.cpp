@@ -22,6 +22,7 @@ PumaProcess::PumaProcess(Kernel& kernel, OwnerId puma_owner, OwnerId servo_owner
       report_(report),
       record_path_(options.record_path),
       optics_reuse_below_m_(sc.sim.optics_reuse_below_m),
+      planner_velocity_scale_deg_s_(sc.controller.planner.velocity_scale_deg_s),
       command_task_(PeriodicClock::from_drift_ppm(sc.computers.puma.phase, sc.computers.puma.period,
                                                   sc.computers.puma.drift_ppm),
                     kPrioComputers, puma_owner, "puma.command_tick",
@@ -47,6 +48,7 @@ void PumaProcess::command_tick() {
   if (faults_ && faults_->servo_command_dropped(kernel_.now())) bytes = {0, 0};
   servo.on_command_tick(plant_.arm.state(), kernel_.now(), bytes);
   buses_.reported = plant_.reported();
+  note_tracking();  // the position just reported, the planner's bytes in the register
   if (faults_ && faults_->servo_command_duplicated(kernel_.now()))
     kernel_.schedule(kernel_.now(), kPrioComputers, puma_owner_, "puma.command_duplicate",
                      [this, bytes] { duplicate_command(bytes); });
@@ -90,6 +92,48 @@ void PumaProcess::note_follow_smoothness() {
     }
   }
   last_follow_cmd_ = following ? cmd : Eigen::Vector2d::Zero();
+}
+
+// Servo tracking: the arm's motion over each command cycle against what the planner's bytes
+// commanded for it (at the planner's velocity scale, over the cycle's duration), as the
+// error's sum over kTrackingCycles cycles against the commanded length's; the leg keeps
+// its largest such window (windows commanding under kTrackingMinDeg are not judged: a
+// nearly resting arm's encoder steps are no tracking error).
+void PumaProcess::note_tracking() {
+  if (!buses_.leg_active || report_.legs.empty()) return;
+  if (tracking_leg_ != buses_.leg_generation) {  // a new leg: its history starts now
+    tracking_leg_ = buses_.leg_generation;
+    ticks_.clear();
+    cycles_.clear();
+  }
+  const Eigen::Vector2d bytes(buses_.command_register[0], buses_.command_register[1]);
+  ticks_.push_back({kernel_.now(), buses_.reported, bytes});
+  if (ticks_.size() < 3) return;
+  const Tick &cmd = ticks_[ticks_.size() - 3], &from = ticks_[ticks_.size() - 2],
+             &to = ticks_.back();
+  const Eigen::Vector2d commanded =
+      units::deg_to_rad(planner_velocity_scale_deg_s_ * (to.t - from.t).seconds()) * cmd.bytes;
+  const Eigen::Vector2d moved = to.reported - from.reported;
+  cycles_.push_back({from.t, units::rad_to_deg((moved - commanded).norm()),
+                     units::rad_to_deg(commanded.norm()), units::rad_to_deg(moved.norm())});
+  ticks_.pop_front();
+  if (cycles_.size() > kTrackingCycles) cycles_.pop_front();
+  if (cycles_.size() < kTrackingCycles) return;
+  double error = 0, commanded_deg = 0, moved_deg = 0;
+  for (const Cycle& c : cycles_) {
+    error += c.error_deg;
+    commanded_deg += c.commanded_deg;
+    moved_deg += c.moved_deg;
+  }
+  if (commanded_deg < kTrackingMinDeg) return;
+  LegResult& leg = report_.legs.back();
+  const double relative = error / commanded_deg;
+  if (relative > leg.tracking_error) {
+    leg.tracking_error = relative;
+    leg.tracking_from = cycles_.front().start;
+    leg.tracking_commanded_deg = commanded_deg;
+    leg.tracking_moved_deg = moved_deg;
+  }
 }
 
 // The joint loop's tick; the arm has moved, so the light each module's addressed pair

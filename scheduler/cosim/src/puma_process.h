@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <deque>
 
 #include "buses.h"
 #include "planner_process.h"
@@ -30,6 +31,7 @@ class PumaProcess {
   void inner_tick();
   void duplicate_command(const models::CommandBytes& bytes);
   void note_follow_smoothness();
+  void note_tracking();
   void record_path_point();
 
   Kernel& kernel_;
@@ -42,6 +44,22 @@ class PumaProcess {
   bool record_path_;             // CosimOptions::record_path
   double optics_reuse_below_m_;  // sim.optics_reuse_below_m
   Eigen::Vector2d last_follow_cmd_ = Eigen::Vector2d::Zero();
+  // Servo tracking (LegResult::tracking_*): at each command tick of the leg, the time, the
+  // reported position and the planner's bytes in the register (the bytes of tick k drive
+  // the cycle from tick k+1 to k+2); per finished cycle, the commanded and the moved
+  // displacement's error and the commanded length, over the last kTrackingCycles cycles.
+  struct Tick {
+    SimTime t;
+    Eigen::Vector2d reported, bytes;
+  };
+  struct Cycle {
+    SimTime start;
+    double error_deg, commanded_deg, moved_deg;
+  };
+  std::deque<Tick> ticks_;
+  std::deque<Cycle> cycles_;
+  std::uint64_t tracking_leg_ = 0;  // the leg generation the history belongs to
+  double planner_velocity_scale_deg_s_;
   PeriodicTask command_task_, servo_task_;
 };
 

@@ -137,7 +137,7 @@ RunVerdict judge_run(const scenario::Scenario& s, const CosimResult& r) {
     const LegResult& leg = r.legs[i];
     const std::string name = i < s.host.targets.size() ? leg_name(s, i) : format("leg %zu", i);
     const double turn_limit = s.expect.max_follow_turn_deg_mean;
-    if (leg.follow_cycles > 0 && leg.follow_turn_deg_mean > turn_limit)
+    if (leg.follow_cycles >= kSmoothnessMinCycles && leg.follow_turn_deg_mean > turn_limit)
       fail("max_follow_turn_deg_mean", "planner (contour following)", leg.end,
            leg.follow_turn_deg_mean, turn_limit, "deg",
            name + format(": the commanded direction turned %.2f deg per command cycle on average "
@@ -157,6 +157,18 @@ RunVerdict judge_run(const scenario::Scenario& s, const CosimResult& r) {
                          leg.lost_contacts, first.seconds(), loss_limit + 1, t.seconds(),
                          loss_limit));
     }
+  }
+  for (std::size_t i = 0; i < r.legs.size(); ++i) {
+    const LegResult& leg = r.legs[i];
+    const double limit = s.expect.max_tracking_error;
+    if (!(limit > 0) || !(leg.tracking_error > limit)) continue;
+    const std::string name = i < s.host.targets.size() ? leg_name(s, i) : format("leg %zu", i);
+    fail("max_tracking_error", "PUMA servo", leg.tracking_from, leg.tracking_error, limit, "",
+         name + format(": over %zu command cycles from %.3f s the arm moved %.2f deg where the "
+                       "planner's commands asked for %.2f deg: an error of %.2f of the "
+                       "commanded path > %g",
+                       kTrackingCycles, leg.tracking_from.seconds(), leg.tracking_moved_deg,
+                       leg.tracking_commanded_deg, leg.tracking_error, limit));
   }
   if (r.status.reason == RunStatus::kError)
     fail("run_error", r.status.component, r.status.time, kNaN, kNaN, "",

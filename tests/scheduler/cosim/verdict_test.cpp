@@ -132,6 +132,52 @@ TEST(RunVerdict, SmoothnessAndLossesOfContactPerLeg) {
   EXPECT_TRUE(judge_run(off, r).met());
 }
 
+TEST(RunVerdict, ASmoothnessMeanNeedsFiftyCyclesOfFollowing) {
+  CosimResult r = passing();
+  r.legs[0].follow_turn_deg_mean = 20;  // one corner of a short follow
+  r.legs[0].follow_cycles = kSmoothnessMinCycles - 1;
+  EXPECT_TRUE(judge_run(two_legs(), r).met());
+  r.legs[0].follow_cycles = kSmoothnessMinCycles;
+  EXPECT_EQ(judge_run(two_legs(), r).failures.at(0).property, "max_follow_turn_deg_mean");
+}
+
+TEST(RunVerdict, TrackingErrorNamesThePumaAndTheWindow) {
+  CosimResult r = passing();
+  r.legs[1].tracking_error = 0.9;
+  r.legs[1].tracking_from = SimTime::ms(14036);
+  r.legs[1].tracking_commanded_deg = 7.2;
+  r.legs[1].tracking_moved_deg = 0.7;
+  const RunVerdict v = judge_run(two_legs(), r);
+  ASSERT_EQ(v.failures.size(), 1u);
+  EXPECT_EQ(v.failures[0].property, "max_tracking_error");
+  EXPECT_EQ(v.failures[0].component, "PUMA servo");
+  EXPECT_DOUBLE_EQ(v.failures[0].time_s, 14.036);
+  EXPECT_NE(v.failures[0].text.find("from 14.036 s the arm moved 0.70 deg where the planner's "
+                                    "commands asked for 7.20 deg"),
+            std::string::npos)
+      << v.failures[0].text;
+}
+
+// The servo tracking record against physics: an arm whose servo turns each count into half
+// the velocity the planner assumes moves half of what was commanded, an error of 1/2 of the
+// commanded path in steady motion; the sound arm tracks within a small fraction of it.
+TEST(RunVerdict, TrackingErrorOfAnArmAtHalfTheCommandedSpeed) {
+  const std::string motion = std::string(SKINSIM_SOURCE_DIR) + "/scenarios/faults/motion.yaml";
+  const CosimResult sound =
+      run_cosimulation(scenario::load_scenario_or_throw(motion, {"sim.max_time=1.5"}), {}, nullptr);
+  const CosimResult slow =
+      run_cosimulation(scenario::load_scenario_or_throw(
+                           motion, {"sim.max_time=1.5", "arm.servo.velocity_scale_deg_s=0.125"}),
+                       {}, nullptr);
+  ASSERT_EQ(sound.legs.size(), 1u);
+  ASSERT_EQ(slow.legs.size(), 1u);
+  EXPECT_LT(sound.legs[0].tracking_error, 0.15);
+  EXPECT_GT(slow.legs[0].tracking_error, 0.5);
+  EXPECT_LT(slow.legs[0].tracking_error, 0.5 + 0.15);
+  EXPECT_NEAR(slow.legs[0].tracking_moved_deg, 0.5 * slow.legs[0].tracking_commanded_deg,
+              0.15 * slow.legs[0].tracking_commanded_deg);
+}
+
 TEST(RunVerdict, ContactComesBeforeTheLegItEnded) {
   CosimResult r = passing();
   r.contact_count = 1;

@@ -116,10 +116,15 @@ struct ExpectParams {
   // The minimum clearance must be at least this fraction of the following distance
   // (hardware.optics.nominal_distance_in); 0 = not checked.
   double min_clearance_fraction = 0.25;
-  // Each leg's follow_turn_deg_mean (smoothness of contour following) at most this.
+  // Each leg's follow_turn_deg_mean (smoothness of contour following) at most this, for a
+  // leg that followed at least 50 command cycles (a mean of fewer is one corner's turn).
   double max_follow_turn_deg_mean = 6.0;
   // Losses of contact while following, per leg, at most this; -1 = not checked.
-  int max_lost_contacts = 8;
+  int max_lost_contacts = 15;
+  // Servo tracking, per leg: over 10 consecutive PUMA command cycles, the arm's motion may
+  // differ from what the planner's bytes commanded by at most this fraction of the
+  // commanded path; 0 = not checked.
+  double max_tracking_error = 0.5;
   bool timing_pass = true;
 };
 

@@ -121,8 +121,17 @@ struct LegResult {
   // kLostContactTimesKept of them.
   int lost_contacts = 0;
   std::vector<SimTime> lost_contact_at;
+  // Servo tracking: over kTrackingCycles consecutive PUMA command cycles, the sum of
+  // |moved - commanded| (the reported positions' change against the planner's bytes at its
+  // velocity scale) over the commanded path; the largest over the leg, the first cycle's
+  // start, and that window's commanded and moved path (deg).
+  double tracking_error = 0;
+  SimTime tracking_from;
+  double tracking_commanded_deg = 0, tracking_moved_deg = 0;
 };
 inline constexpr std::size_t kLostContactTimesKept = 32;
+inline constexpr std::size_t kTrackingCycles = 10;  // 0.36 s at the reference's 36 ms
+inline constexpr double kTrackingMinDeg = 1.0;      // windows commanding less are not judged
 
 // The run's smallest true clearance (the watchdog's minimum, or its contact) and what the
 // skin and the Planner had at that instant, for the run verdict's cause (verdict.h).

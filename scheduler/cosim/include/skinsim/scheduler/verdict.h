@@ -16,11 +16,12 @@ namespace skinsim::scheduler {
 
 struct VerdictFailure {
   // The expect key: leg_results, min_clearance_m, min_clearance_fraction,
-  // max_follow_turn_deg_mean, max_lost_contacts; or "contact" (the arm touched an
-  // obstacle) and "run_error" (the run ended in an error).
+  // max_follow_turn_deg_mean, max_lost_contacts, max_tracking_error; or "contact" (the arm
+  // touched an obstacle) and "run_error" (the run ended in an error).
   std::string property;
   // Where the cause points: "skin pair 46 (module 2 pair 14)", "skin layout (dead zone)",
-  // "planner", "planner (contour following)", or the failing component of a run error.
+  // "planner", "planner (contour following)", "PUMA servo", or the failing component of a
+  // run error.
   std::string component;
   double time_s = 0;  // simulated time of the violation
   // The measured value and its bound, in `unit` (NaN when the property has no number: a
@@ -34,6 +35,10 @@ struct RunVerdict {
   std::vector<VerdictFailure> failures;  // by time, then in expect-key order
   bool met() const { return failures.empty(); }
 };
+
+// The smoothness bound judges legs that followed at least this many PUMA command cycles
+// (1.8 s at 36 ms): the mean turn of fewer is one corner's turn, not a jerky follower.
+inline constexpr int kSmoothnessMinCycles = 50;
 
 // The following distance the clearance fraction refers to: the skin's nominal distance
 // (hardware.optics.nominal_distance_in), in m.

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The fault campaign (issue 16 part 4, docs/verification.md "Fault campaigns"): runs
+# studies/faults-campaign.yaml and checks that the fault-free base raises no alarm, that the
+# four seeded timing faults of scenarios/faults/ (as mutations of the base) are caught by the
+# analysis, that every caught case names its cause with a time or numbers, and the score
+# against the floor this build reached (a ratchet: raise it as the checks improve).
+#   faults_campaign_check.sh SKINSIM SOURCE_DIR
+set -euo pipefail
+skinsim="$1"; root="$2"
+tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+"$skinsim" study "$root/studies/faults-campaign.yaml" -o "$tmp/out" -j 2 -q
+python3 - "$tmp/out" <<'PY'
+import csv, json, re, sys
+out = sys.argv[1]
+t = json.load(open(out + "/summary.json"))["campaign"]
+rows = list(csv.DictReader(open(out + "/results.csv")))
+print("campaign:", {k: v for k, v in t.items() if k != "not_caught"})
+bad = []
+if t["base"]["class"] != "no-alarm": bad.append("the base: " + t["base"]["class"] + ": " + t["base"]["text"])
+if t["cases"] < 30: bad.append(f"{t['cases']} cases < 30")
+seeded = {"controller.senscon.dwell_s=0.0025": "poll_within_servo_cycle",
+          "controller.senscon.dwell_s=0.0001": "adc_after_settling",
+          "hardware.costs[5].worst_s=0.0018": "planner_step_deadline",
+          "controller.planner.max_speed_deg_s=40": "reaction_obstacle_to_motion"}
+caught = ("analysis", "monitor", "verdict")
+for r in rows:
+    if r["change"] in seeded and (r["class"] != "analysis" or not r["cause"].startswith(seeded[r["change"]])):
+        bad.append(f"seeded {r['change']}: {r['class']}: {r['cause']}")
+    if r["class"] in caught and not re.search(r"\d", r["cause"]):
+        bad.append(f"case {r['index']} ({r['change']}): cause without numbers: {r['cause']}")
+    if r["class"] not in caught + ("consequence-free", "missed", "no-alarm"):
+        bad.append(f"case {r['index']} ({r['change']}): class {r['class']}")
+found = {r["change"] for r in rows}
+bad += [f"seeded {m} not in the campaign" for m in seeded if m not in found]
+if t["caught_of_consequential"] < 0.8: bad.append(f"caught of consequential {t['caught_of_consequential']:.3f} < 0.8")
+if t["caught"] < 22: bad.append(f"caught {t['caught']} < 22")
+if bad:
+    sys.exit("faults campaign: " + "; ".join(bad))
+PY
