@@ -10,7 +10,8 @@ namespace skinsim::sweep::detail {
 // Counts by outcome; extremes over the cases that have the quantity.
 nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
   std::size_t correct = 0, wrong = 0, timeout = 0, contact = 0, error = 0;
-  double worst_ratio = NAN, min_clearance = NAN, max_time = NAN;
+  double worst_ratio = NAN, worst_closing = NAN, min_clearance = NAN, max_time = NAN;
+  std::size_t over_bound = 0, over_closing = 0;
   auto take_max = [](double& acc, double x) {
     if (std::isfinite(x)) acc = std::isnan(acc) ? x : std::max(acc, x);
   };
@@ -24,7 +25,12 @@ nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
     error +=
         outcome != "correct" && outcome != "wrong" && outcome != "timeout" && outcome != "contact";
     if (outcome == "correct" || outcome == "wrong") {
-      take_max(worst_ratio, value_of(r.metrics, "path_bound_ratio"));
+      const double ratio = value_of(r.metrics, "path_bound_ratio");
+      const double closing = value_of(r.metrics, "path_closing_bound_ratio");
+      take_max(worst_ratio, ratio);
+      take_max(worst_closing, closing);
+      over_bound += ratio > 1;
+      over_closing += closing > 1;
       take_max(max_time, value_of(r.metrics, "time_to_verdict_s"));
     }
     const double c = value_of(r.metrics, "min_clearance_m");
@@ -47,6 +53,9 @@ nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
           {"contact", contact},
           {"error", error},
           {"worst_path_bound_ratio", number_or_null(worst_ratio)},
+          {"over_bound", over_bound},
+          {"worst_path_closing_bound_ratio", number_or_null(worst_closing)},
+          {"over_closing_bound", over_closing},
           {"min_clearance_m", number_or_null(min_clearance)},
           {"max_time_to_verdict_s", number_or_null(max_time)},
           {"failures", failures}};

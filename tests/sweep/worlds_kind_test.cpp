@@ -98,7 +98,8 @@ CaseMetrics fake_world(const CaseInput& in) {
   m.values = {{"correct", fail ? 0.0 : 1.0},
               {"min_clearance_m", fail ? 0.03 : 0.05},
               {"time_to_verdict_s", fail ? std::nan("") : 12.5},
-              {"path_bound_ratio", fail ? 9.0 : 0.4}};
+              {"path_bound_ratio", fail ? 9.0 : 0.4},
+              {"path_closing_bound_ratio", fail ? 8.0 : 1.5}};
   m.labels = {{"world_id", "world-000" + std::to_string(in.world->index)},
               {"expected", "reached"},
               {"got", fail ? "timeout" : "reached"},
@@ -124,8 +125,8 @@ TEST(WorldsKind, RunnerWritesWorldColumnTallyAndGallery) {
   const std::string csv = slurp(o.out_dir / "results.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "index,world,correct,min_clearance_m [m],time_to_verdict_s [s],path_bound_ratio,"
-            "world_id,expected,got,outcome");
-  EXPECT_NE(csv.find("\n1,1,0,0.03,nan,9,world-0001,reached,timeout,timeout\n"), std::string::npos)
+            "path_closing_bound_ratio,world_id,expected,got,outcome");
+  EXPECT_NE(csv.find("\n1,1,0,0.03,nan,9,8,world-0001,reached,timeout,timeout\n"), std::string::npos)
       << csv;
   const auto summary = nlohmann::json::parse(slurp(o.out_dir / "summary.json"));
   const auto& t = summary.at("tally");
@@ -133,6 +134,9 @@ TEST(WorldsKind, RunnerWritesWorldColumnTallyAndGallery) {
   EXPECT_EQ(t.at("timeout"), 1);
   EXPECT_EQ(t.at("wrong"), 0);
   EXPECT_EQ(t.at("worst_path_bound_ratio"), 0.4);  // the timeout has no verdict
+  EXPECT_EQ(t.at("over_bound"), 0);
+  EXPECT_EQ(t.at("worst_path_closing_bound_ratio"), 1.5);
+  EXPECT_EQ(t.at("over_closing_bound"), 1);
   EXPECT_EQ(t.at("min_clearance_m"), 0.03);
   EXPECT_EQ(t.at("max_time_to_verdict_s"), 12.5);
   ASSERT_EQ(t.at("failures").size(), 1u);
