@@ -194,6 +194,7 @@ controller:
     max_record_age_s: 0.1               # [s] older shared-memory records are ignored
     target_capture_deg: 5               # [deg] following within this of T with the way free: leave for T
     veto_lookahead_v: 0.75              # [V] a crossed contact vetoes when Vs - reference is within this times d . N
+    veto_min_rate: 0.25                 # a contact beyond the reference vetoes only moves with d . N at least this
     follow_continuity_deg: 90           # [deg] contacts within this of the last followed normal are tried first
     hit_return_window_deg: 3            # [deg] returns to H count after 4 of these of path since H
     upper_width_m: 0.15                 # [m] assumed upper-arm width

@@ -132,6 +132,8 @@ void visit(ParamVisitor& v, PlannerParams& p) {
            "following within this of T with the way free: leave for T");
   v.number("veto_lookahead_v", p.veto_lookahead_v, Range::closed(0, 1e9), "V",
            "a crossed contact vetoes when Vs - reference is within this times d . N");
+  v.number("veto_min_rate", p.veto_min_rate, Range::closed(0, 1), "",
+           "a contact beyond the reference vetoes only moves with d . N at least this");
   v.number("follow_continuity_deg", p.follow_continuity_deg, Range::closed(0, 180), "deg",
            "contacts within this of the last followed normal are tried first");
   v.number("hit_return_window_deg", p.hit_return_window_deg, {0.0, 360.0, true, false}, "deg",

@@ -177,13 +177,16 @@ TEST(StepPlanner, TwinContactsSettleAtTheFollowingDistance) {
     }
   // A contact that is not a twin (its tangent line differs by more than the crossing
   // tolerance) still vetoes a rotation that would cross its tangent, when it is near
-  // enough for the crossing rate (0.087 here): with a look-ahead of 20 V the 4.5 V pair
-  // (margin 1.5 V <= 20 x 0.087) vetoes; with the default 1 V it does not.
+  // enough for the crossing rate (0.087 here): with a look-ahead of 20 V and no rate floor
+  // the 4.5 V pair (margin 1.5 V <= 20 x 0.087) vetoes; with the default 0.75 V it does not,
+  // nor with a 20 V look-ahead at the default veto_min_rate (0.087 < 0.25: a slant).
   const double g = -5 * kPi / 180;
   const Contact pair[2] = {{Vector2d(1, 0), 4.0, 0}, {Vector2d(std::cos(g), std::sin(g)), 4.5, 1}};
   EXPECT_FALSE(is_twin(pair[0], pair[1], p.crossing_tolerance));
   PlannerParams wide = p;
   wide.veto_lookahead_v = 20;
+  EXPECT_FALSE(choose_step(pair, LocalDirection::kLeft, wide).rotation_dropped);
+  wide.veto_min_rate = 0;
   const StepChoice ch = choose_step(pair, LocalDirection::kLeft, wide);
   EXPECT_EQ(ch.chosen, 0);
   EXPECT_TRUE(ch.rotation_dropped);
@@ -213,8 +216,9 @@ TEST(StepPlanner, FarWallOfAPassageVetoesOnlyWhenNearForItsSlant) {
       const double rate = std::sin(a);
       // The far wall's Vs, extrapolated over the look-ahead at that rate, reaches the
       // reference: it is in the way.
-      const bool expect_veto =
-          rate > p.crossing_tolerance && far_vs - p.veto_lookahead_v * rate <= 3.0;
+      // A far wall (Vs > reference) only when approached at d . N >= veto_min_rate.
+      const bool expect_veto = rate > p.crossing_tolerance && rate >= p.veto_min_rate &&
+                               far_vs - p.veto_lookahead_v * rate <= 3.0;
       const StepChoice ch = choose_step(list, LocalDirection::kLeft, p);
       ASSERT_TRUE(ch.has_contact);
       if (expect_veto) {
@@ -226,8 +230,9 @@ TEST(StepPlanner, FarWallOfAPassageVetoesOnlyWhenNearForItsSlant) {
                                 << " V";  // on along the near wall
         EXPECT_NEAR(ch.tangent.x(), 1.0, 1e-12);
       }
-      PlannerParams paper = p;
+      PlannerParams paper = p;  // the paper's literal rule: every sensed contact vetoes
       paper.veto_lookahead_v = 1e9;
+      paper.veto_min_rate = 0;
       EXPECT_EQ(choose_step(list, LocalDirection::kLeft, paper).chosen, 0);
     }
 }

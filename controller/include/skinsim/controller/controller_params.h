@@ -59,6 +59,11 @@ struct PlannerParams {
   // the reference, Vs - reference_v, is within veto_lookahead_v times the crossing rate
   // d . N (a far surface met at a slant is not yet in the way). 1e9: every crossing vetoes.
   double veto_lookahead_v = 0.75;
+  // The look-ahead is for a surface met head on (a concave corner ahead): a contact beyond
+  // the following distance (Vs > reference_v) vetoes only a move that heads into it at
+  // d . N >= veto_min_rate. A wall passed at a slant (a passage's far wall, narrowing towards
+  // its mouth) comes near slowly; Rot keeps the distance and it vetoes once at reference_v.
+  double veto_min_rate = 0.25;
   // Following goes on along the surface followed at the last step: contacts whose normal is
   // within follow_continuity_deg of its normal are tried first (0: off, nearest first only).
   double follow_continuity_deg = 90.0;

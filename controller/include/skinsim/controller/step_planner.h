@@ -44,7 +44,8 @@ Eigen::Vector2d oriented_tangent(const Eigen::Vector2d& normal, LocalDirection d
 // Whether the move d enters contact c's obstacle half-plane.
 bool crosses(const Eigen::Vector2d& d, const Contact& c, double tolerance);
 // Whether the move d is vetoed by contact c: it crosses c's tangent and c is near enough
-// for that crossing rate (Vs - reference_v <= veto_lookahead_v * d . N).
+// for that crossing rate (Vs - reference_v <= veto_lookahead_v * d . N); a contact beyond
+// the reference only when d . N >= veto_min_rate.
 bool vetoes(const Eigen::Vector2d& d, const Contact& c, const PlannerParams& p);
 // Whether b lies on a's tangent line (its normal points the same way, within `tolerance`
 // of a's tangent on either side): another pair seeing the same surface. a is its own twin.
