@@ -48,7 +48,7 @@ function(worlds_planning_test name study min_correct max_contact max_timeout tim
 endfunction()
 worlds_planning_test(worlds_ci_planning worlds-ci.yaml 30 0 0 600)
 worlds_planning_test(worlds_shuffle_planning worlds-shuffle.yaml 30 0 0 600)
-worlds_planning_test(worlds_long_planning worlds.yaml 318 1 0 3600 LABELS long)
+worlds_planning_test(worlds_long_planning worlds.yaml 319 1 0 3600 LABELS long)
 worlds_planning_test(worlds_variants_planning worlds-variants.yaml 120 0 0 3600 LABELS long)
 worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 20 0 0 7200 LABELS long)
 # Issue 21: the hostile-input corpus (tests/apps/hostile/*.cases, one case per line), the
