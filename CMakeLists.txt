@@ -7,7 +7,8 @@ project(skinsim VERSION 0.1.0 LANGUAGES C CXX)
 #   scenario <- {models, hardware_models, controller}
 #   traces <- core      worlds <- {models, scenario, traces}
 #   kernel <- core      cosim <- {kernel, scenario, models, hardware_models, controller, traces}
-#   timing <- cosim      sweep <- {cosim, timing, worlds}      apps <- everything
+#   timing <- cosim      report <- cosim      simulation <- {cosim, timing, report}
+#   sweep <- {cosim, timing, worlds}      apps <- everything      python <- simulation, sweep
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -100,8 +101,8 @@ function(skinsim_test name)
 endfunction()
 
 # Code folders, in dependency order; tests/ and bench/ mirror them.
-foreach(dir core numerics models hardware_models controller scenario traces worlds scheduler sweep
-            apps)
+foreach(dir core numerics models hardware_models controller scenario traces worlds scheduler report
+            simulation sweep apps)
   add_subdirectory(${dir})
 endforeach()
 if(SKINSIM_BUILD_TESTS)

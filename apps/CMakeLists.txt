@@ -7,7 +7,7 @@ add_library(skinsim_cli OBJECT ${cli_sources})
 target_include_directories(skinsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set(skinsim_app_libs CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 foreach(lib core numerics models hardware_models controller scenario traces worlds kernel cosim
-    timing sweep)
+    timing report simulation sweep)
   list(APPEND skinsim_app_libs skinsim::${lib})
 endforeach()
 target_link_libraries(skinsim_cli PUBLIC ${skinsim_app_libs} PRIVATE yaml-cpp)

@@ -8,28 +8,21 @@
 // or internal failure (also simulated time stalled for --stall-timeout seconds: stopped
 // like a signal, nothing written), 130/143 stopped by SIGINT/SIGTERM (nothing written, DIR
 // as it was).
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
-#include "calibration_check.h"
 #include "command.h"
 #include "number_checks.h"
-#include "run_plots.h"
-#include "run_summary.h"
 #include "scenario_options.h"
 #include "skinsim/core/interrupt.h"
-#include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/scheduler/stall_stop.h"
-#include "skinsim/traces/gnuplot.h"
-#include "skinsim/traces/hash.h"
-#include "skinsim/traces/json_io.h"
-#include "skinsim/traces/output_dir.h"
+#include "skinsim/simulation/simulation.h"
 
 namespace skinsim::apps {
 namespace {
@@ -52,20 +45,21 @@ int run_run(const RunOptions& o) {
   // --fidelity X is --set sim.fidelity=X after the others: one channel, one error message.
   ScenarioOptions so = o.scenario;
   if (!o.fidelity.empty()) so.sets.push_back("sim.fidelity=" + o.fidelity);
-  scenario::Scenario s = load_from_options(so);
-  // A receiver that cannot be calibrated is bad input at its key, as in validate.
-  if (const auto d = check_calibration(so.file, so.sets, s)) {
-    std::cerr << scenario::format(*d) << "\n";
-    return kBadInput;
-  }
-  scheduler::CosimOptions co;
+  std::vector<std::string> sets = so.sets;
+  const auto& forced = cli_limits().scenario_sets;  // cli.h: after the user's
+  sets.insert(sets.end(), forced.begin(), forced.end());
+  SimulationOptions opts;
+  opts.out = o.out_dir;
+  opts.force = o.force;
+  opts.plots = !o.no_plot;
+  scheduler::CosimOptions& co = opts.cosim;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
   co.held_reference = o.held_reference;
   co.max_output_bytes = o.max_output_gb * 1e9;
   co.max_events = o.max_events;
   // A stall stops the run as a signal would (exit 3); one stuck inside an event is ended.
-  auto staging = std::make_shared<std::filesystem::path>();
-  scheduler::stop_on_stall(co, o.stall_timeout_s, "skinsim run", staging);
+  opts.staging_note = std::make_shared<std::filesystem::path>();
+  scheduler::stop_on_stall(co, o.stall_timeout_s, "skinsim run", opts.staging_note);
   if (!o.quiet) {
     co.progress = [](SimTime t, SimTime max) {
       std::fprintf(stderr, "\rskinsim run: simulated %.1f s (limit %.0f s)", t.seconds(),
@@ -73,34 +67,25 @@ int run_run(const RunOptions& o) {
       std::fflush(stderr);
     };
   }
-  traces::OutputDir out(o.out_dir, traces::run_output_rule(o.force));
-  *staging = out.staging();
-  const auto wall0 = std::chrono::steady_clock::now();
-  scheduler::CosimResult r;
+  Simulation sim(so.file, sets, std::move(opts));
+  const SimulationResult* result = nullptr;
   try {
-    r = scheduler::run_cosimulation(s, co, &out);
+    result = &sim.run();
   } catch (const Interrupted& e) {
     if (!o.quiet) std::fprintf(stderr, "\n");
     throw Interrupted(e.signal_number(), "nothing written to " + o.out_dir +
                                              " (staging folder removed, earlier contents intact)");
   }
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const scheduler::CosimResult& r = result->run;
   if (!o.quiet) std::fprintf(stderr, "\n");
-  if (r.status.reason == scheduler::RunStatus::kError) {
+  if (result->failed()) {
     std::cerr << "skinsim run: the run failed at t=" << r.status.time.seconds() << " s in "
               << r.status.component << ": " << r.status.message << "\nnothing written to "
               << o.out_dir << "\n";
     return r.status.error_kind == scheduler::RunStatus::kInputError ? kBadInput : kInternal;
   }
-  out.write("scenario.yaml", scenario::to_yaml(s));
-  if (!o.no_plot) write_run_plots(s, out.staging());
-  const Expectation e = check_expectations(s, r);
-  nlohmann::json summary = run_summary(s, r, e, co.shuffle_seed);
-  summary["wall_time_s"] = wall_s;
-  summary["trace_sha256"] = traces::trace_sha256(out.staging());
-  out.write("summary.json", traces::json_text(summary));
-  out.commit();
+  const report::Expectation& e = result->expectation;
+  const scenario::Scenario& s = sim.initial_scenario();
   std::cout << s.name << ": " << r.result << " (";
   for (std::size_t i = 0; i < r.legs.size(); ++i)
     std::cout << (i ? ", " : "") << "leg " << i << " " << r.legs[i].result;
@@ -109,8 +94,8 @@ int run_run(const RunOptions& o) {
     std::cout << "min clearance " << r.min_clearance_m * 1000 << " mm, ";
   else
     std::cout << "no obstacle, ";
-  std::cout << r.sim_time.seconds() << " s simulated in " << wall_s << " s; outputs in "
-            << o.out_dir << "\n";
+  std::cout << r.sim_time.seconds() << " s simulated in " << result->wall_time_s
+            << " s; outputs in " << o.out_dir << "\n";
   for (const auto& f : e.failures) std::cout << "  expectation not met: " << f << "\n";
   return e.met ? kOk : kFailed;
 }

@@ -5,9 +5,9 @@
 #include <iostream>
 #include <memory>
 
-#include "calibration_check.h"
 #include "command.h"
 #include "scenario_options.h"
+#include "skinsim/simulation/calibration_check.h"
 
 namespace skinsim::apps {
 namespace {
@@ -16,7 +16,7 @@ int run_validate(const ScenarioOptions& opts) {
   const scenario::LoadResult r = scenario::load_scenario(opts.file, opts.sets);
   for (const scenario::Diagnostic& d : r.diagnostics) std::cerr << scenario::format(d) << "\n";
   if (!r.ok()) return kBadInput;
-  if (const auto d = check_calibration(opts.file, opts.sets, r.scenario)) {
+  if (const auto d = simulation::check_calibration(opts.file, opts.sets, r.scenario)) {
     std::cerr << scenario::format(*d) << "\n";
     return kBadInput;
   }

@@ -78,12 +78,19 @@ SkinOptics::SkinOptics(const scenario::Scenario& sc, const CompiledModel& model)
     : optics_params_(sc.hardware.optics),
       layout_(sc.hardware.layout, sc.arm.geometry),
       optics_(model.hardware->optics),
-      scene_(model.scene),
+      scene_(&model.scene),
       kin_(sc.arm.geometry),
       world_(sc.world, sc.arm.geometry),
       responsivity_a_(model.hardware->calibration.responsivity_a),
       lever_m_(units::in_to_m(sc.hardware.optics.detection_distance_in)),
       last_(static_cast<std::size_t>(sc.hardware.layout.modules)) {}
+
+void SkinOptics::set_world(const models::WorldParams& world, const models::ArmGeometryParams& arm) {
+  world_ = models::World(world, arm);
+  own_scene_ = std::make_unique<hw::OpticsScene>(world_);
+  scene_ = own_scene_.get();
+  for (Last& l : last_) l = Last{};
+}
 
 double SkinOptics::photocurrent_a(int module, int pair, const models::JointAngles& q) {
   return photocurrent_if_moved(module, pair, q, 0.0);
@@ -130,8 +137,8 @@ double SkinOptics::evaluate(const hw::PairPose& pose, const models::JointAngles&
         world_.arm_pose().theta2_rad == q.theta2_rad))
     world_.set_arm_pose(q);
   // Own-pair light via obstacles and the links; no direct path to its own detector.
-  const hw::Coupling c =
-      optics_.coupling(world_, scene_, workspace_, pose.led, pose.detector, models::kRayAll, false);
+  const hw::Coupling c = optics_.coupling(world_, *scene_, workspace_, pose.led, pose.detector,
+                                          models::kRayAll, false);
   return responsivity_a_ * c.total();
 }
 
@@ -152,6 +159,12 @@ const hw::Receiver& SkinModel::receiver(int module) const {
   hw::Receiver& r = *rx_.at(static_cast<std::size_t>(module));
   const double t_s = t_.seconds();
   if (r.time_s() < t_s) r.advance_to(t_s);
+  return r;
+}
+
+std::unique_ptr<hw::Receiver> SkinModel::copy_at_time(int module) const {
+  std::unique_ptr<hw::Receiver> r = rx_.at(static_cast<std::size_t>(module))->clone();
+  if (r->time_s() < t_.seconds()) r->advance_to(t_.seconds());
   return r;
 }
 

@@ -86,6 +86,9 @@ class ArmPlant : public ContinuousModel {
   // The state at time(), integrated up to it first.
   models::PumaServoState& state() { return synced(); }
   const models::PumaServoState& state() const { return synced(); }
+  // The state as last integrated (at its own time_s()), not brought up to time().
+  const models::PumaServoState& last_state() const { return state_; }
+  bool fixed_step() const { return servo_.fixed_substeps() > 0; }
 
  private:
   models::PumaServoState& synced() const;
@@ -115,12 +118,15 @@ class SkinOptics {
   std::int64_t reuses() const { return reuses_; }
   const hardware_models::SkinLayout& layout() const { return layout_; }
   const hardware_models::OpticsParams& params() const { return optics_params_; }
+  // The world from now on (its own culling scene; the modules' last evaluations dropped).
+  void set_world(const models::WorldParams& world, const models::ArmGeometryParams& arm);
 
  private:
   hardware_models::OpticsParams optics_params_;
   hardware_models::SkinLayout layout_;
   const hardware_models::Optics& optics_;
-  const hardware_models::OpticsScene& scene_;
+  const hardware_models::OpticsScene* scene_;  // the model's, or own_scene_ after set_world
+  std::unique_ptr<hardware_models::OpticsScene> own_scene_;
   hardware_models::OpticsWorkspace workspace_;
   models::ArmKinematics kin_;
   models::World world_;
@@ -166,6 +172,8 @@ class SkinModel : public ContinuousModel {
   void set_photocurrent(int module, double photocurrent_a, double detector_gain = 1.0);
   // Module m's receiver at time() (advanced to it first).
   const hardware_models::Receiver& receiver(int module) const;
+  // A copy of module m's receiver advanced to time(); the receiver itself is not touched.
+  std::unique_ptr<hardware_models::Receiver> copy_at_time(int module) const;
   int modules() const { return static_cast<int>(rx_.size()); }
 
   // Held-input reference (docs/timing.md): a copy of module m's receiver taken now, whose

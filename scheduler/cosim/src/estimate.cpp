@@ -55,10 +55,6 @@ RunEstimate estimate_run(const scenario::Scenario& sc, const CosimOptions&, bool
   return e;
 }
 
-}  // namespace skinsim::scheduler
-
-namespace skinsim::scheduler::cosim {
-
 void refuse_beyond_limits(const scenario::Scenario& sc, const CosimOptions& options,
                           bool with_output) {
   if (options.max_output_bytes <= 0 && options.max_events <= 0) return;
@@ -77,4 +73,4 @@ void refuse_beyond_limits(const scenario::Scenario& sc, const CosimOptions& opti
                      "raise --max-events");
 }
 
-}  // namespace skinsim::scheduler::cosim
+}  // namespace skinsim::scheduler

@@ -31,29 +31,41 @@ FaultInjector::FaultInjector(Kernel& kernel, OwnerId owner, const scenario::Faul
 }
 
 void FaultInjector::start() {
-  for (std::size_t i = 0; i < faults_.size(); ++i) {
-    const FaultParams& f = faults_[i];
-    const std::string kind(name_of(scenario::kFaultKindNames, f.kind));
-    std::string target = fault_target(f);
-    for (char& c : target)
-      if (c == ' ') c = '_';  // one token in the event trace
-    const std::vector<std::pair<std::string, std::string>> what{
-        {"fault", std::to_string(i)}, {"kind", kind}, {"target", target}};
-    const int module = scenario::fault_targets_pair(f.kind) ? f.module : -1;
-    const EventHandle open =
-        kernel_.schedule(f.from, kPriority, owner_, "fault.open", [this, i, module] {
-          opened_[i] = true;
-          if (relight) relight(module);
-        });
-    payloads_[open.sequence] = what;
-    if (f.until == SimTime::ns(0)) continue;
-    const EventHandle close =
-        kernel_.schedule(f.until, kPriority, owner_, "fault.close", [this, i, module] {
-          closed_[i] = true;
-          if (relight) relight(module);
-        });
-    payloads_[close.sequence] = what;
-  }
+  for (std::size_t i = 0; i < faults_.size(); ++i) schedule_window(i);
+}
+
+void FaultInjector::add(const FaultParams& fault) {
+  faults_.push_back(fault);
+  acted_.push_back(0);
+  opened_.push_back(false);
+  closed_.push_back(false);
+  any_pair_ = any_pair_ || scenario::fault_targets_pair(fault.kind);
+  any_adc_ = any_adc_ || scenario::fault_targets_bit(fault.kind);
+  schedule_window(faults_.size() - 1);
+}
+
+void FaultInjector::schedule_window(std::size_t i) {
+  const FaultParams& f = faults_[i];
+  const std::string kind(name_of(scenario::kFaultKindNames, f.kind));
+  std::string target = fault_target(f);
+  for (char& c : target)
+    if (c == ' ') c = '_';  // one token in the event trace
+  const std::vector<std::pair<std::string, std::string>> what{
+      {"fault", std::to_string(i)}, {"kind", kind}, {"target", target}};
+  const int module = scenario::fault_targets_pair(f.kind) ? f.module : -1;
+  const EventHandle open =
+      kernel_.schedule(f.from, kPriority, owner_, "fault.open", [this, i, module] {
+        opened_[i] = true;
+        if (relight) relight(module);
+      });
+  payloads_[open.sequence] = what;
+  if (f.until == SimTime::ns(0)) return;
+  const EventHandle close =
+      kernel_.schedule(f.until, kPriority, owner_, "fault.close", [this, i, module] {
+        closed_[i] = true;
+        if (relight) relight(module);
+      });
+  payloads_[close.sequence] = what;
 }
 
 PairLight FaultInjector::pair_light(int module, int pair, SimTime t) const {

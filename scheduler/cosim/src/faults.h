@@ -37,6 +37,8 @@ class FaultInjector {
   std::function<void(int module)> relight;
   // Schedules the windows' events (opening at `from`, closing at `until` when set).
   void start();
+  // Adds a fault during the run and schedules its window (`from` not before now).
+  void add(const scenario::FaultParams& fault);
 
   // The light of (module, pair) at t.
   PairLight pair_light(int module, int pair, SimTime t) const;
@@ -66,6 +68,7 @@ class FaultInjector {
   std::vector<std::int64_t> acted_;
   std::vector<bool> opened_, closed_;
   std::map<std::uint64_t, std::vector<std::pair<std::string, std::string>>> payloads_;
+  void schedule_window(std::size_t i);
   bool any_pair_ = false, any_adc_ = false;
 };
 

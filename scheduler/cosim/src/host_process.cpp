@@ -27,13 +27,19 @@ void HostProcess::start() {
                      [this] { stop("aborted", "aborted by the host"); });
 }
 
+// The planner's parameters for `target` (its own gain, when it has one).
+controller::PlannerParams HostProcess::planner_params(const scenario::TargetParams& target) const {
+  controller::PlannerParams p = sc_.controller.planner;
+  if (target.kp_deg_per_v > 0) p.kp_deg_per_v = target.kp_deg_per_v;
+  return p;
+}
+
 void HostProcess::start_leg(std::size_t leg) {
   const SimTime now = kernel_.now();
   buses_.leg = leg;
   ++buses_.leg_generation;
   const scenario::TargetParams& target = sc_.host.targets.at(leg);
-  controller::PlannerParams p = sc_.controller.planner;
-  if (target.kp_deg_per_v > 0) p.kp_deg_per_v = target.kp_deg_per_v;
+  const controller::PlannerParams p = planner_params(target);
   planner_.start_leg(p, Eigen::Vector2d(units::deg_to_rad(target.theta1_deg),
                                         units::deg_to_rad(target.theta2_deg)));
   buses_.leg_active = true;
@@ -71,8 +77,21 @@ void HostProcess::end_leg(const std::string& result, const std::string& reason) 
   if (next < sc_.host.targets.size()) {
     kernel_.schedule(when, kPrioHost, owner_, "host.next_leg", [this, next] { start_leg(next); });
   } else {
+    legs_done_ = true;
     kernel_.schedule(when, kPrioHost, owner_, "host.done", [this] { finish("", "all legs done"); });
   }
+}
+
+void HostProcess::retarget() {
+  if (!buses_.leg_active || finished_) return;
+  const scenario::TargetParams& target = sc_.host.targets.at(buses_.leg);
+  const controller::PlannerParams p = planner_params(target);
+  planner_.start_leg(p, Eigen::Vector2d(units::deg_to_rad(target.theta1_deg),
+                                        units::deg_to_rad(target.theta2_deg)));
+  LegResult& r = report_.legs.back();
+  r.target_theta1_deg = target.theta1_deg;
+  r.target_theta2_deg = target.theta2_deg;
+  r.kp_deg_per_v = p.kp_deg_per_v;
 }
 
 void HostProcess::stop(const std::string& result, const std::string& reason) {

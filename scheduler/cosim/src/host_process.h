@@ -26,9 +26,14 @@ class HostProcess {
   void stop(const std::string& result, const std::string& reason);
   // The run ended at sim.max_time or with an error: what the host reports then.
   void run_ended(const RunStatus& status);
+  // The active leg's target changed in the scenario: the planner restarts toward it.
+  void retarget();
+  // The last leg has ended (the host is waiting to finish or has finished).
+  bool legs_done() const { return legs_done_ || finished_; }
 
  private:
   void start_leg(std::size_t leg);
+  controller::PlannerParams planner_params(const scenario::TargetParams& target) const;
   // Ends the run. `forced` (non-empty) overrides the result computed from the legs.
   void finish(const std::string& forced, const std::string& why);
 
@@ -41,6 +46,7 @@ class HostProcess {
   CosimResult& report_;
   EventHandle leg_timeout_;
   bool finished_ = false;
+  bool legs_done_ = false;
 };
 
 }  // namespace skinsim::scheduler::cosim

@@ -7,6 +7,8 @@
 //     after its execution time (cost "planner_step"): write the two command bytes
 #include "planner_process.h"
 
+#include <algorithm>
+
 #include "skinsim/scheduler/periodic_clock.h"
 
 namespace skinsim::scheduler::cosim {
@@ -41,6 +43,7 @@ void PlannerProcess::activation(std::int64_t /*k*/) {
   }
   ++report_.planner_steps;
   busy_ = true;
+  step_start_ = now;
   buses_.position_register = buses_.reported;
   controller::VelocityBytes bytes{};
   controller::DppMode mode = dpp_state_.mode;
@@ -67,6 +70,8 @@ void PlannerProcess::activation(std::int64_t /*k*/) {
 void PlannerProcess::write_bytes(controller::VelocityBytes bytes, controller::DppMode mode,
                                  std::uint64_t leg) {
   busy_ = false;
+  last_response_ = kernel_.now() - step_start_;
+  max_response_ = std::max(max_response_, last_response_);
   buses_.command_register = {bytes.joint1, bytes.joint2};
   if (!buses_.leg_active || leg != buses_.leg_generation) return;
   if (mode == controller::DppMode::kReached)

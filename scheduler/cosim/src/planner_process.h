@@ -32,6 +32,10 @@ class PlannerProcess {
   // A new leg: DPP with parameters `p` from the reported position to `goal`.
   void start_leg(const controller::PlannerParams& p, const Eigen::Vector2d& goal);
   const controller::DppState& dpp_state() const { return dpp_state_; }
+  bool busy() const { return busy_; }
+  // planner.step -> its planner.write_bytes, the last and the longest (probes).
+  SimTime last_response() const { return last_response_; }
+  SimTime max_response() const { return max_response_; }
 
  private:
   void activation(std::int64_t k);
@@ -48,6 +52,7 @@ class PlannerProcess {
   std::unique_ptr<controller::Dpp> dpp_;
   controller::DppState dpp_state_;
   bool busy_ = false;
+  SimTime step_start_, last_response_, max_response_;
   PeriodicTask task_;
 };
 

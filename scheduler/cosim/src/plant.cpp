@@ -15,7 +15,13 @@ Plant::Plant(const scenario::Scenario& sc, std::shared_ptr<const CompiledModel> 
           sc.sim.arm_rk4_substeps),
       skin(model->hardware->receivers, sc.hardware.optics),
       optics(sc, *model),
-      truth(sc.world, sc.arm.geometry) {}
+      truth(sc.world, sc.arm.geometry),
+      arm_geometry(sc.arm.geometry) {}
+
+void Plant::set_world(const models::WorldParams& world) {
+  truth = models::World(world, arm_geometry);
+  optics.set_world(world, arm_geometry);
+}
 
 Eigen::Vector2d Plant::reported() const {
   const models::JointAngles r = arm.servo().reported_position(arm.state());

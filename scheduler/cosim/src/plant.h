@@ -26,13 +26,16 @@ struct Plant {
   // module's last evaluation reused below `reuse_below_m`, SkinOptics), through the pair's
   // LED and detector faults at t.
   void light(int module, int pair, const models::JointAngles& q, double reuse_below_m, SimTime t);
+  // The true world from now on (geometry and optics; the arm's geometry stays).
+  void set_world(const models::WorldParams& world);
 
   std::shared_ptr<const CompiledModel> model;             // immutable, maybe shared
   const hardware_models::OpticsCalibration& calibration;  // model's
   ArmPlant arm;
   SkinModel skin;
   SkinOptics optics;
-  models::World truth;                    // the host's true geometry (watchdog, clearance)
+  models::World truth;  // the host's true geometry (watchdog, clearance)
+  models::ArmGeometryParams arm_geometry;
   const FaultInjector* faults = nullptr;  // the run's injected faults, if any
 };
 

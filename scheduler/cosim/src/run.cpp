@@ -52,31 +52,36 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
   planner_.on_leg_over = [this](const std::string& result, const std::string& reason) {
     host_.end_leg(result, reason);
   };
-  if (!sc.faults.empty()) {  // its own owner, registered last: the others' order is kept
-    faults_ = std::make_unique<FaultInjector>(kernel_, kernel_.register_owner("faults"), sc.faults,
-                                              sc.hardware.adc.bits);
-    // A window's edge relights the pair's module when that pair is addressed (the light
-    // itself is the last evaluation's: nothing has moved at this instant).
-    faults_->relight = [this](int module) {
-      if (module < 0 || buses_.mux_address < 0) return;
-      plant_.light(module, buses_.mux_address, plant_.true_angles(),
-                   std::numeric_limits<double>::infinity(), kernel_.now());
-    };
-    plant_.faults = faults_.get();
-    senscon_.inject(faults_.get());
-    planner_.inject(faults_.get());
-    puma_.inject(faults_.get());
-  }
-  if (out) {
-    traces_ = std::make_unique<RunTraces>(*out, sc, plant_.skin, options_.held_reference, kernel_,
-                                          faults_.get());
+  if (out)
+    traces_ = std::make_unique<RunTraces>(*out, sc, plant_.skin, options_.held_reference, kernel_);
+  if (!sc.faults.empty()) make_fault_injector();
+  if (traces_) {
     senscon_.trace_to(traces_.get());
     planner_.trace_to(traces_.get());
     recorder_.trace_to(traces_.get());
   }
 }
 
-CosimResult Run::execute() {
+void Run::make_fault_injector() {
+  // Its own owner, registered last: the others' order is kept.
+  faults_ = std::make_unique<FaultInjector>(kernel_, kernel_.register_owner("faults"), sc_.faults,
+                                            sc_.hardware.adc.bits);
+  // A window's edge relights the pair's module when that pair is addressed (the light
+  // itself is the last evaluation's: nothing has moved at this instant).
+  faults_->relight = [this](int module) {
+    if (module < 0 || buses_.mux_address < 0) return;
+    plant_.light(module, buses_.mux_address, plant_.true_angles(),
+                 std::numeric_limits<double>::infinity(), kernel_.now());
+  };
+  plant_.faults = faults_.get();
+  senscon_.inject(faults_.get());
+  planner_.inject(faults_.get());
+  puma_.inject(faults_.get());
+  if (traces_) traces_->describe_faults(faults_.get());
+}
+
+void Run::start() {
+  started_ = true;
   buses_.reported = plant_.reported();
   buses_.position_register = buses_.reported;
   report_.fidelity = hw::fidelity_name(sc_.sim.fidelity);
@@ -90,22 +95,63 @@ CosimResult Run::execute() {
   senscon_.start();
   host_.start();
   if (faults_) faults_->start();  // last: the other events keep their sequence numbers
+}
 
+RunStatus Run::advance(SimTime until, const Kernel::EventFilter* after) {
+  const SimTime max_time = sc_.sim.max_time;
+  const SimTime to = std::min(until, max_time);
+  status_ = after ? kernel_.run_until_event(to, *after) : kernel_.run(to);
+  // At sim.max_time the batch ends too, unless events of that instant are still due.
+  const bool mid_instant = after && kernel_.stopped_after_event();
+  over_ = status_.reason != RunStatus::kStopTime || (kernel_.now() >= max_time && !mid_instant);
+  return status_;
+}
+
+CosimResult Run::execute() {
+  start();
   const SimTime max_time = sc_.sim.max_time;
   const SimTime chunk = SimTime::s(1);
-  RunStatus status;
   for (SimTime until = std::min(chunk, max_time);; until = std::min(until + chunk, max_time)) {
-    status = kernel_.run(until);
+    advance(until);
     if (options_.progress) options_.progress(kernel_.now(), max_time);
-    if (status.reason != RunStatus::kStopTime || until >= max_time) break;
+    if (over_) break;
   }
-  report_.status = status;
-  host_.run_ended(status);
+  return finish();
+}
+
+CosimResult Run::finish() {
+  if (!over_) {  // stopped by the caller between steps
+    status_ = RunStatus{RunStatus::kStopped, kernel_.now(), "caller", "stopped by the caller"};
+    host_.stop("aborted", "stopped by the caller");
+    over_ = true;
+  }
+  report_.status = status_;
+  host_.run_ended(status_);
   report_.sim_time = kernel_.now();
   senscon_.finish();
   if (faults_) report_.faults = faults_->records();
   if (traces_) traces_->close(kernel_.now());
   return report_;
+}
+
+void Run::world_changed() {
+  plant_.set_world(sc_.world);
+  watchdog_.world_changed(sc_.world);
+  if (probe_world_) probe_world_ = std::make_unique<models::World>(sc_.world, sc_.arm.geometry);
+  if (buses_.mux_address < 0) return;
+  // The addressed pair of every module sees the new world from now on (evaluated anew).
+  const models::JointAngles q = plant_.true_angles();
+  for (int m = 0; m < plant_.skin.modules(); ++m)
+    plant_.light(m, buses_.mux_address, q, 0.0, kernel_.now());
+}
+
+void Run::fault_added(std::size_t index) {
+  if (!faults_) {
+    make_fault_injector();  // from the scenario's faults: the one just added
+    faults_->start();
+    return;
+  }
+  faults_->add(sc_.faults.at(index));
 }
 
 }  // namespace skinsim::scheduler::cosim

@@ -13,6 +13,7 @@ class EventTraceObserver : public KernelObserver {
  public:
   EventTraceObserver(traces::EventSink& sink, const FaultInjector* faults)
       : sink_(sink), faults_(faults) {}
+  void describe_faults(const FaultInjector* faults) { faults_ = faults; }
   void on_dispatch(const DispatchRecord& r) override {
     if (faults_) {  // a fault window's event says which fault it is
       const auto* payload = faults_->payload(r.sequence);
@@ -100,6 +101,10 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
     observer_ = std::make_unique<EventTraceObserver>(*events_, faults);
     kernel_.set_observer(observer_.get());
   }
+}
+
+void RunTraces::describe_faults(const FaultInjector* faults) {
+  if (observer_) static_cast<EventTraceObserver&>(*observer_).describe_faults(faults);
 }
 
 void RunTraces::sample(const hardware_models::AdcSample& smp, bool sensing,

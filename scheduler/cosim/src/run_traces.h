@@ -34,6 +34,8 @@ class RunTraces {
   // `faults` (may be null) adds each fault window event's description to its record.
   RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
             bool held_reference, Kernel& kernel, const FaultInjector* faults = nullptr);
+  // From now on the fault window events carry `faults`' descriptions.
+  void describe_faults(const FaultInjector* faults);
   RunTraces(const RunTraces&) = delete;
   RunTraces& operator=(const RunTraces&) = delete;
 
@@ -63,7 +65,7 @@ class RunTraces {
   traces::VcdSignal mux_addr_, module_select_, adc_busy_;
   std::vector<traces::VcdSignal> digital_;
   std::optional<SimTime> busy_falls_at_;      // end of the conversion in progress
-  std::unique_ptr<KernelObserver> observer_;  // feeds events_
+  std::unique_ptr<KernelObserver> observer_;  // feeds events_ (an EventTraceObserver)
   std::string last_planner_row_;
 };
 

@@ -44,6 +44,8 @@ SensconProcess::SensconProcess(Kernel& kernel, OwnerId owner, const scenario::Sc
                                       units::in_to_m(sc.hardware.optics.detection_distance_in))),
       poll_(controller::make_poll_schedule(sc.controller.senscon)) {
   if (poll_.empty()) throw InputError("controller.senscon: the poll schedule is empty");
+  pair_samples_.resize(
+      static_cast<std::size_t>(sc.hardware.layout.modules * sc.hardware.layout.pairs_per_module));
   report_.samples.held_reference = held_reference_;
 }
 
@@ -56,7 +58,10 @@ void SensconProcess::start() {
 void SensconProcess::begin_entry(SimTime t) {
   const controller::PollEntry& e = poll_[poll_index_];
   if (poll_index_ == 0) {
-    if (report_.polls > 0) report_.max_poll_time = std::max(report_.max_poll_time, t - poll_start_);
+    if (report_.polls > 0) {
+      last_poll_time_ = t - poll_start_;
+      report_.max_poll_time = std::max(report_.max_poll_time, last_poll_time_);
+    }
     poll_start_ = t;
     ++report_.polls;
   }
@@ -155,6 +160,19 @@ void SensconProcess::note_sample(const hardware_models::AdcSample& smp, bool sen
   auto& st = report_.samples;
   ++st.samples;
   if (sensing) ++st.sensing_samples;
+  const int pairs = sc_.hardware.layout.pairs_per_module;
+  if (smp.module >= 0 && smp.pair >= 0 && smp.pair < pairs) {
+    const auto i = static_cast<std::size_t>(smp.module * pairs + smp.pair);
+    if (i < pair_samples_.size()) {
+      PairProbe& p = pair_samples_[i];
+      ++p.samples;
+      p.time = smp.time;
+      p.code = smp.code;
+      p.settled_code = smp.settled_code;
+      p.sampled_v = smp.voltage_v;
+      p.sensing = sensing;
+    }
+  }
   const double err = std::abs(smp.error_counts);
   st.max_error_counts = std::max(st.max_error_counts, err);
   sample_error_sum_ += err;

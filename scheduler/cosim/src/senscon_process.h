@@ -14,6 +14,7 @@
 #include "skinsim/controller/senscon.h"
 #include "skinsim/hardware_models/sensor_interface.h"
 #include "skinsim/scheduler/cosim.h"
+#include "skinsim/scheduler/cosim_session.h"
 #include "skinsim/scheduler/event_kernel.h"
 
 namespace skinsim::scheduler::cosim {
@@ -34,6 +35,11 @@ class SensconProcess {
   void start();
   // The run is over: the means of the sample statistics.
   void finish();
+  // For probes: the last byte written to the select port, each pair's last sample
+  // (index module * pairs_per_module + pair), the duration of the last full poll.
+  int select_byte() const { return interface_state_.last_byte; }
+  const std::vector<PairProbe>& pair_samples() const { return pair_samples_; }
+  SimTime last_poll_time() const { return last_poll_time_; }
 
  private:
   void begin_entry(SimTime t);
@@ -70,7 +76,8 @@ class SensconProcess {
   };
   std::vector<Pending> pending_, committing_;
   std::size_t commit_index_ = 0;
-  SimTime dwell_end_, poll_start_;
+  SimTime dwell_end_, poll_start_, last_poll_time_;
+  std::vector<PairProbe> pair_samples_;
   double sample_error_sum_ = 0;
 };
 

@@ -41,6 +41,12 @@ Watchdog::Watchdog(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, 
   for (const auto& o : sc.world.obstacles) obstacle_names_.push_back(o.name);
 }
 
+void Watchdog::world_changed(const models::WorldParams& world) {
+  obstacle_names_.clear();
+  for (const auto& o : world.obstacles) obstacle_names_.push_back(o.name);
+  clear_ref_valid_ = false;
+}
+
 void Watchdog::start() {
   last_q_ = plant_.true_angles();
   report_.min_clearance_m = plant_.truth.clearance_m(last_q_);

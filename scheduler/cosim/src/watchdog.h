@@ -22,6 +22,9 @@ class Watchdog {
 
   // Measures the start pose, then starts the periodic checks.
   void start();
+  // The plant's world changed: the obstacles' names anew, and the next check computes the
+  // clearance (the exact skip's reference was of the old world).
+  void world_changed(const models::WorldParams& world);
   // The clearance the watchdog computed at t, if its check at t computed one.
   std::optional<double> clearance_at(SimTime t) const {
     return last_clearance_.first == t ? std::optional<double>(last_clearance_.second)

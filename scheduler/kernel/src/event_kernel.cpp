@@ -112,6 +112,7 @@ std::string Kernel::current_component() const {
 }
 
 RunStatus Kernel::run(SimTime stop_time) {
+  stopped_after_event_ = false;
   if (failure_) return *failure_;
   if (running_) throw InputError("kernel: run() called from inside a running callback");
   running_ = true;
@@ -136,6 +137,17 @@ RunStatus Kernel::run(SimTime stop_time) {
     return finish({RunStatus::kError, now_, current_component(), "unknown exception",
                    RunStatus::kOtherError});
   }
+}
+
+RunStatus Kernel::run_until_event(SimTime stop_time, const EventFilter& after) {
+  if (running_) throw InputError("kernel: run_until_event() called from inside a running callback");
+  stop_after_ = &after;
+  // Cleared on every way out (run() itself lets only Interrupted through).
+  struct Clear {
+    const EventFilter*& f;
+    ~Clear() { f = nullptr; }
+  } clear{stop_after_};
+  return run(stop_time);
 }
 
 // Leaves the running state, tells the observer, and remembers a failure.
@@ -178,8 +190,15 @@ std::optional<RunStatus> Kernel::step(SimTime stop_time) {
     observer_->on_dispatch({e.time, e.priority, e.owner, owners_[e.owner], names_[e.name],
                             e.sequence, e.scheduled_at});
   current_owner_ = e.owner;
+  last_owner_ = e.owner;
+  last_name_ = e.name;
   e.callback(*this);
   current_owner_ = -1;
+  if (stop_after_ && (!stop_after_->owner || *stop_after_->owner == e.owner) &&
+      (!stop_after_->name || *stop_after_->name == e.name)) {
+    stopped_after_event_ = true;
+    return RunStatus{RunStatus::kStopTime, now_};
+  }
   return std::nullopt;
 }
 

@@ -96,6 +96,10 @@ struct RunEstimate {
 };
 RunEstimate estimate_run(const scenario::Scenario& scenario, const CosimOptions& options,
                          bool with_output);
+// Throws InputError (what to change) when estimate_run() exceeds options.max_output_bytes
+// (with an output folder) or options.max_events; run_cosimulation checks it first.
+void refuse_beyond_limits(const scenario::Scenario& scenario, const CosimOptions& options,
+                          bool with_output);
 
 struct LegResult {
   std::string result;  // reached | unreachable | collision | aborted | timeout

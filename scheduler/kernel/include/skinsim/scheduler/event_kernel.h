@@ -120,6 +120,21 @@ class Kernel {
   // (core/interrupt.h) after SIGINT/SIGTERM.
   RunStatus run(SimTime stop_time = SimTime::max());
 
+  // Which dispatched event ends run_until_event(): its owner and/or its name (neither: any).
+  struct EventFilter {
+    std::optional<OwnerId> owner;
+    std::optional<NameId> name;
+  };
+  // As run(stop_time), but it also returns right after the first dispatched event that
+  // `after` matches: reason kStopTime at that event's time (stopped_after_event() is then
+  // true). The events, their order and the models are the same as with run() (stepping).
+  RunStatus run_until_event(SimTime stop_time, const EventFilter& after);
+  // Whether the last run() or run_until_event() returned after a matching event.
+  bool stopped_after_event() const { return stopped_after_event_; }
+  // The owner and name of the last dispatched event (0, 0 before the first).
+  OwnerId last_owner() const { return last_owner_; }
+  NameId last_event() const { return last_name_; }
+
   // What the kernel is doing, readable from another thread while run() goes on (the stall
   // watch): the simulated time of the last step and the event or model it is in.
   struct Activity {
@@ -173,6 +188,10 @@ class Kernel {
   std::uint64_t next_sequence_ = 0;
   std::uint64_t dispatched_ = 0;
   bool stop_requested_ = false;
+  const EventFilter* stop_after_ = nullptr;  // run_until_event()'s filter while it runs
+  bool stopped_after_event_ = false;
+  OwnerId last_owner_ = 0;
+  NameId last_name_ = 0;
   std::string stop_reason_, stop_component_;
   bool running_ = false;
   std::optional<RunStatus> failure_;  // set after kError; every later run() returns it

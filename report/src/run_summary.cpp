@@ -1,5 +1,5 @@
 // Builds summary.json and checks expectations.
-#include "run_summary.h"
+#include "skinsim/report/run_summary.h"
 
 #include <cmath>
 
@@ -9,7 +9,7 @@
 #define SKINSIM_VERSION "unknown"
 #endif
 
-namespace skinsim::apps {
+namespace skinsim::report {
 
 Expectation check_expectations(const scenario::Scenario& s, const scheduler::CosimResult& r) {
   Expectation e;
@@ -98,4 +98,4 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
   return j;
 }
 
-}  // namespace skinsim::apps
+}  // namespace skinsim::report

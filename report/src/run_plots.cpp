@@ -1,5 +1,5 @@
 // Fig. 16-style C-space plot and workspace snapshots of a run, with gnuplot.
-#include "run_plots.h"
+#include "skinsim/report/run_plots.h"
 
 #include <cmath>
 #include <string>
@@ -14,7 +14,7 @@
 #include "skinsim/traces/number_format.h"
 #include "skinsim/traces/signal_trace.h"
 
-namespace skinsim::apps {
+namespace skinsim::report {
 namespace {
 
 namespace fs = std::filesystem;
@@ -164,4 +164,4 @@ void write_run_plots(const scenario::Scenario& s, const fs::path& dir) {
   workspace_plot(s, dir, sig);
 }
 
-}  // namespace skinsim::apps
+}  // namespace skinsim::report

@@ -11,7 +11,7 @@
 
 #include "skinsim/scenario/load.h"
 
-namespace skinsim::apps {
+namespace skinsim::simulation {
 
 // The calibration's failure as a diagnostic at the last --set of a receiver or optics key,
 // else at the first such key of `file` (FILE:LINE:COL); nothing when it calibrates or no
@@ -20,4 +20,4 @@ std::optional<scenario::Diagnostic> check_calibration(const std::string& file,
                                                       const std::vector<std::string>& sets,
                                                       const scenario::Scenario& s);
 
-}  // namespace skinsim::apps
+}  // namespace skinsim::simulation

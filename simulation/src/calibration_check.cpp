@@ -1,5 +1,5 @@
 // The receiver calibration run by `validate` (calibration_check.h).
-#include "calibration_check.h"
+#include "skinsim/simulation/calibration_check.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -9,7 +9,7 @@
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/optics_calibration.h"
 
-namespace skinsim::apps {
+namespace skinsim::simulation {
 namespace {
 
 bool calibration_key(const std::string& path) {
@@ -69,4 +69,4 @@ std::optional<scenario::Diagnostic> check_calibration(const std::string& file,
   return std::nullopt;
 }
 
-}  // namespace skinsim::apps
+}  // namespace skinsim::simulation

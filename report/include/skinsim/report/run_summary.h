@@ -12,7 +12,7 @@
 #include "skinsim/scenario/scenario.h"
 #include "skinsim/scheduler/cosim.h"
 
-namespace skinsim::apps {
+namespace skinsim::report {
 
 struct Expectation {
   bool met = true;
@@ -26,4 +26,4 @@ Expectation check_expectations(const scenario::Scenario& s, const scheduler::Cos
 nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimResult& r,
                            const Expectation& e, std::optional<std::uint64_t> shuffle_seed);
 
-}  // namespace skinsim::apps
+}  // namespace skinsim::report

@@ -8,10 +8,10 @@
 
 #include "skinsim/scenario/scenario.h"
 
-namespace skinsim::apps {
+namespace skinsim::report {
 
 // Reads signals.csv, planner.csv and adc_samples.csv in `dir` and writes cspace_path.png,
 // cspace_path.svg and workspace.png there. Throws traces::GnuplotError or InputError.
 void write_run_plots(const scenario::Scenario& s, const std::filesystem::path& dir);
 
-}  // namespace skinsim::apps
+}  // namespace skinsim::report

@@ -1,0 +1,3 @@
+# skinsim::Simulation: stepping, probes, changes between steps, against batch runs.
+skinsim_test_folder(LIBS skinsim::simulation skinsim::scenario skinsim::cosim skinsim::traces
+  skinsim::models)
