@@ -46,6 +46,14 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
+# The Python package (python/, docs/python.md). Debian's pybind11 and numpy belong to
+# /usr/bin/python3, while the `python3` on PATH may be another interpreter (pyenv): that one
+# unless Python3_EXECUTABLE says otherwise; the Python tests run it too.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the skinsim package")
+endif()
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 2.6 CONFIG REQUIRED)
 
 # skinsim_library(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Creates skinsim_NAME with alias skinsim::NAME and include/ as its public headers.
@@ -102,7 +110,7 @@ endfunction()
 
 # Code folders, in dependency order; tests/ and bench/ mirror them.
 foreach(dir core numerics models hardware_models controller scenario traces worlds scheduler report
-            simulation sweep apps)
+            simulation sweep apps python)
   add_subdirectory(${dir})
 endforeach()
 if(SKINSIM_BUILD_TESTS)

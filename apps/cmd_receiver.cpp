@@ -17,6 +17,7 @@
 #include "skinsim/core/error.h"
 #include "skinsim/core/interrupt.h"
 #include "skinsim/hardware_models/receiver.h"
+#include "skinsim/hardware_models/receiver_bench.h"
 #include "skinsim/hardware_models/receiver_fields.h"
 #include "skinsim/hardware_models/receiver_model.h"
 #include "skinsim/hardware_models/spice_deck.h"
@@ -71,53 +72,34 @@ int run_receiver(const ReceiverOptions& o) {
     throw InputError("receiver: --spice-deck " + o.spice_deck +
                      " is one of the other outputs (-o and its .params.json): one would "
                      "overwrite the other");
-  if (o.module < 0 || o.module >= static_cast<int>(hw.modules.size()))
-    throw InputError("receiver: --module must be in [0, " + std::to_string(hw.modules.size()) +
-                     ")");
-  for (double v : {o.pulse_a, o.ambient_a, o.ripple_a})
-    if (!(v >= 0.0) || !std::isfinite(v))
-      throw InputError("receiver: photocurrents must be >= 0 and finite");
-  if (!(o.duration_s > 0.0) || !(o.sample_period_s > 0.0) || !std::isfinite(o.duration_s))
-    throw InputError("receiver: --duration-s and --sample-period-s must be positive");
-  const double samples = std::floor(o.duration_s / o.sample_period_s + 1e-9);
-  if (samples > 5e7) throw InputError("receiver: more than 5e7 samples requested");
-  const auto fidelity = hardware_models::parse_fidelity(o.fidelity);
-  const auto& module = hw.modules[static_cast<std::size_t>(o.module)];
-  hardware_models::validate_receiver_params(hw.receiver, module);
-  const hardware_models::ReceiverCalibration cal =
-      hardware_models::calibrate_receiver(hw.receiver, module);
-  const hardware_models::ReceiverParams& params = cal.params;
-  hardware_models::ForeignTrain train;
-  train.amplitude_a = o.foreign_a;
-  train.frequency_hz = o.foreign_hz;
-  train.delay_s = o.foreign_delay_s;
-  train.width_s = o.foreign_width_s < 0.0 ? params.pulse_width_s : o.foreign_width_s;
-  if (train.amplitude_a > 0.0 && fidelity != hardware_models::Fidelity::kCircuit)
-    throw InputError("receiver: foreign light needs --fidelity circuit");
-  const auto foreign = hardware_models::foreign_train_pulses(train, o.duration_s);
-
-  hardware_models::ReceiverInput in;
-  in.pulse_photocurrent_a = o.pulse_a;
-  in.ambient_a = o.ambient_a;
-  in.ambient_ripple_a = o.ripple_a;
-  in.ambient_ripple_hz = hw.optics.ambient_ripple_hz;
-  in.foreign = foreign;
-  auto rx = hardware_models::make_receiver(params, module, fidelity, in);
-
+  hardware_models::ReceiverBenchOptions bo;
+  bo.module = o.module;
+  bo.pulse_a = o.pulse_a;
+  bo.ambient_a = o.ambient_a;
+  bo.ripple_a = o.ripple_a;
+  bo.duration_s = o.duration_s;
+  bo.sample_period_s = o.sample_period_s;
+  bo.foreign_a = o.foreign_a;
+  bo.foreign_hz = o.foreign_hz;
+  bo.foreign_delay_s = o.foreign_delay_s;
+  bo.foreign_width_s = o.foreign_width_s;
+  bo.fidelity = hardware_models::parse_fidelity(o.fidelity);
   std::ostringstream csv;
   csv.precision(10);
   csv << "time_s,vout_v,v1_v,v2_v,vco_hz,digital\n";
-  const long n = static_cast<long>(samples);
-  for (long k = 0; k <= n; ++k) {
-    if ((k & 4095) == 0) throw_if_interrupted();
-    const double t = static_cast<double>(k) * o.sample_period_s;
-    rx->advance_to(t);
-    csv << t << "," << rx->analog_out_v() << "," << rx->v1_v() << "," << rx->v2_v() << ","
-        << rx->vco_hz() << "," << (rx->digital_out() ? 1 : 0) << "\n";
-  }
+  const hardware_models::ReceiverBench bench =
+      hardware_models::run_receiver_bench(hw, bo, [&](const hardware_models::ReceiverBenchRow& r) {
+        csv << r.t_s << "," << r.vout_v << "," << r.v1_v << "," << r.v2_v << "," << r.vco_hz << ","
+            << (r.digital ? 1 : 0) << "\n";
+      });
+  const hardware_models::ReceiverCalibration& cal = bench.calibration;
+  const hardware_models::ReceiverParams& params = cal.params;
+  const auto& module = hw.modules[static_cast<std::size_t>(o.module)];
+  const hardware_models::ForeignTrain& train = bench.train;
+  const hardware_models::ReceiverInput& in = bench.input;
 
   nlohmann::ordered_json j;
-  j["fidelity"] = hardware_models::fidelity_name(fidelity);
+  j["fidelity"] = hardware_models::fidelity_name(bo.fidelity);
   j["module"] = o.module;
   j["module_f0_hz"] = module.f0_hz;
   j["module_phase0_cycles"] = module.phase0;
@@ -134,22 +116,22 @@ int run_receiver(const ReceiverOptions& o) {
                                    {"frequency_hz", train.frequency_hz},
                                    {"delay_s", train.delay_s},
                                    {"width_s", train.width_s},
-                                   {"pulses", foreign.size()}};
+                                   {"pulses", bench.foreign_pulses}};
   j["bench"] = {{"duration_s", o.duration_s}, {"sample_period_s", o.sample_period_s}};
   j["derived"] = {{"digital_threshold_v1_rise_v", hardware_models::digital_threshold_v(params)},
                   {"lock_threshold_photocurrent_a", cal.lock_threshold_a},
                   {"nominal_photocurrent_a", cal.nominal_photocurrent_a},
-                  {"settled_analog_out_v", rx->settled_analog_out_v()}};
+                  {"settled_analog_out_v", bench.settled_analog_out_v}};
 
   std::string deck;
   if (!o.spice_deck.empty()) {
-    hardware_models::SpiceBench bench;
-    bench.input = in;
-    bench.input.foreign.clear();  // the same light, written as a PULSE source
-    bench.foreign_train = train;
-    bench.duration_s = o.duration_s;
-    bench.output_file = std::filesystem::path(o.spice_deck).replace_extension(".out").string();
-    deck = hardware_models::spice_deck(params, module, bench);
+    hardware_models::SpiceBench spice;
+    spice.input = in;
+    spice.input.foreign.clear();  // the same light, written as a PULSE source
+    spice.foreign_train = train;
+    spice.duration_s = o.duration_s;
+    spice.output_file = std::filesystem::path(o.spice_deck).replace_extension(".out").string();
+    deck = hardware_models::spice_deck(params, module, spice);
   }
   // Everything is computed: now write, so a failure above leaves no output behind.
   const std::string params_text = traces::json_text(j);
