@@ -1,5 +1,5 @@
 # One subfolder per code folder (core is header-only and tested through the others).
 foreach(dir numerics models hardware_models controller scenario traces worlds scheduler simulation sweep
-            apps)
+            apps python)
   add_subdirectory(${dir})
 endforeach()

@@ -31,8 +31,8 @@ class Simulation:
 
     scenario: a scenario file (path) or a dict of sections (the YAML tree); set: --set
     overrides as a dict {"key.path": value} or a list of "key.path=value" strings; out: the
-    output folder (the folder `skinsim run -o` writes; None: a temporary one, removed with
-    this object, so that signals() works; traces=False: none at all); force, plots: as
+    output folder (the folder `skinsim run -o` writes; None: a temporary one without plots,
+    removed with this object, so that signals() works; traces=False: none at all); force, plots: as
     `skinsim run --force`, without `--no-plot`; shuffle: --shuffle SEED; held_reference:
     --held-reference; max_output_gb, max_events: the run's guards.
 
@@ -143,8 +143,8 @@ class Simulation:
         if out is not None:
             if self._started:
                 raise _skinsim.InputError("the output folder is chosen before the run's first step")
+            self._sim.set_output(os.fspath(out), bool(force), bool(plots))
             self._out = os.fspath(out)
-            self._sim.set_output(self._out, bool(force), bool(plots))
         return self.finish(True)
 
     # --- outputs ---

@@ -76,13 +76,14 @@ void Simulation::set_output(const std::optional<std::filesystem::path>& out, boo
                             bool plots) {
   if (session_ || result_)
     throw InputError("the output folder is chosen before the run's first step");
-  out_.reset();
+  // The folder's rule is checked before anything changes: a refused folder keeps the old.
+  std::unique_ptr<traces::OutputDir> dir;
+  if (out) dir = std::make_unique<traces::OutputDir>(*out, traces::run_output_rule(force));
+  out_ = std::move(dir);
   options_.out = out;
   options_.force = force;
   options_.plots = plots;
-  if (!out) return;
-  out_ = std::make_unique<traces::OutputDir>(*out, traces::run_output_rule(force));
-  if (options_.staging_note) *options_.staging_note = out_->staging();
+  if (out_ && options_.staging_note) *options_.staging_note = out_->staging();
 }
 
 scheduler::CosimSession& Simulation::session() {

@@ -13,7 +13,8 @@ foreach(dir ${golden_dirs})
   endif()
 endforeach()
 add_test(NAME install_find_package
-  COMMAND bash ${apps_dir}/install_check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  COMMAND bash ${apps_dir}/install_check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+    ${Python3_EXECUTABLE})
 find_program(SKINSIM_MPIRUN NAMES mpirun mpiexec)
 if(SKINSIM_MPIRUN)
   add_test(NAME study_mpi_one_vs_two_and_resume
