@@ -86,9 +86,9 @@ int run_run(const RunOptions& o) {
   }
   const report::Expectation& e = result->expectation;
   const scenario::Scenario& s = sim.initial_scenario();
-  std::cout << s.name << ": " << r.result << " (";
+  std::cout << s.name << ": " << scenario::to_string(r.result) << " (";
   for (std::size_t i = 0; i < r.legs.size(); ++i)
-    std::cout << (i ? ", " : "") << "leg " << i << " " << r.legs[i].result;
+    std::cout << (i ? ", " : "") << "leg " << i << " " << scenario::to_string(r.legs[i].result);
   std::cout << "), ";
   if (std::isfinite(r.min_clearance_m))
     std::cout << "min clearance " << r.min_clearance_m * 1000 << " mm, ";

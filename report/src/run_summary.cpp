@@ -19,8 +19,10 @@ Expectation check_expectations(const scenario::Scenario& s, const scheduler::Cos
   };
   const auto& want = s.expect.leg_results;
   for (std::size_t i = 0; i < want.size(); ++i) {
-    const std::string got = i < r.legs.size() ? r.legs[i].result : "not run";
-    if (got != want[i]) fail("leg " + std::to_string(i) + ": expected " + want[i] + ", got " + got);
+    const bool ran = i < r.legs.size();
+    if (!ran || r.legs[i].result != want[i])
+      fail("leg " + std::to_string(i) + ": expected " + scenario::to_string(want[i]) + ", got " +
+           (ran ? scenario::to_string(r.legs[i].result) : "not run"));
   }
   if (!(r.min_clearance_m > s.expect.min_clearance_m))
     fail("minimum clearance " + std::to_string(r.min_clearance_m) + " m is not above " +
@@ -37,7 +39,7 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
   j["scenario"] = s.name;
   j["scenario_hash"] = scenario::scenario_hash(s);
   j["software_version"] = SKINSIM_VERSION;
-  j["result"] = r.result;
+  j["result"] = scenario::to_string(r.result);
   j["fidelity"] = r.fidelity;
   // The speed approximations the traces were computed with (docs/cosim.md).
   j["arm_rk4_substeps"] = s.sim.arm_rk4_substeps;
@@ -51,7 +53,7 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
   j["sim_time_s"] = r.sim_time.seconds();
   nlohmann::json legs = nlohmann::json::array();
   for (const auto& l : r.legs) {
-    legs.push_back({{"result", l.result},
+    legs.push_back({{"result", scenario::to_string(l.result)},
                     {"reason", l.reason},
                     {"target_theta1_deg", l.target_theta1_deg},
                     {"target_theta2_deg", l.target_theta2_deg},

@@ -136,9 +136,8 @@ void visit(ParamVisitor& v, TimingModelParams& p) {
 }
 
 void visit(ParamVisitor& v, ExpectParams& p) {
-  v.texts("leg_results", p.leg_results,
-          {"reached", "unreachable", "collision", "aborted", "timeout"},
-          "expected result per leg; empty = not checked");
+  v.choices("leg_results", p.leg_results, kLegOutcomeNames,
+            "expected result per leg; empty = not checked");
   v.number("min_clearance_m", p.min_clearance_m, Range::closed(0, 100), "m",
            "the run must stay strictly above this clearance");
   v.boolean("timing_pass", p.timing_pass, "timing verification must pass");

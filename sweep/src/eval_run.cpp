@@ -14,7 +14,7 @@ CaseMetrics evaluate_run_case(const CaseInput& input, scheduler::HardwareCache* 
   options.hardware = hardware;
   const scheduler::CosimResult r = scheduler::run_cosimulation(input.scenario, options, nullptr);
   int reached = 0;
-  for (const auto& leg : r.legs) reached += leg.result == "reached";
+  for (const auto& leg : r.legs) reached += leg.result == scenario::LegOutcome::kReached;
   CaseMetrics m;
   m.values = {
       {"min_clearance_m", r.min_clearance_m},
@@ -32,7 +32,7 @@ CaseMetrics evaluate_run_case(const CaseInput& input, scheduler::HardwareCache* 
   };
   std::string status = scheduler::to_string(r.status.reason);
   if (!r.status.ok()) status += ": " + r.status.component + ": " + r.status.message;
-  m.labels = {{"result", r.result}, {"status", status}};
+  m.labels = {{"result", scenario::to_string(r.result)}, {"status", status}};
   return m;
 }
 

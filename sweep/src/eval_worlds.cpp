@@ -53,7 +53,7 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
   options.hardware = hardware;
   const scheduler::CosimResult r = scheduler::run_cosimulation(sc, options, nullptr);
 
-  const std::string expected = worlds::label_name(w.label);
+  const scenario::LegOutcome expected = worlds::leg_outcome_of(w.label);
   const std::string outcome = detail::world_outcome(expected, r);
   const scheduler::LegResult* leg = r.legs.empty() ? nullptr : &r.legs.back();
   scheduler::HardwareCache own;
@@ -65,8 +65,8 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
                                   units::deg_to_rad(w.target_theta2_deg)};
   const double closing_bound = worlds::bug2_bound_over_rad(
       w.map, s_rad, t_rad, w.following_distance_m, closing_m, kBoundStep_m, w.limit_margin_deg);
-  const std::string got = leg ? leg->result : r.result;
-  const bool verdict = got == "reached" || got == "unreachable";
+  const scenario::LegOutcome got = detail::world_got(r);
+  const bool verdict = scenario::is_verdict(got);
   // The planner's path (up to T's tolerance disc), against Bug2's bound for the planner.
   const double path = leg ? leg->path_to_target_rad : 0.0;
   const double nan = std::nan("");
@@ -96,8 +96,8 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
   std::string status = scheduler::to_string(r.status.reason);
   if (!r.status.ok()) status += ": " + r.status.component + ": " + r.status.message;
   m.labels = {{"world_id", w.id},
-              {"expected", expected},
-              {"got", got},
+              {"expected", scenario::to_string(expected)},
+              {"got", scenario::to_string(got)},
               {"outcome", outcome},
               {"reason", leg ? leg->reason : ""},
               {"status", status}};

@@ -19,11 +19,17 @@ double rounded(double x, double per_unit) { return std::round(x * per_unit) / pe
 
 }  // namespace
 
-std::string world_outcome(const std::string& expected, const scheduler::CosimResult& r) {
-  const std::string got = r.legs.empty() ? r.result : r.legs.back().result;
-  if (r.contact_count > 0 || got == "collision" || r.min_clearance_m <= 0) return "contact";
-  if (got == "timeout") return "timeout";
-  if (!r.status.ok() || got == "aborted" || got.empty()) return "error";
+scenario::LegOutcome world_got(const scheduler::CosimResult& r) {
+  return r.legs.empty() ? r.result : r.legs.back().result;
+}
+
+std::string world_outcome(scenario::LegOutcome expected, const scheduler::CosimResult& r) {
+  using scenario::LegOutcome;
+  const LegOutcome got = world_got(r);
+  if (r.contact_count > 0 || got == LegOutcome::kCollision || r.min_clearance_m <= 0)
+    return "contact";
+  if (got == LegOutcome::kTimeout) return "timeout";
+  if (!r.status.ok() || got == LegOutcome::kAborted || got == LegOutcome::kNone) return "error";
   return got == expected ? "correct" : "wrong";
 }
 

@@ -21,10 +21,12 @@ inline constexpr const char* kHitTheta2 = "hit_theta2_deg";
 inline constexpr const char* kLeaveTheta1 = "leave_theta1_deg";
 inline constexpr const char* kLeaveTheta2 = "leave_theta2_deg";
 
+// What a world's run got: its last leg's outcome (the run's without legs).
+scenario::LegOutcome world_got(const scheduler::CosimResult& r);
 // correct | wrong | timeout | contact | error: contact if the arm touched an obstacle (or
 // the clearance reached 0), else timeout, else error for a run that ended in an error or
 // was aborted, else correct when the leg's result is the expected label, else wrong.
-std::string world_outcome(const std::string& expected, const scheduler::CosimResult& r);
+std::string world_outcome(scenario::LegOutcome expected, const scheduler::CosimResult& r);
 
 // The path record as series: points at least 0.2 deg apart (or at a mode change; the first
 // and last always), at most 6000, degrees rounded to 0.001 and times to 1 ms.

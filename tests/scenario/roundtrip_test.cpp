@@ -135,7 +135,7 @@ TEST(RoundTrip, AwkwardValuesSurvive) {
   s.arm.dynamics.m_sin_kgm2 = 5e-324;                    // smallest subnormal
   s.arm.dynamics.g1_cos_kgm = std::nextafter(1e4, 0.0);  // 17 digits, just inside its bound
   s.host.abort_at = SimTime::ns(1);
-  s.expect.leg_results = {"reached"};
+  s.expect.leg_results = {LegOutcome::kReached};
   s.host.targets = {TargetParams{1, 2, 0}};
   const LoadResult r = load_scenario_from_string(to_yaml(s), "awkward.yaml");
   ASSERT_TRUE(r.ok()) << format(r.diagnostics);

@@ -184,7 +184,7 @@ TEST(Simulation, ObstacleMovedOntoTheArmIsAContact) {
   // Onto the upper arm at (0, 0): the watchdog's next check finds the contact.
   sim.set({"world.obstacles[0].x_m=0.3", "world.obstacles[0].y_m=0"});
   const SimulationResult& r = sim.finish();
-  EXPECT_EQ(r.run.result, "collision");
+  EXPECT_EQ(r.run.result, scenario::LegOutcome::kCollision);
   EXPECT_GT(r.run.contact_count, 0);
   EXPECT_LT(r.run.sim_time, SimTime::ms(150));
 }
@@ -197,7 +197,7 @@ TEST(Simulation, ChangedTargetOfTheActiveLegIsReached) {
   sim.set({"host.targets[0].theta1_deg=-30", "host.targets[0].theta2_deg=20"});
   const SimulationResult& r = sim.finish();
   ASSERT_EQ(r.run.legs.size(), 1u);
-  EXPECT_EQ(r.run.legs[0].result, "reached");
+  EXPECT_EQ(r.run.legs[0].result, scenario::LegOutcome::kReached);
   EXPECT_EQ(r.run.legs[0].target_theta1_deg, -30);
   const scheduler::CosimProbe end = sim.probe();
   EXPECT_NEAR(end.theta1_rad, -30 * M_PI / 180, 0.05);
@@ -270,7 +270,7 @@ TEST(Simulation, StoppedNowEndsTheLegAborted) {
   const SimulationResult& r = sim.finish(false);
   EXPECT_EQ(r.run.sim_time, SimTime::ms(700));
   ASSERT_EQ(r.run.legs.size(), 1u);
-  EXPECT_EQ(r.run.legs[0].result, "aborted");
+  EXPECT_EQ(r.run.legs[0].result, scenario::LegOutcome::kAborted);
   EXPECT_EQ(r.run.status.reason, scheduler::RunStatus::kStopped);
   EXPECT_FALSE(r.expectation.met);
   EXPECT_THROW(sim.advance_to(SimTime::s(1)), InputError);

@@ -55,7 +55,8 @@ TEST(Generate, FilesLoadAsTheSameWorldWithTheStatedClearance) {
     scenario::Scenario expect = reference();
     apply_world(w, expect);
     EXPECT_EQ(scenario::to_yaml(r.scenario), scenario::to_yaml(expect)) << text;
-    EXPECT_EQ(r.scenario.expect.leg_results, std::vector<std::string>{label_name(w.label)});
+    EXPECT_EQ(r.scenario.expect.leg_results, std::vector{leg_outcome_of(w.label)});
+    EXPECT_NE(leg_outcome_of(w.label), scenario::LegOutcome::kNone);  // never ambiguous
     EXPECT_NE(text.find("# " + w.id), std::string::npos);
     EXPECT_NE(text.find("seed 3, index " + std::to_string(i)), std::string::npos);
     // S and T inside the limits, at least f + margin from every obstacle (the file's world).

@@ -108,7 +108,7 @@ void apply_world(const GeneratedWorld& w, scenario::Scenario& s) {
   s.host.start_theta1_deg = w.start_theta1_deg;
   s.host.start_theta2_deg = w.start_theta2_deg;
   s.host.targets = {scenario::TargetParams{w.target_theta1_deg, w.target_theta2_deg, 0.0}};
-  s.expect.leg_results = {label_name(w.label)};
+  s.expect.leg_results = {leg_outcome_of(w.label)};
   s.expect.min_clearance_m = 0.0;
 }
 

@@ -56,16 +56,21 @@ double oracle_margin_m(const models::ArmGeometryParams& arm, double step_deg) {
   return oracle_erosion_m(arm, step_deg) + kClearanceAccuracy_m;
 }
 
-const char* label_name(Label l) {
+scenario::LegOutcome leg_outcome_of(Label l) {
   switch (l) {
     case Label::kReached:
-      return "reached";
+      return scenario::LegOutcome::kReached;
     case Label::kUnreachable:
-      return "unreachable";
+      return scenario::LegOutcome::kUnreachable;
     case Label::kAmbiguous:
       break;
   }
-  return "ambiguous";
+  return scenario::LegOutcome::kNone;
+}
+
+const char* label_name(Label l) {
+  if (l == Label::kAmbiguous) return "ambiguous";
+  return name_of(scenario::kLegOutcomeNames, leg_outcome_of(l)).data();  // literals: terminated
 }
 
 // Rounds to the nearest grid index in each joint; false when the pose is off the map.

@@ -71,7 +71,8 @@ std::string world_scenario_yaml(const GeneratedWorld& w) {
   s += "  start_theta2_deg: " + format_double(w.start_theta2_deg) + "\n";
   s += "  targets:\n    - {theta1_deg: " + format_double(w.target_theta1_deg) +
        ", theta2_deg: " + format_double(w.target_theta2_deg) + "}\n";
-  s += "expect:\n  leg_results: [\"" + label + "\"]\n  min_clearance_m: 0\n";
+  s += "expect:\n  leg_results: [\"" + scenario::to_string(leg_outcome_of(w.label)) +
+       "\"]\n  min_clearance_m: 0\n";
   return s;
 }
 

@@ -5,6 +5,8 @@
 
 namespace skinsim::scheduler::cosim {
 
+using scenario::LegOutcome;
+
 HostProcess::HostProcess(Kernel& kernel, OwnerId owner, const scenario::Scenario& sc, Buses& buses,
                          PlannerProcess& planner, PumaProcess& puma, CosimResult& report)
     : kernel_(kernel),
@@ -18,13 +20,13 @@ HostProcess::HostProcess(Kernel& kernel, OwnerId owner, const scenario::Scenario
 void HostProcess::start() {
   if (sc_.host.targets.empty()) {
     kernel_.schedule(SimTime::ns(0), kPrioHost, owner_, "host.done",
-                     [this] { finish("", "no targets"); });
+                     [this] { finish(LegOutcome::kNone, "no targets"); });
   } else {
     kernel_.schedule(SimTime::ns(0), kPrioHost, owner_, "host.start", [this] { start_leg(0); });
   }
   if (sc_.host.abort_at > SimTime::ns(0))
     kernel_.schedule(sc_.host.abort_at, kPrioHost, owner_, "host.abort",
-                     [this] { stop("aborted", "aborted by the host"); });
+                     [this] { stop(LegOutcome::kAborted, "aborted by the host"); });
 }
 
 // The planner's parameters for `target` (its own gain, when it has one).
@@ -50,10 +52,10 @@ void HostProcess::start_leg(std::size_t leg) {
   r.start = now;
   report_.legs.push_back(r);
   leg_timeout_ = kernel_.schedule(now + sc_.host.leg_timeout, kPrioHost, owner_, "host.leg_timeout",
-                                  [this] { end_leg("timeout", "leg timeout"); });
+                                  [this] { end_leg(LegOutcome::kTimeout, "leg timeout"); });
 }
 
-void HostProcess::end_leg(const std::string& result, const std::string& reason) {
+void HostProcess::end_leg(LegOutcome result, const std::string& reason) {
   if (!buses_.leg_active || finished_) return;
   const SimTime now = kernel_.now();
   buses_.leg_active = false;
@@ -68,7 +70,7 @@ void HostProcess::end_leg(const std::string& result, const std::string& reason) 
   if (r.follow_cycles > 0) r.follow_turn_deg_mean /= r.follow_cycles;
   puma_.end_leg();
   buses_.command_register = {0, 0};  // the host stops the arm
-  if (result == "collision" || result == "timeout" || result == "aborted") {
+  if (scenario::ends_run(result)) {
     finish(result, reason);
     return;
   }
@@ -78,7 +80,8 @@ void HostProcess::end_leg(const std::string& result, const std::string& reason) 
     kernel_.schedule(when, kPrioHost, owner_, "host.next_leg", [this, next] { start_leg(next); });
   } else {
     legs_done_ = true;
-    kernel_.schedule(when, kPrioHost, owner_, "host.done", [this] { finish("", "all legs done"); });
+    kernel_.schedule(when, kPrioHost, owner_, "host.done",
+                     [this] { finish(LegOutcome::kNone, "all legs done"); });
   }
 }
 
@@ -94,7 +97,7 @@ void HostProcess::retarget() {
   r.kp_deg_per_v = p.kp_deg_per_v;
 }
 
-void HostProcess::stop(const std::string& result, const std::string& reason) {
+void HostProcess::stop(LegOutcome result, const std::string& reason) {
   if (buses_.leg_active)
     end_leg(result, reason);
   else
@@ -103,25 +106,25 @@ void HostProcess::stop(const std::string& result, const std::string& reason) {
 
 void HostProcess::run_ended(const RunStatus& status) {
   if (status.reason == RunStatus::kError) {
-    report_.result = "aborted";
-    if (!report_.legs.empty() && report_.legs.back().result.empty()) {
-      report_.legs.back().result = "aborted";
+    report_.result = LegOutcome::kAborted;
+    if (!report_.legs.empty() && report_.legs.back().result == LegOutcome::kNone) {
+      report_.legs.back().result = LegOutcome::kAborted;
       report_.legs.back().reason = status.component + ": " + status.message;
       report_.legs.back().end = kernel_.now();
     }
   } else if (!finished_) {  // max_time reached with a leg still running
-    stop("timeout", "sim.max_time reached");
+    stop(LegOutcome::kTimeout, "sim.max_time reached");
   }
 }
 
-void HostProcess::finish(const std::string& forced, const std::string& why) {
+void HostProcess::finish(LegOutcome forced, const std::string& why) {
   if (finished_) return;
   finished_ = true;
-  std::string overall = forced;
-  if (overall.empty()) {
-    overall = "reached";
+  LegOutcome overall = forced;
+  if (overall == LegOutcome::kNone) {
+    overall = LegOutcome::kReached;
     for (const LegResult& l : report_.legs)
-      if (l.result == "unreachable") overall = "unreachable";
+      if (l.result == LegOutcome::kUnreachable) overall = LegOutcome::kUnreachable;
   }
   report_.result = overall;
   kernel_.request_stop(why);

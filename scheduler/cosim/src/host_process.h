@@ -21,9 +21,9 @@ class HostProcess {
   // Schedules the first leg (or the end, without targets) and the abort.
   void start();
   // Ends the current leg with `result`; a collision, timeout or abort also ends the run.
-  void end_leg(const std::string& result, const std::string& reason);
+  void end_leg(scenario::LegOutcome result, const std::string& reason);
   // Ends the current leg with `result`, or the run when no leg is running.
-  void stop(const std::string& result, const std::string& reason);
+  void stop(scenario::LegOutcome result, const std::string& reason);
   // The run ended at sim.max_time or with an error: what the host reports then.
   void run_ended(const RunStatus& status);
   // The active leg's target changed in the scenario: the planner restarts toward it.
@@ -34,8 +34,8 @@ class HostProcess {
  private:
   void start_leg(std::size_t leg);
   controller::PlannerParams planner_params(const scenario::TargetParams& target) const;
-  // Ends the run. `forced` (non-empty) overrides the result computed from the legs.
-  void finish(const std::string& forced, const std::string& why);
+  // Ends the run. `forced` (other than kNone) overrides the result computed from the legs.
+  void finish(scenario::LegOutcome forced, const std::string& why);
 
   Kernel& kernel_;
   OwnerId owner_;

@@ -75,9 +75,9 @@ void PlannerProcess::write_bytes(controller::VelocityBytes bytes, controller::Dp
   buses_.command_register = {bytes.joint1, bytes.joint2};
   if (!buses_.leg_active || leg != buses_.leg_generation) return;
   if (mode == controller::DppMode::kReached)
-    on_leg_over("reached", dpp_state_.reason);
+    on_leg_over(scenario::LegOutcome::kReached, dpp_state_.reason);
   else if (mode == controller::DppMode::kUnreachable)
-    on_leg_over("unreachable", dpp_state_.reason);
+    on_leg_over(scenario::LegOutcome::kUnreachable, dpp_state_.reason);
 }
 
 }  // namespace skinsim::scheduler::cosim

@@ -24,7 +24,7 @@ class PlannerProcess {
                  CosimResult& report);
 
   // Called when a step ends the current leg: (result, the planner's reason).
-  std::function<void(const std::string&, const std::string&)> on_leg_over;
+  std::function<void(scenario::LegOutcome, const std::string&)> on_leg_over;
   void trace_to(RunTraces* traces) { traces_ = traces; }
   // Null: no injected faults.
   void inject(FaultInjector* faults) { faults_ = faults; }

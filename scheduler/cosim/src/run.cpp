@@ -49,7 +49,7 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
       host_(kernel_, owners_.host, sc, buses_, planner_, puma_, report_),
       watchdog_(kernel_, owners_.host, sc, plant_, buses_, host_, report_),
       recorder_(kernel_, owners_.recorder, sc, plant_, buses_, planner_, watchdog_) {
-  planner_.on_leg_over = [this](const std::string& result, const std::string& reason) {
+  planner_.on_leg_over = [this](scenario::LegOutcome result, const std::string& reason) {
     host_.end_leg(result, reason);
   };
   if (out)
@@ -122,7 +122,7 @@ CosimResult Run::execute() {
 CosimResult Run::finish() {
   if (!over_) {  // stopped by the caller between steps
     status_ = RunStatus{RunStatus::kStopped, kernel_.now(), "caller", "stopped by the caller"};
-    host_.stop("aborted", "stopped by the caller");
+    host_.stop(scenario::LegOutcome::kAborted, "stopped by the caller");
     over_ = true;
   }
   report_.status = status_;

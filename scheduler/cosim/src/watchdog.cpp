@@ -100,7 +100,7 @@ void Watchdog::check() {
   report_.min_clearance_m = std::min(report_.min_clearance_m, c);
   if (c <= 0) {
     ++report_.contact_count;
-    host_.stop("collision", contact_text(cl));
+    host_.stop(scenario::LegOutcome::kCollision, contact_text(cl));
   }
 }
 

@@ -76,7 +76,7 @@ TEST(Cosim, PathToTargetEndsAtTheTargetDisc) {
   const CosimResult r = run_cosimulation(s, {}, nullptr);
   ASSERT_EQ(r.legs.size(), 1u);
   const LegResult& leg = r.legs[0];
-  ASSERT_EQ(leg.result, "reached");
+  ASSERT_EQ(leg.result, scenario::LegOutcome::kReached);
   EXPECT_TRUE(leg.target_entered);
   const double d = units::deg_to_rad(std::hypot(2.0, 27.0));
   const double tol = units::deg_to_rad(s.controller.planner.target_tolerance_deg);

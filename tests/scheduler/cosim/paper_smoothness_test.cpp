@@ -28,8 +28,8 @@ TEST(PaperSmoothness, HigherGainFollowsTheContourLessSmoothly) {
   ASSERT_EQ(kp25.legs.size(), 1u);
   const LegResult& back10 = kp10.legs[1];  // the return leg, from (70, 70) to (0, 0)
   const LegResult& back25 = kp25.legs[0];
-  EXPECT_EQ(back10.result, "reached");
-  EXPECT_EQ(back25.result, "reached");
+  EXPECT_EQ(back10.result, scenario::LegOutcome::kReached);
+  EXPECT_EQ(back25.result, scenario::LegOutcome::kReached);
   EXPECT_EQ(back10.kp_deg_per_v, 10.0);
   EXPECT_EQ(back25.kp_deg_per_v, 25.0);
   ASSERT_GT(back10.follow_cycles, 100);  // both legs do follow the contour for a while

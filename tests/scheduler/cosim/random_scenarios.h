@@ -11,7 +11,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <set>
 #include <string>
 
 #include "random_scenario.h"
@@ -29,8 +28,6 @@ struct PropertyTally {
 // SKINSIM_BINARY_DIR/random-scenario-<seed>.yaml for replay.
 inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
   const std::vector<scenario::SchemaKey> schema = scenario::schema_keys(scenario::Scenario{});
-  const std::set<std::string> verdicts = {"reached", "unreachable", "collision", "aborted",
-                                          "timeout"};
   PropertyTally tally;
   std::map<std::string, int> refused_at;  // first diagnostic's key -> scenarios
   for (int i = 0; i < count; ++i) {
@@ -110,9 +107,9 @@ inline PropertyTally check_random_scenarios(std::uint64_t first, int count) {
       continue;
     }
     ++tally.simulated;
-    if (!verdicts.count(r.result)) fail("no verdict: '" + r.result + "'");
+    if (r.result == scenario::LegOutcome::kNone) fail("no verdict");
     for (const auto& leg : r.legs)
-      if (!verdicts.count(leg.result)) fail("leg without a verdict: '" + leg.result + "'");
+      if (leg.result == scenario::LegOutcome::kNone) fail("leg without a verdict");
     if (std::isnan(r.min_clearance_m) || (!std::isfinite(r.min_clearance_m) && rs.obstacles > 0))
       fail("min clearance not finite: " + std::to_string(r.min_clearance_m));
     if (!std::isfinite(r.path_length_rad)) fail("path length not finite");

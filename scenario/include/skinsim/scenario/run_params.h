@@ -9,6 +9,7 @@
 #include "skinsim/core/names.h"
 #include "skinsim/core/sim_time.h"
 #include "skinsim/hardware_models/hardware_params.h"
+#include "skinsim/scenario/leg_outcome.h"
 
 namespace skinsim::scenario {
 
@@ -109,8 +110,8 @@ struct TimingModelParams {
 };
 
 struct ExpectParams {
-  std::vector<std::string> leg_results;  // per leg: "reached" | "unreachable" | ...
-  double min_clearance_m = 0.0;          // the run must stay strictly above this
+  std::vector<LegOutcome> leg_results;  // per leg
+  double min_clearance_m = 0.0;         // the run must stay strictly above this
   bool timing_pass = true;
 };
 

@@ -91,29 +91,30 @@ class ParamVisitor {
   // parameter header, so the text is parsed here, once, at load). Goes through text().
   template <class E, std::size_t N>
   void choice(std::string_view key, E& value, const NameTable<E, N>& names, std::string_view doc) {
-    std::vector<std::string> choices;
-    std::string current;
-    for (const auto& [name, e] : names) {
-      choices.emplace_back(name);
-      if (e == value) current = name;
-    }
-    text(key, current, choices, doc);
-    for (const auto& [name, e] : names)
-      if (name == current) value = e;
+    std::string current(name_of(names, value));
+    text(key, current, spellings(names), doc);
+    if (const auto e = value_of(names, current)) value = *e;
   }
   // An optional choice: absent (nullopt) unless the file spells one of `names`.
   template <class E, std::size_t N>
   void choice(std::string_view key, std::optional<E>& value, const NameTable<E, N>& names,
               std::string_view doc) {
-    std::vector<std::string> choices;
-    std::string current;
-    for (const auto& [name, e] : names) {
-      choices.emplace_back(name);
-      if (value && e == *value) current = name;
-    }
-    text(key, current, choices, doc);
-    for (const auto& [name, e] : names)
-      if (name == current) value = e;
+    std::string current = value ? std::string(name_of(names, *value)) : std::string();
+    text(key, current, spellings(names), doc);
+    if (const auto e = value_of(names, current)) value = *e;
+  }
+  // A flow list of choices stored as enums, each read through `names` as choice() does.
+  // Goes through texts(); a bad element keeps the whole list as it was.
+  template <class E, std::size_t N>
+  void choices(std::string_view key, std::vector<E>& values, const NameTable<E, N>& names,
+               std::string_view doc) {
+    std::vector<std::string> current;
+    for (const E e : values) current.emplace_back(name_of(names, e));
+    texts(key, current, spellings(names), doc);
+    std::vector<E> out;
+    for (const std::string& s : current)
+      if (const auto e = value_of(names, s)) out.push_back(*e);
+    if (out.size() == current.size()) values = std::move(out);
   }
   // A non-empty flow list of values as YAML text, each a scalar or a flat list (what
   // `--set key=VALUE` takes): a study's swept values. Other visitors see a list of strings.
@@ -159,6 +160,13 @@ class ParamVisitor {
   virtual void error(std::string_view key, const std::string& message) = 0;
 
  protected:
+  // The allowed spellings of a choice, in the table's order (what messages list).
+  template <class E, std::size_t N>
+  static std::vector<std::string> spellings(const NameTable<E, N>& names) {
+    std::vector<std::string> out;
+    for (const auto& entry : names) out.emplace_back(entry.first);
+    return out;
+  }
   virtual bool enter_section(std::string_view key) = 0;
   virtual void leave_section() = 0;
   // Returns the element count to visit, or nullopt to skip the list.

@@ -51,7 +51,8 @@ GeneratedWorld generate_world(const WorldGenParams& p, const scenario::Scenario&
 std::string world_id(std::size_t index);
 
 // Puts the world into a scenario: name, description, world.obstacles, host start and
-// its one target (the planner's Kp), expect.leg_results = {label}, expect.min_clearance_m = 0.
+// its one target (the planner's Kp), expect.leg_results = {leg_outcome_of(label)},
+// expect.min_clearance_m = 0.
 void apply_world(const GeneratedWorld& w, scenario::Scenario& s);
 
 }  // namespace skinsim::worlds

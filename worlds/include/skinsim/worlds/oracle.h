@@ -22,6 +22,7 @@
 #include "skinsim/models/arm_params.h"
 #include "skinsim/models/cspace.h"
 #include "skinsim/models/world.h"
+#include "skinsim/scenario/leg_outcome.h"
 
 namespace skinsim::worlds {
 
@@ -41,7 +42,10 @@ double oracle_erosion_m(const models::ArmGeometryParams& arm, double step_deg);
 double oracle_margin_m(const models::ArmGeometryParams& arm, double step_deg);
 
 enum class Label { kReached, kUnreachable, kAmbiguous };
-const char* label_name(Label l);  // "reached" | "unreachable" | "ambiguous"
+// The leg outcome a label expects (kNone for ambiguous, which the generator drops).
+scenario::LegOutcome leg_outcome_of(Label l);
+// "reached" | "unreachable" (the outcomes' spellings) | "ambiguous".
+const char* label_name(Label l);
 
 struct OracleInput {
   double following_distance_m = 0.0635;

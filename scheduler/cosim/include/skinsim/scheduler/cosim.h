@@ -102,7 +102,7 @@ void refuse_beyond_limits(const scenario::Scenario& scenario, const CosimOptions
                           bool with_output);
 
 struct LegResult {
-  std::string result;  // reached | unreachable | collision | aborted | timeout
+  scenario::LegOutcome result = scenario::LegOutcome::kNone;  // kNone while it runs
   double target_theta1_deg = 0, target_theta2_deg = 0;
   double kp_deg_per_v = 0;
   SimTime start, end;
@@ -163,7 +163,9 @@ struct FaultRecord {
 };
 
 struct CosimResult {
-  std::string result;  // overall: collision > timeout > aborted > unreachable > reached
+  // Overall: the run-ending outcome (collision, timeout, aborted) if any, else unreachable
+  // if a leg was, else reached.
+  scenario::LegOutcome result = scenario::LegOutcome::kNone;
   std::vector<LegResult> legs;
   double min_clearance_m = 0;  // over the whole run, from the true geometry
   int contact_count = 0;       // watchdog checks that found the arm touching an obstacle
@@ -185,7 +187,7 @@ struct CosimResult {
 // fidelity, shared read-only; without it the run compiles its own. A model compiled from
 // other inputs is a std::logic_error.
 // Bad scenario values throw skinsim::InputError before the run starts; a failure during the
-// run ends it with status.reason == kError and result "aborted".
+// run ends it with status.reason == kError and result LegOutcome::kAborted.
 CosimResult run_cosimulation(const scenario::Scenario& scenario, const CosimOptions& options,
                              traces::OutputDir* out,
                              std::shared_ptr<const CompiledModel> model = nullptr);
