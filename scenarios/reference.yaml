@@ -72,8 +72,6 @@ hardware:
     tip_fan_span_deg: 180               # [deg] span of a fan
   optics:
     rays_per_beam: 48                   # rays sampled per beam
-    bundle: "profile_spiral"            # ray bundle layout; one of spiral | profile_spiral | rings
-    bundle_rings: 3                     # rings of the rings bundle
     beam_profile_sigma_deg: 7.5         # [deg] Gaussian LED profile off axis
     detector_half_angle_deg: 20         # [deg] acceptance half-angle of the phototransistor
     specular_tolerance_deg: 2           # [deg] a mirror returns light only this close to normal

@@ -44,7 +44,50 @@ bool line_of_sight(const models::World& world, const Eigen::Vector3d& a, const E
 
 }  // namespace
 
+// The profile spiral: the golden spiral with ray i at the cos(theta) where the profile's
+// cumulative power (from the axis) is (i + 1/2) / N (table of 4000 trapezoids in u,
+// inverted linearly), all weights 1/N: the rays' density follows the profile.
+RayBundle profile_spiral_bundle(const OpticsParams& optics, const SkinLayoutParams& layout,
+                                std::uint64_t seed) {
+  const int m = 4000, N = optics.rays_per_beam;
+  SKINSIM_INVARIANT(N >= 1 && N <= kMaxRaysPerBeam, "optics.rays_per_beam in [1, kMaxRaysPerBeam]");
+  Rng rng(seed, "optics");
+  const double r0 = rng.uniform();  // the bundle's one seeded rotation
+  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+  const double sigma = units::deg_to_rad(optics.beam_profile_sigma_deg);
+  const double u0 = std::cos(units::deg_to_rad(layout.beam_half_angle_deg));
+  std::vector<double> u(m + 1), cdf(m + 1, 0.0);
+  auto p = [&](double x) {
+    const double th = std::acos(std::min(1.0, x));
+    return std::exp(-th * th / (2.0 * sigma * sigma));
+  };
+  for (int k = 0; k <= m; ++k) u[static_cast<std::size_t>(k)] = 1.0 - (1.0 - u0) * k / m;
+  for (int k = 1; k <= m; ++k) {
+    const std::size_t kk = static_cast<std::size_t>(k);
+    cdf[kk] = cdf[kk - 1] + 0.5 * (p(u[kk - 1]) + p(u[kk])) * (u[kk - 1] - u[kk]);
+  }
+  RayBundle b;
+  for (int i = 0; i < N; ++i) {
+    const double target = (i + 0.5) / N * cdf.back();
+    const std::size_t k =
+        static_cast<std::size_t>(std::lower_bound(cdf.begin(), cdf.end(), target) - cdf.begin());
+    const std::size_t k1 = std::max<std::size_t>(k, 1);
+    const double f = (target - cdf[k1 - 1]) / (cdf[k1] - cdf[k1 - 1]);
+    const double ct = u[k1 - 1] + f * (u[k1] - u[k1 - 1]);
+    const double st = std::sqrt(std::max(0.0, 1.0 - ct * ct));
+    double frac = i * golden + r0;
+    frac -= std::floor(frac);
+    const double ph = 2.0 * units::kPi * frac;
+    b.dirs.emplace_back(st * std::cos(ph), st * std::sin(ph), ct);
+    b.weights.push_back(1.0 / N);
+  }
+  return b;
+}
+
 Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::uint64_t seed)
+    : Optics(optics, layout, profile_spiral_bundle(optics, layout, seed)) {}
+
+Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, RayBundle bundle)
     : p_(optics),
       half_angle_(units::deg_to_rad(layout.beam_half_angle_deg)),
       det_half_angle_(units::deg_to_rad(optics.detector_half_angle_deg)),
@@ -52,10 +95,13 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
       cos_half_(std::cos(half_angle_)),
       sin_half_(std::sin(half_angle_)),
       cos_det_(std::cos(det_half_angle_)),
-      cos_spec_(std::cos(units::deg_to_rad(optics.specular_tolerance_deg))) {
+      cos_spec_(std::cos(units::deg_to_rad(optics.specular_tolerance_deg))),
+      dirs_(std::move(bundle.dirs)),
+      weights_(std::move(bundle.weights)) {
   // What the schema guarantees (keys_hardware.cpp) and the bundle and cone maths need.
-  SKINSIM_INVARIANT(p_.rays_per_beam >= 1 && p_.rays_per_beam <= kMaxRaysPerBeam,
-                    "optics.rays_per_beam in [1, kMaxRaysPerBeam]");
+  SKINSIM_INVARIANT(!dirs_.empty() && dirs_.size() <= static_cast<std::size_t>(kMaxRaysPerBeam) &&
+                        weights_.size() == dirs_.size(),
+                    "optics: a bundle of 1 to kMaxRaysPerBeam rays, one weight each");
   SKINSIM_INVARIANT(
       layout.beam_half_angle_deg >= kMinConeHalfAngleDeg && layout.beam_half_angle_deg < 90.0,
       "layout.beam_half_angle_deg in [0.1, 90)");
@@ -68,6 +114,15 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
   SKINSIM_INVARIANT(optics.responsivity_a >= 0.0 && optics.ambient_dc_a >= 0.0 &&
                         optics.ambient_ripple_a >= 0.0 && optics.ambient_ripple_hz >= 0.0,
                     "optics responsivity and ambient values >= 0");
+  // The cone culling is exact only for rays inside the cone; the coupling's scale needs the
+  // power fractions to sum to one.
+  double wsum = 0.0;
+  for (std::size_t i = 0; i < dirs_.size(); ++i) {
+    SKINSIM_INVARIANT(std::fabs(dirs_[i].norm() - 1.0) < 1e-12 && dirs_[i].z() >= cos_half_ - 1e-12,
+                      "optics: bundle directions are unit vectors inside the beam's cone");
+    wsum += weights_[i];
+  }
+  SKINSIM_INVARIANT(std::fabs(wsum - 1.0) < 1e-9, "optics: bundle weights sum to 1");
 
   // Normalisation of the profile: Z = 2 pi int_0^theta_max exp(-t^2/2s^2) sin t dt (Simpson).
   const int n = 2000;
@@ -80,21 +135,6 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
   }
   norm_ = 2.0 * units::kPi * z * h / 3.0;
 
-  // The bundle: equal solid-angle spiral over the cap, one seeded rotation.
-  Rng rng(seed, "optics");
-  const double r0 = rng.uniform();
-  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
-  switch (p_.bundle) {
-    case Bundle::kRings:
-      build_rings(r0, golden);
-      break;
-    case Bundle::kProfileSpiral:
-      build_profile_spiral(r0, golden);
-      break;
-    case Bundle::kSpiral:
-      build_spiral(r0, golden);
-      break;
-  }
   // The bundle's components in structure-of-arrays form, zero-padded to whole groups of 4.
   const std::size_t n4 = (dirs_.size() + 3) / 4 * 4;
   for (auto* v : {&bundle_x_, &bundle_y_, &bundle_z_}) v->assign(n4, 0.0);
@@ -102,160 +142,6 @@ Optics::Optics(const OpticsParams& optics, const SkinLayoutParams& layout, std::
     bundle_x_[i] = dirs_[i].x();
     bundle_y_[i] = dirs_[i].y();
     bundle_z_[i] = dirs_[i].z();
-  }
-}
-
-// The equal solid-angle spiral over the cap (optics.bundle = spiral).
-void Optics::build_spiral(double r0, double golden) {
-  const int N = p_.rays_per_beam;
-  const double one_minus_cos = 1.0 - std::cos(half_angle_);
-  double wsum = 0.0;
-  for (int i = 0; i < N; ++i) {
-    const double ct = 1.0 - (i + 0.5) / N * one_minus_cos;
-    const double st = std::sqrt(std::max(0.0, 1.0 - ct * ct));
-    double frac = i * golden + r0;
-    frac -= std::floor(frac);
-    const double ph = 2.0 * units::kPi * frac;
-    dirs_.emplace_back(st * std::cos(ph), st * std::sin(ph), ct);
-    const double t = std::acos(ct);
-    weights_.push_back(std::exp(-t * t / (2.0 * sigma_ * sigma_)));
-    wsum += weights_.back();
-  }
-  for (auto& w : weights_) w /= wsum;
-}
-
-// Gauss quadrature for the profile-weighted measure on the cap in u = cos(theta): n nodes
-// u_j and weights W_j (sum 1) with sum W_j g(u_j) = int g(u) p(u) du / int p(u) du exactly
-// for polynomials g of degree < 2n. Recurrence coefficients by the discretised Stieltjes
-// procedure (composite Simpson, 4000 intervals, in t = (u - u0) / (1 - u0)), nodes and
-// weights from the Jacobi matrix (Golub-Welsch).
-namespace {
-std::vector<std::pair<double, double>> profile_gauss_nodes(int n, double half_angle_rad,
-                                                           double sigma_rad) {
-  const int m = 4000;
-  const double u0 = std::cos(half_angle_rad);
-  std::vector<double> t(m + 1), w(m + 1);
-  for (int k = 0; k <= m; ++k) {
-    t[static_cast<std::size_t>(k)] = static_cast<double>(k) / m;
-    const double u = u0 + t[static_cast<std::size_t>(k)] * (1.0 - u0);
-    const double th = std::acos(std::min(1.0, u));
-    w[static_cast<std::size_t>(k)] = (k == 0 || k == m ? 1.0 : (k % 2 ? 4.0 : 2.0)) *
-                                     std::exp(-th * th / (2.0 * sigma_rad * sigma_rad));
-  }
-  std::vector<double> alpha(static_cast<std::size_t>(n)), beta(static_cast<std::size_t>(n));
-  std::vector<double> prev(m + 1, 0.0), cur(m + 1, 1.0), next(m + 1);
-  double norm_prev = 1.0;
-  for (int j = 0; j < n; ++j) {
-    double nrm = 0.0, xm = 0.0;
-    for (int k = 0; k <= m; ++k) {
-      const double c2 = w[static_cast<std::size_t>(k)] * cur[static_cast<std::size_t>(k)] *
-                        cur[static_cast<std::size_t>(k)];
-      nrm += c2;
-      xm += c2 * t[static_cast<std::size_t>(k)];
-    }
-    alpha[static_cast<std::size_t>(j)] = xm / nrm;
-    beta[static_cast<std::size_t>(j)] = j == 0 ? nrm : nrm / norm_prev;
-    for (int k = 0; k <= m; ++k) {
-      const std::size_t kk = static_cast<std::size_t>(k);
-      next[kk] = (t[kk] - alpha[static_cast<std::size_t>(j)]) * cur[kk] -
-                 (j == 0 ? 0.0 : beta[static_cast<std::size_t>(j)]) * prev[kk];
-    }
-    prev.swap(cur);
-    cur.swap(next);
-    norm_prev = nrm;
-  }
-  Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(n, n);
-  for (int j = 0; j < n; ++j) {
-    jac(j, j) = alpha[static_cast<std::size_t>(j)];
-    if (j + 1 < n) jac(j, j + 1) = jac(j + 1, j) = std::sqrt(beta[static_cast<std::size_t>(j + 1)]);
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(jac);
-  std::vector<std::pair<double, double>> out;
-  for (int j = 0; j < n; ++j) {
-    const double v0 = eig.eigenvectors()(0, j);
-    out.emplace_back(u0 + eig.eigenvalues()(j) * (1.0 - u0), v0 * v0);
-  }
-  return out;
-}
-}  // namespace
-
-// The rings bundle: bundle_rings rings at the Gauss nodes of profile_gauss_nodes, ring j
-// with n_j rays at evenly spaced azimuths (n_j proportional to sin(theta_j), at least 3,
-// sum rays_per_beam; largest remainders), each ring turned by its own golden-ratio offset
-// from the seeded r0; ray weight W_j / n_j.
-void Optics::build_rings(double r0, double golden) {
-  const int rings = p_.bundle_rings, total = p_.rays_per_beam;
-  SKINSIM_INVARIANT(rings >= 1 && total >= 3 * rings,
-                    "optics: the rings bundle has bundle_rings >= 1 and rays_per_beam >= 3 x "
-                    "bundle_rings");
-  const auto nodes = profile_gauss_nodes(rings, half_angle_, sigma_);
-  std::vector<double> sines;
-  double sum_s = 0.0;
-  for (const auto& [u, w] : nodes) {
-    sines.push_back(std::sqrt(std::max(0.0, 1.0 - u * u)));
-    sum_s += sines.back();
-  }
-  // Rays per ring: 3 each, the rest shared in proportion to sin(theta_j).
-  const int spare = total - 3 * rings;
-  std::vector<int> count(static_cast<std::size_t>(rings), 3);
-  std::vector<std::pair<double, int>> remainders;
-  int given = 0;
-  for (int j = 0; j < rings; ++j) {
-    const double share = spare * sines[static_cast<std::size_t>(j)] / sum_s;
-    const int whole = static_cast<int>(std::floor(share));
-    count[static_cast<std::size_t>(j)] += whole;
-    given += whole;
-    remainders.emplace_back(-(share - whole), j);
-  }
-  std::sort(remainders.begin(), remainders.end());
-  for (int k = 0; k < spare - given; ++k)
-    ++count[static_cast<std::size_t>(remainders[static_cast<std::size_t>(k)].second)];
-  for (int j = 0; j < rings; ++j) {
-    const auto [u, w] = nodes[static_cast<std::size_t>(j)];
-    const double st = sines[static_cast<std::size_t>(j)];
-    const int n = count[static_cast<std::size_t>(j)];
-    double offset = r0 + j * golden;
-    offset -= std::floor(offset);
-    for (int k = 0; k < n; ++k) {
-      const double ph = 2.0 * units::kPi * (k + offset) / n;
-      dirs_.emplace_back(st * std::cos(ph), st * std::sin(ph), u);
-      weights_.push_back(w / n);
-    }
-  }
-  double wsum = 0.0;
-  for (double w : weights_) wsum += w;
-  for (auto& w : weights_) w /= wsum;
-}
-
-// The profile spiral: the golden spiral with ray i at the cos(theta) where the profile's
-// cumulative power (from the axis) is (i + 1/2) / N (table of 4000 trapezoids in u,
-// inverted linearly), all weights 1/N: the rays' density follows the profile.
-void Optics::build_profile_spiral(double r0, double golden) {
-  const int m = 4000, N = p_.rays_per_beam;
-  const double u0 = std::cos(half_angle_);
-  std::vector<double> u(m + 1), cdf(m + 1, 0.0);
-  auto p = [&](double x) {
-    const double th = std::acos(std::min(1.0, x));
-    return std::exp(-th * th / (2.0 * sigma_ * sigma_));
-  };
-  for (int k = 0; k <= m; ++k) u[static_cast<std::size_t>(k)] = 1.0 - (1.0 - u0) * k / m;
-  for (int k = 1; k <= m; ++k) {
-    const std::size_t kk = static_cast<std::size_t>(k);
-    cdf[kk] = cdf[kk - 1] + 0.5 * (p(u[kk - 1]) + p(u[kk])) * (u[kk - 1] - u[kk]);
-  }
-  for (int i = 0; i < N; ++i) {
-    const double target = (i + 0.5) / N * cdf.back();
-    const std::size_t k =
-        static_cast<std::size_t>(std::lower_bound(cdf.begin(), cdf.end(), target) - cdf.begin());
-    const std::size_t k1 = std::max<std::size_t>(k, 1);
-    const double f = (target - cdf[k1 - 1]) / (cdf[k1] - cdf[k1 - 1]);
-    const double ct = u[k1 - 1] + f * (u[k1] - u[k1 - 1]);
-    const double st = std::sqrt(std::max(0.0, 1.0 - ct * ct));
-    double frac = i * golden + r0;
-    frac -= std::floor(frac);
-    const double ph = 2.0 * units::kPi * frac;
-    dirs_.emplace_back(st * std::cos(ph), st * std::sin(ph), ct);
-    weights_.push_back(1.0 / N);
   }
 }
 

@@ -45,8 +45,6 @@ void visit(ParamVisitor& v, SkinLayoutParams& p) {
 void visit(ParamVisitor& v, OpticsParams& p) {
   v.integer("rays_per_beam", p.rays_per_beam, Range::closed(1, kMaxRaysPerBeam),
             "rays sampled per beam");
-  v.choice("bundle", p.bundle, kBundleNames, "ray bundle layout");
-  v.integer("bundle_rings", p.bundle_rings, Range::closed(1, 32), "rings of the rings bundle");
   v.number("beam_profile_sigma_deg", p.beam_profile_sigma_deg, {0.0, 180.0, true, false}, "deg",
            "Gaussian LED profile off axis");
   v.number("detector_half_angle_deg", p.detector_half_angle_deg, kCone, "deg",
@@ -68,11 +66,6 @@ void visit(ParamVisitor& v, OpticsParams& p) {
            "following distance (analog out 3 V)");
   v.number("responsivity_a", p.responsivity_a, Range::closed(0, 1e6), "A",
            "photocurrent per unit collected light; 0 = calibrate");
-  // Gauss rings of at least 3 rays each (Optics::build_rings).
-  if (v.reading() && p.bundle == Bundle::kRings && p.rays_per_beam < 3 * p.bundle_rings)
-    v.error("rays_per_beam", "expected at least 3 rays per ring of the rings bundle (3 x " +
-                                 std::to_string(p.bundle_rings) + "), got " +
-                                 std::to_string(p.rays_per_beam));
   check_less(v, "nominal_distance_in", p.nominal_distance_in, "detection_distance_in",
              p.detection_distance_in);
 }

@@ -63,9 +63,8 @@ double bench(const hw::Optics& o, double d, double size, double rho, double tilt
 
 }  // namespace
 
-TEST(Optics, BundleIsAnEqualSolidAngleSampleOfTheCone) {
+TEST(Optics, BundleIsAUnitSampleOfTheCone) {
   hw::OpticsParams p;
-  p.bundle = hw::Bundle::kSpiral;
   p.rays_per_beam = 64;
   const hw::Optics o(p, hw::SkinLayoutParams{});
   ASSERT_EQ(o.bundle_dirs().size(), 64u);

@@ -1,5 +1,6 @@
-// Study: coupling error of ray bundles (spiral and rings, various ray counts) against a
-// converged reference (spiral, 4096 rays) on three pose sets: smooth (a large flat face at
+// Study: coupling error of ray bundles (the product's profile spiral, and the tests' spiral
+// and rings of reference_bundles.h, various ray counts) against a converged reference
+// (spiral, 4096 rays) on three pose sets: smooth (a large flat face at
 // 0.5-6 in, tilted 0/15/30 deg), edges (a face whose edge crosses the beam) and the
 // rectangle experiment (its obstacle, all 80 pairs on a 5 deg grid of arm poses out of
 // collision). Errors in ADC counts through the calibrated receiver response (each scheme
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "reference_bundles.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/optics_calibration.h"
@@ -40,10 +42,12 @@ struct Case {
 
 hw::Optics make_optics(const Scheme& s) {
   hw::HardwareParams h;
-  h.optics.bundle = *skinsim::value_of(hw::kBundleNames, s.bundle);
   h.optics.rays_per_beam = s.rays;
-  h.optics.bundle_rings = s.rings;
-  return hw::Optics(h.optics, h.layout);
+  if (s.bundle == "spiral")
+    return hw::Optics(h.optics, h.layout, skinsim::testing::spiral_bundle(s.rays));
+  if (s.bundle == "rings")
+    return hw::Optics(h.optics, h.layout, skinsim::testing::rings_bundle(s.rays, s.rings));
+  return hw::Optics(h.optics, h.layout);  // profile_spiral: the product's
 }
 
 // A world with one box obstacle.

@@ -1,10 +1,12 @@
-// The rings and profile-spiral bundles (optics.bundle) against independent references: the profile
-// moments computed by Simpson's rule in theta, the closed form of a plane at normal
-// incidence, and the dense spiral on a partially lit face.
+// The product's profile-spiral bundle, and the tests' own rings bundle (reference_bundles.h),
+// against independent references: the profile moments computed by Simpson's rule in theta,
+// the closed form of a plane at normal incidence, and the dense equal-solid-angle spiral
+// (reference_bundles.h) on a partially lit face.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "reference_bundles.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/invariant.h"
 #include "skinsim/core/units.h"
@@ -17,12 +19,20 @@ using skinsim::units::deg_to_rad;
 
 namespace {
 
-hw::Optics make(hw::Bundle bundle, int rays, int rings) {
+// The product's bundle (the profile spiral) of `rays` rays.
+hw::Optics profile_spiral(int rays) {
   hw::HardwareParams h;
-  h.optics.bundle = bundle;
   h.optics.rays_per_beam = rays;
-  h.optics.bundle_rings = rings;
   return hw::Optics(h.optics, h.layout);
+}
+// The reference bundles, given to the same optics.
+hw::Optics spiral(int rays) {
+  const hw::HardwareParams h;
+  return hw::Optics(h.optics, h.layout, skinsim::testing::spiral_bundle(rays));
+}
+hw::Optics rings(int rays, int n) {
+  const hw::HardwareParams h;
+  return hw::Optics(h.optics, h.layout, skinsim::testing::rings_bundle(rays, n));
 }
 
 // E[g(cos theta)] under the beam profile over the cap: Simpson's rule in theta.
@@ -58,15 +68,15 @@ models::World face_world(double d, double edge_y = -0.25) {
 }
 
 TEST(OpticsRings, IntegratesProfileMomentsExactly) {
-  for (int rings : {2, 3, 4, 6}) {
-    const hw::Optics o = make(hw::Bundle::kRings, 8 * rings, rings);
-    ASSERT_EQ(o.bundle_dirs().size(), static_cast<std::size_t>(8 * rings));
-    for (int k = 0; k < 2 * rings; ++k) {  // Gauss: exact up to degree 2n - 1 in cos(theta)
+  for (int n : {2, 3, 4, 6}) {
+    const hw::Optics o = rings(8 * n, n);
+    ASSERT_EQ(o.bundle_dirs().size(), static_cast<std::size_t>(8 * n));
+    for (int k = 0; k < 2 * n; ++k) {  // Gauss: exact up to degree 2n - 1 in cos(theta)
       double sum = 0;
       for (std::size_t i = 0; i < o.bundle_dirs().size(); ++i)
         sum += o.bundle_weights()[i] * std::pow(o.bundle_dirs()[i].z(), k);
       EXPECT_NEAR(sum, profile_mean([k](double u) { return std::pow(u, k); }), 1e-12)
-          << rings << " rings, degree " << k;
+          << n << " rings, degree " << k;
     }
     // Each ring's azimuths are evenly spaced: first moments in x and y vanish.
     double sx = 0, sy = 0;
@@ -88,15 +98,13 @@ TEST(OpticsRings, PlaneAtNormalIncidenceMatchesClosedForm) {
   const hw::OrientedPoint p{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
   const double exact =
       rho * profile_mean([](double u) { return u * u * u * u; }) / (skinsim::units::kPi * d * d);
-  const hw::Coupling rings =
-      make(hw::Bundle::kRings, 18, 3).coupling(w, p, p, models::kRayAll, false);
-  EXPECT_EQ(rings.rays_counted, 18);
+  const hw::Coupling gauss = rings(18, 3).coupling(w, p, p, models::kRayAll, false);
+  EXPECT_EQ(gauss.rays_counted, 18);
   // Degree 4 < 2 x 3: exact but for the rays' 10 um start off the LED (~1e-5 relative).
-  EXPECT_NEAR(rings.total() / exact, 1.0, 5e-5);
+  EXPECT_NEAR(gauss.total() / exact, 1.0, 5e-5);
   // The 64-ray spiral is only approximately right there.
-  const hw::Coupling spiral =
-      make(hw::Bundle::kSpiral, 64, 1).coupling(w, p, p, models::kRayAll, false);
-  EXPECT_NEAR(spiral.total() / exact, 1.0, 2e-2);
+  const hw::Coupling equal = spiral(64).coupling(w, p, p, models::kRayAll, false);
+  EXPECT_NEAR(equal.total() / exact, 1.0, 2e-2);
 }
 
 TEST(OpticsRings, ConvergesToTheDenseSpiralOnAPartlyLitFace) {
@@ -105,13 +113,10 @@ TEST(OpticsRings, ConvergesToTheDenseSpiralOnAPartlyLitFace) {
   const hw::OrientedPoint det{{0.0, 0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
   for (double edge : {-0.01, 0.0, 0.007}) {  // the face's edge crosses the beam at 2.5 in
     const models::World w = face_world(0.0635, edge);
-    const double ref =
-        make(hw::Bundle::kSpiral, 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
+    const double ref = spiral(4096).coupling(w, led, det, models::kRayAll, false).total();
     ASSERT_GT(ref, 0.0);
-    const double coarse =
-        make(hw::Bundle::kRings, 32, 4).coupling(w, led, det, models::kRayAll, false).total();
-    const double fine =
-        make(hw::Bundle::kRings, 4096, 32).coupling(w, led, det, models::kRayAll, false).total();
+    const double coarse = rings(32, 4).coupling(w, led, det, models::kRayAll, false).total();
+    const double fine = rings(4096, 32).coupling(w, led, det, models::kRayAll, false).total();
     EXPECT_NEAR(fine / ref, 1.0, 1e-2) << "edge " << edge;  // both resolve the edge to ~0.5 %
     EXPECT_NEAR(coarse / ref, 1.0, 0.3) << "edge " << edge;
   }
@@ -121,7 +126,7 @@ TEST(OpticsProfileSpiral, RayDensityFollowsTheProfile) {
   // Equal weights; the share of rays within theta* is the profile's power within theta*
   // (Simpson in theta) to within one ray.
   const int n = 200;
-  const hw::Optics o = make(hw::Bundle::kProfileSpiral, n, 1);
+  const hw::Optics o = profile_spiral(n);
   for (double w : o.bundle_weights()) EXPECT_DOUBLE_EQ(w, 1.0 / n);
   for (double deg : {2.0, 5.0, 7.5, 10.0, 14.0}) {
     const double c = std::cos(deg_to_rad(deg));
@@ -138,20 +143,14 @@ TEST(OpticsProfileSpiral, PlaneAndPartlyLitFaceMatchReferences) {
   const double exact =
       rho * profile_mean([](double u) { return u * u * u * u; }) / (skinsim::units::kPi * d * d);
   const models::World plane = face_world(d);
-  EXPECT_NEAR(make(hw::Bundle::kProfileSpiral, 64, 1)
-                      .coupling(plane, p, p, models::kRayAll, false)
-                      .total() /
-                  exact,
-              1.0, 2e-3);
+  EXPECT_NEAR(profile_spiral(64).coupling(plane, p, p, models::kRayAll, false).total() / exact, 1.0,
+              2e-3);
   const double gap = hw::SkinLayoutParams{}.led_detector_gap_m;
   const hw::OrientedPoint led{{0.0, -0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
   const hw::OrientedPoint det{{0.0, 0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
   const models::World w = face_world(0.0635, 0.0);
-  const double ref =
-      make(hw::Bundle::kSpiral, 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
-  const double got = make(hw::Bundle::kProfileSpiral, 4096, 1)
-                         .coupling(w, led, det, models::kRayAll, false)
-                         .total();
+  const double ref = spiral(4096).coupling(w, led, det, models::kRayAll, false).total();
+  const double got = profile_spiral(4096).coupling(w, led, det, models::kRayAll, false).total();
   EXPECT_NEAR(got / ref, 1.0, 1e-2);
 }
 
@@ -160,7 +159,6 @@ TEST(OpticsProfileSpiral, PlaneAndPartlyLitFaceMatchReferences) {
 // the analytic value, the half-lit face within 5 % of the 4096-ray reference.
 TEST(OpticsProfileSpiral, DefaultBundleIsTheProfileSpiralOf48) {
   const hw::OpticsParams defaults;
-  EXPECT_EQ(defaults.bundle, hw::Bundle::kProfileSpiral);
   EXPECT_EQ(defaults.rays_per_beam, 48);
   const hw::Optics o(defaults, hw::SkinLayoutParams{});
   const double d = 0.05, rho = 0.8;
@@ -172,13 +170,22 @@ TEST(OpticsProfileSpiral, DefaultBundleIsTheProfileSpiralOf48) {
   const hw::OrientedPoint led{{0.0, -0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
   const hw::OrientedPoint det{{0.0, 0.5 * gap, 0.0}, {1.0, 0.0, 0.0}};
   const models::World w = face_world(0.0635, 0.0);
-  const double ref =
-      make(hw::Bundle::kSpiral, 4096, 1).coupling(w, led, det, models::kRayAll, false).total();
+  const double ref = spiral(4096).coupling(w, led, det, models::kRayAll, false).total();
   EXPECT_NEAR(o.coupling(w, led, det, models::kRayAll, false).total() / ref, 1.0, 5e-2);
 }
 
-TEST(OpticsRings, FewerThanThreeRaysPerRingBreakAnInvariant) {
-  EXPECT_THROW(make(hw::Bundle::kRings, 8, 3), skinsim::InternalError);
+// The product's constructor asserts what the culling and the scale rest on: rays inside the
+// cone, weights summing to one.
+TEST(OpticsBundle, AGivenBundleOutsideTheConeOrNotNormalisedBreaksAnInvariant) {
+  const hw::HardwareParams h;
+  hw::RayBundle wide = skinsim::testing::spiral_bundle(16);
+  wide.dirs[3] = Eigen::Vector3d(std::sin(deg_to_rad(20)), 0, std::cos(deg_to_rad(20)));
+  EXPECT_THROW(hw::Optics(h.optics, h.layout, wide), skinsim::InternalError);
+  hw::RayBundle heavy = skinsim::testing::spiral_bundle(16);
+  heavy.weights[0] += 0.01;
+  EXPECT_THROW(hw::Optics(h.optics, h.layout, heavy), skinsim::InternalError);
+  EXPECT_THROW(hw::Optics(h.optics, h.layout, hw::RayBundle{}), skinsim::InternalError);
+  EXPECT_NO_THROW(hw::Optics(h.optics, h.layout, skinsim::testing::spiral_bundle(16)));
 }
 
 }  // namespace

@@ -14,12 +14,6 @@ namespace skinsim::hardware_models {
 enum class Fidelity { kCircuit, kEnvelope };
 inline constexpr NameTable<Fidelity, 2> kFidelityNames{
     {{"circuit", Fidelity::kCircuit}, {"envelope", Fidelity::kEnvelope}}};
-// The ray bundle of a beam (optics.h): equal solid angle with profile weights, ray density
-// following the profile with equal weights, or Gauss rings.
-enum class Bundle { kSpiral, kProfileSpiral, kRings };
-inline constexpr NameTable<Bundle, 3> kBundleNames{{{"spiral", Bundle::kSpiral},
-                                                    {"profile_spiral", Bundle::kProfileSpiral},
-                                                    {"rings", Bundle::kRings}}};
 
 // Section 3: 5 modules x 16 pairs.
 struct SkinLayoutParams {
@@ -34,12 +28,8 @@ struct SkinLayoutParams {
 
 // Section 4.
 struct OpticsParams {
-  int rays_per_beam = 48;  // bundle sampled over the emitter cone (docs/optics.md: why 48)
-  // Bundle layout: "spiral" (equal solid angle, profile-weighted), "profile_spiral" (ray
-  // density follows the profile, equal weights) or "rings" (Gauss nodes in cos(theta) for
-  // the profile-weighted measure, bundle_rings rings, evenly spaced azimuths); optics.h.
-  Bundle bundle = Bundle::kProfileSpiral;
-  int bundle_rings = 3;
+  // Rays of the beam's bundle (the profile spiral, optics.h; docs/optics.md: why 48).
+  int rays_per_beam = 48;
   double beam_profile_sigma_deg = 7.5;    // Gaussian profile of LED intensity off axis
   double specular_tolerance_deg = 2.0;    // a mirror returns light only this close to normal
   double detector_half_angle_deg = 20.0;  // phototransistor acceptance cone (half-angle)

@@ -2,17 +2,13 @@
 //
 // Model. An LED emits into a cone of half-angle beam_half_angle_deg with a Gaussian
 // intensity profile exp(-theta^2 / 2 sigma^2) (sigma = beam_profile_sigma_deg), normalised
-// to unit total power. The cone is sampled by rays_per_beam rays of equal solid angle
-// (a spherical-cap Fibonacci spiral: ray i at cos(theta) = 1 - (i + 1/2)/N (1 - cos
-// theta_max), azimuth 2 pi (i phi + r), phi the golden-ratio fraction and r one number drawn
-// from skinsim::Rng(seed, "optics")); ray i carries the fraction w_i of the LED's power
-// (w_i proportional to the profile, sum w_i = 1). With optics.bundle = rings instead:
-// bundle_rings rings at the Gauss nodes of cos(theta) for the profile-weighted measure,
-// ring j with n_j ~ sin(theta_j) evenly spaced azimuths (seeded offset per ring), weights
-// the Gauss weights / n_j (rays_per_beam rays in all). With optics.bundle = profile_spiral:
-// the same spiral but ray i at the cos(theta) where the profile's cumulative power is
-// (i + 1/2)/N, all weights 1/N (ray density follows the profile). A ray that meets a matte surface
-// of albedo rho sends to a detector at distance r from the hit
+// to unit total power. The cone is sampled by rays_per_beam rays whose density follows the
+// profile (the profile spiral: a spherical-cap Fibonacci spiral with ray i at the
+// cos(theta) where the profile's cumulative power is (i + 1/2)/N, azimuth 2 pi (i phi + r),
+// phi the golden-ratio fraction and r one number drawn from skinsim::Rng(seed, "optics"));
+// every ray carries the fraction w_i = 1/N of the LED's power. (A caller may give its own
+// bundle instead, RayBundle: the tests compare other quadratures with this one.) A ray that
+// meets a matte surface of albedo rho sends to a detector at distance r from the hit
 //     rho w_i cos(gamma) cos(beta) / (pi r^2)
 // (Lambertian radiance; gamma = emission angle at the surface towards the detector, which
 // for a pair equals the incidence angle alpha up to the 6 mm LED-detector gap; beta = angle
@@ -53,6 +49,19 @@ struct Coupling {
   int rays_counted = 0;           // rays that reached the detector
   double total() const { return reflected_per_m2 + direct_per_m2; }
 };
+
+// A ray bundle in the LED's frame (axis +z): unit directions inside the beam's cone and the
+// fraction of the LED's power each carries (sum 1).
+struct RayBundle {
+  std::vector<Eigen::Vector3d> dirs;
+  std::vector<double> weights;
+};
+
+// The product's bundle (the model above): optics.rays_per_beam rays of the profile spiral
+// for the layout's beam half-angle and the profile's sigma, turned by one number drawn from
+// Rng(seed, "optics").
+RayBundle profile_spiral_bundle(const OpticsParams& optics, const SkinLayoutParams& layout,
+                                std::uint64_t seed = kDefaultOpticsSeed);
 
 namespace detail {
 // A padded bounding box, oriented: points x with |axes.row(k) (x - centre)| <= half(k)
@@ -104,9 +113,13 @@ class OpticsWorkspace {
 // OpticsWorkspace).
 class Optics {
  public:
-  // Validates the parameters (InputError) and builds the ray bundle.
+  // Asserts what it needs of the parameters (the schema checked them) and builds the
+  // product's ray bundle, profile_spiral_bundle(optics, layout, seed).
   Optics(const OpticsParams& optics, const SkinLayoutParams& layout,
          std::uint64_t seed = kDefaultOpticsSeed);
+  // The same optics with a bundle of the caller's (optics.rays_per_beam is not used): the
+  // tests' reference quadratures. Its directions must lie in the cone, its weights sum to 1.
+  Optics(const OpticsParams& optics, const SkinLayoutParams& layout, RayBundle bundle);
 
   // Light from `led` reaching `detector` via the surfaces the rays of `targets` see
   // (obstacles and, with kRayArm bits, the links at world.arm_pose()), plus the direct
@@ -157,13 +170,6 @@ class Optics {
   bool buried(const OpticsScene& scene, const Eigen::Vector3d& origin,
               const Eigen::Vector3d& detector, std::uint8_t targets,
               const std::array<models::LinkBox, 2>& links) const;
-
-  // The spiral bundle (optics.bundle = spiral) into dirs_ and weights_.
-  void build_spiral(double r0, double golden);
-  // The rings bundle (optics.bundle = rings) into dirs_ and weights_.
-  void build_rings(double r0, double golden);
-  // The profile spiral (optics.bundle = profile_spiral) into dirs_ and weights_.
-  void build_profile_spiral(double r0, double golden);
 
   OpticsParams p_;
   double half_angle_, det_half_angle_, sigma_, norm_;
