@@ -37,7 +37,7 @@ endif()
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(SUNDIALS 6 REQUIRED)
+include(cmake/sundials.cmake)  # SKINSIM_SUNDIALS_LIBS: the optimised build, else the system one
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -3,6 +3,4 @@
 file(GLOB numerics_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 skinsim_library(numerics SOURCES ${numerics_sources}
   PUBLIC_DEPS skinsim::core
-  PRIVATE_DEPS SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-               SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared
-               SUNDIALS::sunnonlinsolfixedpoint_shared)
+  PRIVATE_DEPS ${SKINSIM_SUNDIALS_LIBS})

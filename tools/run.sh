@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 export SKINSIM_CACHE_DIR="${SKINSIM_CACHE_DIR:-$PWD/build/cache}"  # receiver envelope tables
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DSKINSIM_SUNDIALS_ROOT="$PWD/build/_deps/sundials"  # the optimised one tools/setup.sh built
 cmake --build build -j"$(nproc)" --target skinsim
 ./build/apps/skinsim run scenarios/paper/rectangle.yaml -o out/rectangle
 echo "rectangle experiment: out/rectangle/cspace_path.png (Fig. 16a), workspace.png,"

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Installs every Debian package skinsim needs to build, test and plot.
-# Safe to run twice: apt-get install is idempotent.
+# Installs every Debian package skinsim needs to build, test and plot, and builds an
+# optimised SUNDIALS from its Debian source (tools/build_sundials.sh).
+# Safe to run twice: apt-get install is idempotent, the SUNDIALS build is cached.
 set -euo pipefail
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 export DEBIAN_FRONTEND=noninteractive
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential dpkg-dev cmake ninja-build pkg-config git
   clang clang-tidy clang-format libclang-rt-14-dev
   libsundials-dev libeigen3-dev libode-dev libyaml-cpp-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev
@@ -15,3 +16,6 @@ PACKAGES=(
 )
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends "${PACKAGES[@]}"
+# SUNDIALS again, from the same version's Debian source with optimisation, into the build
+# tree (build/_deps/sundials, where CMake looks first); skipped when already built.
+bash "$(dirname "$0")/build_sundials.sh" "$(dirname "$0")/../build/_deps/sundials"

@@ -13,7 +13,9 @@ export SKINSIM_CACHE_DIR="$PWD/build/cache"
 # Seeds: every scenario, fuzz/seeds and all past crashes. A crash, hang or failed print/load
 # round trip stops the script and leaves its input in tests/scenario/fuzz_regressions/,
 # which scenario_tests then replays (keep the file: it is a regression test).
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# The optimised SUNDIALS that tools/setup.sh built; CMake stops if it is missing.
+sundials=(-DSKINSIM_SUNDIALS_ROOT="$PWD/build/_deps/sundials")
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${sundials[@]}" \
   -DSKINSIM_FUZZ=ON -DSKINSIM_BUILD_TESTS=OFF -DSKINSIM_BUILD_BENCH=OFF
 cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz cli_fuzz
 mkdir -p build-fuzz/corpus
@@ -31,6 +33,6 @@ build-fuzz/fuzz/cli_fuzz -max_total_time=60 -timeout=60 -rss_limit_mb=4096 -max_
   -close_fd_mask=1 -artifact_prefix="$PWD/fuzz/corpus/cli-crashes/" "$PWD/build-fuzz/cli-corpus" \
   "$PWD/fuzz/corpus/cli" "$PWD/fuzz/corpus/cli-crashes" 2>&1 | tail -n 5
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${sundials[@]}"
 cmake --build build -j"$(nproc)"
 ctest --test-dir build -j"$(nproc)" --output-on-failure -LE long --timeout 900
