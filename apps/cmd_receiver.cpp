@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "cache_option.h"
 #include "command.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/interrupt.h"
@@ -41,6 +42,7 @@ struct ReceiverOptions {
   std::string fidelity = "circuit";
   std::string output;
   std::string spice_deck;
+  bool no_cache = false;  // --no-cache
 };
 
 // The sibling file FILE.params.json of FILE.csv.
@@ -186,7 +188,11 @@ void setup_receiver(CLI::App& sub, CommandContext& ctx) {
       ->needs(fa);
   fa->needs(fh);
   fh->needs(fa);
-  sub.callback([&ctx, o] { ctx.exit_code = run_receiver(*o); });
+  add_no_cache_option(sub, o->no_cache);
+  sub.callback([&ctx, o] {
+    const NoCacheScope cache(!o->no_cache);
+    ctx.exit_code = run_receiver(*o);
+  });
 }
 
 const bool registered = register_command(

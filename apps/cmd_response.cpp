@@ -12,6 +12,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cache_option.h"
 #include "command.h"
 #include "number_checks.h"
 #include "scenario_options.h"
@@ -41,6 +42,7 @@ struct ResponseOptions {
   std::string out_dir;
   bool no_plot = false;
   bool force = false;
+  bool no_cache = false;  // --no-cache
 };
 
 // Largest distance (m) at which the photocurrent still reaches `threshold_a`, linearly
@@ -144,7 +146,11 @@ void setup_response(CLI::App& sub, CommandContext& ctx) {
   sub.add_flag("--no-plot", opts->no_plot, "Skip the gnuplot figure");
   sub.add_flag("--force", opts->force,
                "Also replace an output folder made by another skinsim command");
-  sub.callback([&ctx, opts] { ctx.exit_code = run_response(*opts); });
+  add_no_cache_option(sub, opts->no_cache);
+  sub.callback([&ctx, opts] {
+    const NoCacheScope cache(!opts->no_cache);
+    ctx.exit_code = run_response(*opts);
+  });
 }
 
 const bool registered =

@@ -16,6 +16,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cache_option.h"
 #include "calibration_check.h"
 #include "command.h"
 #include "number_checks.h"
@@ -46,6 +47,7 @@ struct RunOptions {
   double max_output_gb = 2.0;
   double max_events = 1e9;
   double stall_timeout_s = 60.0;
+  bool no_cache = false;  // --no-cache
 };
 
 int run_run(const RunOptions& o) {
@@ -141,7 +143,11 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   sub.add_flag("--force", o->force,
                "Also replace an output folder made by another skinsim command");
-  sub.callback([&ctx, o] { ctx.exit_code = run_run(*o); });
+  add_no_cache_option(sub, o->no_cache);
+  sub.callback([&ctx, o] {
+    const NoCacheScope cache(!o->no_cache);
+    ctx.exit_code = run_run(*o);
+  });
 }
 
 const bool registered = register_command(

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cache_option.h"
 #include "command.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/interrupt.h"
@@ -26,6 +27,7 @@ struct StudyOptions {
   unsigned jobs = 0;
   bool resume = false, force = false, no_plot = false, quiet = false;
   double max_output_gb = 2.0, max_events = 1e9, stall_timeout_s = 60.0;
+  bool no_cache = false;  // --no-cache
 };
 
 // Runs the study on this rank; InputError/NumericalError propagate to main() on rank 0.
@@ -90,7 +92,11 @@ void setup_study(CLI::App& sub, CommandContext& ctx) {
       ->check(CLI::PositiveNumber);
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
-  sub.callback([&ctx, o] { ctx.exit_code = run_study_main(*o); });
+  add_no_cache_option(sub, o->no_cache);
+  sub.callback([&ctx, o] {
+    const NoCacheScope cache(!o->no_cache);
+    ctx.exit_code = run_study_main(*o);
+  });
 }
 
 const bool registered = register_command(

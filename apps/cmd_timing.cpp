@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cache_option.h"
 #include "command.h"
 #include "scenario_options.h"
 #include "skinsim/core/error.h"
@@ -37,6 +38,7 @@ struct TimingOptions {
   double max_output_gb = 2.0;
   double max_events = 1e9;
   double stall_timeout_s = 60.0;
+  bool no_cache = false;  // --no-cache
 };
 
 int run_timing(const TimingOptions& o) {
@@ -107,7 +109,11 @@ void setup_timing(CLI::App& sub, CommandContext& ctx) {
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   sub.add_flag("--force", o->force,
                "Also replace an output folder made by another skinsim command");
-  sub.callback([&ctx, o] { ctx.exit_code = run_timing(*o); });
+  add_no_cache_option(sub, o->no_cache);
+  sub.callback([&ctx, o] {
+    const NoCacheScope cache(!o->no_cache);
+    ctx.exit_code = run_timing(*o);
+  });
 }
 
 const bool registered = register_command(

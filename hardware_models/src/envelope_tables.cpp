@@ -1,20 +1,15 @@
 // Envelope calibration tables: the settled v1 and v2 rises of the circuit over a grid of
 // pulse photocurrent x ambient, built by running the circuit model to its periodic steady
-// state. Kept on disk under $SKINSIM_CACHE_DIR (one text file per hash of the
-// parameters) when that is set; in memory only by the caller.
+// state. Kept in the disk cache (table_cache.h: the user's cache folder, keyed by the
+// parameters and this code's version) unless --no-cache; in memory only by the caller.
 #include "skinsim/hardware_models/envelope_tables.h"
 
-#include <unistd.h>
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "skinsim/hardware_models/envelope_model.h"
-#include "skinsim/hardware_models/receiver_fields.h"
+#include "skinsim/hardware_models/table_cache.h"
 
 namespace skinsim::hardware_models::envelope {
 namespace {
@@ -23,13 +18,6 @@ namespace {
 const std::vector<double> kPulseGridRel = {0.0, 0.125, 0.25, 0.5, 0.75, 1.0,  1.5,  2.0,  3.0,
                                            4.0, 5.0,   6.0,  8.0, 11.0, 16.0, 23.0, 32.0, 64.0};
 const std::vector<double> kAmbientGridA = {0.0, 1e-6, 2e-6, 4e-6, 8e-6, 16e-6};
-
-// FNV-1a of the parameter key: names the disk cache file.
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 // Fritsch-Carlson slope of the monotone cubic through (x, y) at node k.
 double node_slope(const std::vector<double>& x, const double* y, std::size_t k) {
@@ -84,46 +72,6 @@ std::vector<double> pulse_slopes(const std::vector<double>& pulse_grid, std::siz
   return slopes;
 }
 
-// Reads a cached table; false when absent or for other parameters.
-bool read_disk(const std::filesystem::path& file, const std::string& key, EnvelopeTables& t) {
-  std::ifstream in(file);
-  std::string stored_key;
-  if (!in || !std::getline(in, stored_key) || stored_key != key) return false;
-  std::size_t np = 0, na = 0;
-  in >> t.lock_threshold_a >> np >> na;
-  t.pulse_grid_a.resize(np);
-  t.ambient_grid_a.resize(na);
-  t.v1_rise_v.resize(np * na);
-  t.v2_rise_v.resize(np * na);
-  for (auto& v : t.pulse_grid_a) in >> v;
-  for (auto& v : t.ambient_grid_a) in >> v;
-  for (auto& v : t.v1_rise_v) in >> v;
-  for (auto& v : t.v2_rise_v) in >> v;
-  return static_cast<bool>(in);
-}
-
-// Writes the table atomically (temporary file, then rename).
-void write_disk(const std::filesystem::path& file, const std::string& key,
-                const EnvelopeTables& t) {
-  std::error_code ec;
-  std::filesystem::create_directories(file.parent_path(), ec);
-  // One temporary name per process: parallel test processes may build the same table.
-  const auto tmp = file.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp);
-    out.precision(17);
-    out << key << "\n"
-        << t.lock_threshold_a << " " << t.pulse_grid_a.size() << " " << t.ambient_grid_a.size()
-        << "\n";
-    for (double v : t.pulse_grid_a) out << v << " ";
-    for (double v : t.ambient_grid_a) out << v << " ";
-    for (double v : t.v1_rise_v) out << v << " ";
-    for (double v : t.v2_rise_v) out << v << " ";
-    if (!out) return;
-  }
-  std::filesystem::rename(tmp, file, ec);
-}
-
 // Runs the circuit over the grid.
 EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m) {
   EnvelopeTables t;
@@ -137,6 +85,29 @@ EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m) {
       t.v2_rise_v.push_back(s.v2_mean_v - p.v2_quiescent_v);
     }
   return t;
+}
+
+// The parameters a table depends on: IC4's gain, offset, clamp and filter do not enter it.
+ReceiverParams table_params(const ReceiverParams& params) {
+  ReceiverParams p = params;
+  p.out_gain = 0.0;
+  p.nominal_photocurrent_a = 0.0;
+  p.out_offset_v = 0.0;
+  p.out_min_v = 0.0;
+  p.out_max_v = 1.0;
+  p.out_corner_hz = 1.0;
+  p.out_order = 2;
+  p.digital_hysteresis = 0.0;
+  return p;
+}
+
+// A cached table on this build's grid (its lock threshold times the pulse grid, exactly).
+bool on_this_grid(const EnvelopeTables& t) {
+  if (t.ambient_grid_a != kAmbientGridA || t.pulse_grid_a.size() != kPulseGridRel.size())
+    return false;
+  for (std::size_t i = 0; i < kPulseGridRel.size(); ++i)
+    if (t.pulse_grid_a[i] != kPulseGridRel[i] * t.lock_threshold_a) return false;
+  return true;
 }
 
 }  // namespace
@@ -184,33 +155,26 @@ void EnvelopeTables::prepare_slopes() {
   v2_pulse_slope_v = pulse_slopes(pulse_grid_a, ambient_grid_a.size(), v2_rise_v);
 }
 
+std::string tables_cache_key(const ReceiverParams& params, const ModuleParams& module,
+                             int code_version) {
+  return table_cache_key(table_params(params), module, code_version);
+}
+
+std::filesystem::path tables_cache_file(const ReceiverParams& params, const ModuleParams& module) {
+  const std::filesystem::path dir = table_cache_dir();
+  if (dir.empty()) return {};
+  return dir / table_cache_file_name(tables_cache_key(params, module));
+}
+
 std::shared_ptr<const EnvelopeTables> load_tables(const ReceiverParams& params,
                                                   const ModuleParams& module) {
-  // The tables do not depend on IC4's gain/offset/clamp: key them without those.
-  ReceiverParams p = params;
-  p.out_gain = 0.0;
-  p.nominal_photocurrent_a = 0.0;
-  p.out_offset_v = 0.0;
-  p.out_min_v = 0.0;
-  p.out_max_v = 1.0;
-  p.out_corner_hz = 1.0;
-  p.out_order = 2;
-  p.digital_hysteresis = 0.0;
-  // The version names the circuit model and table construction: bump it whenever either
-  // changes, so a disk cache written by an older build is never read as current (v6: caches
-  // of v5 were found written with an older lock threshold, hence another photocurrent grid).
-  const std::string key = "tables-v6;" + receiver_params_key(p, module);
+  const std::string key = tables_cache_key(params, module);
+  const std::filesystem::path file =
+      table_cache_enabled() ? tables_cache_file(params, module) : std::filesystem::path();
   auto tables = std::make_shared<EnvelopeTables>();
-  const char* dir = std::getenv("SKINSIM_CACHE_DIR");
-  std::filesystem::path file;
-  if (dir && *dir) {
-    std::ostringstream name;
-    name << "receiver_envelope_" << std::hex << fnv1a(key) << ".txt";
-    file = std::filesystem::path(dir) / name.str();
-  }
-  if (file.empty() || !read_disk(file, key, *tables)) {
+  if (file.empty() || !read_table_file(file, key, *tables) || !on_this_grid(*tables)) {
     *tables = build(params, module);
-    if (!file.empty()) write_disk(file, key, *tables);
+    if (!file.empty()) write_table_file(file, key, *tables);
   }
   tables->prepare_slopes();
   return tables;

@@ -7,6 +7,7 @@
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+#include <sunnonlinsol/sunnonlinsol_newton.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,11 +16,11 @@
 #include <limits>
 #include <sstream>
 
-#include "fast_serial.h"
+#include "dense_lu.h"
 #include "skinsim/core/error.h"
 
 // Written against SUNDIALS 6: SUNContext_Create takes a void* communicator, and the 6.x
-// vector and solver ops tables are what fast_serial.cpp fills (SUNDIALS 7 changed both).
+// linear-solver ops table is what dense_lu.cpp fills (SUNDIALS 7 changed both).
 static_assert(SUNDIALS_VERSION_MAJOR == 6, "skinsim's numerics need SUNDIALS 6.x");
 
 namespace skinsim::numerics {
@@ -154,7 +155,6 @@ Cvode::Cvode(OdeSystem& system, double t0, std::span<const double> y0, CvodeOpti
   m.context.reset(ctx);
   m.y.reset(N_VNew_Serial(static_cast<sunindextype>(m.n), ctx));
   m.check_alloc(m.y, "state vector");
-  detail::install_fast_vector_ops(m.y.get());
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(m.y.get()));
 
   const bool bdf = m.options.method == CvodeOptions::Method::kBdf;
@@ -169,7 +169,6 @@ Cvode::Cvode(OdeSystem& system, double t0, std::span<const double> y0, CvodeOpti
       throw NumericalError(m.options.name, t0, "per-component tolerance has the wrong size");
     m.abstol.reset(N_VNew_Serial(static_cast<sunindextype>(m.n), ctx));
     m.check_alloc(m.abstol, "tolerance vector");
-    detail::install_fast_vector_ops(m.abstol.get());
     std::copy(m.options.abs_tol_per_component.begin(), m.options.abs_tol_per_component.end(),
               N_VGetArrayPointer(m.abstol.get()));
     m.check(CVodeSVtolerances(mem, m.options.rel_tol, m.abstol.get()), "CVodeSVtolerances", t0);
@@ -180,11 +179,10 @@ Cvode::Cvode(OdeSystem& system, double t0, std::span<const double> y0, CvodeOpti
     m.matrix.reset(
         SUNDenseMatrix(static_cast<sunindextype>(m.n), static_cast<sunindextype>(m.n), ctx));
     m.check_alloc(m.matrix, "dense matrix");
-    detail::install_fast_dense_matrix_ops(m.matrix.get());
-    m.linsol.reset(detail::make_fast_dense_solver(static_cast<sunindextype>(m.n), ctx));
+    m.linsol.reset(detail::make_sparse_skipping_dense_lu(static_cast<sunindextype>(m.n), ctx));
     m.check_alloc(m.linsol, "dense linear solver");
     m.check(CVodeSetLinearSolver(mem, m.linsol.get(), m.matrix.get()), "CVodeSetLinearSolver", t0);
-    m.nonlinsol.reset(detail::make_fast_newton_solver(m.y.get(), ctx));
+    m.nonlinsol.reset(SUNNonlinSol_Newton(m.y.get(), ctx));
     m.check_alloc(m.nonlinsol, "Newton solver");
     m.check(CVodeSetNonlinearSolver(mem, m.nonlinsol.get()), "CVodeSetNonlinearSolver", t0);
     if (system.has_jacobian()) m.check(CVodeSetJacFn(mem, &Impl::jac_cb), "CVodeSetJacFn", t0);
@@ -206,6 +204,8 @@ Cvode::Cvode(OdeSystem& system, double t0, std::span<const double> y0, CvodeOpti
 }
 
 Cvode::~Cvode() = default;
+
+std::string sundials_version() { return SUNDIALS_VERSION; }
 
 AdvanceResult Cvode::advance_to(double t_stop) {
   Impl& m = *impl_;

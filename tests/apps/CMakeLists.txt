@@ -71,3 +71,5 @@ foreach(t apps_tests apps_long_tests)
   add_dependencies(${t} skinsim)
   target_compile_definitions(${t} PRIVATE SKINSIM_EXE="$<TARGET_FILE:skinsim>")
 endforeach()
+# Issue 17: the envelope tables' cache folder, warm reads and --no-cache from the CLI.
+app_script_test(table_cache_cli table_cache_check.sh)

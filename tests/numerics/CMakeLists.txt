@@ -1,2 +1,2 @@
-# fast_serial_test compares numerics' compiled-in SUNDIALS operations with the stock ones.
+# dense_lu_test compares numerics' zero-skipping dense LU with SUNDIALS' SUNLinSol_Dense.
 skinsim_test_folder(LIBS skinsim::numerics ${SKINSIM_SUNDIALS_LIBS})

@@ -2,12 +2,21 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "skinsim/hardware_models/hardware_params.h"
 
 namespace skinsim::hardware_models::envelope {
+
+// The version of the table code, part of every cache key (table_cache.h): bump it whenever
+// the circuit model, its integration or the table construction (grids, steady-state
+// criterion) changes what a table holds, so a cache written by an older build is never
+// read. v6: caches of v5 were found written with an older lock threshold; v7: the cache
+// file gained a checksum and the key the SUNDIALS version.
+inline constexpr int kTablesCodeVersion = 7;
 
 struct EnvelopeTables {
   double lock_threshold_a = 0.0;
@@ -33,10 +42,16 @@ struct EnvelopeTables {
 };
 
 // The tables for a parameter set (IC4's gain, offset and filter do not enter them): read
-// from $SKINSIM_CACHE_DIR when that holds them, else built from circuit runs (about 110
-// steady states) and written there. Nothing is kept in memory: the caller keeps the result
+// from the disk cache (table_cache.h) when it holds them, else built from circuit runs
+// (about 110 steady states) and written there; neither while the cache is switched off
+// (--no-cache). Nothing is kept in memory: the caller keeps the result
 // (ReceiverModel::tables) for as long as it needs it.
 std::shared_ptr<const EnvelopeTables> load_tables(const ReceiverParams& params,
                                                   const ModuleParams& module);
+// The cache key (table_cache.h) and file that load_tables uses for these parameters (the
+// file empty: no cache folder).
+std::string tables_cache_key(const ReceiverParams& params, const ModuleParams& module,
+                             int code_version = kTablesCodeVersion);
+std::filesystem::path tables_cache_file(const ReceiverParams& params, const ModuleParams& module);
 
 }  // namespace skinsim::hardware_models::envelope

@@ -10,7 +10,7 @@
 // After a discontinuity in the right-hand side (a pulse edge, a new command) call
 // reset(t, y) so the multistep history does not straddle the edge.
 //
-// Step-by-step use (edges located by the caller, outside CVODE's -O0 root finder):
+// Step-by-step use (edges located by the caller, in compiled code, not as CVODE roots):
 //   step(t_stop) takes one internal step, never past t_stop, and returns where it landed;
 //   interpolate(t, y) evaluates CVODE's dense output anywhere in that last step, so a
 //   caller can check its own edge functions at each step end, locate a crossing inside
@@ -60,6 +60,10 @@ struct AdvanceResult {
   bool root = false;
   std::vector<int> root_directions;  // per root function: +1 rising, -1 falling, 0 none
 };
+
+// The SUNDIALS version this build integrates with ("6.4.1"): results can depend on it, so
+// caches of integrated results name it in their keys.
+std::string sundials_version();
 
 struct CvodeStats {
   long steps = 0, rhs_evals = 0, jac_evals = 0, root_evals = 0, error_test_fails = 0;

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The receiver envelope tables' cache from the command line: written by default to
+# $XDG_CACHE_HOME/skinsim, else ~/.cache/skinsim, unless SKINSIM_CACHE_DIR says otherwise;
+# read back by the next run (same outputs, file untouched); --no-cache builds fresh tables
+# (same outputs) and leaves no cache behind.
+set -u
+skinsim="$1"
+tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+# rx ENV... -- ARGS...: the envelope receiver bench (tables built on first use) under env.
+rx() {
+  local envs=()
+  while [ "$1" != -- ]; do envs+=("$1"); shift; done
+  shift
+  env "${envs[@]}" "$skinsim" receiver --fidelity envelope --pulse-photocurrent-a 1e-7 \
+    --ambient-a 1e-6 --duration-s 0.01 --sample-period-s 1e-3 "$@" > /dev/null ||
+    fail "receiver $*: exit $?"
+}
+
+rx -u SKINSIM_CACHE_DIR XDG_CACHE_HOME="$tmp/xdg" HOME="$tmp/home" -- -o "$tmp/a.csv"
+files=("$tmp"/xdg/skinsim/receiver_envelope_*.txt)
+[ ${#files[@]} -eq 1 ] && [ -f "${files[0]}" ] || fail "no table in \$XDG_CACHE_HOME/skinsim: $(ls -R "$tmp")"
+[ ! -e "$tmp/home/.cache" ] || fail "wrote ~/.cache although XDG_CACHE_HOME is set"
+before=$(stat -c %Y.%i "${files[0]}")
+sleep 1
+rx -u SKINSIM_CACHE_DIR XDG_CACHE_HOME="$tmp/xdg" HOME="$tmp/home" -- -o "$tmp/b.csv"
+[ "$(stat -c %Y.%i "${files[0]}")" = "$before" ] || fail "the warm run rewrote the table"
+cmp -s "$tmp/a.csv" "$tmp/b.csv" || fail "warm run differs from cold run"
+
+rx -u SKINSIM_CACHE_DIR -u XDG_CACHE_HOME HOME="$tmp/home" -- -o "$tmp/c.csv" --no-cache
+[ ! -e "$tmp/home/.cache" ] || fail "--no-cache wrote a cache: $(ls -R "$tmp/home")"
+cmp -s "$tmp/a.csv" "$tmp/c.csv" || fail "--no-cache run differs from the cached one"
+rx -u XDG_CACHE_HOME SKINSIM_CACHE_DIR="$tmp/own" HOME="$tmp/home" -- -o "$tmp/d.csv"
+ls "$tmp"/own/receiver_envelope_*.txt > /dev/null 2>&1 || fail "SKINSIM_CACHE_DIR not used"
+[ ! -e "$tmp/home/.cache" ] || fail "wrote ~/.cache although SKINSIM_CACHE_DIR is set"
+cmp -s "$tmp/a.csv" "$tmp/d.csv" || fail "SKINSIM_CACHE_DIR run differs"
+echo "table cache: XDG, warm read, --no-cache and SKINSIM_CACHE_DIR ok"
