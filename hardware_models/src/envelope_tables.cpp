@@ -87,20 +87,6 @@ EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m) {
   return t;
 }
 
-// The parameters a table depends on: IC4's gain, offset, clamp and filter do not enter it.
-ReceiverParams table_params(const ReceiverParams& params) {
-  ReceiverParams p = params;
-  p.out_gain = 0.0;
-  p.nominal_photocurrent_a = 0.0;
-  p.out_offset_v = 0.0;
-  p.out_min_v = 0.0;
-  p.out_max_v = 1.0;
-  p.out_corner_hz = 1.0;
-  p.out_order = 2;
-  p.digital_hysteresis = 0.0;
-  return p;
-}
-
 // A cached table on this build's grid (its lock threshold times the pulse grid, exactly).
 bool on_this_grid(const EnvelopeTables& t) {
   if (t.ambient_grid_a != kAmbientGridA || t.pulse_grid_a.size() != kPulseGridRel.size())
@@ -157,7 +143,10 @@ void EnvelopeTables::prepare_slopes() {
 
 std::string tables_cache_key(const ReceiverParams& params, const ModuleParams& module,
                              int code_version) {
-  return table_cache_key(table_params(params), module, code_version);
+  // Every parameter, IC4's too: its carriers are CVODE states, so its gain moves the step
+  // sizes and with them the v1 / v2 means at the tolerance level (a key without IC4's
+  // fields served one command's table to another, whose own build differs by ~1e-4).
+  return table_cache_key(params, module, code_version);
 }
 
 std::filesystem::path tables_cache_file(const ReceiverParams& params, const ModuleParams& module) {

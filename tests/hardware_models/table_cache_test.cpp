@@ -209,3 +209,20 @@ TEST_F(LoadTablesCache, WritesReadsRebuildsDamagedFilesAndNoCacheBuildsFresh) {
   ASSERT_TRUE(env::write_table_file(file_, older, planted));
   EXPECT_TRUE(same_table(*env::load_tables(p_, m_), *fresh));
 }
+
+TEST_F(LoadTablesCache, IcFourFieldsArePartOfTheKeyBecauseTheTablesDependOnThem) {
+  // IC4's low-pass carriers are CVODE states: a different gain moves the step sizes and
+  // with them the means the table holds. So its table is its own, not the other's.
+  hm::ReceiverParams q = p_;
+  q.out_gain *= 2.0;
+  ASSERT_NE(env::tables_cache_key(q, m_), key_);
+  const auto a = env::load_tables(p_, m_);
+  const auto b = env::load_tables(q, m_);  // with a in the cache
+  env::EnvelopeTables b_fresh;
+  {
+    const env::TableCacheScope off(false);
+    b_fresh = *env::load_tables(q, m_);
+  }
+  EXPECT_TRUE(same_table(*b, b_fresh));
+  EXPECT_FALSE(same_table(*a, *b));  // the dependence itself (else the key need not hold it)
+}

@@ -41,7 +41,7 @@ struct EnvelopeTables {
                          double* v1_rise_out, double* v2_rise_out) const;
 };
 
-// The tables for a parameter set (IC4's gain, offset and filter do not enter them): read
+// The tables for a parameter set (every field, IC4's too: see tables_cache_key): read
 // from the disk cache (table_cache.h) when it holds them, else built from circuit runs
 // (about 110 steady states) and written there; neither while the cache is switched off
 // (--no-cache). Nothing is kept in memory: the caller keeps the result
