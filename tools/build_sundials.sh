@@ -10,8 +10,8 @@
 # Usage: tools/build_sundials.sh [PREFIX]   (run by tools/setup.sh; needs root or sudo
 # once, to add a deb-src entry to apt's sources when none serves this release).
 set -euo pipefail
+prefix=$(realpath -m "${1:-$(dirname "$0")/../build/_deps/sundials}")  # before the cd
 cd "$(dirname "$0")/.."
-prefix=$(realpath -m "${1:-build/_deps/sundials}")
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 die() {
   echo "tools/build_sundials.sh: error: $*" >&2
