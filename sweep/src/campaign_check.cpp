@@ -170,8 +170,9 @@ std::vector<Effect> effects(const CheckedRun& c, const CheckedRun& base,
   const scheduler::CosimResult &r = c.run, &b = base.run;
   for (std::size_t i = 0; i < std::min(r.legs.size(), b.legs.size()); ++i)
     if (r.legs[i].result != b.legs[i].result)
-      out.push_back({1.0, format("leg %zu ended %s, fault-free %s", i, r.legs[i].result.c_str(),
-                                 b.legs[i].result.c_str())});
+      out.push_back({1.0, format("leg %zu ended %s, fault-free %s", i,
+                                 scenario::to_string(r.legs[i].result).c_str(),
+                                 scenario::to_string(b.legs[i].result).c_str())});
   if (r.legs.size() != b.legs.size())
     out.push_back({1.0, format("%zu leg(s) run, fault-free %zu", r.legs.size(), b.legs.size())});
   const double clearance_limit =

@@ -29,7 +29,7 @@ CaseMetrics evaluate_faults_case(const CaseInput& in, FaultsContext& context) {
                            ? static_cast<double>(r.faults.back().acted)
                            : 0.0;
   int reached = 0;
-  for (const auto& leg : r.legs) reached += leg.result == "reached";
+  for (const auto& leg : r.legs) reached += leg.result == scenario::LegOutcome::kReached;
   CaseMetrics m;
   m.values = {{"min_clearance_m", r.min_clearance_m},
               {"path_deviation_deg", k.path_deviation_deg},
@@ -41,7 +41,7 @@ CaseMetrics evaluate_faults_case(const CaseInput& in, FaultsContext& context) {
               {"verdict_failures", static_cast<double>(own->verdict.size())},
               {"cause_time_s", k.time_s}};
   m.labels = {{"change", change}, {"class", k.klass},         {"caught_by", k.caught_by},
-              {"check", k.check}, {"component", k.component}, {"result", r.result},
+              {"check", k.check}, {"component", k.component}, {"result", scenario::to_string(r.result)},
               {"cause", k.text}};
   return m;
 }

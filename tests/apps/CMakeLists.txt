@@ -13,7 +13,8 @@ foreach(dir ${golden_dirs})
   endif()
 endforeach()
 add_test(NAME install_find_package
-  COMMAND bash ${apps_dir}/install_check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  COMMAND bash ${apps_dir}/install_check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+    ${Python3_EXECUTABLE})
 find_program(SKINSIM_MPIRUN NAMES mpirun mpiexec)
 if(SKINSIM_MPIRUN)
   add_test(NAME study_mpi_one_vs_two_and_resume
@@ -48,7 +49,7 @@ function(worlds_planning_test name study min_correct max_contact max_timeout tim
 endfunction()
 worlds_planning_test(worlds_ci_planning worlds-ci.yaml 30 0 0 600)
 worlds_planning_test(worlds_shuffle_planning worlds-shuffle.yaml 30 0 0 600)
-worlds_planning_test(worlds_long_planning worlds.yaml 318 1 0 3600 LABELS long)
+worlds_planning_test(worlds_long_planning worlds.yaml 319 1 0 3600 LABELS long)
 worlds_planning_test(worlds_variants_planning worlds-variants.yaml 120 0 0 3600 LABELS long)
 worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 20 0 0 7200 LABELS long)
 # Issue 16 part 4: the fault campaign (44 cases on the rectangle experiment, about a minute
@@ -74,3 +75,5 @@ foreach(t apps_tests apps_long_tests)
   add_dependencies(${t} skinsim)
   target_compile_definitions(${t} PRIVATE SKINSIM_EXE="$<TARGET_FILE:skinsim>")
 endforeach()
+# Issue 17: the envelope tables' cache folder, warm reads and --no-cache from the CLI.
+app_script_test(table_cache_cli table_cache_check.sh)

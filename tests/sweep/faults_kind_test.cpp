@@ -115,7 +115,7 @@ detail::CheckedRun sound(double clearance_m = 0.032) {
   r.trace_sha256 = "base";
   r.run.min_clearance_m = clearance_m;
   scheduler::LegResult l;
-  l.result = "reached";
+  l.result = scenario::LegOutcome::kReached;
   l.end = SimTime::s(10);
   l.path_length_rad = 3;
   r.run.legs.push_back(l);

@@ -105,15 +105,17 @@ RunVerdict judge_run(const scenario::Scenario& s, const CosimResult& r) {
   const auto& want = s.expect.leg_results;
   for (std::size_t i = 0; i < want.size(); ++i) {
     const LegResult* leg = i < r.legs.size() ? &r.legs[i] : nullptr;
-    const std::string got = leg ? leg->result : "not run";
-    if (got == want[i]) continue;
+    if (leg && leg->result == want[i]) continue;
+    const scenario::LegOutcome got = leg ? leg->result : scenario::LegOutcome::kNone;
     // A contact is its own failure (above); the leg it ended says so.
-    const std::string component = got == "collision" ? "watchdog"
-                                  : got == "aborted" && r.status.reason == RunStatus::kError
-                                      ? r.status.component
-                                      : "planner";
+    const std::string component =
+        got == scenario::LegOutcome::kCollision ? "watchdog"
+        : got == scenario::LegOutcome::kAborted && r.status.reason == RunStatus::kError
+            ? r.status.component
+            : "planner";
     const SimTime t = leg ? leg->end : r.sim_time;
-    std::string text = leg_name(s, i) + ": expected " + want[i] + ", got " + got;
+    std::string text = leg_name(s, i) + ": expected " + scenario::to_string(want[i]) + ", got " +
+                       (leg ? scenario::to_string(got) : std::string("not run"));
     if (leg)
       text += format(" at %.3f s (%s); %d hit(s), %d leave(s), %d loss(es) of contact", t.seconds(),
                      leg->reason.c_str(), leg->hits, leg->leaves, leg->lost_contacts);

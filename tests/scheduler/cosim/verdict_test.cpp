@@ -31,7 +31,7 @@ scenario::Scenario two_legs() {
 // A result that meets every default expectation.
 CosimResult passing() {
   CosimResult r;
-  r.result = "reached";
+  r.result = scenario::LegOutcome::kReached;
   r.min_clearance_m = 0.03;
   r.closest.at = SimTime::ms(12300);
   r.closest.clearance_m = 0.03;
@@ -48,7 +48,7 @@ CosimResult passing() {
   r.closest.command_deg_s = r.closest.command_planner_deg_s = 20;
   for (int i = 0; i < 2; ++i) {
     LegResult l;
-    l.result = "reached";
+    l.result = scenario::LegOutcome::kReached;
     l.start = SimTime::s(10 * i);
     l.end = SimTime::s(10 * i + 9);
     l.follow_cycles = 200;
@@ -183,7 +183,7 @@ TEST(RunVerdict, ContactComesBeforeTheLegItEnded) {
   r.contact_count = 1;
   r.min_clearance_m = r.closest.clearance_m = -0.001;
   r.closest.at = SimTime::ms(4200);
-  r.legs[0].result = "collision";
+  r.legs[0].result = scenario::LegOutcome::kCollision;
   r.legs[0].end = SimTime::ms(4200);
   r.legs.pop_back();
   r.sim_time = SimTime::ms(4200);
@@ -202,7 +202,7 @@ TEST(RunVerdict, ARunErrorNamesItsComponent) {
   r.status.component = "receiver 3";
   r.status.time = SimTime::ms(2500);
   r.status.message = "non-finite state";
-  r.legs[1].result = "aborted";
+  r.legs[1].result = scenario::LegOutcome::kAborted;
   const RunVerdict v = judge_run(two_legs(), r);
   ASSERT_EQ(v.failures.size(), 2u);
   EXPECT_EQ(v.failures[0].component, "receiver 3");  // the run error at 2.5 s

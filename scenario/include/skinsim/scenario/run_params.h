@@ -9,6 +9,7 @@
 #include "skinsim/core/names.h"
 #include "skinsim/core/sim_time.h"
 #include "skinsim/hardware_models/hardware_params.h"
+#include "skinsim/scenario/leg_outcome.h"
 
 namespace skinsim::scenario {
 
@@ -111,8 +112,8 @@ struct TimingModelParams {
 // The run verdict (docs/verification.md, "Run verdict"); the defaults keep every paper
 // scenario, scenarios/worlds/*.yaml and the reference passing with margin.
 struct ExpectParams {
-  std::vector<std::string> leg_results;  // per leg: "reached" | "unreachable" | ...
-  double min_clearance_m = 0.0;          // the run must stay strictly above this
+  std::vector<LegOutcome> leg_results;  // per leg
+  double min_clearance_m = 0.0;         // the run must stay strictly above this
   // The minimum clearance must be at least this fraction of the following distance
   // (hardware.optics.nominal_distance_in); 0 = not checked.
   double min_clearance_fraction = 0.25;

@@ -13,7 +13,7 @@
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/scheduler/verdict.h"
 
-namespace skinsim::apps {
+namespace skinsim::report {
 
 struct Expectation {
   bool met = true;
@@ -29,4 +29,4 @@ Expectation check_expectations(const scenario::Scenario& s, const scheduler::Cos
 nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimResult& r,
                            const Expectation& e, std::optional<std::uint64_t> shuffle_seed);
 
-}  // namespace skinsim::apps
+}  // namespace skinsim::report

@@ -1,5 +1,5 @@
 // Builds summary.json and checks expectations.
-#include "run_summary.h"
+#include "skinsim/report/run_summary.h"
 
 #include <cmath>
 
@@ -9,7 +9,7 @@
 #define SKINSIM_VERSION "unknown"
 #endif
 
-namespace skinsim::apps {
+namespace skinsim::report {
 
 Expectation check_expectations(const scenario::Scenario& s, const scheduler::CosimResult& r) {
   Expectation e;
@@ -32,7 +32,7 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
   j["scenario"] = s.name;
   j["scenario_hash"] = scenario::scenario_hash(s);
   j["software_version"] = SKINSIM_VERSION;
-  j["result"] = r.result;
+  j["result"] = scenario::to_string(r.result);
   j["fidelity"] = r.fidelity;
   // The speed approximations the traces were computed with (docs/cosim.md).
   j["arm_rk4_substeps"] = s.sim.arm_rk4_substeps;
@@ -59,7 +59,7 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
   j["sim_time_s"] = r.sim_time.seconds();
   nlohmann::json legs = nlohmann::json::array();
   for (const auto& l : r.legs) {
-    legs.push_back({{"result", l.result},
+    legs.push_back({{"result", scenario::to_string(l.result)},
                     {"reason", l.reason},
                     {"target_theta1_deg", l.target_theta1_deg},
                     {"target_theta2_deg", l.target_theta2_deg},
@@ -118,4 +118,4 @@ nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimRe
   return j;
 }
 
-}  // namespace skinsim::apps
+}  // namespace skinsim::report
