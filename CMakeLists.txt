@@ -44,6 +44,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
 # skinsim_library(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])

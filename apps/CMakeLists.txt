@@ -3,9 +3,18 @@
 # fuzz/cli_fuzz links the same objects.
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(skinsim_cli OBJECT ${cli_sources})
-target_include_directories(skinsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-set(skinsim_app_libs CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+# The run viewer's page and script (apps/viewer/), embedded into a generated source.
+set(viewer_assets ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
+add_custom_command(OUTPUT ${viewer_assets}
+  COMMAND ${CMAKE_COMMAND} -DHTML=${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.html
+    -DJS=${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js -DOUT=${viewer_assets}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed.cmake
+  DEPENDS viewer/viewer.html viewer/viewer.js viewer/embed.cmake
+  COMMENT "Embedding the run viewer page")
+add_library(skinsim_cli OBJECT ${cli_sources} ${viewer_assets})
+target_include_directories(skinsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+set(skinsim_app_libs CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json ZLIB::ZLIB)
 foreach(lib core numerics models hardware_models controller scenario traces worlds kernel cosim
     timing sweep)
   list(APPEND skinsim_app_libs skinsim::${lib})

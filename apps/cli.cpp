@@ -7,9 +7,14 @@
 #include <string>
 
 #include "command.h"
+#include "command_suggest.h"
 #include "number_checks.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/interrupt.h"
+
+#ifndef SKINSIM_VERSION
+#define SKINSIM_VERSION "unknown"
+#endif
 
 namespace skinsim::apps {
 namespace {
@@ -68,6 +73,12 @@ int run_cli(int argc, const char* const* argv, const CliLimits& limits) {
   for (const auto& spec : registered_commands())
     spec.setup(*app.add_subcommand(spec.name, spec.help), ctx);
   add_number_checks(app);
+  app.set_version_flag("--version", std::string("skinsim ") + SKINSIM_VERSION,
+                       "Print the version (summary.json's software_version) and exit");
+  if (const auto unknown = unknown_subcommand(app, argc, argv)) {
+    std::cerr << *unknown << "\n";
+    return kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -51,6 +51,17 @@ std::string params_path(const std::string& csv) {
 }
 
 // Runs the bench and writes every output.
+// The deck's wrdata target, DECK.out, as an absolute path: ngspice resolves it against its
+// own working folder, so a relative one would land beside the deck only when started there.
+std::string spice_output_path(const std::string& deck) {
+  const std::string out =
+      std::filesystem::absolute(deck).replace_extension(".out").lexically_normal().string();
+  if (out.find_first_of(" \t\n\"") != std::string::npos)
+    throw InputError("receiver: --spice-deck " + deck +
+                     ": ngspice's wrdata cannot write to a path with white space or quotes");
+  return out;
+}
+
 int run_receiver(const ReceiverOptions& o) {
   hardware_models::HardwareParams hw;
   if (!o.scenario.empty()) {
@@ -71,6 +82,7 @@ int run_receiver(const ReceiverOptions& o) {
     throw InputError("receiver: --spice-deck " + o.spice_deck +
                      " is one of the other outputs (-o and its .params.json): one would "
                      "overwrite the other");
+  const std::string spice_out = o.spice_deck.empty() ? "" : spice_output_path(o.spice_deck);
   if (o.module < 0 || o.module >= static_cast<int>(hw.modules.size()))
     throw InputError("receiver: --module must be in [0, " + std::to_string(hw.modules.size()) +
                      ")");
@@ -148,7 +160,7 @@ int run_receiver(const ReceiverOptions& o) {
     bench.input.foreign.clear();  // the same light, written as a PULSE source
     bench.foreign_train = train;
     bench.duration_s = o.duration_s;
-    bench.output_file = std::filesystem::path(o.spice_deck).replace_extension(".out").string();
+    bench.output_file = spice_out;
     deck = hardware_models::spice_deck(params, module, bench);
   }
   // Everything is computed: now write, so a failure above leaves no output behind.

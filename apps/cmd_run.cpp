@@ -2,12 +2,12 @@
 // [--force]`: the whole system in co-simulation (issue 6). Writes into DIR (the output
 // folder rule of traces/output_dir.h), completely or not at all:
 // the traces (signals.csv, adc_samples.csv, planner.csv, trace.events, digital.vcd), the
-// effective scenario (scenario.yaml), summary.json and the plots (cspace_path.png/.svg,
-// workspace.png). Exit status: 0 the run met the scenario's expect block, 1 it did not,
-// 2 bad input (also a run estimated beyond --max-output-gb / --max-events), 3 a numerical
-// or internal failure (also simulated time stalled for --stall-timeout seconds: stopped
-// like a signal, nothing written), 130/143 stopped by SIGINT/SIGTERM (nothing written, DIR
-// as it was).
+// effective scenario (scenario.yaml), summary.json, the plots (cspace_path.png/.svg,
+// workspace.png) and the interactive viewer (viewer.html, docs/viewer.md). Exit status: 0 the run
+// met the scenario's expect block, 1 it did not, 2 bad input (also a run estimated beyond
+// --max-output-gb / --max-events), 3 a numerical or internal failure (also simulated time stalled
+// for --stall-timeout seconds: stopped like a signal, nothing written), 130/143 stopped by
+// SIGINT/SIGTERM (nothing written, DIR as it was).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +19,7 @@
 #include "calibration_check.h"
 #include "command.h"
 #include "number_checks.h"
+#include "progress.h"
 #include "run_plots.h"
 #include "run_summary.h"
 #include "scenario_options.h"
@@ -30,9 +31,13 @@
 #include "skinsim/traces/hash.h"
 #include "skinsim/traces/json_io.h"
 #include "skinsim/traces/output_dir.h"
+#include "viewer_page.h"
 
 namespace skinsim::apps {
 namespace {
+
+// summary.json's layout; raised when a key changes meaning or goes (docs/traces.md).
+constexpr int kSummaryFormatVersion = 1;
 
 struct RunOptions {
   ScenarioOptions scenario;
@@ -40,7 +45,9 @@ struct RunOptions {
   std::string fidelity;
   std::int64_t shuffle = -1;
   bool no_plot = false;
+  bool no_viewer = false;
   bool quiet = false;
+  bool progress = false;
   bool held_reference = false;
   bool force = false;
   double max_output_gb = 2.0;
@@ -66,7 +73,8 @@ int run_run(const RunOptions& o) {
   // A stall stops the run as a signal would (exit 3); one stuck inside an event is ended.
   auto staging = std::make_shared<std::filesystem::path>();
   scheduler::stop_on_stall(co, o.stall_timeout_s, "skinsim run", staging);
-  if (!o.quiet) {
+  const bool progress = show_progress(o.quiet, o.progress);
+  if (progress) {
     co.progress = [](SimTime t, SimTime max) {
       std::fprintf(stderr, "\rskinsim run: simulated %.1f s (limit %.0f s)", t.seconds(),
                    max.seconds());
@@ -80,13 +88,13 @@ int run_run(const RunOptions& o) {
   try {
     r = scheduler::run_cosimulation(s, co, &out);
   } catch (const Interrupted& e) {
-    if (!o.quiet) std::fprintf(stderr, "\n");
+    if (progress) std::fprintf(stderr, "\n");
     throw Interrupted(e.signal_number(), "nothing written to " + o.out_dir +
                                              " (staging folder removed, earlier contents intact)");
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (!o.quiet) std::fprintf(stderr, "\n");
+  if (progress) std::fprintf(stderr, "\n");
   if (r.status.reason == scheduler::RunStatus::kError) {
     std::cerr << "skinsim run: the run failed at t=" << r.status.time.seconds() << " s in "
               << r.status.component << ": " << r.status.message << "\nnothing written to "
@@ -97,9 +105,11 @@ int run_run(const RunOptions& o) {
   if (!o.no_plot) write_run_plots(s, out.staging());
   const Expectation e = check_expectations(s, r);
   nlohmann::json summary = run_summary(s, r, e, co.shuffle_seed);
+  summary["format_version"] = kSummaryFormatVersion;
   summary["wall_time_s"] = wall_s;
   summary["trace_sha256"] = traces::trace_sha256(out.staging());
   out.write("summary.json", traces::json_text(summary));
+  if (!o.no_viewer) write_viewer(s, out.staging(), out.path("viewer.html"));
   out.commit();
   std::cout << s.name << ": " << r.result << " (";
   for (std::size_t i = 0; i < r.legs.size(); ++i)
@@ -125,6 +135,7 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
                  "Permute simultaneous equal-priority events with this seed")
       ->check(non_negative_number());
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");
+  sub.add_flag("--no-viewer", o->no_viewer, "Do not write viewer.html (docs/viewer.md)");
   sub.add_flag("--held-reference", o->held_reference,
                "Also record each ADC sample's held-input reference (settling after the address "
                "step alone)");
@@ -139,6 +150,8 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
                  "time (default 60)")
       ->check(CLI::PositiveNumber);
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  sub.add_flag("--progress", o->progress,
+               "Progress on stderr even when it is not a terminal (default: only on a terminal)");
   sub.add_flag("--force", o->force,
                "Also replace an output folder made by another skinsim command");
   sub.callback([&ctx, o] { ctx.exit_code = run_run(*o); });

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "command.h"
+#include "progress.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/interrupt.h"
 #include "skinsim/sweep/mpi.h"
@@ -24,7 +25,7 @@ namespace {
 struct StudyOptions {
   std::string file, out_dir;
   unsigned jobs = 0;
-  bool resume = false, force = false, no_plot = false, quiet = false;
+  bool resume = false, force = false, no_plot = false, quiet = false, progress = false;
   double max_output_gb = 2.0, max_events = 1e9, stall_timeout_s = 60.0;
 };
 
@@ -37,6 +38,7 @@ int run_study_command(const StudyOptions& o, const sweep::MpiSession& mpi) {
   ro.resume = o.resume;
   ro.force = o.force;
   ro.quiet = o.quiet || mpi.rank() != 0;
+  ro.progress = show_progress(o.quiet, o.progress);
   ro.plots = !o.no_plot;
   ro.software_version = SKINSIM_VERSION;
   ro.mpi = &mpi;
@@ -90,6 +92,8 @@ void setup_study(CLI::App& sub, CommandContext& ctx) {
       ->check(CLI::PositiveNumber);
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  sub.add_flag("--progress", o->progress,
+               "Progress on stderr even when it is not a terminal (default: only on a terminal)");
   sub.callback([&ctx, o] { ctx.exit_code = run_study_main(*o); });
 }
 

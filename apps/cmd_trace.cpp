@@ -1,4 +1,5 @@
-// `skinsim trace diff GOLDEN_DIR RUN_DIR [--tolerances FILE] [-o REPORT.json] [--quiet]`:
+// `skinsim trace diff GOLDEN_DIR RUN_DIR [--tolerances FILE] [-o REPORT.json] [--quiet]
+// [--only-golden-files]`:
 // compares a run's traces with golden ones (traces/diff.h) and exits 0 same, 1 different,
 // 2 bad input. `skinsim trace hash DIR`: the trace files of a run folder and their
 // trace_sha256 (what summary.json records). A folder without any trace file (*.csv,
@@ -19,6 +20,7 @@ namespace tr = skinsim::traces;
 struct DiffOptions {
   std::string golden_dir, run_dir, tolerances_file, report_file;
   bool quiet = false;
+  bool only_golden_files = false;
 };
 
 // Throws unless `dir` is a folder holding at least one trace file.
@@ -39,7 +41,7 @@ int run_diff(const DiffOptions& o) {
   require_traces(o.run_dir, "run");
   const tr::Tolerances tol =
       o.tolerances_file.empty() ? tr::Tolerances{} : tr::read_tolerances(o.tolerances_file);
-  const tr::DiffReport report = tr::diff_dirs(o.golden_dir, o.run_dir, tol);
+  const tr::DiffReport report = tr::diff_dirs(o.golden_dir, o.run_dir, tol, o.only_golden_files);
   if (!o.report_file.empty()) tr::write_json_file(o.report_file, report.to_json());
   if (!o.quiet) std::cout << report.to_text();
   return report.same() ? skinsim::apps::kOk : skinsim::apps::kFailed;
@@ -67,6 +69,9 @@ void setup_trace(CLI::App& sub, skinsim::apps::CommandContext& ctx) {
   diff->add_option("-o,--report", diff_opts.report_file,
                    "Write the machine-readable report (JSON) here");
   diff->add_flag("-q,--quiet", diff_opts.quiet, "Do not print the text report");
+  diff->add_flag("--only-golden-files", diff_opts.only_golden_files,
+                 "Compare only the trace files the golden has (the run's others are listed, "
+                 "not differences)");
   diff->callback([&ctx] { ctx.exit_code = run_diff(diff_opts); });
   auto* hash = sub.add_subcommand(
       "hash", "Print the SHA-256 of each trace file of a run folder and trace_sha256");

@@ -117,6 +117,7 @@ nlohmann::json summary_json(const Study& study, const std::string& study_hash,
                             const std::vector<CaseRecord>& records, const std::string& csv,
                             const std::string& software_version) {
   nlohmann::json j;
+  j["format_version"] = 1;  // the study summary's layout (docs/studies.md)
   j["study"] = study.name;
   j["study_hash"] = study_hash;
   j["kind"] = study.kind;

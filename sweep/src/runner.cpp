@@ -305,7 +305,8 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
     mine.push_back(static_cast<std::size_t>(todo[k]));
 
   std::unique_ptr<Progress> progress;
-  if (rank == 0) progress = std::make_unique<Progress>(o.quiet, cases.size(), result.resumed);
+  if (rank == 0)
+    progress = std::make_unique<Progress>(o.quiet || !o.progress, cases.size(), result.resumed);
   std::mutex mutex;  // guards done, first_error
   std::exception_ptr first_error;
   std::atomic<bool> stop{false};

@@ -60,6 +60,9 @@ app_script_test(outputs_not_lost outputs_check.sh)
 # Issue 21: out-of-range keys refused alike by validate and run; output, event and stall
 # guards; an edited study case file recomputed on --resume.
 app_script_test(plausibility_and_guards plausibility_check.sh)
+# Issue 19: the run viewer in headless Chromium (skipped, 77, only without Chromium).
+app_script_test(viewer_in_browser viewer_check.sh)
+set_tests_properties(viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 # The gtest programs of this folder: the schema's ranges refused alike by every command
 # that loads a scenario (driving the skinsim command; a sample in the default suite, every
 # key in the long one), and (Issue 21) the command line in-process as the CLI fuzzer runs it

@@ -50,12 +50,31 @@ nlohmann::json sample_json(const std::optional<SampleDiff>& d) {
   j["run"] = value_json(d->run);
   j["delta"] =
       d->delta && std::isfinite(*d->delta) ? nlohmann::json(*d->delta) : nlohmann::json(nullptr);
+  j["only_in"] = d->only_in.empty() ? nlohmann::json(nullptr) : nlohmann::json(d->only_in);
+  j["other_time_s"] = d->other_time_s ? nlohmann::json(*d->other_time_s) : nlohmann::json(nullptr);
   return j;
 }
 
+std::string time_text(double time_s, std::optional<std::int64_t> time_ns) {
+  return time_ns ? fmt::format("t={} ns", *time_ns) : "t=" + format_double(time_s) + " s";
+}
+
 std::string sample_text(const SampleDiff& d, bool time_ns_delta) {
-  std::string s =
-      d.time_ns ? fmt::format("t={} ns", *d.time_ns) : "t=" + format_double(d.time_s) + " s";
+  std::string s = time_text(d.time_s, d.time_ns);
+  if (!d.only_in.empty()) {  // a row of one side: its value, and where the other's nearest is
+    const bool golden = d.only_in == "golden";
+    const std::string other = golden ? "run" : "golden";
+    s += " " + d.only_in + "=" + (golden ? d.golden : d.run).value_or("(none)") + ": only in " +
+         d.only_in;
+    const auto& theirs = golden ? d.run : d.golden;
+    if (theirs && d.other_time_s) {
+      s += " (nearest " + other + " sample " + time_text(*d.other_time_s, d.other_time_ns) + " " +
+           other + "=" + *theirs + ")";
+    } else {
+      s += " (the " + other + " has no such sample)";
+    }
+    return s;
+  }
   s += " golden=" + d.golden.value_or("(none)") + " run=" + d.run.value_or("(none)");
   if (d.delta) s += " delta=" + format_double(*d.delta) + (time_ns_delta ? " ns" : "");
   s += " (" + d.side + " sample unmatched)";
@@ -88,7 +107,8 @@ std::size_t DiffReport::differences() const {
   return n;
 }
 
-DiffReport diff_dirs(const fs::path& golden_dir, const fs::path& run_dir, const Tolerances& tol) {
+DiffReport diff_dirs(const fs::path& golden_dir, const fs::path& run_dir, const Tolerances& tol,
+                     bool only_golden_files) {
   require_dir(golden_dir, "golden");
   require_dir(run_dir, "run");
   DiffReport report;
@@ -101,6 +121,10 @@ DiffReport diff_dirs(const fs::path& golden_dir, const fs::path& run_dir, const 
   const std::set<std::string> in_g(gf.begin(), gf.end()), in_r(rf.begin(), rf.end());
   std::set<std::string> used_keys;
   for (const auto& f : all) {
+    if (only_golden_files && !in_g.count(f)) {
+      report.ignored.push_back(f);
+      continue;
+    }
     FileDiff fd{.file = f, .kind = kind_of_file(f)};
     if (!in_r.count(f)) {
       fd.status = DiffStatus::kMissingInRun;
@@ -136,6 +160,7 @@ nlohmann::json DiffReport::to_json() const {
   j["result"] = same() ? "same" : "different";
   j["differences"] = differences();
   j["warnings"] = warnings;
+  j["ignored"] = ignored;
   j["files"] = nlohmann::json::array();
   for (const auto& f : files) {
     nlohmann::json jf;
@@ -173,6 +198,11 @@ std::string DiffReport::to_text() const {
       "trace diff {} (golden) vs {} (run): {}, {} difference(s) in {} of {} file(s)\n", golden_dir,
       run_dir, same() ? "SAME" : "DIFFERENT", differences(), differing_files, files.size());
   for (const auto& w : warnings) s += "warning: " + w + "\n";
+  if (!ignored.empty()) {
+    s += "not compared (not in the golden):";
+    for (const auto& f : ignored) s += " " + f;
+    s += "\n";
+  }
   for (const auto& f : files) {
     std::size_t same_signals = 0;
     for (const auto& sig : f.signals) same_signals += sig.status == DiffStatus::kSame;

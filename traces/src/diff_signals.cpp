@@ -54,7 +54,7 @@ struct Rule {
 
 // Rank for "worst": |delta|, infinite when there is no candidate or delta is not a number.
 double rank_of(const SampleDiff& d) {
-  if (!d.golden || !d.run) return kInf;
+  if (!d.golden || !d.run || !d.only_in.empty()) return kInf;
   if (!d.delta) return 0;
   return std::isnan(*d.delta) ? kInf : std::fabs(*d.delta);
 }
@@ -112,7 +112,15 @@ std::vector<SampleDiff> unmatched(const Side& self, const Side& other, bool self
     if (cand) theirs = other.col->text(*cand);
     d.golden = self_is_golden ? std::optional<std::string>(mine) : theirs;
     d.run = self_is_golden ? theirs : std::optional<std::string>(mine);
-    if (cand) d.delta = delta(*cand);
+    if (cand) {
+      d.other_time_s = other.trace->time_s(*cand);
+      d.other_time_ns = other.time_ns(*cand);
+    }
+    // No sample of the other side in the window: a row of one side, not a value to compare.
+    if (hi > lo)
+      d.delta = delta(*cand);
+    else
+      d.only_in = d.side;
     out.push_back(std::move(d));
   }
   return out;

@@ -57,12 +57,14 @@ SignalDiff diff_occurrences(std::string name, std::string kind, const std::vecto
     } else if (k < g.size()) {
       d.time_ns = g[k].time_ns;
       d.side = "golden";
+      d.only_in = "golden";
       d.golden = g[k].text;
       ++s.golden_unmatched;
       note(std::move(d), kInf);
     } else {
       d.time_ns = r[k].time_ns;
       d.side = "run";
+      d.only_in = "run";
       d.run = r[k].text;
       ++s.run_unmatched;
       note(std::move(d), kInf);

@@ -82,8 +82,9 @@ OutputRule make_rule(std::string command, bool force, std::vector<std::string> r
 }  // namespace
 
 OutputRule run_output_rule(bool force) {
-  return make_rule("run", force, {"summary.json", "scenario.yaml"},
-                   {".csv", ".events", ".vcd", ".yaml", ".json", ".png", ".svg", ".gp", ".dat"});
+  return make_rule(
+      "run", force, {"summary.json", "scenario.yaml"},
+      {".csv", ".events", ".vcd", ".yaml", ".json", ".png", ".svg", ".gp", ".dat", ".html"});
 }
 OutputRule timing_output_rule(bool force) {
   return make_rule("timing", force, {"timing.json"},

@@ -27,10 +27,11 @@ class MpiSession;
 
 struct RunnerOptions {
   std::filesystem::path out_dir;
-  unsigned jobs = 0;    // local worker threads; 0 = the machine's hardware threads
-  bool resume = false;  // require DIR to hold this study already
-  bool force = false;   // discard the cases of a different study found in DIR
-  bool quiet = false;   // no progress on stderr
+  unsigned jobs = 0;     // local worker threads; 0 = the machine's hardware threads
+  bool resume = false;   // require DIR to hold this study already
+  bool force = false;    // discard the cases of a different study found in DIR
+  bool quiet = false;    // no progress and no notes on stderr
+  bool progress = true;  // the "N/M cases" line (rewritten with carriage returns)
   bool plots = true;
   std::string software_version = "unknown";
   const MpiSession* mpi = nullptr;  // null: this process alone

@@ -19,9 +19,12 @@
 //
 // For each unmatched sample the report gives its time, its value and the value of the
 // closest candidate of the other trace (the in-window sample nearest in value, else the
-// sample nearest in time), delta = run - golden. `first` is the earliest unmatched
-// sample, `worst` the one with the largest |delta| (no candidate at all counts as
-// infinite).
+// sample nearest in time), delta = run - golden. A sample with no sample of the other
+// trace within the time tolerance (an event or VCD change without a k-th partner) is a
+// row of one side only: `only_in` names that side, the candidate is the nearest sample in
+// time (`other_time_s`) and there is no delta. `first` is the earliest unmatched sample,
+// `worst` the one with the largest |delta| (a row of one side only, or no candidate at
+// all, counts as infinite).
 #pragma once
 
 #include <cstdint>
@@ -45,12 +48,16 @@ std::string_view diff_status_name(DiffStatus s);  // "same", "different", ...
 // One unmatched sample. Values are the traces' own text (numbers shortest round-trip).
 struct SampleDiff {
   double time_s = 0;
-  std::optional<std::int64_t> time_ns;  // for integer-time traces, events and VCD
-  std::string side;                     // "golden" or "run": whose sample is unmatched
-  std::optional<std::string> golden;    // golden value (absent: no golden candidate)
-  std::optional<std::string> run;       // run value (absent: no run candidate)
-  std::optional<double> delta;          // run - golden (numeric values only); for events
-                                        // and VCD: run time - golden time, in ns
+  std::optional<std::int64_t> time_ns;        // for integer-time traces, events and VCD
+  std::string side;                           // "golden" or "run": whose sample is unmatched
+  std::optional<std::string> golden;          // golden value (absent: no golden candidate)
+  std::optional<std::string> run;             // run value (absent: no run candidate)
+  std::optional<double> delta;                // run - golden (numeric values only); for events
+                                              // and VCD: run time - golden time, in ns
+  std::string only_in;                        // "golden" or "run": the other side has no sample
+                                              // within the time tolerance; "" otherwise
+  std::optional<double> other_time_s;         // time of the other side's candidate
+  std::optional<std::int64_t> other_time_ns;  // the same, for integer-time traces
 };
 
 struct SignalDiff {
@@ -76,6 +83,7 @@ struct DiffReport {
   std::string golden_dir, run_dir;
   std::vector<FileDiff> files;
   std::vector<std::string> warnings;  // e.g. a tolerance entry that matched no column
+  std::vector<std::string> ignored;   // the run's trace files the golden lacks, not compared
   bool same() const;
   // Number of differing signals plus missing files.
   std::size_t differences() const;
@@ -97,9 +105,11 @@ std::vector<SignalDiff> diff_event_traces(const std::vector<EventRecord>& golden
 std::vector<SignalDiff> diff_vcd(const VcdTrace& golden, const VcdTrace& run,
                                  std::int64_t time_tol_ns);
 
-// Compares every trace file (hash.h: trace_files) of two run folders. Throws
+// Compares every trace file (hash.h: trace_files) of two run folders; with
+// `only_golden_files`, a trace file of the run that the golden lacks is listed in
+// `ignored` rather than counted as a difference (a golden keeps some files only). Throws
 // skinsim::InputError if a folder is missing or a trace file cannot be parsed.
 DiffReport diff_dirs(const std::filesystem::path& golden_dir, const std::filesystem::path& run_dir,
-                     const Tolerances& tol);
+                     const Tolerances& tol, bool only_golden_files = false);
 
 }  // namespace skinsim::traces
