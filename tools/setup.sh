@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian package skinsim needs to build, test and plot.
+# Installs every Debian package skinsim needs to build, test and plot (chromium: the
+# run viewer's browser test, tests/apps/viewer_check.sh).
 # Safe to run twice: apt-get install is idempotent.
 set -euo pipefail
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
@@ -10,8 +11,9 @@ PACKAGES=(
   libsundials-dev libeigen3-dev libode-dev libyaml-cpp-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox ngspice
+  gnuplot-nox ngspice zlib1g-dev python3
   libopenmpi-dev openmpi-bin
+  chromium
 )
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends "${PACKAGES[@]}"

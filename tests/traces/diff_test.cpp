@@ -417,6 +417,68 @@ TEST(DiffDirs, MissingFilesAreDifferencesMissingFolderIsBadInput) {
   EXPECT_THROW(tr::diff_dirs(root / "nope", root / "run", {}), skinsim::InputError);
 }
 
+// With --only-golden-files the run's extra trace files are listed, not differences; a
+// file the golden has and the run lacks still is one.
+TEST(DiffDirs, OnlyGoldenFilesIgnoresTheRunsExtraFiles) {
+  const auto root = tr::testing::scratch_dir();
+  write_run(root / "golden", false, /*with_vcd=*/false);
+  write_run(root / "run", false);
+  tr::write_file_atomic(root / "run" / "extra.csv", "time_ns,x_m\n0,1\n");
+  EXPECT_EQ(tr::diff_dirs(root / "golden", root / "run", {}).differences(), 2u);
+  const auto rep = tr::diff_dirs(root / "golden", root / "run", {}, true);
+  EXPECT_TRUE(rep.same()) << rep.to_text();
+  EXPECT_EQ(rep.ignored, (std::vector<std::string>{"digital.vcd", "extra.csv"}));
+  EXPECT_EQ(rep.files.size(), 2u);
+  EXPECT_NE(rep.to_text().find("not compared (not in the golden): digital.vcd extra.csv"),
+            std::string::npos)
+      << rep.to_text();
+  EXPECT_EQ(rep.to_json()["ignored"].size(), 2u);
+  fs::remove(root / "run" / "events.events");
+  EXPECT_EQ(tr::diff_dirs(root / "golden", root / "run", {}, true).differences(), 1u);
+}
+
+// A row one side has and the other has not (no sample within the time tolerance) is
+// reported as such, with the other side's nearest sample, not as "golden=0 run=0 delta=0".
+TEST(DiffColumn, RowOfOneSideIsOnlyInThatSide) {
+  const std::vector<std::int64_t> tg{0, 1000, 2000, 3000}, tr_{0, 1000, 3000};
+  const auto g = make_trace(tg, {{"leave", {0, 0, 0, 0}}});
+  const auto r = make_trace(tr_, {{"leave", {0, 0, 0}}});
+  const auto s = tr::diff_column(g, 1, r, 1, {});
+  EXPECT_EQ(s.status, tr::DiffStatus::kDifferent);
+  EXPECT_EQ(s.golden_unmatched, 1u);
+  EXPECT_EQ(s.run_unmatched, 0u);
+  ASSERT_TRUE(s.first);
+  EXPECT_EQ(s.first->only_in, "golden");
+  EXPECT_EQ(s.first->time_ns, 2000);
+  EXPECT_FALSE(s.first->delta);
+  EXPECT_EQ(s.first->other_time_ns, 1000);  // nearest in time; ties go to the earlier one
+  // The other way round: the run's extra row.
+  const auto back = tr::diff_column(r, 1, g, 1, {});
+  EXPECT_EQ(back.first->only_in, "run");
+  // And a sample present on both sides with another value is not "only in" either.
+  const auto v = make_trace(tg, {{"leave", {0, 0, 1, 0}}});
+  const auto both = tr::diff_column(g, 1, v, 1, {});
+  EXPECT_EQ(both.first->only_in, "");
+  EXPECT_TRUE(both.first->delta);
+}
+
+TEST(DiffDirs, RowOfOneSideIsWordedSoInTheText) {
+  const auto root = tr::testing::scratch_dir();
+  fs::create_directories(root / "golden");
+  fs::create_directories(root / "run");
+  tr::write_file_atomic(root / "golden" / "p.csv",
+                        "# types: int,int\ntime_ns,hit\n0,0\n1000,0\n2000,0\n");
+  tr::write_file_atomic(root / "run" / "p.csv", "# types: int,int\ntime_ns,hit\n0,0\n2000,0\n");
+  const std::string text = tr::diff_dirs(root / "golden", root / "run", {}).to_text();
+  EXPECT_NE(
+      text.find("first: t=1000 ns golden=0: only in golden (nearest run sample t=0 ns run=0)"),
+      std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("delta=0"), std::string::npos) << text;
+  const auto j = tr::diff_dirs(root / "golden", root / "run", {}).to_json();
+  EXPECT_EQ(j["files"][0]["signals"][0]["first"]["only_in"], "golden");
+}
+
 TEST(DiffDirs, MissingColumnIsADifference) {
   const auto g = make_trace({0, 1}, {{"a_m", {1, 2}}, {"b_m", {3, 4}}});
   const auto r = make_trace({0, 1}, {{"a_m", {1, 2}}, {"c_m", {3, 4}}});

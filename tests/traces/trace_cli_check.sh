@@ -29,6 +29,23 @@ printf 'signals:\n  q_rad: {abs: nope}\n' > "$WORK/bad.yaml"
 [ $rc -eq 2 ] || fail "bad tolerance file: exit $rc, expected 2"
 grep -q 'bad.yaml:2:16: signals.q_rad.abs must be a number' "$WORK/err.txt" || fail "tolerance error text: $(cat "$WORK/err.txt")"
 
+# A trace file the golden lacks: a difference, not one with --only-golden-files.
+mkdir -p "$WORK/extra"; csv "$WORK/extra" 0.2
+printf '# types: int,int\ntime_ns,hit\n0,0\n1000,0\n' > "$WORK/extra/more.csv"
+"$SKINSIM" trace diff "$WORK/golden" "$WORK/extra" -q; rc=$?
+[ $rc -eq 1 ] || fail "extra run file: exit $rc, expected 1"
+"$SKINSIM" trace diff "$WORK/golden" "$WORK/extra" --only-golden-files > "$WORK/out.txt"; rc=$?
+[ $rc -eq 0 ] || fail "extra run file with --only-golden-files: exit $rc, expected 0"
+grep -q 'not compared (not in the golden): more.csv' "$WORK/out.txt" || fail "ignored list: $(cat "$WORK/out.txt")"
+
+# A row the run lacks is reported as a row of the golden only, not as a zero delta.
+mkdir -p "$WORK/rows"; csv "$WORK/rows" 0.2
+printf '# skinsim signal trace v1\n# types: int,real\ntime_ns,q_rad\n0,0.1\n2000,0.3\n' > "$WORK/rows/joints.csv"
+"$SKINSIM" trace diff "$WORK/golden" "$WORK/rows" > "$WORK/out.txt"; rc=$?
+[ $rc -eq 1 ] || fail "missing row: exit $rc, expected 1"
+grep -q 'first: t=1000 ns golden=0.2: only in golden (nearest run sample t=0 ns run=0.1)' "$WORK/out.txt" ||
+  fail "missing row text: $(cat "$WORK/out.txt")"
+
 "$SKINSIM" trace diff "$WORK/golden" "$WORK/missing" 2> /dev/null; rc=$?
 [ $rc -eq 2 ] || fail "missing folder: exit $rc, expected 2"
 
