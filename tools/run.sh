@@ -9,4 +9,5 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$(nproc)" --target skinsim
 ./build/apps/skinsim run scenarios/paper/rectangle.yaml -o out/rectangle
 echo "rectangle experiment: out/rectangle/cspace_path.png (Fig. 16a), workspace.png,"
-echo "  summary.json and the traces (signals.csv, planner.csv, adc_samples.csv, trace.events, digital.vcd)"
+echo "  summary.json, the traces (signals.csv, planner.csv, adc_samples.csv, trace.events, digital.vcd)"
+echo "  and viewer.html (open it in a browser: the run played back, docs/viewer.md)"
