@@ -109,7 +109,12 @@ int run_run(const RunOptions& o) {
   summary["wall_time_s"] = wall_s;
   summary["trace_sha256"] = traces::trace_sha256(out.staging());
   out.write("summary.json", traces::json_text(summary));
-  if (!o.no_viewer) write_viewer(s, out.staging(), out.path("viewer.html"));
+  try {  // reading a long run's traces back takes seconds: a signal stops it too
+    if (!o.no_viewer) write_viewer(s, out.staging(), out.path("viewer.html"));
+  } catch (const Interrupted& e) {
+    throw Interrupted(e.signal_number(), "nothing written to " + o.out_dir +
+                                             " (staging folder removed, earlier contents intact)");
+  }
   out.commit();
   std::cout << s.name << ": " << r.result << " (";
   for (std::size_t i = 0; i < r.legs.size(); ++i)

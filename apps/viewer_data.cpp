@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/models/cspace.h"
@@ -212,10 +213,13 @@ json viewer_data(const scenario::Scenario& s, const fs::path& run_dir) {
   pack_planner(pack, run_dir / "planner.csv", modes);
   std::error_code ec;
   d["has_adc"] = fs::is_regular_file(run_dir / "adc_samples.csv", ec);
+  throw_if_interrupted();  // each large trace read is a poll point (core/interrupt.h)
   if (d["has_adc"]) pack_samples(pack, run_dir / "adc_samples.csv", d["skin"]["pairs_per_module"]);
+  throw_if_interrupted();
   d["digital"] = fs::is_regular_file(run_dir / "digital.vcd", ec)
                      ? pack_digital(pack, run_dir / "digital.vcd")
                      : json::array();
+  throw_if_interrupted();
   d["modes"] = modes;
   d["pack"] = pack.finish();
   return d;

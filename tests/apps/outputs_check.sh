@@ -37,4 +37,28 @@ grep -q "\"scenario\": \"bad $(printf '\xef\xbf\xbd\xef\xbf\xbd') name\"" "$tmp/
 "$skinsim" response "$root/scenarios/paper/rectangle.yaml" -o "$tmp/c" --no-plot > /dev/null 2>&1 && fail "response over a cspace folder without --force"
 "$skinsim" response "$root/scenarios/paper/rectangle.yaml" -o "$tmp/c" --no-plot --force > /dev/null || fail "response --force"
 [ -e "$tmp/c/response.csv" ] && [ ! -e "$tmp/c/cspace.csv" ] || fail "response replaced the cspace folder"
+# Issue 19: summary.json's format version; progress only on a terminal or with --progress
+# (this script's stderr is a pipe: no carriage returns unless asked, never with -q).
+grep -q '"format_version": 1,' "$tmp/ref/summary.json" || fail "summary.json has no format_version"
+"$skinsim" run "$root/scenarios/reference.yaml" -o "$tmp/p" --no-plot --no-viewer --set sim.max_time=0.5 \
+  > /dev/null 2> "$tmp/p.err"
+[ ! -s "$tmp/p.err" ] || fail "progress into a pipe: $(od -c "$tmp/p.err" | head -2)"
+[ ! -e "$tmp/p/viewer.html" ] || fail "--no-viewer wrote viewer.html"
+"$skinsim" run "$root/scenarios/reference.yaml" -o "$tmp/p" --no-plot --progress --set sim.max_time=0.5 \
+  > /dev/null 2> "$tmp/p.err"
+grep -q $'\rskinsim run: simulated' "$tmp/p.err" || fail "--progress: $(od -c "$tmp/p.err" | head -2)"
+[ -s "$tmp/p/viewer.html" ] || fail "run wrote no viewer.html"
+"$skinsim" run "$root/scenarios/reference.yaml" -o "$tmp/p" --no-plot --progress -q --set sim.max_time=0.5 \
+  > /dev/null 2> "$tmp/p.err"
+[ ! -s "$tmp/p.err" ] || fail "-q with --progress: $(cat "$tmp/p.err")"
+# The ngspice deck writes its waveform beside itself, wherever ngspice starts.
+mkdir -p "$tmp/deck"
+(cd "$tmp/deck" && "$skinsim" receiver --pulse-photocurrent-a 1e-7 --ambient-a 0 --duration-s 1e-4 \
+  --sample-period-s 1e-5 -o out.csv --spice-deck bench.cir) || fail "receiver --spice-deck"
+grep -qx "wrdata $tmp/deck/bench.out v(nout) v(nv1) v(nv2)" "$tmp/deck/bench.cir" ||
+  fail "wrdata line: $(grep wrdata "$tmp/deck/bench.cir")"
+if command -v ngspice > /dev/null; then
+  (cd / && ngspice -b "$tmp/deck/bench.cir" > /dev/null 2>&1) || fail "ngspice on the deck"
+  [ -s "$tmp/deck/bench.out" ] || fail "ngspice wrote no $tmp/deck/bench.out"
+fi
 echo "outputs: all checks passed"
