@@ -3,41 +3,33 @@
 // folder rule of traces/output_dir.h), completely or not at all:
 // the traces (signals.csv, adc_samples.csv, planner.csv, trace.events, digital.vcd), the
 // effective scenario (scenario.yaml), summary.json, the plots (cspace_path.png/.svg,
-// workspace.png) and the interactive viewer (viewer.html, docs/viewer.md). Exit status: 0 the run
-// met the scenario's expect block, 1 it did not, 2 bad input (also a run estimated beyond
-// --max-output-gb / --max-events), 3 a numerical or internal failure (also simulated time stalled
-// for --stall-timeout seconds: stopped like a signal, nothing written), 130/143 stopped by
-// SIGINT/SIGTERM (nothing written, DIR as it was).
-#include <chrono>
+// workspace.png) and the run viewer (viewer.html, docs/viewer.md; not with --no-viewer).
+// Progress on stderr only when it is a terminal, or with --progress (docs/cli.md).
+// Exit status: 0 the run met the scenario's expect block, 1 it did not,
+// 2 bad input (also a run estimated beyond --max-output-gb / --max-events), 3 a numerical
+// or internal failure (also simulated time stalled for --stall-timeout seconds: stopped
+// like a signal, nothing written), 130/143 stopped by SIGINT/SIGTERM (nothing written, DIR
+// as it was).
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
-#include "calibration_check.h"
+#include "cache_option.h"
 #include "command.h"
 #include "number_checks.h"
 #include "progress.h"
-#include "run_plots.h"
-#include "run_summary.h"
 #include "scenario_options.h"
 #include "skinsim/core/interrupt.h"
-#include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/scheduler/stall_stop.h"
-#include "skinsim/traces/gnuplot.h"
-#include "skinsim/traces/hash.h"
-#include "skinsim/traces/json_io.h"
-#include "skinsim/traces/output_dir.h"
-#include "viewer_page.h"
+#include "skinsim/simulation/simulation.h"
 
 namespace skinsim::apps {
 namespace {
-
-// summary.json's layout; raised when a key changes meaning or goes (docs/traces.md).
-constexpr int kSummaryFormatVersion = 1;
 
 struct RunOptions {
   ScenarioOptions scenario;
@@ -53,26 +45,29 @@ struct RunOptions {
   double max_output_gb = 2.0;
   double max_events = 1e9;
   double stall_timeout_s = 60.0;
+  bool no_cache = false;  // --no-cache
 };
 
 int run_run(const RunOptions& o) {
   // --fidelity X is --set sim.fidelity=X after the others: one channel, one error message.
   ScenarioOptions so = o.scenario;
   if (!o.fidelity.empty()) so.sets.push_back("sim.fidelity=" + o.fidelity);
-  scenario::Scenario s = load_from_options(so);
-  // A receiver that cannot be calibrated is bad input at its key, as in validate.
-  if (const auto d = check_calibration(so.file, so.sets, s)) {
-    std::cerr << scenario::format(*d) << "\n";
-    return kBadInput;
-  }
-  scheduler::CosimOptions co;
+  std::vector<std::string> sets = so.sets;
+  const auto& forced = cli_limits().scenario_sets;  // cli.h: after the user's
+  sets.insert(sets.end(), forced.begin(), forced.end());
+  SimulationOptions opts;
+  opts.out = o.out_dir;
+  opts.force = o.force;
+  opts.plots = !o.no_plot;
+  opts.viewer = !o.no_viewer;
+  scheduler::CosimOptions& co = opts.cosim;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
   co.held_reference = o.held_reference;
   co.max_output_bytes = o.max_output_gb * 1e9;
   co.max_events = o.max_events;
   // A stall stops the run as a signal would (exit 3); one stuck inside an event is ended.
-  auto staging = std::make_shared<std::filesystem::path>();
-  scheduler::stop_on_stall(co, o.stall_timeout_s, "skinsim run", staging);
+  opts.staging_note = std::make_shared<std::filesystem::path>();
+  scheduler::stop_on_stall(co, o.stall_timeout_s, "skinsim run", opts.staging_note);
   const bool progress = show_progress(o.quiet, o.progress);
   if (progress) {
     co.progress = [](SimTime t, SimTime max) {
@@ -81,51 +76,35 @@ int run_run(const RunOptions& o) {
       std::fflush(stderr);
     };
   }
-  traces::OutputDir out(o.out_dir, traces::run_output_rule(o.force));
-  *staging = out.staging();
-  const auto wall0 = std::chrono::steady_clock::now();
-  scheduler::CosimResult r;
+  Simulation sim(so.file, sets, std::move(opts));
+  const SimulationResult* result = nullptr;
   try {
-    r = scheduler::run_cosimulation(s, co, &out);
+    result = &sim.run();
   } catch (const Interrupted& e) {
     if (progress) std::fprintf(stderr, "\n");
     throw Interrupted(e.signal_number(), "nothing written to " + o.out_dir +
                                              " (staging folder removed, earlier contents intact)");
   }
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const scheduler::CosimResult& r = result->run;
   if (progress) std::fprintf(stderr, "\n");
-  if (r.status.reason == scheduler::RunStatus::kError) {
+  if (result->failed()) {
     std::cerr << "skinsim run: the run failed at t=" << r.status.time.seconds() << " s in "
               << r.status.component << ": " << r.status.message << "\nnothing written to "
               << o.out_dir << "\n";
     return r.status.error_kind == scheduler::RunStatus::kInputError ? kBadInput : kInternal;
   }
-  out.write("scenario.yaml", scenario::to_yaml(s));
-  if (!o.no_plot) write_run_plots(s, out.staging());
-  const Expectation e = check_expectations(s, r);
-  nlohmann::json summary = run_summary(s, r, e, co.shuffle_seed);
-  summary["format_version"] = kSummaryFormatVersion;
-  summary["wall_time_s"] = wall_s;
-  summary["trace_sha256"] = traces::trace_sha256(out.staging());
-  out.write("summary.json", traces::json_text(summary));
-  try {  // reading a long run's traces back takes seconds: a signal stops it too
-    if (!o.no_viewer) write_viewer(s, out.staging(), out.path("viewer.html"));
-  } catch (const Interrupted& e) {
-    throw Interrupted(e.signal_number(), "nothing written to " + o.out_dir +
-                                             " (staging folder removed, earlier contents intact)");
-  }
-  out.commit();
-  std::cout << s.name << ": " << r.result << " (";
+  const report::Expectation& e = result->expectation;
+  const scenario::Scenario& s = sim.initial_scenario();
+  std::cout << s.name << ": " << scenario::to_string(r.result) << " (";
   for (std::size_t i = 0; i < r.legs.size(); ++i)
-    std::cout << (i ? ", " : "") << "leg " << i << " " << r.legs[i].result;
+    std::cout << (i ? ", " : "") << "leg " << i << " " << scenario::to_string(r.legs[i].result);
   std::cout << "), ";
   if (std::isfinite(r.min_clearance_m))
     std::cout << "min clearance " << r.min_clearance_m * 1000 << " mm, ";
   else
     std::cout << "no obstacle, ";
-  std::cout << r.sim_time.seconds() << " s simulated in " << wall_s << " s; outputs in "
-            << o.out_dir << "\n";
+  std::cout << r.sim_time.seconds() << " s simulated in " << result->wall_time_s
+            << " s; outputs in " << o.out_dir << "\n";
   for (const auto& f : e.failures) std::cout << "  expectation not met: " << f << "\n";
   return e.met ? kOk : kFailed;
 }
@@ -159,7 +138,11 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
                "Progress on stderr even when it is not a terminal (default: only on a terminal)");
   sub.add_flag("--force", o->force,
                "Also replace an output folder made by another skinsim command");
-  sub.callback([&ctx, o] { ctx.exit_code = run_run(*o); });
+  add_no_cache_option(sub, o->no_cache);
+  sub.callback([&ctx, o] {
+    const NoCacheScope cache(!o->no_cache);
+    ctx.exit_code = run_run(*o);
+  });
 }
 
 const bool registered = register_command(

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cache_option.h"
 #include "command.h"
 #include "progress.h"
 #include "skinsim/core/error.h"
@@ -27,6 +28,7 @@ struct StudyOptions {
   unsigned jobs = 0;
   bool resume = false, force = false, no_plot = false, quiet = false, progress = false;
   double max_output_gb = 2.0, max_events = 1e9, stall_timeout_s = 60.0;
+  bool no_cache = false;  // --no-cache
 };
 
 // Runs the study on this rank; InputError/NumericalError propagate to main() on rank 0.
@@ -94,7 +96,11 @@ void setup_study(CLI::App& sub, CommandContext& ctx) {
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   sub.add_flag("--progress", o->progress,
                "Progress on stderr even when it is not a terminal (default: only on a terminal)");
-  sub.callback([&ctx, o] { ctx.exit_code = run_study_main(*o); });
+  add_no_cache_option(sub, o->no_cache);
+  sub.callback([&ctx, o] {
+    const NoCacheScope cache(!o->no_cache);
+    ctx.exit_code = run_study_main(*o);
+  });
 }
 
 const bool registered = register_command(

@@ -9,10 +9,10 @@
 
 #include "command.h"
 #include "skinsim/core/error.h"
+#include "skinsim/report/viewer_page.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/traces/atomic_file.h"
 #include "skinsim/traces/output_dir.h"
-#include "viewer_page.h"
 
 namespace skinsim::apps {
 namespace {
@@ -41,7 +41,7 @@ int run_view(const ViewOptions& o) {
   if (!fs::is_regular_file(yaml, ec))
     throw InputError("run folder " + o.run_dir + " holds no scenario.yaml (not a skinsim run?)");
   const scenario::Scenario s = scenario::load_scenario_or_throw(yaml, {});
-  write_viewer(s, dir, file);
+  report::write_viewer(s, dir, file);
   std::cout << "viewer: " << file.string() << "\n";
   return kOk;
 }

@@ -13,7 +13,8 @@ foreach(dir ${golden_dirs})
   endif()
 endforeach()
 add_test(NAME install_find_package
-  COMMAND bash ${apps_dir}/install_check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  COMMAND bash ${apps_dir}/install_check.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+    ${Python3_EXECUTABLE})
 find_program(SKINSIM_MPIRUN NAMES mpirun mpiexec)
 if(SKINSIM_MPIRUN)
   add_test(NAME study_mpi_one_vs_two_and_resume
@@ -74,3 +75,5 @@ foreach(t apps_tests apps_long_tests)
   add_dependencies(${t} skinsim)
   target_compile_definitions(${t} PRIVATE SKINSIM_EXE="$<TARGET_FILE:skinsim>")
 endforeach()
+# Issue 17: the envelope tables' cache folder, warm reads and --no-cache from the CLI.
+app_script_test(table_cache_cli table_cache_check.sh)
