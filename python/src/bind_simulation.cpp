@@ -200,6 +200,7 @@ void bind_simulation(py::module_& m) {
              if (out) o.out = *out;
              o.force = force;
              o.plots = plots;
+             o.viewer = plots;  // viewer.html with the plots (a temporary folder has neither)
              if (shuffle) {
                if (*shuffle < 0) throw InputError("shuffle: expected a seed >= 0");
                o.cosim.shuffle_seed = static_cast<std::uint64_t>(*shuffle);
@@ -221,7 +222,7 @@ void bind_simulation(py::module_& m) {
              p.peek([&](Simulation& s) {
                std::optional<std::filesystem::path> path;
                if (out) path = *out;
-               s.set_output(path, force, plots);
+               s.set_output(path, force, plots, plots);
                return 0;
              });
            })

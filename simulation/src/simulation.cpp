@@ -63,7 +63,7 @@ void Simulation::prepare(const std::string& file, const std::vector<std::string>
   // A receiver that cannot be calibrated is bad input at its key, as in validate.
   if (const auto d = simulation::check_calibration(file, sets, initial_))
     throw InputError(scenario::format(*d));
-  if (options_.out) set_output(options_.out, options_.force, options_.plots);
+  if (options_.out) set_output(options_.out, options_.force, options_.plots, options_.viewer);
   const scheduler::CosimOptions& co = options_.cosim;
   if (co.stall_timeout_s > 0 && co.on_stall)
     watch_ = std::make_unique<scheduler::StallWatch>(co.stall_timeout_s, co.on_stall,
@@ -73,8 +73,8 @@ void Simulation::prepare(const std::string& file, const std::vector<std::string>
   model_ = scheduler::compile(initial_, initial_.sim.fidelity, co.hardware);
 }
 
-void Simulation::set_output(const std::optional<std::filesystem::path>& out, bool force,
-                            bool plots) {
+void Simulation::set_output(const std::optional<std::filesystem::path>& out, bool force, bool plots,
+                            bool viewer) {
   if (session_ || result_)
     throw InputError("the output folder is chosen before the run's first step");
   // The folder's rule is checked before anything changes: a refused folder keeps the old.
@@ -84,6 +84,7 @@ void Simulation::set_output(const std::optional<std::filesystem::path>& out, boo
   options_.out = out;
   options_.force = force;
   options_.plots = plots;
+  options_.viewer = viewer;
   if (out_ && options_.staging_note) *options_.staging_note = out_->staging();
 }
 

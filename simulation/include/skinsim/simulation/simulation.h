@@ -82,9 +82,10 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Where the outputs go (none: nowhere), before the run's first step (InputError after).
+  // Where the outputs go (none: nowhere), before the run's first step (InputError after);
+  // `plots` and `viewer` as in SimulationOptions.
   void set_output(const std::optional<std::filesystem::path>& out, bool force = false,
-                  bool plots = true);
+                  bool plots = true, bool viewer = true);
 
   // The scenario as loaded, and as it is now (with the changes made between steps).
   const scenario::Scenario& initial_scenario() const { return initial_; }
