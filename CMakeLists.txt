@@ -45,6 +45,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 # The Python package (python/, docs/python.md). Debian's pybind11 and numpy belong to
 # /usr/bin/python3, while the `python3` on PATH may be another interpreter (pyenv): that one

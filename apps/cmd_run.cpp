@@ -2,8 +2,10 @@
 // [--force]`: the whole system in co-simulation (issue 6). Writes into DIR (the output
 // folder rule of traces/output_dir.h), completely or not at all:
 // the traces (signals.csv, adc_samples.csv, planner.csv, trace.events, digital.vcd), the
-// effective scenario (scenario.yaml), summary.json and the plots (cspace_path.png/.svg,
-// workspace.png). Exit status: 0 the run met the scenario's expect block, 1 it did not,
+// effective scenario (scenario.yaml), summary.json, the plots (cspace_path.png/.svg,
+// workspace.png) and the run viewer (viewer.html, docs/viewer.md; not with --no-viewer).
+// Progress on stderr only when it is a terminal, or with --progress (docs/cli.md).
+// Exit status: 0 the run met the scenario's expect block, 1 it did not,
 // 2 bad input (also a run estimated beyond --max-output-gb / --max-events), 3 a numerical
 // or internal failure (also simulated time stalled for --stall-timeout seconds: stopped
 // like a signal, nothing written), 130/143 stopped by SIGINT/SIGTERM (nothing written, DIR
@@ -19,6 +21,7 @@
 #include "cache_option.h"
 #include "command.h"
 #include "number_checks.h"
+#include "progress.h"
 #include "scenario_options.h"
 #include "skinsim/core/interrupt.h"
 #include "skinsim/scheduler/cosim.h"
@@ -34,7 +37,9 @@ struct RunOptions {
   std::string fidelity;
   std::int64_t shuffle = -1;
   bool no_plot = false;
+  bool no_viewer = false;
   bool quiet = false;
+  bool progress = false;
   bool held_reference = false;
   bool force = false;
   double max_output_gb = 2.0;
@@ -54,6 +59,7 @@ int run_run(const RunOptions& o) {
   opts.out = o.out_dir;
   opts.force = o.force;
   opts.plots = !o.no_plot;
+  opts.viewer = !o.no_viewer;
   scheduler::CosimOptions& co = opts.cosim;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
   co.held_reference = o.held_reference;
@@ -62,7 +68,8 @@ int run_run(const RunOptions& o) {
   // A stall stops the run as a signal would (exit 3); one stuck inside an event is ended.
   opts.staging_note = std::make_shared<std::filesystem::path>();
   scheduler::stop_on_stall(co, o.stall_timeout_s, "skinsim run", opts.staging_note);
-  if (!o.quiet) {
+  const bool progress = show_progress(o.quiet, o.progress);
+  if (progress) {
     co.progress = [](SimTime t, SimTime max) {
       std::fprintf(stderr, "\rskinsim run: simulated %.1f s (limit %.0f s)", t.seconds(),
                    max.seconds());
@@ -74,12 +81,12 @@ int run_run(const RunOptions& o) {
   try {
     result = &sim.run();
   } catch (const Interrupted& e) {
-    if (!o.quiet) std::fprintf(stderr, "\n");
+    if (progress) std::fprintf(stderr, "\n");
     throw Interrupted(e.signal_number(), "nothing written to " + o.out_dir +
                                              " (staging folder removed, earlier contents intact)");
   }
   const scheduler::CosimResult& r = result->run;
-  if (!o.quiet) std::fprintf(stderr, "\n");
+  if (progress) std::fprintf(stderr, "\n");
   if (result->failed()) {
     std::cerr << "skinsim run: the run failed at t=" << r.status.time.seconds() << " s in "
               << r.status.component << ": " << r.status.message << "\nnothing written to "
@@ -112,6 +119,7 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
                  "Permute simultaneous equal-priority events with this seed")
       ->check(non_negative_number());
   sub.add_flag("--no-plot", o->no_plot, "Do not draw the plots");
+  sub.add_flag("--no-viewer", o->no_viewer, "Do not write viewer.html (docs/viewer.md)");
   sub.add_flag("--held-reference", o->held_reference,
                "Also record each ADC sample's held-input reference (settling after the address "
                "step alone)");
@@ -126,6 +134,8 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
                  "time (default 60)")
       ->check(CLI::PositiveNumber);
   sub.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
+  sub.add_flag("--progress", o->progress,
+               "Progress on stderr even when it is not a terminal (default: only on a terminal)");
   sub.add_flag("--force", o->force,
                "Also replace an output folder made by another skinsim command");
   add_no_cache_option(sub, o->no_cache);

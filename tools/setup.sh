@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package skinsim needs to build, test and plot, and builds an
-# optimised SUNDIALS from its Debian source (tools/build_sundials.sh).
+# optimised SUNDIALS from its Debian source (tools/build_sundials.sh); chromium is for the
+# run viewer's browser test (tests/apps/viewer_check.sh).
 # Safe to run twice: apt-get install is idempotent, the SUNDIALS build is cached.
 set -euo pipefail
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
@@ -11,9 +12,10 @@ PACKAGES=(
   libsundials-dev libeigen3-dev libode-dev libyaml-cpp-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox ngspice
+  gnuplot-nox ngspice zlib1g-dev python3
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  chromium
 )
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends "${PACKAGES[@]}"

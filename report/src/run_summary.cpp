@@ -29,6 +29,7 @@ nlohmann::json finite_or_null(double x) {
 nlohmann::json run_summary(const scenario::Scenario& s, const scheduler::CosimResult& r,
                            const Expectation& e, std::optional<std::uint64_t> shuffle_seed) {
   nlohmann::json j;
+  j["format_version"] = 1;  // summary.json's layout; raised when a key changes meaning or goes
   j["scenario"] = s.name;
   j["scenario_hash"] = scenario::scenario_hash(s);
   j["software_version"] = SKINSIM_VERSION;

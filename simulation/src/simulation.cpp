@@ -7,6 +7,7 @@
 #include "skinsim/controller/poll_schedule.h"
 #include "skinsim/core/error.h"
 #include "skinsim/report/run_plots.h"
+#include "skinsim/report/viewer_page.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/compiled_model.h"
 #include "skinsim/scheduler/stall_watch.h"
@@ -62,7 +63,7 @@ void Simulation::prepare(const std::string& file, const std::vector<std::string>
   // A receiver that cannot be calibrated is bad input at its key, as in validate.
   if (const auto d = simulation::check_calibration(file, sets, initial_))
     throw InputError(scenario::format(*d));
-  if (options_.out) set_output(options_.out, options_.force, options_.plots);
+  if (options_.out) set_output(options_.out, options_.force, options_.plots, options_.viewer);
   const scheduler::CosimOptions& co = options_.cosim;
   if (co.stall_timeout_s > 0 && co.on_stall)
     watch_ = std::make_unique<scheduler::StallWatch>(co.stall_timeout_s, co.on_stall,
@@ -72,8 +73,8 @@ void Simulation::prepare(const std::string& file, const std::vector<std::string>
   model_ = scheduler::compile(initial_, initial_.sim.fidelity, co.hardware);
 }
 
-void Simulation::set_output(const std::optional<std::filesystem::path>& out, bool force,
-                            bool plots) {
+void Simulation::set_output(const std::optional<std::filesystem::path>& out, bool force, bool plots,
+                            bool viewer) {
   if (session_ || result_)
     throw InputError("the output folder is chosen before the run's first step");
   // The folder's rule is checked before anything changes: a refused folder keeps the old.
@@ -83,6 +84,7 @@ void Simulation::set_output(const std::optional<std::filesystem::path>& out, boo
   options_.out = out;
   options_.force = force;
   options_.plots = plots;
+  options_.viewer = viewer;
   if (out_ && options_.staging_note) *options_.staging_note = out_->staging();
 }
 
@@ -230,6 +232,8 @@ const SimulationResult& Simulation::finish(bool run_to_end) {
   if (!r.failed()) r.summary["wall_time_s"] = wall_s_;
   if (out_ && !r.failed()) {
     out_->write("summary.json", traces::json_text(r.summary));
+    // Reads the traces and summary.json back from the staging folder (not in wall_time_s).
+    if (options_.viewer) report::write_viewer(initial_, out_->staging(), out_->path("viewer.html"));
     out_->commit();
     r.out = out_->final_dir();
   } else if (out_) {

@@ -3,7 +3,8 @@
 // in one call, or advanced to any time or to the next event of a kind, probed between
 // steps (what a probe on the bench would see: cosim_session.h), changed between steps
 // (world, targets, faults, expectations, as `--set`s), and finished with the outputs of
-// `skinsim run`: the traces, scenario.yaml, summary.json and the plots (docs/python.md).
+// `skinsim run`: the traces, scenario.yaml, summary.json, the plots and viewer.html
+// (docs/python.md, docs/viewer.md).
 //
 // `skinsim run` is a loop over one of these; a stepped run and a batch run give the same
 // traces byte for byte (tests/simulation/simulation_test.cpp). Errors: bad input throws
@@ -43,7 +44,8 @@ struct SimulationOptions {
   // --force.
   std::optional<std::filesystem::path> out;
   bool force = false;
-  bool plots = true;  // draw cspace_path.png/.svg and workspace.png at finish()
+  bool plots = true;   // draw cspace_path.png/.svg and workspace.png at finish()
+  bool viewer = true;  // write viewer.html at finish() (docs/viewer.md)
   // Shuffle seed, held reference, guards, stall watch (the run is watched from the
   // constructor to finish()), progress (called by run() only): as for run_cosimulation.
   scheduler::CosimOptions cosim;
@@ -80,9 +82,10 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Where the outputs go (none: nowhere), before the run's first step (InputError after).
+  // Where the outputs go (none: nowhere), before the run's first step (InputError after);
+  // `plots` and `viewer` as in SimulationOptions.
   void set_output(const std::optional<std::filesystem::path>& out, bool force = false,
-                  bool plots = true);
+                  bool plots = true, bool viewer = true);
 
   // The scenario as loaded, and as it is now (with the changes made between steps).
   const scenario::Scenario& initial_scenario() const { return initial_; }
@@ -106,7 +109,8 @@ class Simulation {
 
   // Ends the run (run_to_end: to its end first, else now) and writes the outputs:
   // scenario.yaml (the initial scenario), summary.json (with "edits" when there were any),
-  // the plots, then commits the folder. Once (later calls return the same result).
+  // the plots, viewer.html (of the initial scenario, as `skinsim view` reads it back from
+  // scenario.yaml), then commits the folder. Once (later calls return the same result).
   const SimulationResult& finish(bool run_to_end = true);
   // The whole run: finish(true), reporting progress through options.cosim.progress.
   const SimulationResult& run();
