@@ -100,7 +100,7 @@ function(skinsim_test name)
 endfunction()
 
 # Code folders, in dependency order; tests/ and bench/ mirror them.
-foreach(dir core numerics models hardware_models controller scenario traces worlds scheduler sweep
+foreach(dir core numerics models hardware_models controller scenario checks traces worlds scheduler sweep
             apps)
   add_subdirectory(${dir})
 endforeach()

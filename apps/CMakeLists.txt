@@ -6,7 +6,7 @@ list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(skinsim_cli OBJECT ${cli_sources})
 target_include_directories(skinsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set(skinsim_app_libs CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-foreach(lib core numerics models hardware_models controller scenario traces worlds kernel cosim
+foreach(lib core numerics models hardware_models controller scenario checks traces worlds kernel cosim
     timing sweep)
   list(APPEND skinsim_app_libs skinsim::${lib})
 endforeach()

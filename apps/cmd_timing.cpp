@@ -3,7 +3,9 @@
 // the formal timing model's analysis and the co-simulation's monitors side by side
 // (SYSTEM.md section 10, docs/timing.md). Writes into DIR, completely or not at all:
 // timing.json, timing_report.md, gantt.png/.svg, digital.vcd (the run with the worst case).
-// Exit status: 0 every constraint passes, 1 one fails (or an analysis error / a failed run),
+// Exit status: 0 every constraint passes and no consistency check finds anything (1 when
+// one fails, a check finds something, an analysis error or a failed run; the other way
+// round with expect.timing_pass false),
 // 2 bad input (also runs estimated beyond the limits), 3 internal failure (also a run whose
 // simulated time stalled), 130/143 stopped by SIGINT/SIGTERM (nothing written).
 // DIR follows the output folder rule of traces/output_dir.h.
@@ -78,7 +80,14 @@ int run_timing(const TimingOptions& o) {
                 << c.analysis.constraint.name << "\n";
   if (!v.safety.pass)
     std::cout << "  FAILED: safety (reaction x approach speed exceeds the budget)\n";
-  return v.pass && !v.any_analysis_error ? kOk : kFailed;
+  for (const auto& f : v.findings) std::cout << "  FAILED: " << checks::format(f) << "\n";
+  // expect.timing_pass: false for a scenario made to fail (a seeded fault), which then
+  // meets its expectation by failing.
+  const bool passed = v.pass && !v.any_analysis_error;
+  if (passed != s.expect.timing_pass)
+    std::cout << "  expectation not met: expect.timing_pass is "
+              << (s.expect.timing_pass ? "true" : "false") << "\n";
+  return passed == s.expect.timing_pass ? kOk : kFailed;
 }
 
 void setup_timing(CLI::App& sub, CommandContext& ctx) {

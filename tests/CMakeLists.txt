@@ -1,4 +1,4 @@
 # One subfolder per code folder (core is header-only and tested through the others).
-foreach(dir numerics models hardware_models controller scenario traces worlds scheduler sweep apps)
+foreach(dir numerics models hardware_models controller scenario checks traces worlds scheduler sweep apps)
   add_subdirectory(${dir})
 endforeach()

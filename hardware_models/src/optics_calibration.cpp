@@ -79,8 +79,11 @@ OpticsCalibration calibrate_optical_scale(const HardwareParams& hw, const Module
   rp.calibration_ambient_a = o.ambient_dc_a;
   c.lock_threshold_a = lock_threshold_photocurrent_a(rp, mp);
   c.responsivity_calibrated = o.responsivity_a == 0.0;
-  c.responsivity_a = c.responsivity_calibrated ? c.lock_threshold_a / c.calibration_coupling_per_m2
-                                               : o.responsivity_a;
+  // The scale is that of the reference LED current; the LED's own current scales its light.
+  c.led_scale = led_light_scale(hw.receiver);
+  c.responsivity_a = (c.responsivity_calibrated ? c.lock_threshold_a / c.calibration_coupling_per_m2
+                                                : o.responsivity_a) *
+                     c.led_scale;
   c.nominal_photocurrent_a = c.responsivity_a * c.nominal_coupling_per_m2;
   c.receiver = rp;
   c.receiver.nominal_photocurrent_a = c.nominal_photocurrent_a;

@@ -46,15 +46,12 @@ PumaServo::PumaServo(const ArmParams& p, numerics::CvodeOptions cvode)
       dyn_(std::make_shared<const ArmDynamics>(p.dynamics, p.geometry)),
       cvode_options_(std::move(cvode)) {
   require_positive(p_.inner_rate_hz, "inner_rate_hz");
-  require_positive(p_.command_period_s, "command_period_s");
   require_positive(p_.velocity_scale_deg_s, "velocity_scale_deg_s");
   require_positive(p_.encoder_resolution_deg, "encoder_resolution_deg");
   for (double g : {p_.kp1_nm_rad, p_.kd1_nms_rad, p_.kp2_nm_rad, p_.kd2_nms_rad})
     SKINSIM_INVARIANT(g >= 0 && std::isfinite(g), "arm.servo gains >= 0");
   inner_period_ = SimTime::from_seconds(1.0 / p_.inner_rate_hz);
-  command_period_ = SimTime::from_seconds(p_.command_period_s);
-  SKINSIM_INVARIANT(inner_period_ > SimTime() && command_period_ > SimTime(),
-                    "arm.servo periods of at least 1 ns");
+  SKINSIM_INVARIANT(inner_period_ > SimTime(), "arm.servo inner period of at least 1 ns");
   vel_per_count_rad_s_ = units::deg_to_rad(p_.velocity_scale_deg_s);
   enc_res_rad_ = units::deg_to_rad(p_.encoder_resolution_deg);
   kp_ = {p_.kp1_nm_rad, p_.kp2_nm_rad};

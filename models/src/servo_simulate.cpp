@@ -6,10 +6,10 @@
 namespace skinsim::models {
 
 ServoRun simulate(const PumaServo& servo, const JointAngles& q0, SimTime duration,
-                  const CommandSource& commands, bool record_samples) {
+                  const CommandSource& commands, bool record_samples, SimTime command_period) {
   ServoRun run;
   PumaServoState s = servo.make_state(q0);
-  const SimTime inner = servo.inner_period(), cmd = servo.command_period();
+  const SimTime inner = servo.inner_period(), cmd = command_period;
   std::int64_t ki = 0, kc = 0;
   for (;;) {
     const SimTime ti = periodic_time(SimTime(), inner, ki);

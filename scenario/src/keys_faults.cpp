@@ -33,16 +33,16 @@ void reject_unused(ParamVisitor& v, FaultKind kind) {
     if (uses(kind, key) || !v.given(key)) continue;
     std::string ignored;
     v.text(key, ignored, {}, "");
-    v.error(key, "not a key of kind " + std::string(name_of(kFaultKindNames, kind)) +
-                     " (it takes " +
-                     (fault_targets_pair(kind)              ? "module, pair"
-                      : fault_targets_bit(kind)             ? "bit"
-                      : kind == FaultKind::kPlannerStepLate ? "delay"
-                                                            : "no target") +
-                     (kind == FaultKind::kDegradedLed   ? ", factor"
-                      : kind == FaultKind::kAdcBitStuck ? ", value"
-                                                        : "") +
-                     ", from, until)");
+    v.refuse(key, "not a key of kind " + std::string(name_of(kFaultKindNames, kind)) +
+                      " (it takes " +
+                      (fault_targets_pair(kind)              ? "module, pair"
+                       : fault_targets_bit(kind)             ? "bit"
+                       : kind == FaultKind::kPlannerStepLate ? "delay"
+                                                             : "no target") +
+                      (kind == FaultKind::kDegradedLed   ? ", factor"
+                       : kind == FaultKind::kAdcBitStuck ? ", value"
+                                                         : "") +
+                      ", from, until)");
   }
 }
 }  // namespace
@@ -50,7 +50,11 @@ void reject_unused(ParamVisitor& v, FaultKind kind) {
 void visit(ParamVisitor& v, FaultParams& p) {
   v.require("kind");
   std::string given_kind;
-  if (v.reading()) v.text("kind", given_kind, {}, "");  // the spelling, checked just below
+  // A --set of faults[i].module patches an element that keeps its kind.
+  if (v.reading() && v.patching_element() && !v.given("kind"))
+    given_kind = std::string(name_of(kFaultKindNames, p.kind));
+  else if (v.reading())
+    v.text("kind", given_kind, {}, "");  // the spelling, checked just below
   v.choice("kind", p.kind, kFaultKindNames, "what fails (docs/faults.md)");
   if (v.reading() && !value_of(kFaultKindNames, given_kind)) {
     // No kind, or not one: its own error says it all; the other keys mean nothing yet.

@@ -121,7 +121,6 @@ void visit(ParamVisitor& v, ReceiverParams& p) {
            "ambient DC under which lock threshold and 3 V are defined");
   v.number("digital_hysteresis", p.digital_hysteresis, {0.0, 1.0, false, true}, "",
            "comparator hysteresis, fraction of threshold");
-  v.choice("fidelity", p.fidelity, kFidelityNames, "receiver model");
   v.number("rel_tol", p.rel_tol, {0.0, 1.0, true, true}, "", "integrator relative tolerance");
   v.number("abs_tol", p.abs_tol, {0.0, 1.0, true, false}, "", "integrator absolute tolerance");
   check_less(v, "out_min_v", p.out_min_v, "out_max_v", p.out_max_v);

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "skinsim/scenario/keys.h"
+#include "text_util.h"
 
 namespace skinsim::hardware_models {
 using scenario::ParamVisitor;
@@ -34,6 +35,13 @@ void visit(ParamVisitor& v, InterferenceParams& p) {
            "bench pose: elbow; angle between the links = 180 - |theta2|; limits not enforced");
   v.number("df_hz", p.df_hz, Range::closed(-1e6, 1e6), "Hz",
            "aggressor f0 minus victim f0 (overrides the aggressor's hardware.modules f0)");
+  v.boolean("rates_from_modules", p.rates_from_modules,
+            "the aggressor runs at its own hardware.modules f0 (df_hz must be 0)");
+  if (v.reading() && p.rates_from_modules && p.df_hz != 0.0)
+    v.error("df_hz",
+            "expected 0 when rates_from_modules is true (the module table gives the "
+            "aggressor's f0), got " +
+                detail::format_number(p.df_hz));
   v.number("aggressor_phase_cycles", p.aggressor_phase_cycles, Range::closed(-1e3, 1e3), "cycles",
            "aggressor's initial VCO phase minus the victim's");
   v.choice("coupling", p.coupling, kCouplingSourceNames,

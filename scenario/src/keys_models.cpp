@@ -112,6 +112,10 @@ void visit(ParamVisitor& v, ArmDynamicsParams& p) {
   v.number("coulomb2_neg_nm", p.coulomb2_neg_nm, kCoulomb, "N m", "Coulomb friction, joint 2, -");
   v.number("coulomb_smoothing_rad_s", p.coulomb_smoothing_rad_s, Range::closed(1e-6, 10), "rad/s",
            "tanh smoothing width near zero velocity");
+  // The model limits the motor torque itself (motor_torque_limit_nm) and has no motor
+  // current: the spec's constant (SYSTEM.md section 2) is kept as the datum that turns the
+  // limit into the amplifier's 3.9 A, read by nothing.
+  v.documentation_only();
   v.number("torque_constant_nm_a", p.torque_constant_nm_a, {0.0, 100.0, true, false}, "N m/A",
            "motor side");
   v.number("motor_torque_limit_nm", p.motor_torque_limit_nm, {0.0, 1e3, true, false}, "N m",
@@ -123,7 +127,6 @@ void visit(ParamVisitor& v, ArmDynamicsParams& p) {
 void visit(ParamVisitor& v, ServoParams& p) {
   // 10 Hz .. 100 kHz: one inner tick is one kernel event, 10 us apart at the most.
   v.number("inner_rate_hz", p.inner_rate_hz, Range::closed(10, 1e5), "Hz", "inner joint loop rate");
-  v.number("command_period_s", p.command_period_s, Range::closed(1e-4, 10), "s", "command period");
   // 127 counts x 10 deg/s: 3.5 turns a second, far beyond the PUMA's 1-2 rad/s.
   v.number("velocity_scale_deg_s", p.velocity_scale_deg_s, {0.0, 10.0, true, false}, "deg/s",
            "per command count (signed 8-bit)");
@@ -144,6 +147,7 @@ void visit(ParamVisitor& v, ArmParams& p) {
 
 // One obstacle: a prism through the arm's plane.
 void visit(ParamVisitor& v, ObstacleParams& p) {
+  v.documentation_only();
   v.text("name", p.name, {}, "label in reports");
   v.require("shape");
   v.choice("shape", p.shape, models::kObstacleShapeNames, "outline in the arm's plane");

@@ -25,14 +25,25 @@ void visit(ParamVisitor& v, ClockParams& p, bool allow_zero_period, double min_p
   v.duration(
       "period", p.period,
       allow_zero_period ? Range::closed(0, kMaxTime_s) : Range::closed(min_period_s, kMaxTime_s),
-      allow_zero_period ? "activation period; 0 = free-running loop" : "activation period");
-  if (v.reading() && allow_zero_period && p.period > SimTime::ns(0) &&
-      p.period.seconds() < min_period_s)
+      allow_zero_period ? "activation period; 0 = free-running loop (the only one modelled)"
+                        : "activation period");
+  // Senscon (the free-running computer) polls back to back, timed by its operation costs
+  // (hardware.costs, in real time): the co-simulation has no periodic poll and no Senscon
+  // clock to drift, so a period or a drift given would change nothing (issue 16 part 2).
+  if (v.reading() && allow_zero_period && p.period > SimTime::ns(0))
     v.error("period",
-            "expected 0 (free-running) or a duration >= " + detail::format_number(min_period_s) +
-                " s, got " + std::to_string(p.period.count_ns()) + " ns");
+            "expected 0: Senscon polls as a free-running loop timed by its operation costs (a "
+            "periodic poll is not modelled), got " +
+                std::to_string(p.period.count_ns()) + " ns");
   v.duration("phase", p.phase, Range::closed(0, kMaxTime_s), "first activation after time zero");
-  v.number("drift_ppm", p.drift_ppm, Range::closed(-1e5, 1e5), "ppm", "clock drift; + runs fast");
+  v.number("drift_ppm", p.drift_ppm, Range::closed(-1e5, 1e5), "ppm",
+           allow_zero_period ? "clock drift; 0 only (the loop is timed by hardware.costs)"
+                             : "clock drift; + runs fast");
+  if (v.reading() && allow_zero_period && p.drift_ppm != 0.0)
+    v.error("drift_ppm",
+            "expected 0: Senscon's loop is timed by its operation costs (hardware.costs, in real "
+            "time), not by a clock that could drift, got " +
+                detail::format_number(p.drift_ppm));
 }
 
 // The shortest activation periods: one kernel event (and, for the planner, one DPP step)
@@ -73,8 +84,14 @@ void visit(ParamVisitor& v, TaskParams& p) {
   v.choice("activation", p.activation, kActivationNames, "how it is activated");
   v.duration("period", p.period, Range::closed(0, kMaxTime_s), "for periodic");
   v.duration("offset", p.offset, Range::closed(0, kMaxTime_s), "for periodic: first activation");
+  // The analysis takes an event task as activated by its cause, the monitors by the trace
+  // events they know (timing_monitors.h): neither reads the name (docs/verification.md).
+  v.documentation_only();
   v.text("trigger", p.trigger, {}, "for event: the event name");
   v.texts("operations", p.operations, {}, "cost-table operations per activation, op*count allowed");
+  // The analysis takes each hop from the chain's order and the data age from `writes`;
+  // `reads` documents the data flow (docs/verification.md).
+  v.documentation_only();
   v.texts("reads", p.reads, {}, "data items read (newest complete value)");
   v.texts("writes", p.writes, {}, "data items written");
   v.texts("latency", p.latency, {}, "read-to-write latency of one item (op expressions)");
@@ -182,7 +199,9 @@ std::string operation_name(const std::string& item) {
 }  // namespace
 
 void visit(ParamVisitor& v, Scenario& s) {
+  v.documentation_only();
   v.text("name", s.name, {}, "scenario name");
+  v.documentation_only();
   v.text("description", s.description, {}, "free text");
   v.section("arm", [&] { visit(v, s.arm); });
   v.section("world", [&] { visit(v, s.world); });

@@ -39,6 +39,7 @@ class SchemaCollector final : public ParamVisitor {
     add(key, "texts", "", {}, choices);
   }
   void error(std::string_view, const std::string&) override {}
+  void documentation_only() override { documentation_only_ = true; }
   using ParamVisitor::integer;
 
  protected:
@@ -66,12 +67,15 @@ class SchemaCollector final : public ParamVisitor {
   }
   SchemaKey& add(std::string_view key, const char* type, std::string_view unit, const Range& r,
                  const std::vector<std::string>& choices) {
-    out_.push_back(SchemaKey{join(key), type, std::string(unit), r, choices, 0.0, ""});
+    out_.push_back(
+        SchemaKey{join(key), type, std::string(unit), r, choices, 0.0, "", documentation_only_});
+    documentation_only_ = false;
     return out_.back();
   }
   std::vector<SchemaKey>& out_;
   std::vector<std::string>& sections_;
   std::vector<std::string> path_;
+  bool documentation_only_ = false;  // for the next key
 };
 
 }  // namespace

@@ -132,6 +132,7 @@ class YamlWriter final : public ParamVisitor {
     return doc.empty() ? c : std::string(doc) + "; " + c;
   }
   void add(std::string l) { frames_.back().lines.push_back(std::move(l)); }
+  void documentation_only() override { documentation_only_ = true; }
   // "key: value  # [unit] doc", the comment aligned at column 40 where possible.
   void line(std::string_view key, const std::string& value, std::string_view unit,
             std::string_view doc) {
@@ -139,6 +140,9 @@ class YamlWriter final : public ParamVisitor {
     std::string comment;
     if (!unit.empty()) comment = "[" + std::string(unit) + "]";
     if (!doc.empty()) comment += (comment.empty() ? "" : " ") + std::string(doc);
+    if (documentation_only_)
+      comment += (comment.empty() ? "" : " ") + std::string("(documentation only)");
+    documentation_only_ = false;
     if (!comment.empty()) {
       const std::size_t indent = 2 * (frames_.size() - 1);
       const std::size_t width = l.size() + indent;
@@ -148,6 +152,7 @@ class YamlWriter final : public ParamVisitor {
   }
 
   std::vector<Frame> frames_;
+  bool documentation_only_ = false;  // for the next key
 };
 
 }  // namespace

@@ -60,6 +60,8 @@ app_script_test(outputs_not_lost outputs_check.sh)
 # Issue 21: out-of-range keys refused alike by validate and run; output, event and stall
 # guards; an edited study case file recomputed on --resume.
 app_script_test(plausibility_and_guards plausibility_check.sh)
+# Issue 16 part 2: skinsim check and the consistency findings in skinsim timing.
+app_script_test(check_command check_command_check.sh)
 # The gtest programs of this folder: the schema's ranges refused alike by every command
 # that loads a scenario (driving the skinsim command; a sample in the default suite, every
 # key in the long one), and (Issue 21) the command line in-process as the CLI fuzzer runs it

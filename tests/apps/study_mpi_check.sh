@@ -16,7 +16,7 @@ study: {name: mpi-selftest, kind: selftest, base_scenario: base.yaml, seed: 11, 
 parameters:
   - {key: world.arm_albedo, values: [0.1, 0.5, 0.9]}
   - {key: computers.planner.phase, range: [0, 1e-3], steps: 5}
-  - {key: arm.servo.command_period_s, random: {min: 0.03, max: 0.04}}
+  - {key: arm.servo.velocity_scale_deg_s, random: {min: 0.2, max: 0.3}}
 YAML
 $mpirun -n 1 "$skinsim" study "$tmp/selftest.yaml" -o "$tmp/n1" -j 1 -q --no-plot >/dev/null
 $mpirun -n 2 "$skinsim" study "$tmp/selftest.yaml" -o "$tmp/n2" -j 2 -q --no-plot >"$tmp/n2.out"

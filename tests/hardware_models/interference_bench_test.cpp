@@ -228,6 +228,28 @@ TEST(InterferenceBench, InPhaseAtEqualRateEqualsAddingThePhotocurrent) {
   EXPECT_NEAR(r.with_aggressor.mean_vco_hz, ref.mean_vco_hz, 0.05);
 }
 
+// rates_from_modules: the aggressor's free-running rate is the module table's, measured on
+// its pulse train (no own signal: it runs at f0); without it, victim f0 + df.
+TEST(InterferenceBench, AggressorRateFromTheModuleTableOrFromDf) {
+  HardwareParams hw;
+  hw.modules[2].f0_hz = 10350.0;
+  const models::ArmParams arm;
+  const models::WorldParams world;
+  InterferenceParams p = given_light(0.0, 1e-9, 700.0);
+  p.settle = SimTime::ms(1);
+  p.duration = SimTime::ms(4);
+  const InterferenceResult by_df = run_interference(p, hw, arm, world, 1);
+  EXPECT_EQ(by_df.aggressor_f0_hz, 9700.0);
+  EXPECT_NEAR(by_df.aggressor_mean_hz, 9700.0, 1.0);
+  p.df_hz = 0.0;
+  p.rates_from_modules = true;
+  const InterferenceResult table = run_interference(p, hw, arm, world, 1);
+  EXPECT_EQ(table.aggressor_f0_hz, 10350.0);
+  EXPECT_NEAR(table.aggressor_mean_hz, 10350.0, 1.0);
+  p.df_hz = 5.0;  // the schema refuses df with the table's rates
+  EXPECT_THROW(validate_interference(p, hw), InternalError);
+}
+
 // Parameters the schema refuses break the bench's invariants (an internal error).
 TEST(InterferenceBench, BadParametersBreakInvariants) {
   HardwareParams hw;

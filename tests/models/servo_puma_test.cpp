@@ -166,7 +166,7 @@ TEST(PumaServo, Deterministic) {
 
 TEST(PumaServo, RejectsBadParameters) {
   ArmParams p = params();
-  p.servo.command_period_s = 0;  // the schema refuses it: an invariant of the servo
+  p.servo.inner_rate_hz = 0;  // the schema refuses it: an invariant of the servo
   EXPECT_THROW(PumaServo{p}, InternalError);
 }
 

@@ -114,5 +114,41 @@ TEST(Faults, KindsTargetsAndParametersAreChecked) {
             "t.yaml:2:38: error: faults[0].delay: expected a duration in (0 s, 1e+06 s], got 0 s");
 }
 
+// A --set of one key of a fault patches that key and keeps the fault's kind (the kind was
+// read as "" from the patch, and the element dropped silently: issue 16 part 2).
+TEST(Faults, ASetOfOneFaultKeyPatchesItAndKeepsTheKind) {
+  const LoadResult r = load_scenario_from_string(
+      kAllKinds, "t.yaml",
+      {"faults[0].pair=7", "faults[3].bit=2", "faults[6].delay=5 ms", "faults[4].until=0.5"});
+  ASSERT_TRUE(r.ok()) << format(r.diagnostics);
+  const auto& f = r.scenario.faults;
+  EXPECT_EQ(f[0].kind, FaultKind::kDeadLed);
+  EXPECT_EQ(f[0].module, 1);
+  EXPECT_EQ(f[0].pair, 7);
+  EXPECT_EQ(f[0].until, SimTime::s(1));
+  EXPECT_EQ(f[3].bit, 2);
+  EXPECT_EQ(f[3].value, 1);
+  EXPECT_EQ(f[6].delay, SimTime::ms(5));
+  EXPECT_EQ(f[4].until, SimTime::ms(500));
+  // The patched window is checked too.
+  EXPECT_EQ(diagnostics_of(kAllKinds, {"faults[0].until=0.2"}),
+            "--set faults[0].until=0.2: error: faults[0].until: expected a time after from "
+            "(500000000 ns), or 0 for the end of the run, got 200000000 ns");
+}
+
+// A key the kind does not read is refused where it is given, whatever other --set follows
+// (it was a cross-field check, which the pass after the sets re-derived without it).
+TEST(Faults, AKeyOfAnotherKindIsRefusedInTheFileAndInASet) {
+  const std::string file = "faults:\n  - {kind: dead_led, module: 2, pair: 8, bit: 3}\n";
+  const std::string refused =
+      "t.yaml:2:47: error: faults[0].bit: not a key of kind dead_led (it takes module, pair, "
+      "from, until)";
+  EXPECT_EQ(diagnostics_of(file), refused);
+  EXPECT_EQ(diagnostics_of(file, {"sim.seed=2"}), refused);
+  EXPECT_EQ(diagnostics_of(kAllKinds, {"faults[0].bit=3"}),
+            "--set faults[0].bit=3: error: faults[0].bit: not a key of kind dead_led (it takes "
+            "module, pair, from, until)");
+}
+
 }  // namespace
 }  // namespace skinsim::scenario

@@ -74,6 +74,9 @@ nlohmann::json timing_json(const scenario::Scenario& sc, const Verification& v) 
   s["margin_m"] = v.safety.margin_m;
   s["pass"] = v.safety.pass;
   j["safety"] = s;
+  nlohmann::json fs = nlohmann::json::array();
+  for (const auto& f : v.findings) fs.push_back(checks::format(f));
+  j["consistency_findings"] = fs;
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& r : v.runs) {
     nlohmann::json e;
@@ -114,6 +117,12 @@ std::string timing_report_markdown(const scenario::Scenario& sc, const Verificat
       << " | " << value_text(c.slack, u) << " | " << (c.pass ? "pass" : "**FAIL**")
       << (c.analysis_error ? " **ANALYSIS ERROR**" : "") << " |\n";
   }
+  o << "\n## Consistency checks\n\n";
+  if (v.findings.empty())
+    o << "No finding (docs/verification.md: poll table, dead zones, VCO rates, ADC LSB, "
+         "planner's arm).\n";
+  for (const auto& f : v.findings)
+    o << "- **" << f.id << "** " << f.component << ": " << f.message << "\n";
   o << "\n## Safety\n\n```\n"
     << v.safety.derivation << "\n```\n\nResult: " << (v.safety.pass ? "pass" : "**FAIL**")
     << "\n\n";

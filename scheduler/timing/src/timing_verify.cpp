@@ -162,7 +162,9 @@ std::vector<RunSetup> sweep_setups(const scenario::Scenario& sc, const VerifyOpt
       s.senscon_phase = uniform_time(rng, c.puma.period);
       s.planner_phase = uniform_time(rng, c.planner.period);
       s.puma_phase = uniform_time(rng, c.puma.period);
-      s.senscon_drift_ppm += rng.uniform(-o.drift_ppm, o.drift_ppm);
+      // Drawn to keep the sequence, not applied: Senscon's loop runs on its operation costs,
+      // with no clock to drift (computers.senscon.drift_ppm is 0 only, keys_run.cpp).
+      (void)rng.uniform(-o.drift_ppm, o.drift_ppm);
       s.planner_drift_ppm += rng.uniform(-o.drift_ppm, o.drift_ppm);
       s.puma_drift_ppm += rng.uniform(-o.drift_ppm, o.drift_ppm);
       s.shuffle_seed = rng.next_u64() >> 16;
@@ -366,6 +368,9 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
                 v.analysis.speed.derivation.c_str());
   s.derivation = buf;
   v.pass = v.pass && s.pass;
+  // Parameters that do not fit together fail the verification too (issue 16 part 2).
+  v.findings = checks::check_consistency(sc);
+  v.pass = v.pass && v.findings.empty();
   return v;
 }
 

@@ -80,8 +80,7 @@ inline double draw_in(Rng& rng, const scenario::Range& r, double def) {
 // Keys the test sets itself or that only slow it down without reaching new code.
 inline bool drawn(const scenario::SchemaKey& k) {
   static const std::set<std::string> fixed = {"sim.max_time", "sim.fidelity",
-                                              "sim.arm_rk4_substeps", "hardware.receiver.fidelity",
-                                              "sim.event_trace"};
+                                              "sim.arm_rk4_substeps", "sim.event_trace"};
   if (fixed.count(k.path)) return false;
   if (k.path.rfind("timing.", 0) == 0) return false;  // empty lists: no keys to draw anyway
   return k.type != "numbers" && k.type != "texts";

@@ -108,11 +108,19 @@ struct ReceiverParams {
   // Ambient DC photocurrent under which the lock threshold and the 3 V level are defined
   // (the phototransistor is faster in more light); keep equal to optics.ambient_dc_a.
   double calibration_ambient_a = 2e-6;
-  Fidelity fidelity = Fidelity::kEnvelope;
   // Circuit integrator tolerances (deviation states): analog out within 1 mV of a run
   // 100x tighter (bench/hardware_models/receiver_bench, docs/receiver.md).
   double rel_tol = 1e-5, abs_tol = 1e-7;
 };
+
+// The LED current the optical scale refers to (SYSTEM.md section 5: 1 A pulses). The
+// emitted light, and so every pulse photocurrent, is proportional to the LED current: the
+// responsivity (optics.responsivity_a, or the one calibrated on the calibration square) is
+// that of an LED at this current, and receiver.led_current_a scales it.
+inline constexpr double kReferenceLedCurrentA = 1.0;
+inline double led_light_scale(const ReceiverParams& r) {
+  return r.led_current_a / kReferenceLedCurrentA;
+}
 
 struct ModuleParams {
   double f0_hz = 10000.0;  // free-running VCO frequency, 1/(1.1 R1 C1)

@@ -59,8 +59,10 @@ struct InterferenceParams {
   // enforced (facing of the side faces starts beyond them, docs/interference.md).
   double theta1_deg = 0.0;
   double theta2_deg = 153.0;
-  // Aggressor f0 = victim f0 + df_hz (overrides the module table's aggressor f0).
+  // Aggressor f0 = victim f0 + df_hz (overrides the module table's aggressor f0), or, with
+  // rates_from_modules, the module table's own f0 of the aggressor (df_hz then 0).
   double df_hz = 0.0;
+  bool rates_from_modules = false;
   double aggressor_phase_cycles = 0.0;  // aggressor's initial VCO phase minus the victim's
   CouplingSource coupling = CouplingSource::kOptics;  // photocurrent: foreign_photocurrent_a
   double coupling_scale = 1.0;  // multiplies the optical coupling (occlusion, what-if)

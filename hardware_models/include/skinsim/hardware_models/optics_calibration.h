@@ -5,7 +5,9 @@
 // face crosses the beam axis at `distance_m`, tilted by `tilt_deg` about z.
 // Calibration: when optics.responsivity_a == 0 the responsivity is chosen so that the
 // calibration target (calibration_size_in white paper of calibration_albedo at
-// detection_distance_in) gives exactly the receiver's lock threshold photocurrent; the
+// detection_distance_in) gives exactly the receiver's lock threshold photocurrent with the
+// reference 1 A LED; receiver.led_current_a scales the light from there (led_light_scale,
+// hardware_params.h: half the current, half the photocurrent at every distance); the
 // photocurrent of the same target at nominal_distance_in then sets the IC4 gain for 3 V
 // (calibrate_output_gain) unless receiver.out_gain is non-zero.
 #pragma once
@@ -45,7 +47,10 @@ struct OpticsCalibration {
   double calibration_coupling_per_m2 = 0;  // calibration target at the detection distance
   double nominal_coupling_per_m2 = 0;      // the same target at the nominal distance
   double lock_threshold_a = 0;             // the receiver's lock threshold
-  double responsivity_a = 0;               // A m^2 (given or calibrated)
+  // A m^2: pulse photocurrent per unit coupling at the LED's current, i.e. the responsivity
+  // (given, or calibrated for the reference 1 A LED) times led_scale.
+  double responsivity_a = 0;
+  double led_scale = 1;  // receiver.led_current_a / kReferenceLedCurrentA
   double nominal_photocurrent_a = 0;
   double out_gain = 0;  // IC4 gain (given or calibrated)
   bool responsivity_calibrated = false, gain_calibrated = false;

@@ -56,10 +56,11 @@ struct ArmDynamicsParams {
 };
 
 // The PUMA controller: inner joint loop at 1 kHz tracking a reference advanced every
-// command period from the latest velocity byte (zero-order hold, one cycle of delay).
+// command period from the latest velocity byte (zero-order hold, one cycle of delay). The
+// command period is the PUMA controller's clock (computers.puma.period): whoever calls
+// on_command_tick sets it (the co-simulation, servo_simulate.h's simulate()).
 struct ServoParams {
   double inner_rate_hz = 1000.0;
-  double command_period_s = 0.036;
   double velocity_scale_deg_s = 0.25;  // per command count (signed 8-bit)
   double encoder_resolution_deg = 0.001;
   // Inner-loop PD gains at the joint (torque per rad, per rad/s) and velocity feed-forward.

@@ -1,5 +1,6 @@
 // The PUMA controller (SYSTEM.md section 2): an inner PD joint loop at inner_rate_hz
-// tracking a reference that is advanced every command_period_s from the latest pair of
+// tracking a reference that is advanced at every command tick (the PUMA's clock,
+// computers.puma.period: 36 ms) from the latest pair of
 // signed 8-bit velocity command bytes (zero-order hold, one cycle of delay), and the joint
 // position reported every command period, quantised to the encoder resolution.
 //
@@ -130,7 +131,6 @@ class PumaServo {
   double velocity_per_count_rad_s() const { return vel_per_count_rad_s_; }
 
   SimTime inner_period() const { return inner_period_; }
-  SimTime command_period() const { return command_period_; }
   const ArmDynamics& dynamics() const { return *dyn_; }
   const ArmKinematics& kinematics() const { return kin_; }
   const ServoParams& params() const { return p_; }
@@ -145,7 +145,7 @@ class PumaServo {
   numerics::CvodeOptions cvode_options_;
   int fixed_substeps_ = 0;
   double fixed_step_s_ = 0.0;
-  SimTime inner_period_, command_period_;
+  SimTime inner_period_;
   double vel_per_count_rad_s_, enc_res_rad_;
   Eigen::Vector2d kp_, kd_, ref_min_, ref_max_;
 };

@@ -39,8 +39,10 @@ struct ServoRun {
 // Bytes for command tick k, given the position reported so far (before tick k).
 using CommandSource = std::function<CommandBytes(std::int64_t k, const JointAngles& reported)>;
 
-// Runs from q0 at rest for `duration` (ticks at t < duration, state advanced to duration).
+// Runs from q0 at rest for `duration` (ticks at t < duration, state advanced to duration),
+// with command ticks every `command_period` (the reference PUMA cycle by default).
 ServoRun simulate(const PumaServo& servo, const JointAngles& q0, SimTime duration,
-                  const CommandSource& commands, bool record_samples = true);
+                  const CommandSource& commands, bool record_samples = true,
+                  SimTime command_period = SimTime::ms(36));
 
 }  // namespace skinsim::models

@@ -18,8 +18,9 @@ struct SchemaKey {
   std::string unit;  // "m", "Hz", ...; "s" for durations
   Range range;       // number, integer, duration (seconds), numbers (each element)
   std::vector<std::string> choices;  // text, texts (empty: any string)
-  double number = 0;  // the value (number, integer, boolean 0/1, duration in seconds)
-  std::string text;   // the value (text)
+  double number = 0;                // the value (number, integer, boolean 0/1, duration in seconds)
+  std::string text;                 // the value (text)
+  bool documentation_only = false;  // ParamVisitor::documentation_only: nothing reads it
 };
 
 // The keys of `s`, in visit order.

@@ -130,6 +130,11 @@ class ParamVisitor {
   // Marks `key` of the current map as required: a list element read from the file must
   // spell it out (no default applies). Call it next to the key's own visit call.
   virtual void require(std::string_view key) { (void)key; }
+  // Marks the key visited next as documentation only: no run and no command's result reads
+  // it beyond labelling outputs (a name, a description). show-config says so in its
+  // comment, and the key-effect test (tests/apps/key_effects_long_test.cpp) expects no
+  // effect from it. Every other key must change a run or a command's output, or be refused.
+  virtual void documentation_only() {}
 
   // A nested map. Absent in the file means: keep the defaults of its fields.
   template <class Body>
@@ -154,6 +159,18 @@ class ParamVisitor {
     }
     leave_list();
   }
+
+  // While reading: whether the list element being visited is an existing one patched by a
+  // --set of `key[i].field` (or rechecked after the sets): keys it does not give keep their
+  // values, so a key whose value chooses what the others mean (a fault's kind) is the
+  // element's current one.
+  bool patching_element() const { return patching_list(); }
+
+  // A key given where it may not be (a fault's key that its kind does not read): reported
+  // at its value like a type error, where it is given (the file or the --set), not as a
+  // cross-field check, which the final pass after the --set overrides re-derives from the
+  // values alone and so would lose.
+  void refuse(std::string_view key, const std::string& message) { value_error(key, message); }
 
   // A cross-field check failed: report it at `key` of the current section.
   virtual void error(std::string_view key, const std::string& message) = 0;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "skinsim/checks/consistency.h"
 #include "skinsim/scheduler/timing_analysis.h"
 #include "skinsim/scheduler/timing_model.h"
 #include "skinsim/scheduler/timing_monitors.h"
@@ -85,6 +86,8 @@ struct Verification {
   std::vector<RunOutcome> runs;
   std::vector<ConstraintVerdict> verdicts;
   SafetyVerdict safety;
+  // The scenario's consistency findings (checks/consistency.h); any of them fails `pass`.
+  std::vector<checks::Finding> findings;
   bool pass = false;
   bool any_analysis_error = false;
   int failed_runs = 0;

@@ -1,0 +1,2 @@
+# The consistency checks (checks/): each check against its scenarios and a closed form.
+skinsim_test_folder(LIBS skinsim::checks skinsim::scenario)
