@@ -41,7 +41,7 @@ void visit(ParamVisitor& v, InterferenceParams& p) {
     v.error("df_hz",
             "expected 0 when rates_from_modules is true (the module table gives the "
             "aggressor's f0), got " +
-                detail::format_number(p.df_hz));
+                scenario::format_number(p.df_hz));
   v.number("aggressor_phase_cycles", p.aggressor_phase_cycles, Range::closed(-1e3, 1e3), "cycles",
            "aggressor's initial VCO phase minus the victim's");
   v.choice("coupling", p.coupling, kCouplingSourceNames,
