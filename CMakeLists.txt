@@ -110,8 +110,8 @@ function(skinsim_test name)
 endfunction()
 
 # Code folders, in dependency order; tests/ and bench/ mirror them.
-foreach(dir core numerics models hardware_models controller scenario traces worlds scheduler report
-            simulation sweep apps python)
+foreach(dir core numerics models hardware_models controller scenario checks traces worlds scheduler
+            report simulation sweep apps python)
   add_subdirectory(${dir})
 endforeach()
 if(SKINSIM_BUILD_TESTS)
