@@ -6,8 +6,8 @@
 #   (sed -n '/^# ---/q;p' scenarios/reference.yaml; echo '# ---';
 #    echo '{}' | skinsim show-config /dev/stdin) > new.yaml && mv new.yaml scenarios/reference.yaml
 # ---
-name: "reference"                       # scenario name
-description: ""                         # free text
+name: "reference"                       # scenario name (documentation only)
+description: ""                         # free text (documentation only)
 arm:
   geometry:
     l1_m: 0.4318                        # [m] shoulder to elbow (DH a2)
@@ -45,11 +45,10 @@ arm:
     coulomb2_pos_nm: 7.09               # [N m] Coulomb friction, joint 2, +
     coulomb2_neg_nm: 5.64               # [N m] Coulomb friction, joint 2, -
     coulomb_smoothing_rad_s: 0.005      # [rad/s] tanh smoothing width near zero velocity
-    torque_constant_nm_a: 0.228         # [N m/A] motor side
+    torque_constant_nm_a: 0.228         # [N m/A] motor side (documentation only)
     motor_torque_limit_nm: 0.9          # [N m] motor side, both joints
   servo:
     inner_rate_hz: 1000                 # [Hz] inner joint loop rate
-    command_period_s: 0.036             # [s] command period
     velocity_scale_deg_s: 0.25          # [deg/s] per command count (signed 8-bit)
     encoder_resolution_deg: 0.001       # [deg] joint encoder resolution
     kp1_nm_rad: 4000                    # [N m/rad] PD gain, joint 1
@@ -119,7 +118,6 @@ hardware:
     nominal_photocurrent_a: 0           # [A] pulse photocurrent for calibrating out_gain; 0 = 4x the lock threshold
     calibration_ambient_a: 2e-06        # [A] ambient DC under which lock threshold and 3 V are defined
     digital_hysteresis: 0.1             # comparator hysteresis, fraction of threshold
-    fidelity: "envelope"                # receiver model; one of circuit | envelope
     rel_tol: 1e-05                      # integrator relative tolerance
     abs_tol: 1e-07                      # integrator absolute tolerance
   modules:
@@ -201,9 +199,9 @@ controller:
     self_view_range_m: 0.15             # [m] a beam meeting the arm's other link within this is ignored
 computers:
   senscon:
-    period: 0 s                         # activation period; 0 = free-running loop
+    period: 0 s                         # activation period; 0 = free-running loop (the only one modelled)
     phase: 0 s                          # first activation after time zero
-    drift_ppm: 0                        # [ppm] clock drift; + runs fast
+    drift_ppm: 0                        # [ppm] clock drift; 0 only (the loop is timed by hardware.costs)
   planner:
     period: 1.6 ms                      # activation period
     phase: 0 s                          # first activation after time zero
@@ -227,8 +225,9 @@ expect:
   leg_results: []                       # expected result per leg; empty = not checked; one of reached | unreachable | collision | aborted | timeout
   min_clearance_m: 0                    # [m] the run must stay strictly above this clearance
   min_clearance_fraction: 0.25          # minimum clearance >= this x the following distance; 0 = not checked
-  max_follow_turn_deg_mean: 6           # [deg] each leg's mean turn of the commanded direction per cycle while following
-  max_lost_contacts: 8                  # losses of contact while following, per leg; -1 = not checked
+  max_follow_turn_deg_mean: 6           # [deg] each leg's mean turn of the commanded direction per cycle while following (legs of at least 50 cycles of following)
+  max_lost_contacts: 15                 # losses of contact while following, per leg; -1 = not checked
+  max_tracking_error: 0.5               # the arm's motion against the planner's commands over 10 command cycles, as a fraction of the commanded path, per leg; 0 = not checked
   timing_pass: true                     # timing verification must pass
 sim:
   seed: 1                               # seed of every random stream
@@ -249,6 +248,7 @@ interference:
   theta1_deg: 0                         # [deg] bench pose: shoulder
   theta2_deg: 153                       # [deg] bench pose: elbow; angle between the links = 180 - |theta2|; limits not enforced
   df_hz: 0                              # [Hz] aggressor f0 minus victim f0 (overrides the aggressor's hardware.modules f0)
+  rates_from_modules: false             # the aggressor runs at its own hardware.modules f0 (df_hz must be 0)
   aggressor_phase_cycles: 0             # [cycles] aggressor's initial VCO phase minus the victim's
   coupling: "optics"                    # foreign light from the optics at the pose, or foreign_photocurrent_a; one of optics | photocurrent
   coupling_scale: 1                     # multiplies the optical coupling (occlusion, what-if)

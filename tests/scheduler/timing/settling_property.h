@@ -37,7 +37,6 @@ inline double around(Rng& rng, double ref) { return ref * std::pow(2.0, rng.unif
 inline PropertyCase random_case(Rng& rng) {
   PropertyCase c;
   hw::ReceiverParams& p = c.rp;
-  p.fidelity = hw::Fidelity::kCircuit;
   p.beta_f = around(rng, p.beta_f);
   p.cje_f = around(rng, p.cje_f);
   p.cjc_f = around(rng, p.cjc_f);
