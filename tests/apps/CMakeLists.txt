@@ -74,7 +74,7 @@ app_script_test(check_command check_command_check.sh)
 # key in the long one), and (Issue 21) the command line in-process as the CLI fuzzer runs it
 # (fuzz/cli_harness.h): the harness's own rules and every input the fuzzer kept in
 # fuzz/corpus/cli-crashes/.
-skinsim_test_folder(LIBS skinsim::scenario skinsim_cli)
+skinsim_test_folder(LIBS skinsim::scenario skinsim::report skinsim_cli)
 target_include_directories(apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 foreach(t apps_tests apps_long_tests)
   add_dependencies(${t} skinsim)

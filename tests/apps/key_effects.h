@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "run_summary.h"
+#include "skinsim/report/run_summary.h"
 #include "skinsim/checks/consistency.h"
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/interference.h"
@@ -397,7 +397,7 @@ inline std::string run_observation(const scenario::Scenario& s, const fs::path& 
   const scheduler::CosimResult r = scheduler::run_cosimulation(s, {}, &out);
   const std::string h = traces::trace_sha256(out.staging());
   out.discard();
-  return h + " " + r.result + " " + r.status.message;
+  return h + " " + std::string(scenario::to_string(r.result)) + " " + r.status.message;
 }
 
 inline std::string timing_observation(const scenario::Scenario& s) {
@@ -450,7 +450,7 @@ inline std::string expect_observation(const scenario::Scenario& s, const fs::pat
   traces::OutputDir out(work / "expect", traces::run_output_rule(true));
   const scheduler::CosimResult r = scheduler::run_cosimulation(s, {}, &out);
   out.discard();
-  const Expectation e = check_expectations(s, r);
+  const report::Expectation e = report::check_expectations(s, r);
   std::string text = e.met ? "met" : "not met";
   for (const auto& f : e.failures) text += "; " + f;
   return text;
