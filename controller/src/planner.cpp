@@ -12,7 +12,10 @@ std::vector<Contact> contacts_from_memory(const SharedMemory& mem, SimTime now,
     const PairRecord* r = mem.peek(i);
     if (!r || !r->sensing || !r->tangent.ok) continue;
     if (now - r->written_at > max_age) continue;
-    out.push_back(Contact{r->tangent.obstacle_normal, r->vs_v, i});
+    // Only link 1's lever is the pair's own (s sin psi, whatever the pose); on link 2 the
+    // row assumes a surface across the beam and the lever varies with theta2 (cause 13).
+    const double lever = r->type == ContactType::kTypeI ? r->tangent.lever_m : 0.0;
+    out.push_back(Contact{r->tangent.obstacle_normal, r->vs_v, i, lever});
   }
   return out;
 }

@@ -32,7 +32,14 @@ bool crosses(const Eigen::Vector2d& d, const Contact& c, double tolerance) {
 bool vetoes(const Eigen::Vector2d& d, const Contact& c, const PlannerParams& p) {
   const double rate = d.dot(c.normal);
   if (c.vs_v > p.reference_v && rate < p.veto_min_rate) return false;  // passed at a slant
-  return rate > p.crossing_tolerance && c.vs_v - p.reference_v <= p.veto_lookahead_v * rate;
+  return rate > p.crossing_tolerance &&
+         c.vs_v - p.reference_v <= lookahead_v(c, p) * rate;
+}
+
+double lookahead_v(const Contact& c, const PlannerParams& p) {
+  if (!(p.veto_lever_ref_m > 0) || !(c.lever_m > 0) || c.lever_m >= p.veto_lever_ref_m)
+    return p.veto_lookahead_v;
+  return p.veto_lookahead_v * c.lever_m / p.veto_lever_ref_m;
 }
 
 bool continues(const Contact& c, const Eigen::Vector2d& followed, const PlannerParams& p) {

@@ -27,6 +27,7 @@ Tangent from_row(const Eigen::Vector2d& r, double scale_m) {
   Tangent t;
   t.ok = true;
   t.obstacle_normal = r / n;
+  t.lever_m = n;
   t.direction = Eigen::Vector2d(-t.obstacle_normal.y(), t.obstacle_normal.x());
   return t;
 }

@@ -237,6 +237,43 @@ TEST(StepPlanner, FarWallOfAPassageVetoesOnlyWhenNearForItsSlant) {
     }
 }
 
+// The look-ahead is a time to reach the following distance: a far wall seen by a pair of
+// small lever (near J1: few mm per rad) is as far away in C-space as one seen by a pair of
+// large lever at a margin larger by the levers' ratio. Below veto_lever_ref_m, walls at
+// the same margin / lever get the same decision; a smaller lever never vetoes where a
+// larger one at the same margin does not; levers at or above the reference (and unknown
+// levers, 0) keep the look-ahead in volts.
+TEST(StepPlanner, FarWallLookAheadScalesWithThePairsLever) {
+  PlannerParams p;  // veto_lever_ref_m = 0.5 m
+  ASSERT_GT(p.veto_lever_ref_m, 0);
+  const Contact near_wall{Vector2d(0, -1), 3.0, 0};
+  auto vetoed = [&](double slant_deg, double vs, double lever) {
+    const double a = slant_deg * kPi / 180;
+    const Contact far_wall{Vector2d(std::sin(a), std::cos(a)), vs, 1, lever};
+    const Contact list[2] = {far_wall, near_wall};
+    return choose_step(list, LocalDirection::kLeft, p).chosen == 0;
+  };
+  int vetoes_at_ref = 0, vetoes_small = 0;
+  for (double slant_deg : {30.0, 60.0, 89.0})
+    for (double margin : {0.05, 0.1, 0.2, 0.4, 0.6, 0.7}) {
+      const bool at_ref = vetoed(slant_deg, 3.0 + margin, p.veto_lever_ref_m);
+      EXPECT_EQ(vetoed(slant_deg, 3.0 + margin, 0.0), at_ref);       // unknown lever
+      EXPECT_EQ(vetoed(slant_deg, 3.0 + margin, 2.0), at_ref);       // above the reference
+      vetoes_at_ref += at_ref;
+      for (double lever : {0.05, 0.1, 0.25}) {
+        const bool small = vetoed(slant_deg, 3.0 + margin * lever / p.veto_lever_ref_m, lever);
+        EXPECT_EQ(small, at_ref) << slant_deg << " deg, margin " << margin << " V, lever "
+                                 << lever;  // the same time to reach it
+        if (!at_ref) EXPECT_FALSE(vetoed(slant_deg, 3.0 + margin, lever));
+        vetoes_small += vetoed(slant_deg, 3.0 + margin, lever);
+      }
+    }
+  // Both kinds of decision occur, and at the same margin small levers veto less.
+  EXPECT_GT(vetoes_at_ref, 0);
+  EXPECT_LT(vetoes_at_ref, 18);
+  EXPECT_LT(vetoes_small, 3 * vetoes_at_ref);
+}
+
 // A parallel corridor: both walls' tangents cross nothing; the nearer wall (lower Vs) is
 // the one followed, whatever the contact order.
 TEST(StepPlanner, NearerWallOfAParallelCorridorIsFollowed) {

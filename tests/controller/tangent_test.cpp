@@ -35,6 +35,7 @@ Vector2d boundary_point(const Vector2d& x0, const Vector2d& g, double span, cons
 struct Truth {
   Vector2d tangent;   // unit chord direction
   Vector2d gradient;  // unit gradient of clearance (points out of the obstacle)
+  double slope = 0;   // |gradient of clearance|, m per rad: the contact's lever
 };
 
 // Ground-truth boundary tangent at th0 (which must be on the boundary).
@@ -43,12 +44,13 @@ Truth true_tangent(const Vector2d& th0, const Vector2d& c, double r) {
   Vector2d g(
       (clearance(th0 + Vector2d(h, 0), c, r) - clearance(th0 - Vector2d(h, 0), c, r)) / (2 * h),
       (clearance(th0 + Vector2d(0, h), c, r) - clearance(th0 - Vector2d(0, h), c, r)) / (2 * h));
+  const double slope = g.norm();
   g.normalize();
   const Vector2d t(-g.y(), g.x());
   const double delta = 2e-5;  // chord half-width; the error of the chord is O(delta^2)
   const Vector2d bp = boundary_point(th0 + delta * t, g, 4 * delta, c, r);
   const Vector2d bm = boundary_point(th0 - delta * t, g, 4 * delta, c, r);
-  return Truth{(bp - bm).normalized(), g};
+  return Truth{(bp - bm).normalized(), g, slope};
 }
 
 // Angle between two lines (mod pi).
@@ -75,7 +77,7 @@ TEST(Tangent, AgreesWithTrueCSpaceBoundary) {
   Rng rng(5, "tangent_test");
   for (const Case& cs : cases) {
     int tested = 0;
-    double worst = 0, worst_side = 0;
+    double worst = 0, worst_side = 0, worst_lever = 0;
     for (int k = 0; k < 4000 && tested < 1000; ++k) {
       const Vector2d th(rng.uniform(-110, 110) * kPi / 180, rng.uniform(-135, 135) * kPi / 180);
       const bool tip = cs.link == SiteLink::kWristTip || cs.link == SiteLink::kElbowTip;
@@ -108,12 +110,17 @@ TEST(Tangent, AgreesWithTrueCSpaceBoundary) {
       worst_side = std::max(worst_side, side);
       EXPECT_LT(err, tol_rad) << cs.name << " th=" << th.transpose() << " s=" << s;
       EXPECT_LT(side, tol_rad) << cs.name;
+      // The lever (the veto's look-ahead scale) is the clearance's rate of change per rad.
+      const double lever_err = std::abs(t.lever_m - truth.slope);
+      worst_lever = std::max(worst_lever, lever_err);
+      EXPECT_LT(lever_err, 1e-5 + 1e-4 * truth.slope) << cs.name << " th=" << th.transpose();
       ++tested;
     }
     EXPECT_GE(tested, 500) << cs.name;
     std::printf(
-        "[ tangent ] %-10s %4d contacts, worst tangent error %.2e rad, worst normal %.2e rad\n",
-        cs.name, tested, worst, worst_side);
+        "[ tangent ] %-10s %4d contacts, worst tangent error %.2e rad, worst normal %.2e rad, "
+        "worst lever %.2e m/rad\n",
+        cs.name, tested, worst, worst_side, worst_lever);
   }
 }
 

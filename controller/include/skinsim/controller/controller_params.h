@@ -64,6 +64,13 @@ struct PlannerParams {
   // d . N >= veto_min_rate. A wall passed at a slant (a passage's far wall, narrowing towards
   // its mouth) comes near slowly; Rot keeps the distance and it vetoes once at reference_v.
   double veto_min_rate = 0.25;
+  // The look-ahead anticipates the time to reach the following distance, and a pair's
+  // distance changes at its lever (m per rad of joint motion: |constraint row|, tangent.h)
+  // times the C-space speed: near J1 a far wall 20 mm out is many degrees away. A link-1
+  // contact (its lever s sin psi is the pair's own) below veto_lever_ref_m gets the
+  // look-ahead times lever / ref: the same time to reach it as at the reference lever.
+  // 0: the look-ahead is in volts only.
+  double veto_lever_ref_m = 0.5;
   // Following goes on along the surface followed at the last step: contacts whose normal is
   // within follow_continuity_deg of its normal are tried first (0: off, nearest first only).
   double follow_continuity_deg = 90.0;

@@ -35,6 +35,7 @@ struct Contact {
   Eigen::Vector2d normal = Eigen::Vector2d::Zero();  // unit, into the obstacle
   double vs_v = 3.0;                                 // analog out of the sensing pair
   int id = -1;                                       // pair index (or -1: joint limit, test)
+  double lever_m = 0;  // m per rad along `normal` (0: unknown, e.g. a joint limit: not scaled)
 };
 
 // v rotated by `angle_rad` ccw.
@@ -47,6 +48,8 @@ bool crosses(const Eigen::Vector2d& d, const Contact& c, double tolerance);
 // for that crossing rate (Vs - reference_v <= veto_lookahead_v * d . N); a contact beyond
 // the reference only when d . N >= veto_min_rate.
 bool vetoes(const Eigen::Vector2d& d, const Contact& c, const PlannerParams& p);
+// c's look-ahead (V): veto_lookahead_v, times lever / veto_lever_ref_m below that lever.
+double lookahead_v(const Contact& c, const PlannerParams& p);
 // Whether b lies on a's tangent line (its normal points the same way, within `tolerance`
 // of a's tangent on either side): another pair seeing the same surface. a is its own twin.
 bool is_twin(const Contact& a, const Contact& b, double tolerance);
