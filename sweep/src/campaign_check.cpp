@@ -55,12 +55,14 @@ void analysis_failures(const tm::Verification& t, std::vector<CheckFailure>& out
   }
   const tm::SafetyVerdict& s = t.safety;
   if (!(s.travel_analytic_m < s.margin_m))
-    out.push_back({"safety", "timing model: obstacle_to_motion",
-                   format("safety: the worst-case reaction %.1f ms at the fastest approach "
-                          "%.3f m/s travels %.1f mm > the distance budget %.1f mm",
-                          s.reaction_worst_analytic.seconds() * 1e3, s.speed_m_s,
-                          s.travel_analytic_m * 1e3, s.margin_m * 1e3),
-                   0.0});
+    out.push_back(
+        {"safety", "timing model: obstacle_to_motion",
+         format("safety: the worst-case reaction %.1f ms at the fastest approach "
+                "%.3f m/s, with the servo's stopping distance, travels %.1f mm > the distance "
+                "budget %.1f mm",
+                s.reaction_worst_analytic.seconds() * 1e3, s.speed_m_s, s.travel_analytic_m * 1e3,
+                s.margin_m * 1e3),
+         0.0});
 }
 
 void monitor_failures(const tm::Verification& t, std::vector<CheckFailure>& out) {

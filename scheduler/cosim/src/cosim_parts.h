@@ -29,6 +29,7 @@
 #include "skinsim/models/world.h"
 #include "skinsim/scenario/scenario.h"
 #include "skinsim/scheduler/continuous_model.h"
+#include "skinsim/scheduler/range_calibration.h"
 
 namespace skinsim::scheduler {
 struct CompiledModel;
@@ -196,10 +197,5 @@ class SkinModel : public ContinuousModel {
 // The controller's map of the skin, built from the hardware layout (what the engineers
 // would measure off their drawings).
 controller::SensorMap sensor_map_from_layout(const hardware_models::SkinLayout& layout);
-
-// The range table for Senscon from the white-paper response (codes strictly increasing).
-controller::RangeCalibration range_calibration_from(const hardware_models::OpticsCalibration& cal,
-                                                    const controller::SensconParams& p,
-                                                    double detect_distance_m);
 
 }  // namespace skinsim::scheduler::cosim

@@ -198,7 +198,7 @@ TimingAnalysis analyze_timing(const scenario::Scenario& sc, const TimingModel& m
     }
   }
   a.speed = fastest_approach_speed(sc);
-  a.budget = safety_budget(sc);
+  a.budget = safety_budget(sc, a.speed);
   for (const auto& c : m.constraints) {
     ConstraintBound cb;
     cb.constraint = c;

@@ -178,11 +178,18 @@ scenario::TimingModelParams default_timing_params(const scenario::Scenario& sc,
     c.counts = counts;
     p.constraints.push_back(c);
   };
+  // Limits are requirements of the system, not the period of the task they bound
+  // (docs/timing.md, "Limits"): every PUMA command cycle latches a command newer than the
+  // last one, so a step must write within (PUMA period - planner period) of its read;
+  const SimTime fresh = sc.computers.puma.period - sc.computers.planner.period;
   constraint("planner_step_deadline", ConstraintKind::kDeadline, "planner.step",
-             sc.computers.planner.period);
+             fresh > SimTime::ns(0) ? fresh : SimTime::ns(0));
+  // every servo cycle is planned on a complete poll (SYSTEM.md section 10);
   constraint("poll_within_servo_cycle", ConstraintKind::kDeadline, "senscon.poll",
              sc.computers.puma.period);
-  constraint("sensor_data_age", ConstraintKind::kDataAge, "shm", sc.computers.puma.period);
+  // a record older than the planner's max_record_age_s is dropped: the planner goes blind.
+  constraint("sensor_data_age", ConstraintKind::kDataAge, "shm",
+             SimTime::from_seconds(sc.controller.planner.max_record_age_s));
   constraint("reaction_obstacle_to_motion", ConstraintKind::kReaction, "obstacle_to_motion",
              reaction_bound);
   constraint("adc_after_settling", ConstraintKind::kSettling, "adc.sample", SimTime::ns(0), 2.0);

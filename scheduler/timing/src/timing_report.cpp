@@ -72,6 +72,17 @@ nlohmann::json timing_json(const scenario::Scenario& sc, const Verification& v) 
   s["travel_analytic_m"] = v.safety.travel_analytic_m;
   s["travel_observed_m"] = v.safety.travel_observed_m;
   s["margin_m"] = v.safety.margin_m;
+  const auto& b = v.analysis.budget;
+  s["stopping_m"] = b.stop.stop_m;
+  s["servo_lag_rad"] = b.stop.lag_rad;
+  s["budget_albedo"] = b.albedo;
+  s["detection_m"] = b.detection_m;
+  s["following_m"] = b.nominal_m;
+  s["clearance_m"] = b.clearance_m;
+  s["albedo_range"] = {b.sensing.dark.albedo, b.sensing.bright.albedo};
+  s["detection_range_m"] = {b.sensing.dark.detection_m, b.sensing.bright.detection_m};
+  s["following_range_m"] = {b.sensing.dark.following_m, b.sensing.bright.following_m};
+  s["threshold_code"] = b.sensing.threshold_code;
   s["pass"] = v.safety.pass;
   j["safety"] = s;
   nlohmann::json fs = nlohmann::json::array();

@@ -55,10 +55,10 @@ std::vector<Point> skin_points(const hardware_models::SkinLayout& layout,
 
 ApproachSpeed fastest_approach_speed(const scenario::Scenario& sc) {
   const auto& pl = sc.controller.planner;
-  const double scale = sc.arm.servo.velocity_scale_deg_s;
-  const double commanded_deg_s = pl.max_speed_deg_s + 0.5 * std::numbers::sqrt2 * scale;
-  const double saturated_deg_s = 127.0 * std::numbers::sqrt2 * scale;
-  const double joint_deg_s = std::min(commanded_deg_s, saturated_deg_s);
+  const double planned = pl.velocity_scale_deg_s, actual = sc.arm.servo.velocity_scale_deg_s;
+  const double commanded_counts = pl.max_speed_deg_s / planned + 0.5 * std::numbers::sqrt2;
+  const double saturated_counts = 127.0 * std::numbers::sqrt2;
+  const double joint_deg_s = std::min(commanded_counts, saturated_counts) * actual;
   ApproachSpeed out;
   out.joint_speed_rad_s = units::deg_to_rad(joint_deg_s);
   const hardware_models::SkinLayout layout(sc.hardware.layout, sc.arm.geometry);
@@ -82,14 +82,17 @@ ApproachSpeed fastest_approach_speed(const scenario::Scenario& sc) {
       }
     }
   }
+  out.sigma_max_m_rad = best;
   out.speed_m_s = best * out.joint_speed_rad_s;
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "joint speed bound = min(max_speed %.3g deg/s + 0.5 count x sqrt2 x %.3g deg/s, "
-                "127 x sqrt2 x %.3g deg/s) = %.4g deg/s = %.4g rad/s; max sigma(J) = %.4f m/rad "
-                "at %s, theta2 = %.2f deg; approach speed = %.4f m/s",
-                pl.max_speed_deg_s, scale, scale, joint_deg_s, out.joint_speed_rad_s, best,
-                best_name.c_str(), units::rad_to_deg(best_t2), out.speed_m_s);
+                "joint speed bound = min(max_speed %.3g deg/s / planned %.4g deg/s per count + 0.5 "
+                "count x sqrt2, 127 x sqrt2) counts x the servo's %.4g deg/s per count = %.4g "
+                "deg/s = %.4g rad/s%s; max sigma(J) = %.4f m/rad at %s, theta2 = %.2f deg; "
+                "approach speed = %.4f m/s",
+                pl.max_speed_deg_s, planned, actual, joint_deg_s, out.joint_speed_rad_s,
+                planned == actual ? "" : " (the servo's velocity per count is not the planner's)",
+                best, best_name.c_str(), units::rad_to_deg(best_t2), out.speed_m_s);
   out.derivation = buf;
   std::snprintf(buf, sizeof buf, "%s at theta2 = %.2f deg", best_name.c_str(),
                 units::rad_to_deg(best_t2));
@@ -97,19 +100,62 @@ ApproachSpeed fastest_approach_speed(const scenario::Scenario& sc) {
   return out;
 }
 
-SafetyBudget safety_budget(const scenario::Scenario& sc) {
+SafetyBudget safety_budget(const scenario::Scenario& sc, const ApproachSpeed& speed) {
   SafetyBudget b;
-  b.detection_m = units::in_to_m(sc.hardware.optics.detection_distance_in);
-  b.nominal_m = units::in_to_m(sc.hardware.optics.nominal_distance_in);
-  b.margin_m = b.detection_m - b.nominal_m;
+  b.sensing = sensing_distances(sc);
+  b.stop = servo_stopping(sc, speed.sigma_max_m_rad);
+  // The clearance the run is judged against, at the following distance the analysis finds.
+  const double frac = sc.expect.min_clearance_fraction;
+  auto at = [&](const SensingEnd& e) {
+    SafetyBudget x;
+    x.albedo = e.albedo;
+    x.detection_m = e.detection_m;
+    x.nominal_m = e.following_m;
+    x.clearance_m = std::max(sc.expect.min_clearance_m, frac * e.following_m);
+    x.approach_m = e.detection_m - e.following_m;
+    x.following_m = e.following_m - x.clearance_m;
+    x.margin_m = std::min(x.approach_m, x.following_m);
+    // Never detected or never at the reference voltage: no budget at all.
+    if (!(e.detection_m > 0) || !(e.following_m > 0)) x.margin_m = std::min(x.margin_m, 0.0);
+    return x;
+  };
+  const SafetyBudget dark = at(b.sensing.dark), bright = at(b.sensing.bright);
+  const SafetyBudget& w = dark.margin_m <= bright.margin_m ? dark : bright;
+  b.albedo = w.albedo;
+  b.detection_m = w.detection_m;
+  b.nominal_m = w.nominal_m;
+  b.clearance_m = w.clearance_m;
+  b.approach_m = w.approach_m;
+  b.following_m = w.following_m;
+  b.margin_m = w.margin_m;
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "budget at albedo %.3g: min(detection %.2f - following %.2f = %.2f mm (the arm "
+                "reaches the following distance before the planner answers a first detection), "
+                "following %.2f - clearance %.2f = %.2f mm (a surface met while following may "
+                "close the following distance at the approach speed; clearance = max(expect "
+                "min_clearance_m, min_clearance_fraction %.3g x following))) = %.2f mm",
+                b.albedo, b.detection_m * 1e3, b.nominal_m * 1e3, b.approach_m * 1e3,
+                b.nominal_m * 1e3, b.clearance_m * 1e3, b.following_m * 1e3, frac,
+                b.margin_m * 1e3);
+  b.derivation = b.sensing.derivation + "\n" + buf + "\n" + b.stop.derivation;
   return b;
 }
 
-SimTime reaction_budget(const scenario::Scenario& sc) {
-  const double v = fastest_approach_speed(sc).speed_m_s;
-  const double m = safety_budget(sc).margin_m;
+SafetyBudget safety_budget(const scenario::Scenario& sc) {
+  return safety_budget(sc, fastest_approach_speed(sc));
+}
+
+SimTime reaction_budget(const ApproachSpeed& speed, const SafetyBudget& budget) {
+  const double v = speed.speed_m_s;
+  const double m = budget.margin_m - budget.stop.stop_m;
   if (!(v > 0) || !(m > 0)) return SimTime::ns(0);
   return SimTime::ns(static_cast<std::int64_t>(std::floor(m / v * 1e9)));
+}
+
+SimTime reaction_budget(const scenario::Scenario& sc) {
+  const ApproachSpeed v = fastest_approach_speed(sc);
+  return reaction_budget(v, safety_budget(sc, v));
 }
 
 }  // namespace skinsim::scheduler::timing

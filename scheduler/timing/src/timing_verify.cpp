@@ -352,21 +352,24 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
       s.reaction_worst_observed =
           std::max(s.reaction_worst_observed, SimTime::ns(static_cast<std::int64_t>(c.observed)));
     }
-  s.travel_analytic_m = s.reaction_worst_analytic.seconds() * s.speed_m_s;
-  s.travel_observed_m = s.reaction_worst_observed.seconds() * s.speed_m_s;
+  // The arm goes on by the servo's stopping distance after the chain ends.
+  const double stop_m = v.analysis.budget.stop.stop_m;
+  s.travel_analytic_m = s.reaction_worst_analytic.seconds() * s.speed_m_s + stop_m;
+  s.travel_observed_m = s.reaction_worst_observed.seconds() * s.speed_m_s + stop_m;
   s.pass = s.travel_analytic_m < s.margin_m && s.travel_observed_m < s.margin_m;
   char buf[768];
   std::snprintf(buf, sizeof buf,
-                "worst-case reaction %s x fastest approach speed %.4f m/s = %.2f mm (%.3f in)\n"
-                "budget: detection %.2f mm - nominal following %.2f mm = %.2f mm (%.3f in)\n"
-                "margin left: %.2f mm; measured worst reaction %s -> %.2f mm\n%s",
-                format_time(s.reaction_worst_analytic).c_str(), s.speed_m_s,
+                "worst-case reaction %s x fastest approach speed %.4f m/s + stopping distance "
+                "%.2f mm = %.2f mm (%.3f in)\n"
+                "budget: min(detection %.2f - following %.2f, following - clearance %.2f) mm = "
+                "%.2f mm (%.3f in)\nmargin left: %.2f mm; measured worst reaction %s -> %.2f mm\n",
+                format_time(s.reaction_worst_analytic).c_str(), s.speed_m_s, stop_m * 1e3,
                 s.travel_analytic_m * 1e3, s.travel_analytic_m / 0.0254,
                 v.analysis.budget.detection_m * 1e3, v.analysis.budget.nominal_m * 1e3,
-                s.margin_m * 1e3, s.margin_m / 0.0254, (s.margin_m - s.travel_analytic_m) * 1e3,
-                format_time(s.reaction_worst_observed).c_str(), s.travel_observed_m * 1e3,
-                v.analysis.speed.derivation.c_str());
-  s.derivation = buf;
+                v.analysis.budget.clearance_m * 1e3, s.margin_m * 1e3, s.margin_m / 0.0254,
+                (s.margin_m - s.travel_analytic_m) * 1e3,
+                format_time(s.reaction_worst_observed).c_str(), s.travel_observed_m * 1e3);
+  s.derivation = buf + v.analysis.speed.derivation + "\n" + v.analysis.budget.derivation;
   v.pass = v.pass && s.pass;
   // Parameters that do not fit together fail the verification too (issue 16 part 2).
   v.findings = checks::check_consistency(sc);
