@@ -31,7 +31,7 @@ StopCase simulate_stop(const scenario::Scenario& sc, const models::JointAngles& 
   // Bytes of tick k drive cycle k + 1: the zero reference starts at tick moving + 1.
   const SimTime t_stop = period * (moving + 1);
   const models::ServoRun run =
-      models::simulate(servo, q0, t_stop + SimTime::ms(1500), cmd, true, period);
+      models::simulate(servo, q0, t_stop + SimTime::ms(3000), cmd, true, period);
   StopCase c;
   c.t_stop_s = t_stop.seconds();
   Eigen::Vector2d q_stop = Eigen::Vector2d::Zero();
@@ -78,13 +78,16 @@ ServoStop servo_stopping(const scenario::Scenario& sc, double sigma_max_m_rad) {
           out.where = w;
         }
       }
+  // The PD loop settles on the frozen reference without overshoot: the arm ends up the lag
+  // beyond where it was, however slowly it creeps the last of it.
+  out.travel_rad = std::max(out.travel_rad, out.lag_rad);
   out.stop_m = out.travel_rad * sigma_max_m_rad;
   char buf[640];
   std::snprintf(buf, sizeof buf,
                 "servo model (PD Kp %.4g/%.4g N m/rad, Kd %.4g/%.4g N m s/rad, motor torque limit "
                 "%.3g N m, inner %.4g Hz, command period %s) at the planner's fastest command, "
                 "then zero: lag at speed %.4f deg, travel after the zero reference first drives "
-                "the loop %.4f deg (%s; 99 %% of it within %.0f ms) x max sigma(J) %.4f m/rad = "
+                "the loop (at least the lag) %.4f deg (%s; 99 %% of it within %.0f ms) x max sigma(J) %.4f m/rad = "
                 "stopping distance %.2f mm",
                 sc.arm.servo.kp1_nm_rad, sc.arm.servo.kp2_nm_rad, sc.arm.servo.kd1_nms_rad,
                 sc.arm.servo.kd2_nms_rad, sc.arm.dynamics.motor_torque_limit_nm,
