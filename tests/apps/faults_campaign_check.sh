@@ -20,7 +20,7 @@ if t["base"]["class"] != "no-alarm": bad.append("the base: " + t["base"]["class"
 if t["cases"] < 30: bad.append(f"{t['cases']} cases < 30")
 seeded = {"controller.senscon.dwell_s=0.0025": "poll_within_servo_cycle",
           "controller.senscon.dwell_s=0.0001": "adc_after_settling",
-          "hardware.costs[5].worst_s=0.0018": "planner_step_deadline",
+          "hardware.costs[5].worst_s=0.0018": "planner_no_overrun",
           "controller.planner.max_speed_deg_s=40": "reaction_obstacle_to_motion"}
 caught = ("analysis", "monitor", "verdict")
 for r in rows:

@@ -90,7 +90,9 @@ TEST(TimingModel, SeededFaultsAreCaughtByTheirConstraint) {
   const std::vector<Fault> faults = {
       {"poll_over_budget.yaml", {"poll_within_servo_cycle"}},
       {"settling_too_short.yaml", {"adc_after_settling"}},
-      {"planner_overrun.yaml", {"planner_step_deadline", "planner_no_overrun"}},
+      // The deadline is the PUMA's (a new command every command cycle, docs/timing.md): a
+      // 1.8 ms step still writes within it, but loses every other planner activation.
+      {"planner_overrun.yaml", {"planner_no_overrun"}},
       {"reaction_over_budget.yaml", {"reaction_obstacle_to_motion"}},
   };
   for (const auto& f : faults) {
