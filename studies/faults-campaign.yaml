@@ -53,6 +53,11 @@ mutations:
   - "controller.senscon.dwell_s=0.0001"
   - "computers.planner.period=3 ms"
   - "computers.puma.period=72 ms"
+  # The seeded misses of issue 16 part 1 (docs/timing.md, "Limits and the safety budget"):
+  # the PUMA at 60 ms, the planner at 40 ms, Senscon's threshold at the code of 2 in.
+  - "computers.puma.period=60 ms"
+  - "computers.planner.period=40 ms"
+  - "controller.senscon.detect_code_threshold=123"
   - "controller.planner.max_speed_deg_s=40"
   - "controller.planner.reference_v=2"
   - "controller.planner.reference_v=4"

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The fault campaign (issue 16 part 4, docs/verification.md "Fault campaigns"): runs
 # studies/faults-campaign.yaml and checks that the fault-free base raises no alarm, that the
-# four seeded timing faults of scenarios/faults/ (as mutations of the base) are caught by the
-# analysis, that every caught case names its cause with a time or numbers, and the score
-# against the floor this build reached (a ratchet: raise it as the checks improve).
+# four seeded timing faults of scenarios/faults/ and the seeded misses of issue 16 part 1 (as
+# mutations of the base) are caught by the analysis, that every caught case names its cause
+# with a time or numbers, and the score against the floor this build reached (a ratchet:
+# raise it as the checks improve).
 #   faults_campaign_check.sh SKINSIM SOURCE_DIR
 set -euo pipefail
 skinsim="$1"; root="$2"
@@ -21,7 +22,13 @@ if t["cases"] < 30: bad.append(f"{t['cases']} cases < 30")
 seeded = {"controller.senscon.dwell_s=0.0025": "poll_within_servo_cycle",
           "controller.senscon.dwell_s=0.0001": "adc_after_settling",
           "hardware.costs[5].worst_s=0.0018": "planner_no_overrun",
-          "controller.planner.max_speed_deg_s=40": "reaction_obstacle_to_motion"}
+          "controller.planner.max_speed_deg_s=40": "reaction_obstacle_to_motion",
+          # issue 16 part 1: limits and budget from the configuration (docs/timing.md)
+          "computers.puma.period=60 ms": "reaction_obstacle_to_motion",
+          "computers.planner.period=40 ms": "planner_step_deadline",
+          "controller.senscon.detect_code_threshold=123": "reaction_obstacle_to_motion",
+          "controller.planner.reference_v=2": "reaction_obstacle_to_motion",
+          "arm.servo.velocity_scale_deg_s=0.5": "reaction_obstacle_to_motion"}
 caught = ("analysis", "monitor", "verdict")
 for r in rows:
     if r["change"] in seeded and (r["class"] != "analysis" or not r["cause"].startswith(seeded[r["change"]])):
@@ -32,8 +39,8 @@ for r in rows:
         bad.append(f"case {r['index']} ({r['change']}): class {r['class']}")
 found = {r["change"] for r in rows}
 bad += [f"seeded {m} not in the campaign" for m in seeded if m not in found]
-if t["caught_of_consequential"] < 0.8: bad.append(f"caught of consequential {t['caught_of_consequential']:.3f} < 0.8")
-if t["caught"] < 22: bad.append(f"caught {t['caught']} < 22")
+if t["caught_of_consequential"] < 0.85: bad.append(f"caught of consequential {t['caught_of_consequential']:.3f} < 0.85")
+if t["caught"] < 29: bad.append(f"caught {t['caught']} < 29")
 if bad:
     sys.exit("faults campaign: " + "; ".join(bad))
 PY

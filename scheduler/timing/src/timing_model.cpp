@@ -180,10 +180,10 @@ scenario::TimingModelParams default_timing_params(const scenario::Scenario& sc,
   };
   // Limits are requirements of the system, not the period of the task they bound
   // (docs/timing.md, "Limits"): every PUMA command cycle latches a command newer than the
-  // last one, so a step must write within (PUMA period - planner period) of its read;
+  // last one, so a step must write within (PUMA period - planner period) of its read
+  // (negative: a planner slower than the PUMA, no step can);
   const SimTime fresh = sc.computers.puma.period - sc.computers.planner.period;
-  constraint("planner_step_deadline", ConstraintKind::kDeadline, "planner.step",
-             fresh > SimTime::ns(0) ? fresh : SimTime::ns(0));
+  constraint("planner_step_deadline", ConstraintKind::kDeadline, "planner.step", fresh);
   // every servo cycle is planned on a complete poll (SYSTEM.md section 10);
   constraint("poll_within_servo_cycle", ConstraintKind::kDeadline, "senscon.poll",
              sc.computers.puma.period);
