@@ -87,7 +87,8 @@ ServoStop servo_stopping(const scenario::Scenario& sc, double sigma_max_m_rad) {
                 "servo model (PD Kp %.4g/%.4g N m/rad, Kd %.4g/%.4g N m s/rad, motor torque limit "
                 "%.3g N m, inner %.4g Hz, command period %s) at the planner's fastest command, "
                 "then zero: lag at speed %.4f deg, travel after the zero reference first drives "
-                "the loop (at least the lag) %.4f deg (%s; 99 %% of it within %.0f ms) x max sigma(J) %.4f m/rad = "
+                "the loop (at least the lag) %.4f deg (%s; 99 %% of it within %.0f ms) x max "
+                "sigma(J) %.4f m/rad = "
                 "stopping distance %.2f mm",
                 sc.arm.servo.kp1_nm_rad, sc.arm.servo.kp2_nm_rad, sc.arm.servo.kd1_nms_rad,
                 sc.arm.servo.kd2_nms_rad, sc.arm.dynamics.motor_torque_limit_nm,
