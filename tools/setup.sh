@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package skinsim needs to build, test and plot, and builds an
 # optimised SUNDIALS from its Debian source (tools/build_sundials.sh); chromium is for the
-# run viewer's browser test (tests/apps/viewer_check.sh).
+# run viewer's browser test (tests/apps/viewer_check.sh); gtkwave for vcd2fst (digital.fst)
+# and fst2vcd (tests/apps/waves_check.sh).
 # Safe to run twice: apt-get install is idempotent, the SUNDIALS build is cached.
 set -euo pipefail
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
@@ -15,7 +16,7 @@ PACKAGES=(
   gnuplot-nox ngspice zlib1g-dev python3
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
-  chromium
+  chromium gtkwave
 )
 $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends "${PACKAGES[@]}"

@@ -30,8 +30,8 @@ def receiver(pulse_photocurrent_a, ambient_a, duration_s, sample_period_s, *, mo
              foreign_photocurrent_a=0.0, foreign_hz=0.0, foreign_delay_s=0.0,
              foreign_width_s=-1.0, as_frame=None):
     """`skinsim receiver`: one module's receiver on a bench (hardware_models::
-    run_receiver_bench). Returns (table, info): the waveforms (time_s, vout_v, v1_v, v2_v,
-    vco_hz, digital) and a dict with the calibrated receiver parameters and derived values."""
+    run_receiver_bench). Returns (table, info): the waveforms (time_s, vout_V, v1_V, v2_V,
+    vco_Hz, digital) and a dict with the calibrated receiver parameters and derived values."""
     text, is_text = (None, False) if scenario is None else source(scenario)
     d = _skinsim.receiver(text, is_text, set_list(set), int(module), float(pulse_photocurrent_a),
                           float(ambient_a), float(ambient_ripple_a), float(duration_s),

@@ -128,10 +128,10 @@ py::dict receiver(const std::optional<std::string>& source, bool is_text,
   for (std::size_t k = 0; k < digital.size(); ++k) dig.mutable_data()[k] = digital[k];
   py::dict cols;
   cols["time_s"] = array_of(t);
-  cols["vout_v"] = array_of(vout);
-  cols["v1_v"] = array_of(v1);
-  cols["v2_v"] = array_of(v2);
-  cols["vco_hz"] = array_of(vco);
+  cols["vout_V"] = array_of(vout);
+  cols["v1_V"] = array_of(v1);
+  cols["v2_V"] = array_of(v2);
+  cols["vco_Hz"] = array_of(vco);
   cols["digital"] = dig;
   py::dict params;
   hardware_models::for_each_receiver_field(bench.calibration.params,

@@ -183,6 +183,8 @@ json pack_digital(SeriesPack& pack, const fs::path& file) {
   json lines = json::array();
   int k = 0;
   for (const auto& var : read_vcd_lines(file)) {
+    // The bus lines; planner and servo have their own lanes from signals.csv.
+    if (!var.name.starts_with("senscon.") && !var.name.starts_with("modules.")) continue;
     const std::string id = "dig" + std::to_string(k++);
     pack.add_ints(id + ".t", var.times_ns, true, 1e-9);
     pack.add_ints(id + ".v", var.values, true);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "skinsim/core/error.h"
 #include "skinsim/traces/number_format.h"
@@ -86,6 +87,7 @@ std::vector<VcdLine> read_vcd_lines(const fs::path& file) {
   std::ifstream in = open(file);
   std::vector<VcdLine> vars;
   std::map<std::string, std::size_t, std::less<>> by_id;
+  std::set<std::string, std::less<>> real_ids;  // real variables: the viewer draws lines only
   std::vector<std::string> scopes;
   std::string line;
   std::size_t n = 0;
@@ -112,6 +114,10 @@ std::vector<VcdLine> read_vcd_lines(const fs::path& file) {
         scopes.pop_back();
       } else if (w[0] == "$var") {
         if (w.size() < 6) throw fail("short $var line");
+        if (w[1] == "real") {
+          real_ids.emplace(w[3]);
+          continue;
+        }
         VcdLine v;
         for (std::size_t s = 1; s < scopes.size(); ++s) v.name += scopes[s] + ".";
         v.name += std::string(w[4]);
@@ -136,6 +142,8 @@ std::vector<VcdLine> read_vcd_lines(const fs::path& file) {
     } else if (s[0] == 'b' || s[0] == 'B') {
       if (w.size() < 2) throw fail("vector value without identifier");
       change(s.substr(1), w[1]);
+    } else if (s[0] == 'r' || s[0] == 'R') {
+      if (w.size() < 2 || !real_ids.contains(w[1])) throw fail("real value of no real variable");
     } else if (s[0] == '0' || s[0] == '1' || s[0] == 'x' || s[0] == 'X' || s[0] == 'z' ||
                s[0] == 'Z') {
       change(s.substr(0, 1), s.substr(1));

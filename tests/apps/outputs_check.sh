@@ -52,13 +52,33 @@ grep -q $'\rskinsim run: simulated' "$tmp/p.err" || fail "--progress: $(od -c "$
   > /dev/null 2> "$tmp/p.err"
 [ ! -s "$tmp/p.err" ] || fail "-q with --progress: $(cat "$tmp/p.err")"
 # The ngspice deck writes its waveform beside itself, wherever ngspice starts.
-mkdir -p "$tmp/deck"
-(cd "$tmp/deck" && "$skinsim" receiver --pulse-photocurrent-a 1e-7 --ambient-a 0 --duration-s 1e-4 \
-  --sample-period-s 1e-5 -o out.csv --spice-deck bench.cir) || fail "receiver --spice-deck"
-grep -qx "wrdata $tmp/deck/bench.out v(nout) v(nv1) v(nv2)" "$tmp/deck/bench.cir" ||
-  fail "wrdata line: $(grep wrdata "$tmp/deck/bench.cir")"
+rx=(receiver --pulse-photocurrent-a 1e-7 --ambient-a 0 --duration-s 1e-4 --sample-period-s 1e-5)
+mkdir -p "$tmp/wd"
+(cd "$tmp/wd" && "$skinsim" "${rx[@]}" -o deck) || fail "receiver -o deck"
+for f in receiver.csv receiver.params.json receiver.cir .skinsim-output; do
+  [ -f "$tmp/wd/deck/$f" ] || fail "receiver -o DIR wrote no $f: $(ls -A "$tmp/wd/deck")"
+done
+grep -qx "wrdata $tmp/wd/deck/receiver.out v(nout) v(nv1) v(nv2)" "$tmp/wd/deck/receiver.cir" ||
+  fail "wrdata line: $(grep wrdata "$tmp/wd/deck/receiver.cir")"
 if command -v ngspice > /dev/null; then
-  (cd / && ngspice -b "$tmp/deck/bench.cir" > /dev/null 2>&1) || fail "ngspice on the deck"
-  [ -s "$tmp/deck/bench.out" ] || fail "ngspice wrote no $tmp/deck/bench.out"
+  (cd / && ngspice -b "$tmp/wd/deck/receiver.cir" > /dev/null 2>&1) || fail "ngspice on the deck"
+  [ -s "$tmp/wd/deck/receiver.out" ] || fail "ngspice wrote no $tmp/wd/deck/receiver.out"
+  # --compare-spice: the difference printed, exit 1 (outputs still written) beyond tolerance.
+  cmp=(receiver --pulse-photocurrent-a 1e-6 --ambient-a 2e-6 --duration-s 2e-3 --sample-period-s 5e-5)
+  "$skinsim" "${cmp[@]}" -o "$tmp/cmp" --compare-spice > "$tmp/cmp.txt" || fail "--compare-spice: exit $?"
+  grep -Eq '^receiver vs ngspice: max \|dV\| of analog out [0-9.]+ mV .*tolerance 10 mV\): within$' "$tmp/cmp.txt" ||
+    fail "--compare-spice said: $(cat "$tmp/cmp.txt")"
+  grep -q '"max_abs_dv_mV"' "$tmp/cmp/receiver.params.json" || fail "no compare_spice in the params"
+  "$skinsim" "${cmp[@]}" -o "$tmp/cmp" --compare-spice --spice-tolerance-mv 0.001 > "$tmp/cmp.txt"
+  [ $? -eq 1 ] && grep -q "BEYOND" "$tmp/cmp.txt" || fail "tolerance 0.001 mV: $(cat "$tmp/cmp.txt")"
 fi
+# The old form is refused with a hint; a folder not made by skinsim is refused (exit 2).
+"$skinsim" "${rx[@]}" -o "$tmp/old.csv" > /dev/null 2> "$tmp/old.err"
+[ $? -eq 2 ] && grep -q "takes a folder now" "$tmp/old.err" || fail "old -o FILE.csv: $(cat "$tmp/old.err")"
+"$skinsim" "${rx[@]}" --scenario "$root/scenarios/reference.yaml" -o "$tmp/o2" > /dev/null 2> "$tmp/old.err"
+[ $? -eq 2 ] && grep -q "give the scenario first" "$tmp/old.err" || fail "old --scenario: $(cat "$tmp/old.err")"
+mkdir -p "$tmp/mine" && echo keep > "$tmp/mine/notes.txt"
+"$skinsim" "${rx[@]}" -o "$tmp/mine" --force > /dev/null 2>&1
+[ $? -eq 2 ] && [ -f "$tmp/mine/notes.txt" ] && [ ! -e "$tmp/mine/receiver.csv" ] || fail "receiver over a folder of yours"
+"$skinsim" "${rx[@]}" "$root/scenarios/reference.yaml" -o "$tmp/wd/deck" > /dev/null || fail "receiver over its own folder"
 echo "outputs: all checks passed"

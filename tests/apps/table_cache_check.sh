@@ -17,21 +17,21 @@ rx() {
     fail "receiver $*: exit $?"
 }
 
-rx -u SKINSIM_CACHE_DIR XDG_CACHE_HOME="$tmp/xdg" HOME="$tmp/home" -- -o "$tmp/a.csv"
+rx -u SKINSIM_CACHE_DIR XDG_CACHE_HOME="$tmp/xdg" HOME="$tmp/home" -- -o "$tmp/a"
 files=("$tmp"/xdg/skinsim/receiver_envelope_*.txt)
 [ ${#files[@]} -eq 1 ] && [ -f "${files[0]}" ] || fail "no table in \$XDG_CACHE_HOME/skinsim: $(ls -R "$tmp")"
 [ ! -e "$tmp/home/.cache" ] || fail "wrote ~/.cache although XDG_CACHE_HOME is set"
 before=$(stat -c %Y.%i "${files[0]}")
 sleep 1
-rx -u SKINSIM_CACHE_DIR XDG_CACHE_HOME="$tmp/xdg" HOME="$tmp/home" -- -o "$tmp/b.csv"
+rx -u SKINSIM_CACHE_DIR XDG_CACHE_HOME="$tmp/xdg" HOME="$tmp/home" -- -o "$tmp/b"
 [ "$(stat -c %Y.%i "${files[0]}")" = "$before" ] || fail "the warm run rewrote the table"
-cmp -s "$tmp/a.csv" "$tmp/b.csv" || fail "warm run differs from cold run"
+cmp -s "$tmp/a/receiver.csv" "$tmp/b/receiver.csv" || fail "warm run differs from cold run"
 
-rx -u SKINSIM_CACHE_DIR -u XDG_CACHE_HOME HOME="$tmp/home" -- -o "$tmp/c.csv" --no-cache
+rx -u SKINSIM_CACHE_DIR -u XDG_CACHE_HOME HOME="$tmp/home" -- -o "$tmp/c" --no-cache
 [ ! -e "$tmp/home/.cache" ] || fail "--no-cache wrote a cache: $(ls -R "$tmp/home")"
-cmp -s "$tmp/a.csv" "$tmp/c.csv" || fail "--no-cache run differs from the cached one"
-rx -u XDG_CACHE_HOME SKINSIM_CACHE_DIR="$tmp/own" HOME="$tmp/home" -- -o "$tmp/d.csv"
+cmp -s "$tmp/a/receiver.csv" "$tmp/c/receiver.csv" || fail "--no-cache run differs from the cached one"
+rx -u XDG_CACHE_HOME SKINSIM_CACHE_DIR="$tmp/own" HOME="$tmp/home" -- -o "$tmp/d"
 ls "$tmp"/own/receiver_envelope_*.txt > /dev/null 2>&1 || fail "SKINSIM_CACHE_DIR not used"
 [ ! -e "$tmp/home/.cache" ] || fail "wrote ~/.cache although SKINSIM_CACHE_DIR is set"
-cmp -s "$tmp/a.csv" "$tmp/d.csv" || fail "SKINSIM_CACHE_DIR run differs"
+cmp -s "$tmp/a/receiver.csv" "$tmp/d/receiver.csv" || fail "SKINSIM_CACHE_DIR run differs"
 echo "table cache: XDG, warm read, --no-cache and SKINSIM_CACHE_DIR ok"

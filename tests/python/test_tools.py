@@ -35,13 +35,13 @@ def test_receiver_is_the_command_lines_bench(tmp_path, skinsim_exe):
                 sample_period_s=1e-5)
     cli(skinsim_exe, "receiver", "--module", "1", "--pulse-photocurrent-a", "1e-6",
         "--ambient-a", "2e-7", "--duration-s", "2e-3", "--sample-period-s", "1e-5",
-        "--fidelity", "envelope", "-o", str(tmp_path / "rx.csv"))
+        "--fidelity", "envelope", "-o", str(tmp_path / "rx"))
     table, info = skinsim.receiver(**args, module=1, fidelity="envelope", as_frame=False)
-    with open(tmp_path / "rx.csv") as f:
-        rows = list(csv.DictReader(f))
+    with open(tmp_path / "rx" / "receiver.csv") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
     assert len(rows) == len(table) == 201
     for row, mine in zip(rows, table):
-        for col in ("time_s", "vout_v", "v1_v", "v2_v", "vco_hz"):
+        for col in ("time_s", "vout_V", "v1_V", "v2_V", "vco_Hz"):
             assert float(row[col]) == pytest.approx(mine[col], rel=1e-9, abs=1e-15), col
         assert int(row["digital"]) == mine["digital"]
     assert info["derived"]["settled_analog_out_v"] > 0

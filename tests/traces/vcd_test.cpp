@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -254,4 +255,49 @@ TEST(Vcd, ReaderErrorsArePositioned) {
     EXPECT_NE(std::string(e.what()).find("d.vcd:7:1: unknown identifier '?'"), std::string::npos)
         << e.what();
   }
+}
+
+// Real variables: `$var real 64`, values as `r<shortest round trip> <id>`, read back to the
+// same doubles by a strtod of the text (independent of the library's number reader).
+TEST(Vcd, RealVariablesRoundTripAndRepeatsWriteNothing) {
+  const auto dir = tr::testing::scratch_dir();
+  skinsim::Rng rng(7, "vcd-real");
+  std::vector<std::pair<long long, double>> fed;
+  {
+    tr::VcdWriter vcd(dir / "r.vcd");
+    const auto w = vcd.add_signal("bus", "sel", 8);
+    const auto v = vcd.add_real("module0", "analog_out_V", 5.0);
+    long long t = 0;
+    double last = 5.0;
+    for (int k = 0; k < 200; ++k) {
+      t += 1 + static_cast<long long>(rng.uniform(0, 1000));
+      const double x = k % 7 == 0 ? last : rng.uniform(-1, 5) * std::pow(10.0, rng.uniform(-9, 3));
+      vcd.change_real(SimTime::ns(t), v, x);
+      vcd.change(SimTime::ns(t), w, static_cast<std::uint64_t>(k % 256));
+      if (x != last) fed.emplace_back(t, x);
+      last = x;
+    }
+    EXPECT_THROW(vcd.change(SimTime::ns(t), v, 1), skinsim::InputError);  // a real, not bits
+    EXPECT_THROW(vcd.change_real(SimTime::ns(t), w, 1.0), skinsim::InputError);
+    EXPECT_THROW(vcd.change_real(SimTime::ns(t), v, NAN), skinsim::InputError);
+    vcd.finish(SimTime::ns(t + 10));
+  }
+  const std::string text = tr::read_file(dir / "r.vcd");
+  EXPECT_NE(text.find("$var real 64 \" analog_out_V $end\n"), std::string::npos)
+      << text.substr(0, 400);
+  std::istringstream in(text.substr(text.find("$enddefinitions")));
+  std::vector<std::pair<long long, double>> got;
+  long long now = 0;
+  for (std::string tok; in >> tok;) {
+    if (tok[0] == '#') now = std::stoll(tok.substr(1));
+    if (tok[0] != 'r') continue;
+    std::string id;
+    in >> id;
+    EXPECT_EQ(id, "\"");
+    if (now > 0) got.emplace_back(now, std::strtod(tok.c_str() + 1, nullptr));
+  }
+  EXPECT_EQ(got, fed);
+  const auto t = tr::read_vcd(dir / "r.vcd");  // the library's reader keeps the text
+  EXPECT_TRUE(t.vars.at("skinsim.module0.analog_out_V").real);
+  EXPECT_EQ(t.vars.at("skinsim.module0.analog_out_V").changes.size(), fed.size() + 1);
 }

@@ -82,13 +82,14 @@ OutputRule make_rule(std::string command, bool force, std::vector<std::string> r
 }  // namespace
 
 OutputRule run_output_rule(bool force) {
-  return make_rule(
-      "run", force, {"summary.json", "scenario.yaml"},
-      {".csv", ".events", ".vcd", ".yaml", ".json", ".png", ".svg", ".gp", ".dat", ".html"});
+  return make_rule("run", force, {"summary.json", "scenario.yaml"},
+                   {".csv", ".events", ".vcd", ".yaml", ".json", ".png", ".svg", ".gp", ".dat",
+                    ".html", ".gtkw", ".filter", ".fst"});
 }
 OutputRule timing_output_rule(bool force) {
-  return make_rule("timing", force, {"timing.json"},
-                   {".json", ".md", ".vcd", ".png", ".svg", ".gp", ".dat"});
+  return make_rule(
+      "timing", force, {"timing.json"},
+      {".json", ".md", ".vcd", ".png", ".svg", ".gp", ".dat", ".gtkw", ".filter", ".fst"});
 }
 OutputRule cspace_output_rule(bool force) {
   return make_rule("cspace", force, {"cspace.csv"}, {".csv", ".png", ".svg", ".gp", ".dat"});
@@ -96,6 +97,10 @@ OutputRule cspace_output_rule(bool force) {
 OutputRule response_output_rule(bool force) {
   return make_rule("response", force, {"response.csv", "calibration.json"},
                    {".csv", ".json", ".png", ".gp"});
+}
+OutputRule receiver_output_rule(bool force) {
+  return make_rule("receiver", force, {"receiver.csv", "receiver.params.json"},
+                   {".csv", ".json", ".cir", ".out", ".log"});
 }
 OutputRule study_output_rule(bool force) {
   return make_rule("study", force, {"study.json"},
@@ -111,6 +116,7 @@ OutputRule output_rule_of(std::string_view command) {
   if (command == "cspace") return cspace_output_rule(false);
   if (command == "response") return response_output_rule(false);
   if (command == "study") return study_output_rule(false);
+  if (command == "receiver") return receiver_output_rule(false);
   if (command == "worlds generate") return worlds_output_rule(false);
   OutputRule unknown;  // a command of a later version: its files are not known here
   unknown.command = std::string(command);

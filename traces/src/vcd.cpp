@@ -2,6 +2,8 @@
 #include "skinsim/traces/vcd.h"
 
 #include <cctype>
+#include <cmath>
+#include <cstring>
 #include <functional>
 
 #include "skinsim/core/error.h"
@@ -52,8 +54,7 @@ VcdWriter::VcdWriter(const fs::path& file, std::string top_scope)
 
 VcdWriter::~VcdWriter() = default;
 
-VcdSignal VcdWriter::add_signal(std::string_view scope, std::string_view name, int width,
-                                std::uint64_t initial) {
+VcdSignal VcdWriter::declare(std::string_view scope, std::string_view name, int width) {
   if (header_written_)
     throw skinsim::InputError("VCD signal " + std::string(name) +
                               " declared after the first change");
@@ -64,8 +65,6 @@ VcdSignal VcdWriter::add_signal(std::string_view scope, std::string_view name, i
   }
   if (width < 1 || width > 64)
     throw skinsim::InputError("VCD width must be 1..64 for " + std::string(name));
-  if (width < 64 && (initial >> width) != 0)
-    throw skinsim::InputError("initial value does not fit " + std::string(name));
   for (const auto& s : signals_) {
     if (s.scope == scope && s.name == name)
       throw skinsim::InputError("duplicate VCD signal " + std::string(name));
@@ -73,13 +72,31 @@ VcdSignal VcdWriter::add_signal(std::string_view scope, std::string_view name, i
   Signal s{.scope = std::string(scope),
            .name = std::string(name),
            .id = id_code(signals_.size()),
-           .width = width,
-           .value = initial};
+           .width = width};
   signals_.push_back(std::move(s));
   return VcdSignal{signals_.size() - 1};
 }
 
+VcdSignal VcdWriter::add_signal(std::string_view scope, std::string_view name, int width,
+                                std::uint64_t initial) {
+  if (width >= 1 && width < 64 && (initial >> width) != 0)
+    throw skinsim::InputError("initial value does not fit " + std::string(name));
+  const VcdSignal sig = declare(scope, name, width);
+  signals_[sig.index].value = initial;
+  return sig;
+}
+
+VcdSignal VcdWriter::add_real(std::string_view scope, std::string_view name, double initial) {
+  if (!std::isfinite(initial))
+    throw skinsim::InputError("initial value of " + std::string(name) + " is not finite");
+  const VcdSignal sig = declare(scope, name, 64);
+  signals_[sig.index].real = true;
+  signals_[sig.index].real_value = initial;
+  return sig;
+}
+
 std::string VcdWriter::value_text(const Signal& s, std::uint64_t v) const {
+  if (s.real) return "r" + format_double(s.real_value) + " " + s.id;
   if (s.width == 1) return (v ? "1" : "0") + s.id;
   std::string bits = "b";
   for (int b = s.width - 1; b >= 0; --b) bits += ((v >> b) & 1u) ? '1' : '0';
@@ -115,8 +132,9 @@ void VcdWriter::write_header() {
   std::function<void(const Node&)> emit = [&](const Node& n) {
     for (std::size_t i : n.signals) {
       const Signal& s = signals_[i];
-      h += "$var wire " + std::to_string(s.width) + " " + s.id + " " + s.name;
-      if (s.width > 1) h += " [" + std::to_string(s.width - 1) + ":0]";
+      h += std::string(s.real ? "$var real " : "$var wire ") + std::to_string(s.width) + " " +
+           s.id + " " + s.name;
+      if (s.width > 1 && !s.real) h += " [" + std::to_string(s.width - 1) + ":0]";
       h += " $end\n";
     }
     for (const auto& c : n.children) {
@@ -138,8 +156,13 @@ void VcdWriter::flush_pending() {
   for (auto& s : signals_) {
     if (!s.has_pending) continue;
     s.has_pending = false;
-    if (s.pending == s.value) continue;
-    s.value = s.pending;
+    if (s.real) {  // bitwise: -0 and 0 differ, a NaN never reaches here
+      if (std::memcmp(&s.real_pending, &s.real_value, sizeof(double)) == 0) continue;
+      s.real_value = s.real_pending;
+    } else {
+      if (s.pending == s.value) continue;
+      s.value = s.pending;
+    }
     out += value_text(s, s.value) + "\n";
   }
   if (out.empty()) return;
@@ -150,14 +173,10 @@ void VcdWriter::flush_pending() {
   file_->write(out);
 }
 
-void VcdWriter::change(SimTime t, VcdSignal sig, std::uint64_t value) {
+VcdWriter::Signal& VcdWriter::at_time(SimTime t, VcdSignal sig) {
   if (!file_) throw skinsim::InputError("VCD already finished");
   if (sig.index >= signals_.size()) throw skinsim::InputError("unknown VCD signal");
   Signal& s = signals_[sig.index];
-  if (s.width < 64 && (value >> s.width) != 0) {
-    throw skinsim::InputError("value " + std::to_string(value) + " does not fit " +
-                              std::to_string(s.width) + "-bit VCD signal " + s.name);
-  }
   if (t.count_ns() < 0) throw skinsim::InputError("negative VCD time");
   if (!header_written_) write_header();
   if (t.count_ns() < current_time_ns_) {
@@ -168,7 +187,32 @@ void VcdWriter::change(SimTime t, VcdSignal sig, std::uint64_t value) {
     flush_pending();
     current_time_ns_ = t.count_ns();
   }
+  return s;
+}
+
+void VcdWriter::change(SimTime t, VcdSignal sig, std::uint64_t value) {
+  if (sig.index < signals_.size()) {
+    const Signal& s = signals_[sig.index];
+    if (s.real) throw skinsim::InputError("VCD signal " + s.name + " is real: use change_real");
+    if (s.width < 64 && (value >> s.width) != 0) {
+      throw skinsim::InputError("value " + std::to_string(value) + " does not fit " +
+                                std::to_string(s.width) + "-bit VCD signal " + s.name);
+    }
+  }
+  Signal& s = at_time(t, sig);
   s.pending = value;
+  s.has_pending = true;
+}
+
+void VcdWriter::change_real(SimTime t, VcdSignal sig, double value) {
+  if (sig.index < signals_.size()) {
+    const Signal& s = signals_[sig.index];
+    if (!s.real) throw skinsim::InputError("VCD signal " + s.name + " is not real");
+    if (!std::isfinite(value))
+      throw skinsim::InputError("VCD value of " + s.name + " is not finite");
+  }
+  Signal& s = at_time(t, sig);
+  s.real_pending = value;
   s.has_pending = true;
 }
 
@@ -255,7 +299,7 @@ VcdTrace parse_vcd(std::string_view text, const std::string& origin) {
     if (!definitions_done) throw error(at, "value change before $enddefinitions");
     for (const auto& name : it->second) {
       auto& var = trace.vars[name];
-      const std::string v = extend(value, var.width);
+      const std::string v = var.real ? value : extend(value, var.width);
       auto& ch = var.changes;
       if (!ch.empty() && ch.back().first == now)
         ch.back().second = v;
@@ -285,6 +329,7 @@ VcdTrace parse_vcd(std::string_view text, const std::string& origin) {
       full += std::string(body[3].text);
       if (trace.vars.count(full)) throw error(body[3], "duplicate variable " + full);
       trace.vars[full].width = static_cast<int>(width);
+      trace.vars[full].real = body[0].text == "real";
       by_id[std::string(body[2].text)].push_back(full);
     } else if (s == "$timescale") {
       const auto body = until_end(t);
@@ -315,6 +360,8 @@ VcdTrace parse_vcd(std::string_view text, const std::string& origin) {
       record(t, tokens[++i].text, std::string(digits));
     } else if (s[0] == 'r' || s[0] == 'R') {
       if (i + 1 >= tokens.size()) throw error(t, "real value without identifier");
+      double v = 0;
+      if (!parse_double(s.substr(1), v)) throw error(t, "bad real value");
       record(t, tokens[++i].text, std::string(s.substr(1)));
     } else if (std::string_view("01xXzZ").find(s[0]) != std::string_view::npos) {
       if (s.size() < 2) throw error(t, "scalar value without identifier");

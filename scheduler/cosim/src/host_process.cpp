@@ -45,6 +45,7 @@ void HostProcess::start_leg(std::size_t leg) {
   planner_.start_leg(p, Eigen::Vector2d(units::deg_to_rad(target.theta1_deg),
                                         units::deg_to_rad(target.theta2_deg)));
   buses_.leg_active = true;
+  if (traces_) traces_->bus_state(now, true, planner_.dpp_state().mode, buses_.command_register);
   LegResult r;
   r.target_theta1_deg = target.theta1_deg;
   r.target_theta2_deg = target.theta2_deg;
@@ -70,6 +71,7 @@ void HostProcess::end_leg(LegOutcome result, const std::string& reason) {
   if (r.follow_cycles > 0) r.follow_turn_deg_mean /= r.follow_cycles;
   puma_.end_leg();
   buses_.command_register = {0, 0};  // the host stops the arm
+  if (traces_) traces_->bus_state(now, false, planner_.dpp_state().mode, buses_.command_register);
   if (scenario::ends_run(result)) {
     finish(result, reason);
     return;

@@ -31,6 +31,8 @@ class HostProcess {
   // The last leg has ended (the host is waiting to finish or has finished).
   bool legs_done() const { return legs_done_ || finished_; }
 
+  void trace_to(RunTraces* traces) { traces_ = traces; }
+
  private:
   void start_leg(std::size_t leg);
   controller::PlannerParams planner_params(const scenario::TargetParams& target) const;
@@ -42,6 +44,7 @@ class HostProcess {
   const scenario::Scenario& sc_;
   Buses& buses_;
   PlannerProcess& planner_;
+  RunTraces* traces_ = nullptr;
   PumaProcess& puma_;
   CosimResult& report_;
   EventHandle leg_timeout_;

@@ -56,6 +56,8 @@ void PlannerProcess::activation(std::int64_t /*k*/) {
     bytes = step.bytes;
     mode = step.dpp.mode;
     if (traces_) traces_->planner_step(now, buses_.leg, step, theta, dpp_state_.hit);
+    if (traces_)
+      traces_->bus_state(now, buses_.leg_active, dpp_state_.mode, buses_.command_register);
     if (record_path_ && (step.dpp.hit || step.dpp.leave))
       report_.path_events.push_back({now, theta.x(), theta.y(), step.dpp.hit});
   }
@@ -82,6 +84,8 @@ void PlannerProcess::write_bytes(controller::VelocityBytes bytes, controller::Dp
   last_response_ = kernel_.now() - step_start_;
   max_response_ = std::max(max_response_, last_response_);
   buses_.command_register = {bytes.joint1, bytes.joint2};
+  if (traces_)
+    traces_->bus_state(kernel_.now(), buses_.leg_active, dpp_state_.mode, buses_.command_register);
   if (!buses_.leg_active || leg != buses_.leg_generation) return;
   if (mode == controller::DppMode::kReached)
     on_leg_over(scenario::LegOutcome::kReached, dpp_state_.reason);

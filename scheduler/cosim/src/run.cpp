@@ -59,6 +59,7 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
     senscon_.trace_to(traces_.get());
     planner_.trace_to(traces_.get());
     recorder_.trace_to(traces_.get());
+    host_.trace_to(traces_.get());
   }
 }
 

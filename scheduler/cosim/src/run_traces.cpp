@@ -2,6 +2,8 @@
 #include "run_traces.h"
 
 #include "skinsim/controller/dpp.h"
+#include "skinsim/traces/atomic_file.h"
+#include "skinsim/traces/gtkwave.h"
 
 namespace skinsim::scheduler::cosim {
 
@@ -40,7 +42,7 @@ class EventTraceObserver : public KernelObserver {
 
 RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
                      bool held_reference, Kernel& kernel, const FaultInjector* faults)
-    : kernel_(kernel), skin_(skin), held_reference_(held_reference) {
+    : out_(out), kernel_(kernel), skin_(skin), held_reference_(held_reference) {
   signals_ = std::make_unique<traces::SignalTraceWriter>(
       out.path("signals.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
                                                                {"leg", ColumnType::kInt},
@@ -95,8 +97,17 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
   mux_addr_ = vcd_->add_signal("senscon", "mux_addr", 4);
   module_select_ = vcd_->add_signal("senscon", "module_select", 3);
   adc_busy_ = vcd_->add_signal("senscon", "adc_busy", 1);
+  select_byte_ = vcd_->add_signal("senscon", "select_byte", 8);
   for (int m = 0; m < skin_.modules(); ++m)
     digital_.push_back(vcd_->add_signal("modules", "digital_out" + std::to_string(m), 1));
+  for (int m = 0; m < skin_.modules(); ++m) {  // the sampled values, at each conversion
+    const std::string scope = "module" + std::to_string(m);
+    analog_.push_back(vcd_->add_real(scope, "analog_out_V"));
+    code_.push_back(vcd_->add_real(scope, "adc_code"));
+  }
+  mode_ = vcd_->add_signal("planner", "mode", 3);      // vcd_mode_code: 0 idle, 1.. the DppMode
+  cmd1_ = vcd_->add_signal("servo", "cmd1_count", 8);  // two's complement bytes
+  cmd2_ = vcd_->add_signal("servo", "cmd2_count", 8);
   if (events_) {
     observer_ = std::make_unique<EventTraceObserver>(*events_, faults);
     kernel_.set_observer(observer_.get());
@@ -124,6 +135,11 @@ void RunTraces::sample(const hardware_models::AdcSample& smp, bool sensing,
     s.add_real(h.voltage_v).add_real(h.error_counts).add_int(h.input_changed ? 1 : 0);
   }
   s.end_row();
+  if (smp.module >= 0 && smp.module < skin_.modules()) {
+    const auto m = static_cast<std::size_t>(smp.module);
+    vcd_real(smp.time, analog_[m], smp.voltage_v);
+    vcd_real(smp.time, code_[m], static_cast<double>(smp.code));
+  }
 }
 
 void RunTraces::planner_step(SimTime t, std::size_t leg, const controller::PlannerStep& step,
@@ -156,6 +172,15 @@ void RunTraces::mux_address(SimTime t, int address) {
   vcd_change(t, mux_addr_, static_cast<std::uint64_t>(address));
 }
 
+void RunTraces::select_byte(SimTime t, std::uint8_t byte) { vcd_change(t, select_byte_, byte); }
+
+void RunTraces::bus_state(SimTime t, bool leg_active, controller::DppMode mode,
+                          const std::array<std::int8_t, 2>& command) {
+  vcd_change(t, mode_, leg_active ? 1 + static_cast<std::uint64_t>(mode) : 0);
+  vcd_change(t, cmd1_, static_cast<std::uint8_t>(command[0]));
+  vcd_change(t, cmd2_, static_cast<std::uint8_t>(command[1]));
+}
+
 void RunTraces::conversion(SimTime t, int module, SimTime ready) {
   vcd_change(t, module_select_, static_cast<std::uint64_t>(module));
   vcd_change(t, adc_busy_, 1);
@@ -164,12 +189,21 @@ void RunTraces::conversion(SimTime t, int module, SimTime ready) {
     vcd_change(t, digital_[static_cast<std::size_t>(m)], skin_.receiver(m).digital_out() ? 1 : 0);
 }
 
-void RunTraces::vcd_change(SimTime t, traces::VcdSignal s, std::uint64_t value) {
+void RunTraces::busy_fall_before(SimTime t) {
   if (busy_falls_at_ && *busy_falls_at_ <= t) {
     vcd_->change(*busy_falls_at_, adc_busy_, 0);
     busy_falls_at_.reset();
   }
+}
+
+void RunTraces::vcd_change(SimTime t, traces::VcdSignal s, std::uint64_t value) {
+  busy_fall_before(t);
   vcd_->change(t, s, value);
+}
+
+void RunTraces::vcd_real(SimTime t, traces::VcdSignal s, double value) {
+  busy_fall_before(t);
+  vcd_->change_real(t, s, value);
 }
 
 void RunTraces::close(SimTime end) {
@@ -180,6 +214,40 @@ void RunTraces::close(SimTime end) {
   planner_->finish();
   if (events_) events_->finish();
   vcd_->finish(end);
+  write_gtkwave_files(end);
+}
+
+// digital.gtkw (groups per module, bus, planner, servo), its mode filter, digital.fst.
+void RunTraces::write_gtkwave_files(SimTime end) {
+  using traces::GtkwTrace;
+  namespace g = traces::gtkw;
+  std::vector<traces::GtkwGroup> groups;
+  for (int m = 0; m < skin_.modules(); ++m) {
+    const std::string mod = "skinsim.module" + std::to_string(m) + ".";
+    groups.push_back({"module " + std::to_string(m),
+                      {GtkwTrace{mod + "analog_out_V", g::kAnalogStep},
+                       GtkwTrace{mod + "adc_code", g::kAnalogStep},
+                       GtkwTrace{"skinsim.modules.digital_out" + std::to_string(m), g::kBin}}});
+  }
+  groups.push_back({"bus",
+                    {GtkwTrace{"skinsim.senscon.select_byte[7:0]", g::kHex},
+                     GtkwTrace{"skinsim.senscon.mux_addr[3:0]", g::kDec},
+                     GtkwTrace{"skinsim.senscon.module_select[2:0]", g::kDec},
+                     GtkwTrace{"skinsim.senscon.adc_busy", g::kBin}}});
+  groups.push_back(
+      {"planner",
+       {GtkwTrace{"skinsim.planner.mode[2:0]", g::kDec | g::kTranslated, "digital_mode.filter"}}});
+  groups.push_back({"servo",
+                    {GtkwTrace{"skinsim.servo.cmd1_count[7:0]", g::kDec | g::kSigned},
+                     GtkwTrace{"skinsim.servo.cmd2_count[7:0]", g::kDec | g::kSigned}}});
+  traces::write_file_atomic(out_.path("digital.gtkw"),
+                            traces::gtkw_text("digital.vcd", groups, end.count_ns()));
+  std::vector<std::pair<std::int64_t, std::string>> modes{{0, "idle"}};
+  for (const auto m : {controller::DppMode::kMoveToTarget, controller::DppMode::kFollow,
+                       controller::DppMode::kReached, controller::DppMode::kUnreachable})
+    modes.emplace_back(1 + static_cast<std::int64_t>(m), controller::dpp_mode_name(m));
+  traces::write_file_atomic(out_.path("digital_mode.filter"), traces::gtkw_filter_text(modes));
+  traces::write_fst(out_.path("digital.vcd"), out_.path("digital.fst"));
 }
 
 }  // namespace skinsim::scheduler::cosim

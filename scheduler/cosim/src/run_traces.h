@@ -3,6 +3,8 @@
 // that changed something, the event trace and the VCD of the digital lines.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,6 +50,12 @@ class RunTraces {
                     const Eigen::Vector2d& theta, const Eigen::Vector2d& hit);
   // The select byte latched pair `address`.
   void mux_address(SimTime t, int address);
+  // Senscon wrote `byte` to the sensor interface (the last write of an instant shows).
+  void select_byte(SimTime t, std::uint8_t byte);
+  // The planner's mode ("idle" outside a leg) and the command register, on the VCD; a
+  // repeated value writes nothing, so every writer of the two may call it.
+  void bus_state(SimTime t, bool leg_active, controller::DppMode mode,
+                 const std::array<std::int8_t, 2>& command);
   // A conversion of `module` starts at t and ends at `ready`; the modules' digital outputs.
   void conversion(SimTime t, int module, SimTime ready);
   void close(SimTime end);
@@ -55,17 +63,22 @@ class RunTraces {
  private:
   // A VCD change at t, after the pending end of a conversion if that comes first.
   void vcd_change(SimTime t, traces::VcdSignal s, std::uint64_t value);
+  void vcd_real(SimTime t, traces::VcdSignal s, double value);
+  void busy_fall_before(SimTime t);
 
+  void write_gtkwave_files(SimTime end);
+
+  traces::OutputDir& out_;
   Kernel& kernel_;
   const SkinModel& skin_;
   bool held_reference_;
   std::unique_ptr<traces::SignalTraceWriter> signals_, samples_, planner_;
   std::unique_ptr<traces::EventTraceWriter> events_;
   std::unique_ptr<traces::VcdWriter> vcd_;
-  traces::VcdSignal mux_addr_, module_select_, adc_busy_;
-  std::vector<traces::VcdSignal> digital_;
-  std::optional<SimTime> busy_falls_at_;      // end of the conversion in progress
-  std::unique_ptr<KernelObserver> observer_;  // feeds events_ (an EventTraceObserver)
+  traces::VcdSignal mux_addr_, module_select_, adc_busy_, select_byte_, mode_, cmd1_, cmd2_;
+  std::vector<traces::VcdSignal> digital_, analog_, code_;  // per module
+  std::optional<SimTime> busy_falls_at_;                    // end of the conversion in progress
+  std::unique_ptr<KernelObserver> observer_;                // feeds events_ (an EventTraceObserver)
   std::string last_planner_row_;
 };
 

@@ -77,9 +77,10 @@ void SensconProcess::begin_entry(SimTime t) {
 void SensconProcess::select_latched() {
   const SimTime now = kernel_.now();
   const controller::PollEntry& e = poll_[poll_index_];
-  const auto w =
-      interface_.write(interface_state_, now, controller::select_byte(e.module, e.pair, false));
+  const std::uint8_t byte = controller::select_byte(e.module, e.pair, false);
+  const auto w = interface_.write(interface_state_, now, byte);
   buses_.mux_address = w.fields.pair;
+  if (traces_) traces_->select_byte(now, byte);
   SkinModel& skin = plant_.skin;
   const models::JointAngles q = plant_.true_angles();
   for (int m = 0; m < skin.modules(); ++m) plant_.light(m, buses_.mux_address, q, 0.0, now);
@@ -122,6 +123,7 @@ void SensconProcess::adc_start() {
   // Bring bit 7 low first (in the same write cycle) so this write is a rising edge.
   interface_.write(interface_state_, now, controller::select_byte(e.module, e.pair, false));
   const auto w = interface_.write(interface_state_, now, e.select_byte);
+  if (traces_) traces_->select_byte(now, e.select_byte);
   const auto& rx = plant_.skin.receiver(e.module);
   hardware_models::AdcSample s =
       interface_.convert(interface_state_, now, w, rx.analog_out_v(), rx.settled_analog_out_v());

@@ -44,6 +44,7 @@ OutputRule run_output_rule(bool force);
 OutputRule timing_output_rule(bool force);
 OutputRule cspace_output_rule(bool force);
 OutputRule response_output_rule(bool force);
+OutputRule receiver_output_rule(bool force);
 OutputRule study_output_rule(bool force);
 OutputRule worlds_output_rule(bool force);
 

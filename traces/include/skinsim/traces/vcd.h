@@ -3,13 +3,16 @@
 //   VcdWriter vcd(dir / "digital.vcd");
 //   auto mux = vcd.add_signal("senscon", "mux_addr", 4);      // 4-bit vector
 //   auto start = vcd.add_signal("senscon", "adc_start", 1);   // wire
+//   auto v = vcd.add_real("module0", "analog_out_V");           // $var real 64
 //   vcd.change(SimTime::us(3), mux, 5);
+//   vcd.change_real(SimTime::us(3), v, 1.25);                   // r1.25 <id>
 //   vcd.finish(end_time);
 //
 // Header: $version, $timescale 1 ns, one $scope module per scope under the top scope
 // "skinsim", $var wire <width> <id> <name> [<msb>:0] for every signal, $enddefinitions,
 // then $dumpvars with the initial values at #0. Value changes follow in time order with
-// integer ns timestamps. Several changes of one signal at the same time collapse to the
+// integer ns timestamps. Reals are written with the shortest round-trip text
+// (format_double). Several changes of one signal at the same time collapse to the
 // last one (VCD cannot show a zero-width pulse); changes at one time are written in
 // declaration order; a change to the current value writes nothing. No $date, so the file
 // is the same on every run.
@@ -42,6 +45,10 @@ class VcdWriter {
   // ("senscon.module2"). Width 1..64 bits; `initial` is its value at time 0.
   VcdSignal add_signal(std::string_view scope, std::string_view name, int width,
                        std::uint64_t initial = 0);
+  // Declares a `real` variable (IEEE 1364 $var real 64), `initial` at time 0; finite only.
+  VcdSignal add_real(std::string_view scope, std::string_view name, double initial = 0);
+  // Sets a real variable's value at time t (same time rules as change()).
+  void change_real(SimTime t, VcdSignal s, double value);
   // Sets a signal's value at time t (non-decreasing across calls; throws
   // skinsim::InputError otherwise, or if value does not fit in the width).
   void change(SimTime t, VcdSignal s, std::uint64_t value);
@@ -56,10 +63,14 @@ class VcdWriter {
   struct Signal {
     std::string scope, name, id;
     int width = 1;
+    bool real = false;  // a `real` variable: the doubles below hold its value
+    double real_value = 0, real_pending = 0;
     std::uint64_t value = 0;    // last written value
     std::uint64_t pending = 0;  // value at current_time_ (if has_pending)
     bool has_pending = false;
   };
+  VcdSignal declare(std::string_view scope, std::string_view name, int width);
+  Signal& at_time(SimTime t, VcdSignal sig);  // checks and moves the time; the signal
   void write_header();
   void flush_pending();
   std::string value_text(const Signal& s, std::uint64_t v) const;
@@ -78,6 +89,7 @@ struct VcdTrace {
   struct Var {
     int width = 1;
     std::vector<std::pair<std::int64_t, std::string>> changes;  // value as binary digits
+    bool real = false;  // a $var real: values are the decimal text as written
   };
   std::map<std::string, Var> vars;
   std::int64_t end_time_ns = 0;
