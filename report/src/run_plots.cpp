@@ -1,7 +1,12 @@
 // Fig. 16-style C-space plot and workspace snapshots of a run, with gnuplot.
 #include "skinsim/report/run_plots.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +25,18 @@ namespace {
 namespace fs = std::filesystem;
 namespace tr = skinsim::traces;
 using units::rad_to_deg;
+
+// One colour-blind-safe set for every run plot: viridis stops, and grey for obstacles.
+namespace plot_style {
+constexpr const char* kObstacle = "#808080";
+constexpr const char* kPath = "#3b528b";      // viridis 0.25
+constexpr const char* kSnapshot = "#9db4d9";  // kPath, lightened
+constexpr const char* kFollow = "#21918c";    // viridis 0.5
+constexpr const char* kHit = "#440154";       // viridis 0
+constexpr const char* kLeave = "#5ec962";     // viridis 0.75
+constexpr const char* kStart = "#000000";
+constexpr const char* kTarget = "#e6a100";  // viridis 1.0, darkened to show on white
+}  // namespace plot_style
 
 // Column `name` of `t`, or an error naming the file.
 const tr::SignalColumn& column(const tr::SignalTrace& t, const char* name, const char* file) {
@@ -40,9 +57,42 @@ std::vector<std::vector<double>> obstacle_image(const scenario::Scenario& s) {
   return rows;
 }
 
+// One plot element: a data file, its style and its legend title ("" = notitle).
+struct Layer {
+  std::string file, style, title;
+};
+
+// "plot a, \\\n  b, ..." of the layers.
+std::string plot_command(const std::vector<Layer>& layers) {
+  std::string out = "plot ";
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const Layer& l = layers[i];
+    if (i) out += ", \\\n  ";
+    out += l.file.empty() ? l.style : tr::gnuplot_quote(l.file) + " " + l.style;
+    out += l.title.empty() ? " notitle" : " title " + tr::gnuplot_quote(l.title);
+  }
+  return out + "\n";
+}
+
+// Writes rows to `file` and adds it as a layer, only when there are rows.
+void add_layer(std::vector<Layer>& layers, const fs::path& dir, const std::string& file,
+               const std::vector<std::string>& columns,
+               const std::vector<std::vector<double>>& rows, std::string style, std::string title) {
+  if (rows.empty()) return;
+  tr::write_gnuplot_data(dir / file, columns, rows);
+  layers.push_back({file, std::move(style), std::move(title)});
+}
+
+// "rectangle: unreachable (leave point not found ...)" for a title.
+std::string verdict_text(const RunVerdict& v) {
+  if (v.result.empty()) return "";
+  return v.result + (v.cause.empty() ? "" : " (" + v.cause + ")");
+}
+
 // The configuration-space plot (Fig. 16).
-void cspace_plot(const scenario::Scenario& s, const fs::path& dir, const tr::SignalTrace& sig,
-                 const tr::SignalTrace& plan) {
+std::string cspace_script(const scenario::Scenario& s, const fs::path& dir,
+                          const tr::SignalTrace& sig, const tr::SignalTrace& plan,
+                          const RunVerdict& v) {
   const auto& t1 = column(sig, "theta1_rad", "signals.csv");
   const auto& t2 = column(sig, "theta2_rad", "signals.csv");
   const auto& mode = column(sig, "mode", "signals.csv");
@@ -62,41 +112,57 @@ void cspace_plot(const scenario::Scenario& s, const fs::path& dir, const tr::Sig
     if (hit.number(i) != 0) hits.push_back(p);
     if (leave.number(i) != 0) leaves.push_back(p);
   }
-  std::vector<std::vector<double>> targets{{s.host.start_theta1_deg, s.host.start_theta2_deg}};
-  for (const auto& t : s.host.targets) targets.push_back({t.theta1_deg, t.theta2_deg});
-  if (follow.empty()) follow.push_back({NAN, NAN});
-  if (hits.empty()) hits.push_back({NAN, NAN});
-  if (leaves.empty()) leaves.push_back({NAN, NAN});
+  const std::vector<std::vector<double>> start{{s.host.start_theta1_deg, s.host.start_theta2_deg}};
+  std::vector<std::vector<double>> targets;
+  std::string labels;
+  for (std::size_t k = 0; k < s.host.targets.size(); ++k) {
+    const auto& t = s.host.targets[k];
+    targets.push_back({t.theta1_deg, t.theta2_deg});
+    labels += "set label " + tr::gnuplot_quote("T" + std::to_string(k + 1)) + " at " +
+              tr::format_double(t.theta1_deg) + "," + tr::format_double(t.theta2_deg) +
+              " offset 1.2,1.2 front\n";
+  }
+  labels += "set label 'S' at " + tr::format_double(s.host.start_theta1_deg) + "," +
+            tr::format_double(s.host.start_theta2_deg) + " offset 1.2,1.2 front\n";
   tr::write_gnuplot_data(dir / "plot_obstacles.dat", {"theta1_deg", "theta2_deg", "obstacle"},
                          obstacle_image(s));
-  tr::write_gnuplot_data(dir / "plot_path.dat", {"theta1_deg", "theta2_deg"}, path);
-  tr::write_gnuplot_data(dir / "plot_follow.dat", {"theta1_deg", "theta2_deg"}, follow);
-  tr::write_gnuplot_data(dir / "plot_hits.dat", {"theta1_deg", "theta2_deg"}, hits);
-  tr::write_gnuplot_data(dir / "plot_leaves.dat", {"theta1_deg", "theta2_deg"}, leaves);
-  tr::write_gnuplot_data(dir / "plot_targets.dat", {"theta1_deg", "theta2_deg"}, targets);
+  std::vector<Layer> layers{
+      {"plot_obstacles.dat", "using 1:2:3 with image", ""},
+      {"", "keyentry with boxes fs solid 1.0 fc rgb '" + std::string(plot_style::kObstacle) + "'",
+       "true C-space obstacle"}};
+  using namespace plot_style;
+  add_layer(layers, dir, "plot_path.dat", {"theta1_deg", "theta2_deg"}, path,
+            "using 1:2 with lines lw 1.5 lc rgb '" + std::string(kPath) + "'", "path");
+  add_layer(layers, dir, "plot_follow.dat", {"theta1_deg", "theta2_deg"}, follow,
+            "using 1:2 with points pt 7 ps 0.4 lc rgb '" + std::string(kFollow) + "'",
+            "contour following");
+  add_layer(layers, dir, "plot_hits.dat", {"theta1_deg", "theta2_deg"}, hits,
+            "using 1:2 with points pt 9 ps 1.8 lc rgb '" + std::string(kHit) + "'", "hit H");
+  add_layer(layers, dir, "plot_leaves.dat", {"theta1_deg", "theta2_deg"}, leaves,
+            "using 1:2 with points pt 13 ps 1.8 lc rgb '" + std::string(kLeave) + "'", "leave L");
+  add_layer(layers, dir, "plot_start.dat", {"theta1_deg", "theta2_deg"}, start,
+            "using 1:2 with points pt 5 ps 1.6 lc rgb '" + std::string(kStart) + "'", "start S");
+  add_layer(layers, dir, "plot_targets.dat", {"theta1_deg", "theta2_deg"}, targets,
+            "using 1:2 with points pt 6 ps 2.2 lw 2 lc rgb '" + std::string(kTarget) + "'",
+            targets.size() == 1 ? "target T" : "targets T1-T" + std::to_string(targets.size()));
   const auto& g = s.arm.geometry;
-  auto num = [](double v) { return tr::format_double(v); };
+  auto num = [](double x) { return tr::format_double(x); };
   std::string body;
-  body += "set title " + tr::gnuplot_quote("Configuration space: " + s.name) + "\n";
+  const std::string verdict = verdict_text(v);
+  body += "set title " + tr::gnuplot_quote("Configuration space: " + s.name) +
+          (verdict.empty() ? "" : ".\"\\n\"." + tr::gnuplot_quote("verdict: " + verdict)) +
+          " noenhanced\n";
   body += "set xlabel 'Theta 1 (deg)'\nset ylabel 'Theta 2 (deg)'\nset size ratio -1\n";
   body += "set xrange [" + num(g.theta1_min_deg) + ":" + num(g.theta1_max_deg) + "]\n";
   body += "set yrange [" + num(g.theta2_min_deg) + ":" + num(g.theta2_max_deg) + "]\n";
-  body += "set palette defined (0 'white', 1 '#707070')\nset cbrange [0:1]\nunset colorbox\n";
-  body += "set key outside below horizontal\nset grid front lc rgb '#cccccc'\n";
-  body +=
-      "plot 'plot_obstacles.dat' using 1:2:3 with image notitle, \\\n"
-      "  keyentry with boxes fs solid 1.0 fc rgb '#707070' title 'true C-space obstacle', \\\n"
-      "  'plot_path.dat' using 1:2 with lines lw 1 lc rgb '#1f4fbf' title 'path', \\\n"
-      "  'plot_follow.dat' using 1:2 with points pt 7 ps 0.5 lc rgb '#d62728' title 'contour "
-      "following', \\\n"
-      "  'plot_hits.dat' using 1:2 with points pt 9 ps 1.6 lc rgb '#ff7f0e' title 'hit H', \\\n"
-      "  'plot_leaves.dat' using 1:2 with points pt 5 ps 1.3 lc rgb '#2ca02c' title 'leave L', \\\n"
-      "  'plot_targets.dat' using 1:2 with points pt 6 ps 2 lw 2 lc rgb 'black' title 'start / "
-      "targets'\n";
+  body += "set palette defined (0 'white', 1 '" + std::string(kObstacle) +
+          "')\nset cbrange [0:1]\nunset colorbox\n";
+  body += "set key outside below horizontal noenhanced\nset grid front lc rgb '#cccccc'\n";
+  body += labels + plot_command(layers);
   std::string script =
       tr::gnuplot_terminal(tr::PlotFormat::kPng, 900, 1000, "cspace_path.png") + body;
   script += tr::gnuplot_terminal(tr::PlotFormat::kSvg, 900, 1000, "cspace_path.svg") + "replot\n";
-  tr::run_gnuplot(dir, "cspace_path.gp", script);
+  return script;
 }
 
 // Appends the outline of a link box as a closed polygon (then a blank separator row).
@@ -109,11 +175,33 @@ void add_box(std::vector<std::vector<double>>& rows, const models::LinkBox& b) {
   rows.push_back({});
 }
 
-// Workspace snapshots: the arm at evenly spaced instants over the obstacles.
-void workspace_plot(const scenario::Scenario& s, const fs::path& dir, const tr::SignalTrace& sig) {
+// The pair each module had lit at t (the last sample at or before t): (module, pair, sensing).
+std::vector<std::array<int, 3>> lit_pairs(const tr::SignalTrace* adc, std::int64_t t_ns) {
+  std::vector<std::array<int, 3>> out;
+  if (!adc || adc->rows() == 0) return out;
+  const auto& time = column(*adc, "time_ns", "adc_samples.csv");
+  const auto& module = column(*adc, "module", "adc_samples.csv");
+  const auto& pair = column(*adc, "pair", "adc_samples.csv");
+  const auto& sensing = column(*adc, "sensing", "adc_samples.csv");
+  std::map<int, std::array<int, 3>> last;  // by module: ordered
+  for (std::size_t i = 0; i < adc->rows() && time.ints[i] <= t_ns; ++i) {
+    const int m = static_cast<int>(module.ints[i]);
+    last[m] = {m, static_cast<int>(pair.ints[i]), static_cast<int>(sensing.ints[i])};
+  }
+  for (const auto& [m, p] : last) out.push_back(p);
+  return out;
+}
+
+// Workspace snapshots: the arm at evenly spaced instants over the obstacles, each with its
+// time, the pair each module had lit and its beam; the target poses as ghosts.
+std::string workspace_script(const scenario::Scenario& s, const fs::path& dir,
+                             const tr::SignalTrace& sig, const tr::SignalTrace* adc) {
+  using namespace plot_style;
   const models::World world(s.world, s.arm.geometry);
   const models::ArmKinematics& kin = world.kinematics();
-  std::vector<std::vector<double>> obstacles, arms, last;
+  const hardware_models::SkinLayout layout(s.hardware.layout, s.arm.geometry);
+  const double beam_m = units::in_to_m(5.0);  // the detection range (docs/optics.md)
+  std::vector<std::vector<double>> obstacles, arms, last, ghosts, sites, beams_on, beams_off;
   for (const auto& part : world.parts()) {
     if (part.is_circle) {
       for (int k = 0; k <= 72; ++k) {
@@ -128,40 +216,85 @@ void workspace_plot(const scenario::Scenario& s, const fs::path& dir, const tr::
     }
     obstacles.push_back({});
   }
+  for (const auto& t : s.host.targets) {
+    const models::JointAngles q{units::deg_to_rad(t.theta1_deg), units::deg_to_rad(t.theta2_deg)};
+    add_box(ghosts, kin.upper_arm(q));
+    add_box(ghosts, kin.forearm(q));
+  }
+  const auto& time = column(sig, "time_ns", "signals.csv");
   const auto& t1 = column(sig, "theta1_rad", "signals.csv");
   const auto& t2 = column(sig, "theta2_rad", "signals.csv");
-  const std::size_t n = sig.rows(), snaps = 12;
-  for (std::size_t k = 0; k < snaps && n > 0; ++k) {
-    const std::size_t i = k * (n - 1) / (snaps - 1);
+  const std::size_t n = sig.rows(), snaps = std::min<std::size_t>(12, sig.rows());
+  std::string labels;
+  for (std::size_t k = 0; k < snaps; ++k) {
+    const std::size_t i = snaps == 1 ? 0 : k * (n - 1) / (snaps - 1);
     const models::JointAngles q{t1.number(i), t2.number(i)};
     add_box(k + 1 == snaps ? last : arms, kin.upper_arm(q));
     add_box(k + 1 == snaps ? last : arms, kin.forearm(q));
+    const Eigen::Vector2d w = kin.wrist(q);
+    char text[48];
+    std::snprintf(text, sizeof text, "%zu: %.1f s", k + 1,
+                  static_cast<double>(time.ints[i]) * 1e-9);
+    labels += "set label " + tr::gnuplot_quote(text) + " at " + tr::format_double(w.x()) + "," +
+              tr::format_double(w.y()) + " offset 0.6,0.6 font ',8' tc rgb '" + std::string(kPath) +
+              "' front\n";
+    const auto frames = hardware_models::SkinLayout::frames(kin, q);
+    for (const auto& [m, p, sensing] : lit_pairs(adc, time.ints[i])) {
+      if (m < 0 || m >= layout.modules() || p < 0 || p >= layout.pairs_per_module()) continue;
+      const auto pose = layout.pose(frames, m * layout.pairs_per_module() + p);
+      const Eigen::Vector3d a = pose.site.position, b = a + pose.site.normal * beam_m;
+      sites.push_back({a.x(), a.y()});
+      auto& beams = sensing ? beams_on : beams_off;
+      beams.push_back({a.x(), a.y()});
+      beams.push_back({b.x(), b.y()});
+      beams.push_back({});
+    }
   }
-  if (obstacles.empty()) obstacles.push_back({NAN, NAN});
-  if (arms.empty()) arms.push_back({NAN, NAN});
-  if (last.empty()) last.push_back({NAN, NAN});
-  tr::write_gnuplot_data(dir / "plot_ws_obstacles.dat", {"x_m", "y_m"}, obstacles);
-  tr::write_gnuplot_data(dir / "plot_ws_arms.dat", {"x_m", "y_m"}, arms);
-  tr::write_gnuplot_data(dir / "plot_ws_last.dat", {"x_m", "y_m"}, last);
+  std::vector<Layer> layers;
+  add_layer(layers, dir, "plot_ws_obstacles.dat", {"x_m", "y_m"}, obstacles,
+            "using 1:2 with filledcurves closed fc rgb '" + std::string(kObstacle) + "'",
+            "obstacles");
+  add_layer(layers, dir, "plot_ws_targets.dat", {"x_m", "y_m"}, ghosts,
+            "using 1:2 with lines dt 2 lw 1.5 lc rgb '" + std::string(kTarget) + "'",
+            "target pose");
+  add_layer(layers, dir, "plot_ws_arms.dat", {"x_m", "y_m"}, arms,
+            "using 1:2 with lines lc rgb '" + std::string(kSnapshot) + "'",
+            "arm (snapshots, numbered: time)");
+  add_layer(layers, dir, "plot_ws_last.dat", {"x_m", "y_m"}, last,
+            "using 1:2 with lines lw 2 lc rgb '" + std::string(kPath) + "'", "arm (end)");
+  add_layer(layers, dir, "plot_ws_beams_on.dat", {"x_m", "y_m"}, beams_on,
+            "using 1:2 with lines lw 1.5 lc rgb '" + std::string(kHit) + "'",
+            "beam of a lit pair, sensing");
+  add_layer(layers, dir, "plot_ws_beams_off.dat", {"x_m", "y_m"}, beams_off,
+            "using 1:2 with lines dt 3 lc rgb '" + std::string(kFollow) + "'",
+            "beam of a lit pair, nothing in range");
+  add_layer(layers, dir, "plot_ws_sites.dat", {"x_m", "y_m"}, sites,
+            "using 1:2 with points pt 7 ps 0.5 lc rgb '" + std::string(kStart) + "'",
+            "lit pair site");
   std::string script = tr::gnuplot_terminal(tr::PlotFormat::kPng, 900, 800, "workspace.png");
-  script += "set title " + tr::gnuplot_quote("Workspace snapshots: " + s.name) + "\n";
+  script += "set title " + tr::gnuplot_quote("Workspace snapshots: " + s.name) + " noenhanced\n";
   script += "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nset grid\n";
   script += "set xrange [-1:1]\nset yrange [-0.6:1.1]\nset key outside below horizontal\n";
-  script +=
-      "plot 'plot_ws_obstacles.dat' using 1:2 with filledcurves closed fc rgb '#707070' title "
-      "'obstacles', \\\n"
-      "  'plot_ws_arms.dat' using 1:2 with lines lc rgb '#9ab4e6' title 'arm (snapshots)', \\\n"
-      "  'plot_ws_last.dat' using 1:2 with lines lw 2 lc rgb '#1f4fbf' title 'arm (end)'\n";
-  tr::run_gnuplot(dir, "workspace.gp", script);
+  script += labels + plot_command(layers);
+  return script;
 }
 
 }  // namespace
 
-void write_run_plots(const scenario::Scenario& s, const fs::path& dir) {
+std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s, const fs::path& dir,
+                                         const RunVerdict& v) {
   const tr::SignalTrace sig = tr::read_signal_trace(dir / "signals.csv");
   const tr::SignalTrace plan = tr::read_signal_trace(dir / "planner.csv");
-  cspace_plot(s, dir, sig, plan);
-  workspace_plot(s, dir, sig);
+  std::error_code ec;
+  std::optional<tr::SignalTrace> adc;
+  if (fs::is_regular_file(dir / "adc_samples.csv", ec))
+    adc = tr::read_signal_trace(dir / "adc_samples.csv");
+  return {{"cspace_path.gp", cspace_script(s, dir, sig, plan, v)},
+          {"workspace.gp", workspace_script(s, dir, sig, adc ? &*adc : nullptr)}};
+}
+
+void write_run_plots(const scenario::Scenario& s, const fs::path& dir, const RunVerdict& v) {
+  for (const auto& p : run_plot_scripts(s, dir, v)) tr::run_gnuplot(dir, p.name, p.text);
 }
 
 }  // namespace skinsim::report

@@ -247,10 +247,19 @@ void Simulation::write_outputs(SimulationResult& r) {
   const scenario::Scenario& now_sc = session_->scenario();
   if (out_) {
     out_->write("scenario.yaml", scenario::to_yaml(initial_));
-    if (options_.plots) report::write_run_plots(now_sc, out_->staging());
   }
   r.expectation = report::check_expectations(now_sc, r.run);
   r.summary = report::run_summary(initial_, r.run, r.expectation, options_.cosim.shuffle_seed);
+  if (out_ && options_.plots) {
+    // The verdict in the plots: the run's result and the cause of the leg that ended it.
+    report::RunVerdict v{r.summary.value("result", std::string()), ""};
+    const nlohmann::json legs = r.summary.value("legs", nlohmann::json::array());
+    for (std::size_t i = 0; i < legs.size(); ++i)
+      if (legs[i].value("result", std::string()) != "reached")
+        v.cause = "leg " + std::to_string(i) + " " + legs[i].value("result", std::string()) + ": " +
+                  legs[i].value("reason", std::string());
+    report::write_run_plots(now_sc, out_->staging(), v);
+  }
   if (out_) r.summary["trace_sha256"] = traces::trace_sha256(out_->staging());
   if (!edits_.empty()) {
     nlohmann::json edits = nlohmann::json::array();

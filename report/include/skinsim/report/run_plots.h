@@ -1,17 +1,40 @@
 // Plots of a co-simulation run (SYSTEM.md section 12): the configuration-space plot of the
 // paper's Fig. 16 (the path over the true C-space obstacle image, contour-following points
-// marked, hit and leave points) and workspace snapshots of the arm, the obstacles and the
-// beams that sensed something. Drawn with gnuplot in batch from the run's own traces.
+// marked, hit and leave points, the verdict and its cause in the title) and workspace
+// snapshots of the arm with their times, the pairs lit at each and their beams, the
+// obstacles and the target poses. Drawn with gnuplot in batch from the run's own traces.
+// Legend entries only for what the run has (no "leave L" without a leave point).
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "skinsim/scenario/scenario.h"
 
 namespace skinsim::report {
 
-// Reads signals.csv, planner.csv and adc_samples.csv in `dir` and writes cspace_path.png,
-// cspace_path.svg and workspace.png there. Throws traces::GnuplotError or InputError.
-void write_run_plots(const scenario::Scenario& s, const std::filesystem::path& dir);
+// What the plots say of the run's end: summary.json's result and the cause (the reason of
+// the leg that ended the run).
+struct RunVerdict {
+  std::string result;  // "reached", "unreachable", "timeout", ...
+  std::string cause;   // e.g. "leave point not found: back at the hit point"
+};
+
+// One gnuplot script of the run's plots.
+struct PlotScript {
+  std::string name;  // "cspace_path.gp"
+  std::string text;
+};
+
+// Writes the plots' data files into `dir` (from signals.csv, planner.csv, adc_samples.csv
+// there) and returns the scripts, not yet run (the tests read them).
+std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s,
+                                         const std::filesystem::path& dir, const RunVerdict& v);
+
+// The same, run through gnuplot: cspace_path.png/.svg and workspace.png in `dir`. Throws
+// traces::GnuplotError or InputError.
+void write_run_plots(const scenario::Scenario& s, const std::filesystem::path& dir,
+                     const RunVerdict& v);
 
 }  // namespace skinsim::report
