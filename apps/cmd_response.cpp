@@ -2,7 +2,7 @@
 // paper's Fig. 5. A square target on the beam axis of one bench pair, swept from 0.25 to
 // 8 in; for each distance the pulse photocurrent, the settled analog out of the module's
 // receiver at the scenario's fidelity, and the ADC code. Writes DIR/response.csv
-// (distance_m,distance_in,photocurrent_a,vout_v,code), DIR/calibration.json (the optical
+// (distance_m, distance_in, photocurrent_A, vout_V, code_count), DIR/calibration.json (the optical
 // calibration and the measured detection distance) and DIR/response.png (gnuplot), in one
 // rename when all of it is made; DIR follows the output folder rule of
 // traces/output_dir.h (--force: also replace a folder made by another skinsim command).
@@ -81,7 +81,8 @@ int run_response(const ResponseOptions& o) {
   for (double d : hw::range_table_distances_m()) targets.push_back({d, size, albedo, 0.0, false});
   const auto rows = hw::response_curve(hwp, cal, receiver, targets, optics);
 
-  std::string csv = "distance_m,distance_in,photocurrent_a,vout_v,code\n";
+  std::string csv = "# skinsim response v1\n# types: real,real,real,real,int\n";
+  csv += "distance_m,distance_in,photocurrent_A,vout_V,code_count\n";
   for (const auto& r : rows) {
     csv += tr::format_double(r.distance_m) + "," + tr::format_double(units::m_to_in(r.distance_m)) +
            "," + tr::format_double(r.photocurrent_a) + "," + tr::format_double(r.vout_v) + "," +
@@ -113,16 +114,18 @@ int run_response(const ResponseOptions& o) {
     for (const auto& r : rows)
       data.push_back({units::m_to_in(r.distance_m), r.vout_v, static_cast<double>(r.code)});
     std::string gp = tr::gnuplot_terminal(tr::PlotFormat::kPng, 900, 600, "response.png");
-    gp += tr::gnuplot_datablock("resp", {"distance_in", "vout_v", "code"}, data);
+    gp += tr::gnuplot_datablock("resp", {"distance_in", "vout_V", "code_count"}, data);
+    // Distances in inches, as the paper's Fig. 5, and the target's size in inches too.
     gp += "set title " +
-          tr::gnuplot_quote("Sensor response (Fig. 5): albedo " + tr::format_double(albedo) + ", " +
-                            tr::format_double(size) + " m square") +
-          "\n";
+          tr::gnuplot_quote("Sensor response (Fig. 5): " + tr::format_double(units::m_to_in(size)) +
+                            " in square target, albedo " + tr::format_double(albedo)) +
+          " noenhanced\n";
     gp += "set xlabel 'distance (in)'\nset ylabel 'analog out (V)'\nset y2label 'ADC code'\n";
     gp += "set yrange [0:5.2]\nset y2range [0:266]\nset ytics nomirror\nset y2tics\nset grid\n";
+    gp += "set key outside below horizontal\n";  // below the axes: never over the curve
     gp +=
-        "plot $resp using 1:2 with lines lw 2 title 'analog out (settled)', "
-        "$resp using 1:3 axes x1y2 with steps title 'ADC code'\n";
+        "plot $resp using 1:2 with lines lw 2 lc rgb '#3b528b' title 'analog out (settled)', "
+        "$resp using 1:3 axes x1y2 with steps lc rgb '#21918c' title 'ADC code'\n";
     tr::run_gnuplot(out.staging(), "response.gp", gp);
   }
   throw_if_interrupted();

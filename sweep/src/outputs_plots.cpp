@@ -2,6 +2,7 @@
 // against a parameter, one line per value of a series parameter; a map shows a metric over
 // two parameters. Where other parameters vary too, each point is the mean over them.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -14,6 +15,29 @@ namespace skinsim::sweep::detail {
 namespace {
 
 namespace tr = skinsim::traces;
+
+// One colour-blind-safe palette for every study plot: viridis, dark to light.
+constexpr const char* kViridis[] = {"#440154", "#3b528b", "#21918c", "#5ec962", "#fde725"};
+constexpr const char* kViridisPalette =
+    "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 "
+    "'#fde725')\n";
+
+// A label from a key: its last segment, the unit suffix (shown in brackets) and '_' gone:
+// "hardware.receiver.amp_gain" -> "amp gain", "min_clearance_m" with unit m -> "min clearance".
+std::string readable(const std::string& key, const std::string& unit) {
+  const std::size_t dot = key.rfind('.');
+  std::string n = dot == std::string::npos ? key : key.substr(dot + 1);
+  auto lower = [](std::string t) {
+    for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return t;
+  };
+  const std::string tail = "_" + lower(unit);
+  if (!unit.empty() && n.size() > tail.size() && lower(n).ends_with(tail))
+    n.resize(n.size() - tail.size());
+  for (char& c : n)
+    if (c == '_') c = ' ';
+  return n;
+}
 
 const Parameter& parameter(const Study& s, const std::string& key, std::size_t& index) {
   for (index = 0; index < s.parameters.size(); ++index)
@@ -49,7 +73,7 @@ struct Axis {
 
 Axis axis_of(const Parameter& p, bool force_categorical) {
   Axis a;
-  a.label = p.unit.empty() ? p.key : p.key + " [" + p.unit + "]";
+  a.label = readable(p.key, p.unit) + (p.unit.empty() ? "" : " [" + p.unit + "]");
   bool numeric = p.mode == Parameter::Mode::kRandom || !p.values.empty();
   double x = 0;
   for (const auto& v : p.values) numeric = numeric && numeric_value(p, v, x);
@@ -76,7 +100,7 @@ bool others_vary(const Study& s, const std::vector<std::string>& shown) {
 
 std::string metric_label(const std::string& name) {
   const std::string u = unit_of_metric(name);
-  return u.empty() ? name : name + " [" + u + "]";
+  return readable(name, u) + (u.empty() ? "" : " [" + u + "]");
 }
 
 // The script body drawn once per terminal.
@@ -120,19 +144,28 @@ std::string line_plot(const Study& s, const Plot& p, const std::vector<CaseRecor
       rows.push_back({x, cell.first / static_cast<double>(cell.second)});
     const std::string block = "$s" + std::to_string(k);
     setup += tr::gnuplot_datablock(block.substr(1), {"x", "y"}, rows);
-    const std::string title = sp ? p.series + " = " + series[k] : p.y;
-    plot +=
-        (k ? ", " : "") + block + " using 1:2 with linespoints title " + tr::gnuplot_quote(title);
+    std::size_t sk = 0;
+    const std::string title =
+        sp ? readable(p.series, parameter(s, p.series, sk).unit) + " = " + series[k]
+           : metric_label(p.y);
+    // Open markers of their own shape and colour, so a series under another still shows;
+    // lines join the points of a value grid only, never a random sample's scattered points.
+    const std::string colour = kViridis[k * 4 / std::max<std::size_t>(1, series.size()) % 5];
+    const bool join = xp.mode != Parameter::Mode::kRandom;
+    plot += (k ? ", " : "") + block + " using 1:2 with " + (join ? "linespoints" : "points") +
+            " pt " + std::to_string(4 + 2 * (k % 6)) + " ps 1.4 lw 1.5" +
+            (join ? " dt " + std::to_string(1 + k % 5) : "") + " lc rgb '" + colour + "' title " +
+            tr::gnuplot_quote(title);
   }
   if (series.empty()) plot = "set label 'no finite values' at graph 0.4, 0.5\nplot NaN notitle";
   plot += "\n";
   const bool averaged = others_vary(s, {p.x, p.series});
   setup += "set title " +
-           tr::gnuplot_quote(s.name + ": " + p.y +
+           tr::gnuplot_quote(s.name + ": " + metric_label(p.y) +
                              (averaged ? " (mean over the other parameters)" : "")) +
            " noenhanced\nset xlabel " + tr::gnuplot_quote(ax.label) + " noenhanced\nset ylabel " +
-           tr::gnuplot_quote(metric_label(p.y)) + " noenhanced\nset key noenhanced\nset grid\n" +
-           ax.tics("x");
+           tr::gnuplot_quote(metric_label(p.y)) +
+           " noenhanced\nset key outside below horizontal noenhanced\nset grid\n" + ax.tics("x");
   return both_formats(stem, setup, plot);
 }
 
@@ -159,19 +192,32 @@ std::string map_plot(const Study& s, const Plot& p, const std::vector<CaseRecord
   const bool averaged = others_vary(s, {p.x, p.y});
   std::string setup = tr::gnuplot_datablock("map", {"x", "y", "z"}, rows);
   setup += "set title " +
-           tr::gnuplot_quote(s.name + ": " + p.z +
+           tr::gnuplot_quote(s.name + ": " + metric_label(p.z) +
                              (averaged ? " (mean over the other parameters)" : "")) +
            " noenhanced\nset xlabel " + tr::gnuplot_quote(ax.label) + " noenhanced\nset ylabel " +
            tr::gnuplot_quote(ay.label) + " noenhanced\nset cblabel " +
-           tr::gnuplot_quote(metric_label(p.z)) +
-           " noenhanced\nset palette rgbformulae 33,13,10\n" + ax.tics("x") + ay.tics("y");
+           tr::gnuplot_quote(metric_label(p.z)) + " noenhanced\n" + kViridisPalette + ax.tics("x") +
+           ay.tics("y");
+  // The colour range is the values' own; all equal: no colour bar (the cells say the value).
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& r : rows) lo = std::min(lo, r[2]), hi = std::max(hi, r[2]);
+  if (!rows.empty() && hi > lo)
+    setup += "set cbrange [" + tr::format_double(lo) + ":" + tr::format_double(hi) + "]\n";
+  else if (!rows.empty())
+    setup += "set cbrange [" + tr::format_double(lo - 1) + ":" + tr::format_double(lo + 1) +
+             "]\nunset colorbox\nset label " +
+             tr::gnuplot_quote("every cell: " + tr::format_double(lo)) +
+             " at graph 0.02, graph 1.03 noenhanced\n";
+  const std::string mid = tr::format_double(hi > lo ? (lo + hi) / 2 : lo + 1);
   if (grid)
     setup += "set xrange [-0.5:" + std::to_string(ax.values.size()) +
              "-0.5]\nset yrange [-0.5:" + std::to_string(ay.values.size()) + "-0.5]\n";
   const std::string plot =
       rows.empty() ? "set label 'no finite values' at graph 0.4, 0.5\nplot NaN notitle\n"
-      : grid       ? "plot $map using 1:2:3 with image notitle\n"
-                   : "plot $map using 1:2:3 with points pt 5 ps 1.5 palette notitle\n";
+      : grid       ? "plot $map using 1:2:3 with image notitle, \\\n"
+                     "  $map using 1:2:(sprintf('%.3g', $3)):($3 > " +
+                   mid + " ? 0x000000 : 0xffffff) with labels tc rgb variable font ',9' notitle\n"
+             : "plot $map using 1:2:3 with points pt 5 ps 1.5 palette notitle\n";
   return both_formats(stem, setup, plot);
 }
 

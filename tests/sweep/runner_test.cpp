@@ -125,7 +125,41 @@ TEST(Runner, TableAndSummaryMatchTheSelftestFormula) {
     for (const char* f : {"plots/plot0_line_sum.png", "plots/plot0_line_sum.svg",
                           "plots/plot1_map_wave.png", "plots/plot1_map_wave.svg"})
       EXPECT_GT(std::filesystem::file_size(dir.path() / "out" / f), 1000u) << f;
+    // The scripts (issue 19 part 4): one viridis palette, values printed on the map's cells,
+    // readable labels with units, a marker shape per series.
+    const std::string line = slurp(dir.path() / "out/plots/plot0_line_sum.gp");
+    const std::string map = slurp(dir.path() / "out/plots/plot1_map_wave.gp");
+    for (const std::string* gp : {&line, &map})
+      EXPECT_EQ(gp->find("rgbformulae"), std::string::npos);
+    EXPECT_NE(map.find("set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 "
+                       "'#5ec962', 1 '#fde725')"),
+              std::string::npos);
+    EXPECT_NE(map.find("with labels"), std::string::npos) << map;
+    EXPECT_NE(map.find("set cbrange ["), std::string::npos);
+    EXPECT_NE(line.find("set xlabel 'phase [s]'"), std::string::npos) << line;
+    EXPECT_NE(line.find("title 'arm albedo = 0.25'"), std::string::npos) << line;
+    std::set<std::string> shapes;
+    for (std::size_t at = 0; (at = line.find(" pt ", at)) != std::string::npos; ++at)
+      shapes.insert(line.substr(at + 4, 2));
+    EXPECT_EQ(shapes.size(), 3u) << line;  // three albedos, three shapes
   }
+}
+
+// A map whose values are all equal has no colour bar of an invented range: it says the value.
+TEST(Runner, ConstantMapSaysItsValueInsteadOfAColourBar) {
+  if (!traces::gnuplot_available()) GTEST_SKIP() << "no gnuplot";
+  TempDir dir;
+  dir.write("base.yaml", "name: base\n");
+  const auto file = dir.write(
+      "study.yaml",
+      "study: {name: flat, kind: selftest, base_scenario: base.yaml, seed: 5}\n"
+      "parameters:\n  - {key: world.arm_albedo, values: [0.25, 0.5]}\n"
+      "  - {key: computers.planner.phase, values: [0, 0]}\n"
+      "plots:\n  - {type: map, x: world.arm_albedo, y: computers.planner.phase, z: product}\n");
+  run_study(load_study_or_throw(file), options(dir.path() / "out", 1));  // product = a * 0
+  const std::string map = slurp(dir.path() / "out/plots/plot0_map_product.gp");
+  EXPECT_NE(map.find("unset colorbox"), std::string::npos) << map;
+  EXPECT_NE(map.find("'every cell: 0'"), std::string::npos) << map;
 }
 
 TEST(Runner, ResultsIdenticalForOneAndTwoThreads) {

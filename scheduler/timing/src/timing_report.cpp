@@ -93,9 +93,15 @@ nlohmann::json timing_json(const scenario::Scenario& sc, const Verification& v) 
 std::string timing_report_markdown(const scenario::Scenario& sc, const Verification& v) {
   std::ostringstream o;
   o << "# Timing verification: " << sc.name << "\n\n";
+  // The counts say what failed: constraints, the safety margin, findings, runs that could not run.
+  std::size_t failed_constraints = 0;
+  for (const auto& c : v.verdicts) failed_constraints += c.pass ? 0 : 1;
   o << "Result: **" << (v.pass ? "PASS" : "FAIL") << "**"
     << (v.any_analysis_error ? " — **ANALYSIS ERROR** (a measured value exceeds its bound)" : "")
-    << "; " << v.runs.size() << " runs, " << v.failed_runs << " failed.\n\n";
+    << "; " << failed_constraints << " of " << v.verdicts.size() << " constraints failed, safety "
+    << (v.safety.pass ? "met" : "FAILED") << ", " << v.findings.size()
+    << " consistency finding(s); " << v.runs.size() << " runs, " << v.failed_runs
+    << " of them could not run.\n\n";
   o << "Model: "
     << (v.model.is_default ? "the default reference model (the scenario's timing section is empty)"
                            : "the scenario's timing section")
@@ -207,10 +213,13 @@ std::string gantt_script(const Verification& v, const std::string& output_file, 
   gp += tr::gnuplot_datablock(
       "overrun", {"t_ms", "y"},
       overrun.empty() ? std::vector<std::vector<double>>{{-1e9, -1}} : overrun);
+  char window[64];
+  std::snprintf(window, sizeof window, "%.3f ms", v.focus_from.seconds() * 1e3);
   gp += "set title " +
-        tr::gnuplot_quote("run " + std::to_string(v.focus_run) + ": worst " + v.focus_what) + "\n";
-  gp += "set xlabel " +
-        tr::gnuplot_quote("time - " + std::to_string(v.focus_from.count_ns()) + " ns [ms]") + "\n";
+        tr::gnuplot_quote("run " + std::to_string(v.focus_run) + ": worst " + v.focus_what +
+                          " (window from t = " + window + ")") +
+        " noenhanced\n";
+  gp += "set xlabel 'time from the window start (ms)'\n";
   gp +=
       "set ytics ('PUMA' 1, 'Planner' 2, 'ADC' 3, 'Senscon' 4)\nset yrange [0.3:4.8]\nset grid x\n";
   gp += "set xrange [0:" + std::to_string((v.focus_to - v.focus_from).seconds() * 1e3) + "]\n";
