@@ -1,4 +1,5 @@
 // results.csv and summary.json (see outputs.h).
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -19,9 +20,24 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-// A name with " [unit]" appended when a unit is known.
+// The CSV style of every skinsim table (docs/traces.md): name_unit, the unit appended only
+// when the name does not already end in it ("settle" s -> "settle_s"; "df_hz" Hz stays).
 std::string with_unit(const std::string& name, const std::string& unit) {
-  return unit.empty() ? name : name + " [" + unit + "]";
+  if (unit.empty()) return name;
+  std::string u;
+  for (const char c : unit) {
+    if (c == '/')
+      u += "_per_";
+    else if (c != ' ')
+      u += c;
+  }
+  auto lower = [](std::string t) {
+    for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return t;
+  };
+  const std::string tail = "_" + lower(u);
+  if (name.size() > tail.size() && lower(name).ends_with(tail)) return name;
+  return name + "_" + u;
 }
 
 struct Columns {

@@ -92,7 +92,7 @@ TEST(Runner, TableAndSummaryMatchTheSelftestFormula) {
   const auto rows = csv_rows(csv);
   ASSERT_EQ(rows.size(), 13u);
   EXPECT_EQ(rows[0],
-            (std::vector<std::string>{"index", "world.arm_albedo", "computers.planner.phase [s]",
+            (std::vector<std::string>{"index", "world.arm_albedo", "computers.planner.phase_s",
                                       "sum", "product", "wave", "noise", "sign"}));
   const double albedo[] = {0.25, 0.5, 0.75}, phase_s[] = {0, 0.1, 0.2, 0.3};
   double sum_min = 1e9, sum_max = -1e9, sum_total = 0;

@@ -124,7 +124,7 @@ TEST(WorldsKind, RunnerWritesWorldColumnTallyAndGallery) {
   run_study(s, o);
   const std::string csv = slurp(o.out_dir / "results.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "index,world,correct,min_clearance_m [m],time_to_verdict_s [s],path_bound_ratio,"
+            "index,world,correct,min_clearance_m,time_to_verdict_s,path_bound_ratio,"
             "path_closing_bound_ratio,world_id,expected,got,outcome");
   EXPECT_NE(csv.find("\n1,1,0,0.03,nan,9,8,world-0001,reached,timeout,timeout\n"), std::string::npos)
       << csv;
