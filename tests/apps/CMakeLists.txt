@@ -69,6 +69,8 @@ app_script_test(viewer_in_browser viewer_check.sh)
 set_tests_properties(viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 # Issue 19 part 3: digital.vcd against the CSV traces, digital.gtkw, digital.fst.
 app_script_test(waves_vcd_gtkw_fst waves_check.sh)
+# Issue 19 part 5: docs/traces.md's file table against a run folder, the CSV style.
+app_script_test(traces_doc_lists_run_files traces_doc_check.sh)
 # Issue 16 part 2: skinsim check and the consistency findings in skinsim timing.
 app_script_test(check_command check_command_check.sh)
 # The gtest programs of this folder: the schema's ranges refused alike by every command
