@@ -257,6 +257,26 @@ std::vector<ConstraintVerdict> judge(const TimingModel& model, const TimingAnaly
   return out;
 }
 
+namespace {
+// The Gantt chart's window: run `run`'s events, samples and VCD around measurement `m`.
+void focus_on(Verification& v, int run, const Measurement& m,
+              const std::vector<traces::EventRecord>& events,
+              const std::vector<AdcSampleRow>& samples, const fs::path& dir) {
+  v.focus_run = run;
+  v.focus_what = m.quantity;
+  v.focus_from = m.window_start - SimTime::ms(3);
+  v.focus_to = m.window_end + SimTime::ms(3);
+  v.focus_events.clear();
+  for (const auto& e : events)
+    if (e.time_ns >= v.focus_from.count_ns() && e.time_ns <= v.focus_to.count_ns())
+      v.focus_events.push_back(e);
+  v.focus_samples.clear();
+  for (const auto& s : samples)
+    if (s.time >= v.focus_from && s.time <= v.focus_to) v.focus_samples.push_back(s);
+  v.focus_vcd = read_text(dir / "digital.vcd");
+}
+}  // namespace
+
 Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o) {
   Verification v;
   v.model = scenario_timing_model(sc);
@@ -305,18 +325,7 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
           if (m.count > 0 && (value > focus_value ||
                               (value == focus_value && static_cast<int>(i) < v.focus_run))) {
             focus_value = value;
-            v.focus_run = static_cast<int>(i);
-            v.focus_what = m.quantity;
-            v.focus_from = m.window_start - SimTime::ms(3);
-            v.focus_to = m.window_end + SimTime::ms(3);
-            v.focus_events.clear();
-            for (const auto& e : events)
-              if (e.time_ns >= v.focus_from.count_ns() && e.time_ns <= v.focus_to.count_ns())
-                v.focus_events.push_back(e);
-            v.focus_samples.clear();
-            for (const auto& s : samples)
-              if (s.time >= v.focus_from && s.time <= v.focus_to) v.focus_samples.push_back(s);
-            v.focus_vcd = read_text(dir / "digital.vcd");
+            focus_on(v, static_cast<int>(i), m, events, samples, dir);
           }
         }
         if (o.progress)
@@ -336,6 +345,26 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
 
   for (const auto& r : v.runs) v.failed_runs += r.ok ? 0 : 1;
   v.verdicts = judge(v.model, v.analysis, v.runs);
+  // A failing constraint takes the Gantt chart: its worst run again (runs are deterministic),
+  // the window around its worst occurrence, not the reaction chain's.
+  for (const auto& c : v.verdicts) {
+    if (c.pass || !c.monitored || c.worst_run < 0) continue;
+    const auto k = static_cast<std::size_t>(c.worst_run);
+    const Measurement* m = measurement_for(v.model, c.analysis.constraint, v.runs[k].measured);
+    if (!m || m->count == 0) break;
+    if (c.worst_run != v.focus_run || m->quantity != v.focus_what) {
+      const fs::path dir = work / ("skinsim-timing-" + std::to_string(::getpid()) + "-focus");
+      const scenario::Scenario rs = run_scenario(sc, setups[k], o.sim_time);
+      const std::string error = o.runner ? o.runner(rs, setups[k], dir)
+                                         : cosim_runner(rs, setups[k], dir, o.stall_timeout_s);
+      if (error.empty())
+        focus_on(v, c.worst_run, *m, traces::read_event_trace(dir / "trace.events"),
+                 read_adc_samples(dir / "adc_samples.csv"), dir);
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+    break;
+  }
   v.pass = v.failed_runs == 0;
   for (const auto& c : v.verdicts) {
     v.pass = v.pass && c.pass;

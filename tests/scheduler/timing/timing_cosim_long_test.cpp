@@ -64,5 +64,27 @@ TEST(TimingCosim, PollOverBudgetIsObserved) {
     }
 }
 
+// The Gantt chart centres on the first failing constraint's worst occurrence, in its run,
+// not on the reaction chain (issue 19 part 4).
+TEST(TimingCosim, GanttWindowIsOnTheFailingConstraint) {
+  // A moving arm (reactions measured, the old focus) whose polls overrun the servo cycle.
+  const auto sc = scenario::load_scenario_or_throw(kDir + "faults/motion.yaml",
+                                                   {"controller.senscon.dwell_s=0.0025"});
+  VerifyOptions o = quick(2);
+  o.sim_time = SimTime::s(2);
+  const Verification v = verify_timing(sc, o);
+  const ConstraintVerdict* failing = nullptr;
+  for (const auto& c : v.verdicts)
+    if (!failing && !c.pass && c.monitored && c.worst_run >= 0 && c.occurrences > 0) failing = &c;
+  ASSERT_NE(failing, nullptr);
+  EXPECT_EQ(v.focus_run, failing->worst_run) << failing->analysis.constraint.name;
+  EXPECT_LE(v.focus_from, failing->worst_at);
+  EXPECT_GE(v.focus_to, failing->worst_at);
+  EXPECT_FALSE(v.focus_events.empty());
+  EXPECT_NE(failing->analysis.constraint.kind, ConstraintKind::kReaction)
+      << failing->analysis.constraint.name;
+  EXPECT_EQ(v.focus_what.find("reaction"), std::string::npos) << v.focus_what;
+}
+
 }  // namespace
 }  // namespace skinsim::scheduler::timing
