@@ -126,7 +126,8 @@ TEST(WorldsKind, RunnerWritesWorldColumnTallyAndGallery) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "index,world,correct,min_clearance_m,time_to_verdict_s,path_bound_ratio,"
             "path_closing_bound_ratio,world_id,expected,got,outcome");
-  EXPECT_NE(csv.find("\n1,1,0,0.03,nan,9,8,world-0001,reached,timeout,timeout\n"), std::string::npos)
+  EXPECT_NE(csv.find("\n1,1,0,0.03,nan,9,8,world-0001,reached,timeout,timeout\n"),
+            std::string::npos)
       << csv;
   const auto summary = nlohmann::json::parse(slurp(o.out_dir / "summary.json"));
   const auto& t = summary.at("tally");
