@@ -226,6 +226,7 @@ CheckedRun check_scenario(const scenario::Scenario& sc, scheduler::HardwareCache
   o.sim_time = sc.sim.max_time;
   o.threads = 1;
   o.work_dir = work.path();
+  o.focus_failing = false;  // no Gantt chart in a campaign; the runner below keeps its run
   bool run_returned = false;
   o.runner = [&](const scenario::Scenario& rs, const tm::RunSetup& setup,
                  const fs::path& dir) -> std::string {

@@ -30,6 +30,7 @@ CaseMetrics evaluate_timing_case(const CaseInput& input) {
   o.seed = input.seed;
   o.work_dir = work.path();
   o.stall_timeout_s = input.stall_timeout_s;
+  o.focus_failing = false;  // a study draws no Gantt chart
   const scheduler::timing::Verification v = scheduler::timing::verify_timing(sc, o);
   if (v.failed_runs > 0)
     throw NumericalError("study.timing", sc.sim.max_time.seconds(),

@@ -348,6 +348,7 @@ Verification verify_timing(const scenario::Scenario& sc, const VerifyOptions& o)
   // A failing constraint takes the Gantt chart: its worst run again (runs are deterministic),
   // the window around its worst occurrence, not the reaction chain's.
   for (const auto& c : v.verdicts) {
+    if (!o.focus_failing) break;
     if (c.pass || !c.monitored || c.worst_run < 0) continue;
     const auto k = static_cast<std::size_t>(c.worst_run);
     const Measurement* m = measurement_for(v.model, c.analysis.constraint, v.runs[k].measured);

@@ -73,6 +73,9 @@ struct VerifyOptions {
   // traces per thread, in work_dir); stop the sweep (Interrupted(kStallStop), exit 3) when
   // a run's simulated time stands still for stall_timeout_s of wall time (stall_stop.h).
   double max_output_bytes = 0, max_events = 0, stall_timeout_s = 0;
+  // Centre the Gantt chart's window on the first failing constraint (one more run of its
+  // worst setup); callers that draw no chart (studies) turn it off.
+  bool focus_failing = true;
   // Runs one co-simulation into `dir` (trace.events, adc_samples.csv, digital.vcd); empty =
   // scheduler::run_cosimulation. Returns "" on success or the failure text. For tests.
   std::function<std::string(const scenario::Scenario&, const RunSetup&,
