@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "skinsim/controller/planner.h"
+#include "skinsim/controller/step_planner.h"
 #include "skinsim/controller/tangent.h"
 
 namespace skinsim::controller {
@@ -40,6 +41,20 @@ TEST(Planner, ContactsFromMemoryAndBytes) {
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].id, 3);
   EXPECT_EQ(c[0].normal, good.tangent.obstacle_normal);
+
+  EXPECT_EQ(c[0].lever_m, 0.0);  // a link-2 contact: the look-ahead stays in volts
+
+  // A link-1 contact carries its lever (s sin psi), which scales its look-ahead.
+  PairRecord root = good;
+  root.type = ContactType::kTypeI;
+  root.tangent = tangent_type1(0.1, p.l1_m, std::numbers::pi / 2);
+  ASSERT_TRUE(root.tangent.ok);
+  mem.write(8, root, SimTime::ms(100));
+  const auto c2 = contacts_from_memory(mem, SimTime::ms(150), p);
+  ASSERT_EQ(c2.size(), 2u);
+  EXPECT_NEAR(c2[1].lever_m, 0.1, 1e-12);
+  EXPECT_NEAR(lookahead_v(c2[1], p), p.veto_lookahead_v * 0.1 / p.veto_lever_ref_m, 1e-12);
+  EXPECT_EQ(lookahead_v(c2[0], p), p.veto_lookahead_v);
 
   // Free motion far from T: full speed along the M-line, bytes = round(v / 0.25).
   const Dpp dpp(p);

@@ -235,19 +235,21 @@ std::string gantt_script(const Verification& v, const std::string& output_file, 
       "set ytics ('PUMA' 1, 'Planner' 2, 'ADC' 3, 'Senscon' 4)\nset yrange [0.3:4.8]\nset grid x\n";
   gp += "set xrange [0:" + std::to_string((v.focus_to - v.focus_from).seconds() * 1e3) + "]\n";
   gp += "set key outside right\n";
+  // Viridis colours (readable by colour-blind people, as the other plots); overruns are
+  // black crosses, the servo's inner ticks neutral grey.
   gp +=
       "plot $dwell using (($1+$2)/2):3:(($2-$1)/2):(0.25) with boxxyerror fs solid 0.3 lc rgb "
-      "'#88aadd' title 'dwell (settling)', \\\n"
+      "'#3b528b' title 'dwell (settling)', \\\n"
       "     $sample using (($1+$2)/2):3:(($2-$1)/2):(0.25) with boxxyerror fs solid 1 lc rgb "
-      "'#1144aa' title 'sample+read', \\\n"
-      "     $commits using 1:2 with points pt 7 ps 0.4 lc rgb '#1144aa' title 'shm commit', \\\n"
+      "'#3b528b' title 'sample+read', \\\n"
+      "     $commits using 1:2 with points pt 7 ps 0.4 lc rgb '#440154' title 'shm commit', \\\n"
       "     $adc using (($1+$2)/2):3:(($2-$1)/2):(0.25) with boxxyerror fs solid 1 lc rgb "
-      "'#aa6600' title 'ADC conversion', \\\n"
+      "'#21918c' title 'ADC conversion', \\\n"
       "     $planner using (($1+$2)/2):3:(($2-$1)/2):(0.25) with boxxyerror fs solid 0.8 lc rgb "
-      "'#228833' title 'planner step', \\\n"
-      "     $overrun using 1:2 with points pt 2 ps 1.5 lc rgb 'red' title 'overrun', \\\n"
-      "     $ticks using 1:2 with impulses lw 3 lc rgb '#aa2222' title 'command tick', \\\n"
-      "     $servo using 1:2 with impulses lw 1 lc rgb '#cc8888' title 'servo inner tick'\n";
+      "'#5ec962' title 'planner step', \\\n"
+      "     $overrun using 1:2 with points pt 2 ps 1.5 lw 2 lc rgb '#000000' title 'overrun', \\\n"
+      "     $ticks using 1:2 with impulses lw 3 lc rgb '#440154' title 'command tick', \\\n"
+      "     $servo using 1:2 with impulses lw 1 lc rgb '#999999' title 'servo inner tick'\n";
   return gp;
 }
 
