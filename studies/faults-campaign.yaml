@@ -48,6 +48,26 @@ faults:
   - {kind: servo_command_dropped, from: 4 s, until: 8 s}
   - {kind: servo_command_duplicated, from: 4 s, until: 5 s}
   - {kind: servo_command_duplicated}
+  - {kind: detector_blinded, module: 3, pair: 12, ambient_a: 1e-5}
+  - {kind: detector_blinded, module: 3, pair: 12, ambient_a: 1e-4}
+  - {kind: detector_blinded, module: 3, pair: 12, ambient_a: 1e-3}
+  - {kind: detector_blinded, module: 2, pair: 14, ambient_a: 1e-4, ripple_a: 1e-5, from: 4 s, until: 8 s}
+  - {kind: select_bit_stuck, bit: 0, value: 1}
+  - {kind: select_bit_stuck, bit: 3, value: 0}
+  - {kind: select_bit_stuck, bit: 4, value: 1}
+  - {kind: select_bit_stuck, bit: 6, value: 1, from: 4 s, until: 6 s}
+  - {kind: select_bit_stuck, bit: 7, value: 0, from: 4 s, until: 4.5 s}
+  - {kind: clock_drift, computer: planner, drift_ppm: 1000}
+  - {kind: clock_drift, computer: planner, drift_ppm: -100000, from: 4 s, until: 8 s}
+  - {kind: clock_drift, computer: puma, drift_ppm: 10000}
+  - {kind: clock_drift, computer: puma, drift_ppm: -100000, from: 4 s, until: 8 s}
+  - {kind: vco_drift, module: 3, offset_hz: 300, from: 4 s, until: 20 s}
+  - {kind: vco_drift, module: 3, offset_hz: 550, from: 4 s, until: 20 s}
+  - {kind: vco_drift, module: 0, offset_hz: -2000}
+  - {kind: module_reset, module: 3, from: 4 s, until: 4.1 s}
+  - {kind: module_reset, module: 3, from: 4 s, until: 8 s}
+  - {kind: module_reset, module: 2}
+  - {kind: module_reset, module: 4, from: 4 s, until: 6 s}
 mutations:
   - "controller.senscon.dwell_s=0.0025"
   - "controller.senscon.dwell_s=0.0001"

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "fault_generator.h"
 #include "skinsim/hardware_models/hardware_params.h"
 #include "skinsim/scenario/fault_params.h"
 #include "skinsim/scenario/visitor.h"
@@ -51,6 +52,8 @@ struct StudyFile {
   // ("key=value", as --set takes it).
   std::vector<scenario::FaultParams> faults;
   std::vector<std::string> mutations;
+  RandomFaultsSpec random_faults;  // random_faults: seeded faults after the faults: list
+  bool has_random_faults = false;
   bool has_worlds = false, has_parameters = false, has_faults = false, has_mutations = false;
 };
 
@@ -58,6 +61,7 @@ void visit(scenario::ParamVisitor& v, HeaderFile& h);
 void visit(scenario::ParamVisitor& v, WorldsFile& w);
 void visit(scenario::ParamVisitor& v, ParameterFile& p);
 void visit(scenario::ParamVisitor& v, PlotFile& p);
+void visit(scenario::ParamVisitor& v, RandomFaultsSpec& r);
 void visit(scenario::ParamVisitor& v, StudyFile& f);
 
 }  // namespace skinsim::sweep::detail

@@ -70,6 +70,16 @@ void visit(ParamVisitor& v, PlotFile& p) {
   v.text("series", p.series, {}, "line: a swept parameter, one line per value");
 }
 
+void visit(ParamVisitor& v, RandomFaultsSpec& r) {
+  v.require("seed");
+  v.integer("seed", r.seed, Range::non_negative(), "seed of the random faults");
+  v.require("count");
+  v.integer("count", r.count, Range::closed(1, 10000), "random faults (cases)");
+  v.duration("from_max", r.from_max, {0.0, 1e6, true, false}, "a window opens before this");
+  v.duration("length_max", r.length_max, Range::closed(0.011, 1e6),
+             "a window lasts 10 ms up to this (log-uniform)");
+}
+
 void visit(ParamVisitor& v, StudyFile& f) {
   v.require("study");
   v.section("study", [&] { visit(v, f.study); });
@@ -81,6 +91,8 @@ void visit(ParamVisitor& v, StudyFile& f) {
   // Kind faults: each entry read by the scenario's own fault keys (keys_faults.cpp).
   f.has_faults = v.given("faults");
   v.list("faults", f.faults, [&](scenario::FaultParams& p) { scenario::visit(v, p); });
+  f.has_random_faults = v.given("random_faults");
+  v.section("random_faults", [&] { visit(v, f.random_faults); });
   f.has_mutations = v.given("mutations");
   v.texts("mutations", f.mutations, {}, "kind faults: one case per \"key=value\" (as --set)");
 }

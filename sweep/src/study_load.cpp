@@ -126,6 +126,8 @@ class StudyChecker {
     }
     sections_ = scenario::schema_sections(r.scenario);
     base_faults_ = r.scenario.faults;
+    targets_ = {r.scenario.hardware.layout.modules, r.scenario.hardware.layout.pairs_per_module,
+                r.scenario.hardware.adc.bits};
     base_ok_ = true;
   }
 
@@ -135,10 +137,11 @@ class StudyChecker {
     if (s_.kind != "faults") {
       if (f.has_faults) v_.error("faults", "only with kind 'faults'");
       if (f.has_mutations) v_.error("mutations", "only with kind 'faults'");
+      if (f.has_random_faults) v_.error("random_faults", "only with kind 'faults'");
       return;
     }
-    if (f.faults.empty() && f.mutations.empty() && !reported(read_, "faults") &&
-        !reported(read_, "mutations"))
+    if (f.faults.empty() && f.mutations.empty() && !f.has_random_faults &&
+        !reported(read_, "faults") && !reported(read_, "mutations"))
       v_.error(f.has_faults ? "faults" : "study.kind",
                "kind 'faults' needs a non-empty faults: or mutations: list");
   }
@@ -161,6 +164,14 @@ class StudyChecker {
       CampaignEntry e{detail::fault_name(f.faults[i]), "faults",
                       "[" + base_list + detail::fault_yaml(f.faults[i]) + "]", true};
       if (check_value(e.key, e.value, path)) s_.campaign.push_back(std::move(e));
+    }
+    if (f.has_random_faults && !reported(read_, "random_faults")) {
+      const auto drawn = detail::random_faults(f.random_faults, targets_);
+      for (std::size_t i = 0; i < drawn.size(); ++i) {
+        CampaignEntry e{"random " + std::to_string(i) + ": " + detail::fault_name(drawn[i]),
+                        "faults", "[" + base_list + detail::fault_yaml(drawn[i]) + "]", true};
+        if (check_value(e.key, e.value, "random_faults")) s_.campaign.push_back(std::move(e));
+      }
     }
     std::set<std::string> seen;
     for (std::size_t i = 0; i < f.mutations.size(); ++i) {
@@ -277,7 +288,8 @@ class StudyChecker {
     std::vector<std::pair<double, std::string>> factors;
     if (s_.worlds) factors.emplace_back(double(s_.worlds->params.count), "worlds.count");
     if (s_.kind == "faults")  // the fault-free case, then one per entry
-      factors.emplace_back(double(1 + f.faults.size() + f.mutations.size()),
+      factors.emplace_back(double(1 + f.faults.size() + f.mutations.size() +
+                                  (f.has_random_faults ? f.random_faults.count : 0)),
                            f.faults.size() >= f.mutations.size() ? "faults" : "mutations");
     for (std::size_t i = 0; i < f.parameters.size(); ++i) {
       const detail::ParameterFile& p = f.parameters[i];
@@ -458,6 +470,7 @@ class StudyChecker {
   std::map<std::string, scenario::SchemaKey> leaves_;  // the base scenario's keys
   std::vector<std::string> sections_;
   scenario::FaultList base_faults_;
+  detail::FaultTargets targets_;
   bool base_ok_ = false;
   std::vector<bool> valid_, plot_valid_;
 };

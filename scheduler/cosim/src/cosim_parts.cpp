@@ -148,11 +148,25 @@ SkinModel::SkinModel(const std::vector<hw::ReceiverModel>& receivers,
       photocurrent_a_(receivers.size(), 0.0),
       held_photocurrent_a_(receivers.size(), 0.0),
       detector_gain_(receivers.size(), 1.0),
+      lamp_a_(receivers.size(), 0.0),
+      lamp_ripple_a_(receivers.size(), 0.0),
       optics_(optics) {
   for (const hw::ReceiverModel& m : receivers) {
     rx_.push_back(hw::make_receiver(m));
     rx_.back()->set_input(hw::receiver_input(optics_, 0.0));
+    power_on_.push_back(rx_.back()->clone());
   }
+}
+
+void SkinModel::restart(int module) {
+  const auto m = static_cast<std::size_t>(module);
+  std::unique_ptr<hw::Receiver> r = power_on_.at(m)->clone();
+  // Settled in the no-light input it started in: one closed-form step to now (envelope).
+  if (r->time_s() < t_.seconds()) r->advance_to(t_.seconds());
+  rx_[m] = std::move(r);
+  const double current = photocurrent_a_[m];
+  photocurrent_a_[m] = -1.0;  // force the present input onto the new receiver
+  set_photocurrent(module, current, detector_gain_[m], lamp_a_[m], lamp_ripple_a_[m]);
 }
 
 const hw::Receiver& SkinModel::receiver(int module) const {
@@ -185,17 +199,25 @@ bool SkinModel::input_changed_since_hold(int module) const {
   return photocurrent_a_.at(m) != held_photocurrent_a_.at(m);
 }
 
-void SkinModel::set_photocurrent(int module, double photocurrent_a, double detector_gain) {
-  auto& current = photocurrent_a_.at(static_cast<std::size_t>(module));
-  auto& gain = detector_gain_[static_cast<std::size_t>(module)];
+void SkinModel::set_photocurrent(int module, double photocurrent_a, double detector_gain,
+                                 double lamp_a, double lamp_ripple_a) {
+  const auto m = static_cast<std::size_t>(module);
+  auto& current = photocurrent_a_.at(m);
+  auto& gain = detector_gain_[m];
   // Unchanged input: keep the integrator's history.
-  if (current == photocurrent_a && gain == detector_gain) return;
+  if (current == photocurrent_a && gain == detector_gain && lamp_a_[m] == lamp_a &&
+      lamp_ripple_a_[m] == lamp_ripple_a)
+    return;
   current = photocurrent_a;
   gain = detector_gain;
+  lamp_a_[m] = lamp_a;
+  lamp_ripple_a_[m] = lamp_ripple_a;
   hw::Receiver& r = *rx_[static_cast<std::size_t>(module)];
   const double t_s = t_.seconds();
   if (r.time_s() < t_s) r.advance_to(t_s);  // the old input up to now
   hw::ReceiverInput in = hw::receiver_input(optics_, photocurrent_a);
+  in.ambient_a += lamp_a;  // a lamp's light passes the detector as the room's does
+  in.ambient_ripple_a += lamp_ripple_a;
   if (detector_gain != 1.0) {  // a faulty detector passes this part of all its light
     in.pulse_photocurrent_a *= detector_gain;
     in.ambient_a *= detector_gain;

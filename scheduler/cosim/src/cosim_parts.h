@@ -169,7 +169,12 @@ class SkinModel : public ContinuousModel {
 
   // New pulse photocurrent for `module` from now on (ambient from the optics params), all
   // of the detector's current times `detector_gain` (0: a dead detector, docs/faults.md).
-  void set_photocurrent(int module, double photocurrent_a, double detector_gain = 1.0);
+  // A lamp blinding the detector adds `lamp_a` to the ambient and `lamp_ripple_a` to its ripple.
+  void set_photocurrent(int module, double photocurrent_a, double detector_gain = 1.0,
+                        double lamp_a = 0.0, double lamp_ripple_a = 0.0);
+  // Module m's receiver restarts now from its power-on state (settled without its LED's
+  // light), then follows its present input (a module_reset fault; envelope receivers only).
+  void restart(int module);
   // Module m's receiver at time() (advanced to it first).
   const hardware_models::Receiver& receiver(int module) const;
   // A copy of module m's receiver advanced to time(); the receiver itself is not touched.
@@ -188,7 +193,9 @@ class SkinModel : public ContinuousModel {
   std::vector<std::unique_ptr<hardware_models::Receiver>> rx_;
   std::vector<std::unique_ptr<hardware_models::Receiver>> held_;
   std::vector<double> photocurrent_a_, held_photocurrent_a_;
-  std::vector<double> detector_gain_;  // 1 unless a detector fault acts
+  std::vector<double> detector_gain_;           // 1 unless a detector fault acts
+  std::vector<double> lamp_a_, lamp_ripple_a_;  // 0 unless a blinding lamp acts
+  std::vector<std::unique_ptr<hardware_models::Receiver>> power_on_;  // at time 0, no light
   hardware_models::OpticsParams optics_;
   SimTime t_;
 };

@@ -21,8 +21,10 @@ namespace skinsim::scheduler::cosim {
 
 // What the faults leave of a pair's light: the LED's and the detector's factors.
 struct PairLight {
-  double led = 1.0;       // multiplies the pulse photocurrent
-  double detector = 1.0;  // multiplies everything the detector gives (ambient included)
+  double led = 1.0;            // multiplies the pulse photocurrent
+  double detector = 1.0;       // multiplies everything the detector gives (ambient included)
+  double lamp_a = 0.0;         // a blinding lamp's DC photocurrent, added to the ambient
+  double lamp_ripple_a = 0.0;  // and its ripple, added to the ambient ripple
 };
 
 class FaultInjector {
@@ -35,6 +37,10 @@ class FaultInjector {
   // Called at each window's opening and closing with the module of a pair fault (-1 for other
   // kinds), to relight that module's receiver.
   std::function<void(int module)> relight;
+  // Called at each window's edge of a module_reset fault: restart that module's receiver.
+  std::function<void(int module)> reset;
+  // Called at each window's edge of a clock_drift fault: retime that computer's clock.
+  std::function<void(scenario::FaultComputer)> retime;
   // Schedules the windows' events (opening at `from`, closing at `until` when set).
   void start();
   // Adds a fault during the run and schedules its window (`from` not before now).
@@ -46,6 +52,16 @@ class FaultInjector {
   void note_sample(int module, int pair, SimTime t);
   // The byte the ADC gives at t for the converted `code` (bit faults applied, counted).
   int adc_byte(int code, SimTime t);
+  // The byte the interface latches at t for the byte Senscon writes (select bits, counted).
+  std::uint8_t select_byte(std::uint8_t byte, SimTime t);
+  // Whether module m's receiver is held in reset at t.
+  bool module_in_reset(int module, SimTime t) const;
+  // Module m's VCO offset at t (vco_drift: linear over the window).
+  double vco_offset_hz(int module, SimTime t) const;
+  // The extra drift of `computer`'s clock at t, in ppm.
+  double clock_drift_ppm(scenario::FaultComputer computer, SimTime t) const;
+  // An activation of `computer` at t (counts its clock faults).
+  void note_activation(scenario::FaultComputer computer, SimTime t);
   // Whether the Planner's activation at t is skipped (counted).
   bool planner_step_skipped(SimTime t);
   // The extra delay of the Planner step started at t (counted).
@@ -69,10 +85,13 @@ class FaultInjector {
   std::vector<bool> opened_, closed_;
   std::map<std::uint64_t, std::vector<std::pair<std::string, std::string>>> payloads_;
   void schedule_window(std::size_t i);
-  bool any_pair_ = false, any_adc_ = false;
+  bool any_pair_ = false, any_adc_ = false, any_select_ = false, any_module_ = false,
+       any_clock_ = false;
+  void note_kinds(const scenario::FaultParams& f);
 };
 
-// The target of a fault in words ("module 2 pair 5", "bit 3", "planner", "puma").
+// The target of a fault in words ("module 2 pair 5", "module 2", "bit 3", "select bit 3",
+// "planner", "puma").
 std::string fault_target(const scenario::FaultParams& f);
 
 }  // namespace skinsim::scheduler::cosim

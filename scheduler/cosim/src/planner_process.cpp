@@ -25,7 +25,14 @@ PlannerProcess::PlannerProcess(Kernel& kernel, OwnerId owner, const scenario::Sc
       task_(PeriodicClock::from_drift_ppm(sc.computers.planner.phase, sc.computers.planner.period,
                                           sc.computers.planner.drift_ppm),
             kPrioComputers, owner, "planner.step",
-            [this](Kernel&, std::int64_t k) { activation(k); }) {}
+            [this](Kernel&, std::int64_t k) { activation(k); }),
+      period_(sc.computers.planner.period),
+      drift_ppm_(sc.computers.planner.drift_ppm) {}
+
+void PlannerProcess::retime(double extra_ppm) {
+  task_.retime(kernel_,
+               PeriodicClock::from_drift_ppm(SimTime::ns(0), period_, drift_ppm_ + extra_ppm));
+}
 
 void PlannerProcess::start_leg(const controller::PlannerParams& p, const Eigen::Vector2d& goal) {
   dpp_ = std::make_unique<controller::Dpp>(p);
@@ -35,6 +42,7 @@ void PlannerProcess::start_leg(const controller::PlannerParams& p, const Eigen::
 void PlannerProcess::activation(std::int64_t /*k*/) {
   const SimTime now = kernel_.now();
   // A skipped activation never runs: no step, no bytes, no overrun.
+  if (faults_) faults_->note_activation(scenario::FaultComputer::kPlanner, now);
   if (faults_ && faults_->planner_step_skipped(now)) return;
   if (busy_) {
     ++report_.planner_overruns;

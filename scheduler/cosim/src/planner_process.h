@@ -29,6 +29,8 @@ class PlannerProcess {
   // Null: no injected faults.
   void inject(FaultInjector* faults) { faults_ = faults; }
   void start() { task_.start(kernel_); }
+  // Its clock drifts `extra_ppm` more than the scenario's from now on (a clock_drift fault).
+  void retime(double extra_ppm);
   // A new leg: DPP with parameters `p` from the reported position to `goal`.
   void start_leg(const controller::PlannerParams& p, const Eigen::Vector2d& goal);
   const controller::DppState& dpp_state() const { return dpp_state_; }
@@ -55,6 +57,8 @@ class PlannerProcess {
   bool busy_ = false;
   SimTime step_start_, last_response_, max_response_;
   PeriodicTask task_;
+  SimTime period_;
+  double drift_ppm_;  // the scenario's
 };
 
 }  // namespace skinsim::scheduler::cosim

@@ -36,7 +36,7 @@ void Plant::light(int module, int pair, const models::JointAngles& q, double reu
     return;
   }
   const PairLight f = faults->pair_light(module, pair, t);
-  skin.set_photocurrent(module, photocurrent_a * f.led, f.detector);
+  skin.set_photocurrent(module, photocurrent_a * f.led, f.detector, f.lamp_a, f.lamp_ripple_a);
 }
 
 }  // namespace skinsim::scheduler::cosim

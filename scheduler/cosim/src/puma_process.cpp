@@ -32,7 +32,16 @@ PumaProcess::PumaProcess(Kernel& kernel, OwnerId puma_owner, OwnerId servo_owner
                                         SimTime::from_seconds(1.0 / sc.arm.servo.inner_rate_hz),
                                         sc.computers.puma.drift_ppm),
           kPrioServoInner, servo_owner, "servo.inner_tick",
-          [this](Kernel&, std::int64_t) { inner_tick(); }) {}
+          [this](Kernel&, std::int64_t) { inner_tick(); }),
+      inner_period_(SimTime::from_seconds(1.0 / sc.arm.servo.inner_rate_hz)),
+      drift_ppm_(sc.computers.puma.drift_ppm) {}
+
+void PumaProcess::retime(double extra_ppm) {
+  const double ppm = drift_ppm_ + extra_ppm;
+  servo_task_.retime(kernel_, PeriodicClock::from_drift_ppm(SimTime::ns(0), inner_period_, ppm));
+  command_task_.retime(
+      kernel_, PeriodicClock::from_drift_ppm(SimTime::ns(0), command_task_.clock().period(), ppm));
+}
 
 void PumaProcess::start() {
   servo_task_.start(kernel_);
@@ -43,6 +52,7 @@ void PumaProcess::command_tick() {
   const models::PumaServo& servo = plant_.arm.servo();
   note_follow_smoothness();
   if (record_path_ && buses_.leg_active) record_path_point();
+  if (faults_) faults_->note_activation(scenario::FaultComputer::kPuma, kernel_.now());
   models::CommandBytes bytes = buses_.command_register;
   // A dropped command never reaches the servo: the cycle it would drive gets none.
   if (faults_ && faults_->servo_command_dropped(kernel_.now())) bytes = {0, 0};

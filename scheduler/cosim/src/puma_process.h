@@ -23,6 +23,9 @@ class PumaProcess {
   void inject(FaultInjector* faults) { faults_ = faults; }
   // Starts the inner loop, then the command ticks.
   void start();
+  // Its clock (command and inner ticks) drifts `extra_ppm` more than the scenario's from now
+  // on (a clock_drift fault).
+  void retime(double extra_ppm);
   // The host ended the leg: appends its last path point; following restarts from rest.
   void end_leg();
 
@@ -61,6 +64,8 @@ class PumaProcess {
   std::uint64_t tracking_leg_ = 0;  // the leg generation the history belongs to
   double planner_velocity_scale_deg_s_;
   PeriodicTask command_task_, servo_task_;
+  SimTime inner_period_;
+  double drift_ppm_;  // the scenario's
 };
 
 }  // namespace skinsim::scheduler::cosim

@@ -1,6 +1,8 @@
 // Wiring of one co-simulation run and its main loop.
 #include "run.h"
 
+#include "skinsim/core/error.h"
+
 #include <algorithm>
 #include <limits>
 #include <optional>
@@ -73,6 +75,20 @@ void Run::make_fault_injector() {
     plant_.light(module, buses_.mux_address, plant_.true_angles(),
                  std::numeric_limits<double>::infinity(), kernel_.now());
   };
+  faults_->reset = [this](int module) { plant_.skin.restart(module); };
+  faults_->retime = [this](scenario::FaultComputer c) {
+    const double ppm = faults_->clock_drift_ppm(c, kernel_.now());
+    if (c == scenario::FaultComputer::kPlanner)
+      planner_.retime(ppm);
+    else
+      puma_.retime(ppm);
+  };
+  for (std::size_t i = 0; i < sc_.faults.size(); ++i)
+    if (sc_.faults[i].kind == scenario::FaultKind::kModuleReset &&
+        sc_.sim.fidelity != hw::Fidelity::kEnvelope)
+      throw InputError("faults[" + std::to_string(i) +
+                       "].kind: module_reset needs sim.fidelity envelope (the circuit receiver "
+                       "cannot restart at a time other than zero)");
   plant_.faults = faults_.get();
   senscon_.inject(faults_.get());
   planner_.inject(faults_.get());

@@ -77,8 +77,8 @@ void SensconProcess::begin_entry(SimTime t) {
 void SensconProcess::select_latched() {
   const SimTime now = kernel_.now();
   const controller::PollEntry& e = poll_[poll_index_];
-  const auto w =
-      interface_.write(interface_state_, now, controller::select_byte(e.module, e.pair, false));
+  const auto w = interface_.write(interface_state_, now,
+                                  bus_byte(controller::select_byte(e.module, e.pair, false), now));
   buses_.mux_address = w.fields.pair;
   SkinModel& skin = plant_.skin;
   const models::JointAngles q = plant_.true_angles();
@@ -91,6 +91,20 @@ void SensconProcess::select_latched() {
   pending_.clear();
   commit_index_ = 0;
   commit_next();
+}
+
+// The byte the interface latches for `byte` written at t (a stuck select bit).
+std::uint8_t SensconProcess::bus_byte(std::uint8_t byte, SimTime t) {
+  return faults_ ? faults_->select_byte(byte, t) : byte;
+}
+
+// A select fault's window opened between latch and start: every module to the new pair.
+void SensconProcess::relight_all(int pair) {
+  const SimTime now = kernel_.now();
+  buses_.mux_address = pair;
+  const models::JointAngles q = plant_.true_angles();
+  for (int m = 0; m < plant_.skin.modules(); ++m) plant_.light(m, pair, q, 0.0, now);
+  if (traces_) traces_->mux_address(now, pair);
 }
 
 // Commits the next tangent record of the previous address, or waits out the dwell.
@@ -120,9 +134,19 @@ void SensconProcess::adc_start() {
   const SimTime now = kernel_.now();
   const controller::PollEntry& e = poll_[poll_index_];
   // Bring bit 7 low first (in the same write cycle) so this write is a rising edge.
-  interface_.write(interface_state_, now, controller::select_byte(e.module, e.pair, false));
-  const auto w = interface_.write(interface_state_, now, e.select_byte);
-  const auto& rx = plant_.skin.receiver(e.module);
+  interface_.write(interface_state_, now,
+                   bus_byte(controller::select_byte(e.module, e.pair, false), now));
+  const auto w = interface_.write(interface_state_, now, bus_byte(e.select_byte, now));
+  if (!w.starts_conversion) {  // a stuck start bit: no edge, the ADC keeps its last byte
+    const SimTime read_done = now + interface_.adc().conversion_time() + cost_("port_read");
+    kernel_.schedule(read_done, kPrioComputers, owner_, "senscon.adc_read", [this] { adc_read(); });
+    return;
+  }
+  // The module and pair the bus selected: the polled ones unless a select bit is stuck.
+  const int module = w.module >= 0 ? w.module : e.module;
+  if (faults_ && w.fields.pair != buses_.mux_address) relight_all(w.fields.pair);
+  if (faults_ && faults_->module_in_reset(module, now)) plant_.skin.restart(module);
+  const auto& rx = plant_.skin.receiver(module);
   hardware_models::AdcSample s =
       interface_.convert(interface_state_, now, w, rx.analog_out_v(), rx.settled_analog_out_v());
   if (faults_) {  // the faulty ADC gives this byte to Senscon and to the trace
@@ -139,7 +163,7 @@ void SensconProcess::adc_start() {
                       plant_.skin.input_changed_since_hold(e.module)};
   }
   note_sample(s, sensing, held);
-  if (optics_check_) check_optics(e.module, rx.settled_analog_out_v());
+  if (optics_check_) check_optics(module, rx.settled_analog_out_v());
   if (traces_) traces_->conversion(now, e.module, s.ready);
   const SimTime read_done = s.ready + cost_("port_read");
   kernel_.schedule(read_done, kPrioComputers, owner_, "senscon.adc_read", [this] { adc_read(); });

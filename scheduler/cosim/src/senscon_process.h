@@ -52,6 +52,8 @@ class SensconProcess {
   void note_sample(const hardware_models::AdcSample& s, bool sensing,
                    const std::optional<HeldSample>& held);
   void check_optics(int module, double settled_v);
+  std::uint8_t bus_byte(std::uint8_t byte, SimTime t);
+  void relight_all(int pair);
 
   Kernel& kernel_;
   OwnerId owner_;

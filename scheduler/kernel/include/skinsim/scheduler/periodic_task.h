@@ -38,6 +38,19 @@ class PeriodicTask {
     pending_ = {};
     stopped_ = true;
   }
+  // From now on activations follow `clock`'s period and drift (a clock fault): the pending
+  // activation keeps its time and becomes the new clock's offset (its index restarts at 0).
+  void retime(Kernel& kernel, const PeriodicClock& clock) {
+    if (!kernel.pending(pending_)) {
+      clock_ = PeriodicClock(kernel.now(), clock.period(), clock.drift_ppb());
+      return;
+    }
+    const SimTime next = clock_.activation(next_k_);
+    kernel.cancel(pending_);
+    clock_ = PeriodicClock(next, clock.period(), clock.drift_ppb());
+    next_k_ = 0;
+    schedule_next(kernel);
+  }
   bool running(const Kernel& kernel) const { return kernel.pending(pending_); }
   // The index of the next activation to be scheduled (or of the one pending).
   std::int64_t next_index() const { return next_k_; }
