@@ -55,6 +55,11 @@ worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 20 0 0 7200 LAB
 # Issue 16 part 4: the fault campaign (44 cases on the rectangle experiment, about a minute
 # on 2 cores): the base raises no alarm, the seeded timing faults are caught, the score.
 app_script_test(faults_campaign faults_campaign_check.sh)
+# The random faults' campaign (seeded generator, docs/verification.md "Random faults").
+add_test(NAME faults_random_campaign
+  COMMAND bash ${apps_dir}/faults_campaign_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR}
+    studies/faults-random.yaml 40 0 0)
+set_tests_properties(faults_random_campaign PROPERTIES TIMEOUT 900 LABELS long)
 # Issue 21: the hostile-input corpus (tests/apps/hostile/*.cases, one case per line), the
 # signals (SIGINT/SIGTERM stop run, timing, study cleanly: 130/143, no staging left) and
 # the outputs that used to be lost (no obstacle, invalid UTF-8 in the name).

@@ -1,23 +1,30 @@
 #!/usr/bin/env bash
-# The fault campaign (issue 16 part 4, docs/verification.md "Fault campaigns"): runs
-# studies/faults-campaign.yaml and checks that the fault-free base raises no alarm, that the
-# four seeded timing faults of scenarios/faults/ (as mutations of the base) are caught by the
-# analysis, that every caught case names its cause with a time or numbers, and the score
-# against the floor this build reached (a ratchet: raise it as the checks improve).
-#   faults_campaign_check.sh SKINSIM SOURCE_DIR
+# The fault campaigns (issue 16 part 4, docs/verification.md "Fault campaigns"): runs a
+# campaign study (default studies/faults-campaign.yaml) and checks that the fault-free base
+# raises no alarm, that the four seeded timing faults of scenarios/faults/ (as mutations of
+# the base, when the study has them) are caught by the analysis, that every caught case
+# names its cause with a time or numbers, and the score against the floors this build
+# reached (ratchets: raise them as the checks improve).
+#   faults_campaign_check.sh SKINSIM SOURCE_DIR [STUDY MIN_CASES MIN_CAUGHT MIN_FRACTION]
 set -euo pipefail
 skinsim="$1"; root="$2"
+study="${3:-studies/faults-campaign.yaml}"; min_cases="${4:-60}"; min_caught="${5:-50}"
+min_fraction="${6:-0.9}"
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-"$skinsim" study "$root/studies/faults-campaign.yaml" -o "$tmp/out" -j 2 -q
-python3 - "$tmp/out" <<'PY'
+"$skinsim" study "$root/$study" -o "$tmp/out" -j 2 -q
+python3 - "$tmp/out" "$study" "$min_cases" "$min_caught" "$min_fraction" <<'PY'
 import csv, json, re, sys
-out = sys.argv[1]
+out, study = sys.argv[1], sys.argv[2]
+min_cases, min_caught, min_fraction = int(sys.argv[3]), int(sys.argv[4]), float(sys.argv[5])
 t = json.load(open(out + "/summary.json"))["campaign"]
 rows = list(csv.DictReader(open(out + "/results.csv")))
-print("campaign:", {k: v for k, v in t.items() if k != "not_caught"})
+print(study, "campaign:", {k: v for k, v in t.items() if k != "not_caught"})
+for r in rows:
+    if r["class"] in ("missed", "consequence-free"):
+        print(f"  {r['class']}: {r['change']}: {r['cause'][:150]}")
 bad = []
 if t["base"]["class"] != "no-alarm": bad.append("the base: " + t["base"]["class"] + ": " + t["base"]["text"])
-if t["cases"] < 30: bad.append(f"{t['cases']} cases < 30")
+if t["cases"] < min_cases: bad.append(f"{t['cases']} cases < {min_cases}")
 seeded = {"controller.senscon.dwell_s=0.0025": "poll_within_servo_cycle",
           "controller.senscon.dwell_s=0.0001": "adc_after_settling",
           "hardware.costs[5].worst_s=0.0018": "planner_step_deadline",
@@ -31,9 +38,11 @@ for r in rows:
     if r["class"] not in caught + ("consequence-free", "missed", "no-alarm"):
         bad.append(f"case {r['index']} ({r['change']}): class {r['class']}")
 found = {r["change"] for r in rows}
-bad += [f"seeded {m} not in the campaign" for m in seeded if m not in found]
-if t["caught_of_consequential"] < 0.8: bad.append(f"caught of consequential {t['caught_of_consequential']:.3f} < 0.8")
-if t["caught"] < 22: bad.append(f"caught {t['caught']} < 22")
+if "faults-campaign" in study:
+    bad += [f"seeded {m} not in the campaign" for m in seeded if m not in found]
+if t["caught_of_consequential"] < min_fraction:
+    bad.append(f"caught of consequential {t['caught_of_consequential']:.3f} < {min_fraction}")
+if t["caught"] < min_caught: bad.append(f"caught {t['caught']} < {min_caught}")
 if bad:
     sys.exit("faults campaign: " + "; ".join(bad))
 PY

@@ -42,6 +42,7 @@ void PlannerProcess::start_leg(const controller::PlannerParams& p, const Eigen::
 void PlannerProcess::activation(std::int64_t /*k*/) {
   const SimTime now = kernel_.now();
   // A skipped activation never runs: no step, no bytes, no overrun.
+  report_.planner_clock.note(now, period_.seconds() * (1.0 - drift_ppm_ * 1e-6));
   if (faults_) faults_->note_activation(scenario::FaultComputer::kPlanner, now);
   if (faults_ && faults_->planner_step_skipped(now)) return;
   if (busy_) {

@@ -34,7 +34,8 @@ PumaProcess::PumaProcess(Kernel& kernel, OwnerId puma_owner, OwnerId servo_owner
           kPrioServoInner, servo_owner, "servo.inner_tick",
           [this](Kernel&, std::int64_t) { inner_tick(); }),
       inner_period_(SimTime::from_seconds(1.0 / sc.arm.servo.inner_rate_hz)),
-      drift_ppm_(sc.computers.puma.drift_ppm) {}
+      drift_ppm_(sc.computers.puma.drift_ppm),
+      command_period_s_(sc.computers.puma.period.seconds()) {}
 
 void PumaProcess::retime(double extra_ppm) {
   const double ppm = drift_ppm_ + extra_ppm;
@@ -52,6 +53,7 @@ void PumaProcess::command_tick() {
   const models::PumaServo& servo = plant_.arm.servo();
   note_follow_smoothness();
   if (record_path_ && buses_.leg_active) record_path_point();
+  report_.puma_clock.note(kernel_.now(), command_period_s_ * (1.0 - drift_ppm_ * 1e-6));
   if (faults_) faults_->note_activation(scenario::FaultComputer::kPuma, kernel_.now());
   models::CommandBytes bytes = buses_.command_register;
   // A dropped command never reaches the servo: the cycle it would drive gets none.

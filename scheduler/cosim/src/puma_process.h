@@ -66,6 +66,7 @@ class PumaProcess {
   PeriodicTask command_task_, servo_task_;
   SimTime inner_period_;
   double drift_ppm_;  // the scenario's
+  double command_period_s_;
 };
 
 }  // namespace skinsim::scheduler::cosim

@@ -173,6 +173,7 @@ void SensconProcess::adc_start() {
 void SensconProcess::adc_read() {
   const SimTime now = kernel_.now();
   const hardware_models::ReadResult r = interface_.read(interface_state_, now);
+  if (!r.complete && report_.stale_adc_reads++ == 0) report_.first_stale_adc_read = now;
   pending_.push_back({poll_[poll_index_], r.code});
   const SimTime lookup_done = now + cost_("table_lookup");
   poll_index_ = (poll_index_ + 1) % poll_.size();

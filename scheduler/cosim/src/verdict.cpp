@@ -172,6 +172,25 @@ RunVerdict judge_run(const scenario::Scenario& s, const CosimResult& r) {
                        kTrackingCycles, leg.tracking_from.seconds(), leg.tracking_moved_deg,
                        leg.tracking_commanded_deg, leg.tracking_error, limit));
   }
+  if (r.stale_adc_reads > 0)
+    fail("adc_reads", "Senscon's sensor interface (ADC start)", r.first_stale_adc_read,
+         static_cast<double>(r.stale_adc_reads), 0.0, "count",
+         format("Senscon read the ADC byte %lld time(s) with no conversion finished since its "
+                "start byte (first at %.3f s): the start bit did not start the ADC, and each "
+                "such reading is an older conversion's",
+                static_cast<long long>(r.stale_adc_reads), r.first_stale_adc_read.seconds()));
+  const auto clock = [&](const ClockWatch& c, const char* who, const scenario::ClockParams& p) {
+    if (!(c.max_deviation_ppm > kClockToleranceppm)) return;
+    fail("clock_drift", format("%s clock", who), c.worst_at, c.max_deviation_ppm,
+         kClockToleranceppm, "ppm",
+         format("the %s's activations came %.6f ms apart at %.3f s where its %.6f ms clock at "
+                "its stated drift %g ppm would give %.6f ms: %.0f ppm off, beyond the %g ppm "
+                "a clock may drift unstated",
+                who, c.worst_interval_s * 1e3, c.worst_at.seconds(), p.period.seconds() * 1e3,
+                p.drift_ppm, c.nominal_s * 1e3, c.max_deviation_ppm, kClockToleranceppm));
+  };
+  clock(r.planner_clock, "Planner", s.computers.planner);
+  clock(r.puma_clock, "PUMA", s.computers.puma);
   if (r.status.reason == RunStatus::kError)
     fail("run_error", r.status.component, r.status.time, kNaN, kNaN, "",
          format("the run failed at %.3f s in %s: ", r.status.time.seconds(),

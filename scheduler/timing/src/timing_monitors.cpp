@@ -209,14 +209,18 @@ MonitorResult monitor_trace(const std::vector<EventRecord>& ev,
   const int ppm = std::max(1, cfg.pairs_per_module);
   int max_id = 0;
   for (const auto& s : samples) max_id = std::max(max_id, s.module * ppm + s.pair);
-  std::vector<SimTime> newest(static_cast<std::size_t>(max_id + 1), SimTime::ns(-1));
+  // A sample of the grounded input (a select of no module: a select bus fault) has its own id.
+  const auto id_of = [&](const AdcSampleRow& s) {
+    return static_cast<std::size_t>(s.module < 0 ? max_id + 1 : s.module * ppm + s.pair);
+  };
+  std::vector<SimTime> newest(static_cast<std::size_t>(max_id + 2), SimTime::ns(-1));
   std::vector<std::size_t> newest_commit(newest.size(), npos);
   std::size_t have = 0;
   std::size_t distinct = 0;
   {
     std::vector<bool> seen(newest.size(), false);
     for (const auto& s : samples) {
-      const auto id = static_cast<std::size_t>(s.module * ppm + s.pair);
+      const auto id = id_of(s);
       if (!seen[id]) ++distinct, seen[id] = true;
     }
   }
@@ -224,7 +228,7 @@ MonitorResult monitor_trace(const std::vector<EventRecord>& ev,
   const std::size_t commits = std::min(ix.commit.size(), samples.size());
   for (std::size_t a : accepted) {
     while (c < commits && ix.commit[c] < a) {
-      const auto id = static_cast<std::size_t>(samples[c].module * ppm + samples[c].pair);
+      const auto id = id_of(samples[c]);
       if (newest[id] < SimTime::ns(0)) ++have;
       newest[id] = samples[c].time;
       newest_commit[id] = ix.commit[c];
@@ -255,7 +259,7 @@ MonitorResult monitor_trace(const std::vector<EventRecord>& ev,
     std::vector<std::ptrdiff_t> last(newest.size(), -1);
     for (std::size_t k = 0; k < samples.size(); ++k) {
       const auto& s = samples[k];
-      const auto id = static_cast<std::size_t>(s.module * ppm + s.pair);
+      const auto id = id_of(s);
       const std::ptrdiff_t prev = last[id];
       last[id] = static_cast<std::ptrdiff_t>(k);
       if (!s.sensing || prev < 0 || samples[static_cast<std::size_t>(prev)].sensing) continue;

@@ -202,6 +202,18 @@ struct FaultRecord {
   bool opened = false, closed = false;  // whether the run reached its window's ends
 };
 
+// A computer's clock as the bus shows it: each interval between consecutive activations
+// against its nominal period at the scenario's drift (the nearest whole number of periods).
+struct ClockWatch {
+  double max_deviation_ppm = 0;  // largest |interval / nominal - 1| x 1e6
+  SimTime worst_at;              // the activation ending that interval
+  double worst_interval_s = 0, nominal_s = 0;
+  std::int64_t intervals = 0;
+  SimTime last = SimTime::ns(-1);  // the last activation (internal)
+  // Notes an activation at t of a clock whose nominal period is `nominal_s`.
+  void note(SimTime t, double nominal_s);
+};
+
 struct CosimResult {
   // Overall: the run-ending outcome (collision, timeout, aborted) if any, else unreachable
   // if a leg was, else reached.
@@ -214,7 +226,12 @@ struct CosimResult {
   RunStatus status;
   SampleStats samples;
   std::int64_t planner_steps = 0, planner_overruns = 0, polls = 0;
-  SimTime max_poll_time;  // longest full poll observed
+  // Reads of the ADC byte with no conversion finished since the start byte (a start bit
+  // that never rose): Senscon got the last conversion's byte again.
+  std::int64_t stale_adc_reads = 0;
+  SimTime first_stale_adc_read;
+  ClockWatch planner_clock, puma_clock;  // the Planner's activations, the PUMA's command ticks
+  SimTime max_poll_time;                 // longest full poll observed
   std::string fidelity;
   std::vector<PathPoint> path;         // with CosimOptions::record_path
   std::vector<PathEvent> path_events;  // with CosimOptions::record_path

@@ -17,7 +17,8 @@ namespace skinsim::scheduler {
 struct VerdictFailure {
   // The expect key: leg_results, min_clearance_m, min_clearance_fraction,
   // max_follow_turn_deg_mean, max_lost_contacts, max_tracking_error; or "contact" (the arm
-  // touched an obstacle) and "run_error" (the run ended in an error).
+  // touched an obstacle), "adc_reads" (stale ADC bytes read), "clock_drift" (a computer's
+  // clock off its stated drift) and "run_error" (the run ended in an error).
   std::string property;
   // Where the cause points: "skin pair 46 (module 2 pair 14)", "skin layout (dead zone)",
   // "planner", "planner (contour following)", "PUMA servo", or the failing component of a
@@ -39,6 +40,11 @@ struct RunVerdict {
 // The smoothness bound judges legs that followed at least this many PUMA command cycles
 // (1.8 s at 36 ms): the mean turn of fewer is one corner's turn, not a jerky follower.
 inline constexpr int kSmoothnessMinCycles = 50;
+
+// How far (ppm) a computer's activation intervals may stray from its period at its stated
+// drift (computers.*.drift_ppm) before the verdict names its clock: a quartz oscillator's
+// usual tolerance (SYSTEM.md gives none); the rounding to whole ns costs under 1 ppm.
+inline constexpr double kClockToleranceppm = 100.0;
 
 // The following distance the clearance fraction refers to: the skin's nominal distance
 // (hardware.optics.nominal_distance_in), in m.
