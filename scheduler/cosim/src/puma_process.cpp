@@ -69,6 +69,7 @@ void PumaProcess::command_tick() {
 // The same command latched a second time at its tick: it drives the cycle starting now (in
 // place of the one latched a tick earlier) and the next one.
 void PumaProcess::duplicate_command(const models::CommandBytes& bytes) {
+  report_.double_latch.note(kernel_.now(), "the command tick latched its command twice");
   plant_.arm.servo().on_command_tick(plant_.arm.state(), kernel_.now(), bytes);
   buses_.reported = plant_.reported();
 }

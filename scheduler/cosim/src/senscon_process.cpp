@@ -138,6 +138,7 @@ void SensconProcess::adc_start() {
                    bus_byte(controller::select_byte(e.module, e.pair, false), now));
   const auto w = interface_.write(interface_state_, now, bus_byte(e.select_byte, now));
   if (!w.starts_conversion) {  // a stuck start bit: no edge, the ADC keeps its last byte
+    if (report_.stale_adc_reads++ == 0) report_.first_stale_adc_read = now;
     const SimTime read_done = now + interface_.adc().conversion_time() + cost_("port_read");
     kernel_.schedule(read_done, kPrioComputers, owner_, "senscon.adc_read", [this] { adc_read(); });
     return;
@@ -151,9 +152,20 @@ void SensconProcess::adc_start() {
       interface_.convert(interface_state_, now, w, rx.analog_out_v(), rx.settled_analog_out_v());
   if (faults_) {  // the faulty ADC gives this byte to Senscon and to the trace
     faults_->note_sample(e.module, e.pair, now);
+    const int converted = s.code;  // what a sound converter gives for s.voltage_v
     s.code = faults_->adc_byte(s.code, now);
     if (interface_state_.pending) interface_state_.pending->code = s.code;
+    if (std::abs(s.code - converted) > 1)
+      report_.adc_mismatch.note(
+          now, "module " + std::to_string(s.module) + " pair " + std::to_string(s.pair) +
+                   " sampled " + std::to_string(s.voltage_v) + " V, a conversion to code " +
+                   std::to_string(converted) + ", and gave the byte " + std::to_string(s.code));
   }
+  if (w.module != e.module || w.fields.pair != e.pair)
+    report_.select_mismatch.note(now, "the poll table's module " + std::to_string(e.module) +
+                                          " pair " + std::to_string(e.pair) +
+                                          " was sampled as module " + std::to_string(w.module) +
+                                          " pair " + std::to_string(w.fields.pair));
   const bool sensing = program_.calibration().distance_m(s.code).has_value();
   std::optional<HeldSample> held;
   if (const hardware_models::Receiver* h =

@@ -179,6 +179,19 @@ RunVerdict judge_run(const scenario::Scenario& s, const CosimResult& r) {
                 "start byte (first at %.3f s): the start bit did not start the ADC, and each "
                 "such reading is an older conversion's",
                 static_cast<long long>(r.stale_adc_reads), r.first_stale_adc_read.seconds()));
+  const auto bus = [&](const CosimResult::BusCheck& c, const char* property, const char* component,
+                       const char* what) {
+    if (c.count == 0) return;
+    fail(property, component, c.first, static_cast<double>(c.count), 0.0, "count",
+         format("%s %lld time(s), first at %.3f s: %s", what, static_cast<long long>(c.count),
+                c.first.seconds(), c.what.c_str()));
+  };
+  bus(r.adc_mismatch, "adc_codes", "ADC (output byte)",
+      "the ADC's byte was more than 1 code from the conversion of the voltage it sampled");
+  bus(r.select_mismatch, "select_bus", "select bus (mux address / module select)",
+      "an ADC sample's latched module and pair differed from the poll table's entry");
+  bus(r.double_latch, "command_latches", "PUMA command interface",
+      "a PUMA command tick latched two commands");
   const auto clock = [&](const ClockWatch& c, const char* who, const scenario::ClockParams& p) {
     if (!(c.max_deviation_ppm > kClockToleranceppm)) return;
     fail("clock_drift", format("%s clock", who), c.worst_at, c.max_deviation_ppm,

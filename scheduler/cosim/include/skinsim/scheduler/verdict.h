@@ -17,7 +17,8 @@ namespace skinsim::scheduler {
 struct VerdictFailure {
   // The expect key: leg_results, min_clearance_m, min_clearance_fraction,
   // max_follow_turn_deg_mean, max_lost_contacts, max_tracking_error; or "contact" (the arm
-  // touched an obstacle), "adc_reads" (stale ADC bytes read), "clock_drift" (a computer's
+  // touched an obstacle), "adc_reads" (stale ADC bytes read), "adc_codes",
+  // "select_bus", "command_latches" (the bus checks of CosimResult), "clock_drift" (a computer's
   // clock off its stated drift) and "run_error" (the run ended in an error).
   std::string property;
   // Where the cause points: "skin pair 46 (module 2 pair 14)", "skin layout (dead zone)",
