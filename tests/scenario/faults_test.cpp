@@ -140,21 +140,21 @@ TEST(Faults, KindsTargetsAndParametersAreChecked) {
 TEST(Faults, TheNewKindsTargetsAndSizesAreCheckedAtTheKey) {
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: detector_blinded, module: 1, pair: 16, "
                            "ambient_a: 1e-5}\n"),
-            "t.yaml:2:50: error: faults[0].pair: expected a pair of "
+            "t.yaml:2:47: error: faults[0].pair: expected a pair of "
             "hardware.layout.pairs_per_module (0..15), got 16");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: detector_blinded, module: 1, pair: 2}\n"),
             "t.yaml:2:5: error: faults[0].ambient_a: missing required key");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: detector_blinded, module: 1, pair: 2, "
                            "ambient_a: 0}\n"),
-            "t.yaml:2:64: error: faults[0].ambient_a: expected a number in (0, 0.001], got 0");
+            "t.yaml:2:61: error: faults[0].ambient_a: expected a number in (0, 0.001] (A), got 0");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: module_reset, module: 5}\n"),
-            "t.yaml:2:37: error: faults[0].module: expected a module of hardware.layout "
+            "t.yaml:2:34: error: faults[0].module: expected a module of hardware.layout "
             "(0..4), got 5");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: vco_drift, module: 7, offset_hz: 100}\n"),
-            "t.yaml:2:34: error: faults[0].module: expected a module of hardware.layout "
+            "t.yaml:2:31: error: faults[0].module: expected a module of hardware.layout "
             "(0..4), got 7");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: vco_drift, module: 1, offset_hz: 0}\n"),
-            "t.yaml:2:48: error: faults[0].offset_hz: expected an offset other than 0 (a VCO "
+            "t.yaml:2:45: error: faults[0].offset_hz: expected an offset other than 0 (a VCO "
             "that does not drift)");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: select_bit_stuck, bit: 8, value: 0}\n"),
             "t.yaml:2:35: error: faults[0].bit: expected a bit of the 8-bit select bus (0..7), "
@@ -162,20 +162,20 @@ TEST(Faults, TheNewKindsTargetsAndSizesAreCheckedAtTheKey) {
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: select_bit_stuck, bit: 2}\n"),
             "t.yaml:2:5: error: faults[0].value: missing required key");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: clock_drift, computer: senscon, drift_ppm: 5}\n"),
-            "t.yaml:2:36: error: faults[0].computer: expected one of 'planner', 'puma', got "
+            "t.yaml:2:35: error: faults[0].computer: expected one of 'planner', 'puma', got "
             "'senscon'");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: clock_drift, computer: puma, drift_ppm: 2e5}\n"),
-            "t.yaml:2:59: error: faults[0].drift_ppm: expected a number in [-100000, 100000], "
+            "t.yaml:2:52: error: faults[0].drift_ppm: expected a number in [-1e+05, 1e+05] (ppm), "
             "got 2e5");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: module_reset, module: 1, from: 3 s, until: 1 s}\n"),
-            "t.yaml:2:58: error: faults[0].until: expected a time after from (3000000000 ns), "
+            "t.yaml:2:55: error: faults[0].until: expected a time after from (3000000000 ns), "
             "or 0 for the end of the run, got 1000000000 ns");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: module_reset, module: 1, pair: 3}\n"),
-            "t.yaml:2:46: error: faults[0].pair: not a key of kind module_reset (it takes "
+            "t.yaml:2:43: error: faults[0].pair: not a key of kind module_reset (it takes "
             "module, from, until)");
   EXPECT_EQ(diagnostics_of("faults:\n  - {kind: clock_drift, computer: puma, drift_ppm: 9, "
                            "bit: 1}\n"),
-            "t.yaml:2:63: error: faults[0].bit: not a key of kind clock_drift (it takes "
+            "t.yaml:2:60: error: faults[0].bit: not a key of kind clock_drift (it takes "
             "computer, drift_ppm, from, until)");
 }
 
