@@ -24,9 +24,10 @@ struct FaultTargets {
   int modules = 5, pairs_per_module = 16, adc_bits = 8;
 };
 
-// `spec.count` faults, the same for the same spec and targets: kind uniform over every kind;
+// `spec.count` faults, the same for the same spec and targets: kind uniform (below);
 // module, pair and bits uniform over the hardware; sizes log-uniform over the keys' ranges
-// (factor uniform in (0, 1)); a quarter of the windows the whole run.
+// (factor uniform in (0, 1)), to 3 digits; a quarter of the windows the whole run. Kinds come
+// in blocks of one of each kind, in a seeded order, so every kind is drawn as often.
 std::vector<scenario::FaultParams> random_faults(const RandomFaultsSpec& spec,
                                                  const FaultTargets& targets);
 

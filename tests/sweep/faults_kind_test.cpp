@@ -4,9 +4,14 @@
 // (analysis, monitors, verdict) with its tally and table.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <nlohmann/json.hpp>
 
 #include "../../sweep/src/campaign_check.h"
+#include "../../sweep/src/campaign_text.h"
+#include "../../sweep/src/fault_generator.h"
+#include "skinsim/scenario/load.h"
 #include "skinsim/sweep/cases.h"
 #include "skinsim/sweep/runner.h"
 #include "skinsim/traces/json_io.h"
@@ -71,6 +76,52 @@ TEST(FaultsKind, CasesAreTheBaseThenEachEntryAlone) {
       "other.yaml", std::string(kHeader) + "parameters:\n  - {key: sim.max_time, values: [3 s]}\n"
                                            "mutations: [\"controller.senscon.dwell_s=0.0025\"]\n"));
   EXPECT_NE(study_hash(s), study_hash(other));
+}
+
+// The random faults: the same for the same seed, every kind as often, each fault a valid
+// scenario entry (loaded back through the scenario's own keys and target checks), windows
+// inside the spec's ranges; and a random_faults: section makes one case per fault.
+TEST(FaultsKind, RandomFaultsAreSeededBalancedAndValid) {
+  detail::RandomFaultsSpec spec;
+  spec.seed = 7;
+  spec.count = 3 * scenario::kFaultKindNames.size();
+  const auto a = detail::random_faults(spec, {});
+  ASSERT_EQ(a.size(), spec.count);
+  std::map<scenario::FaultKind, int> kinds;
+  std::string list = "faults:\n";
+  for (const auto& f : a) {
+    ++kinds[f.kind];
+    list += "  - " + detail::fault_yaml(f) + "\n";
+    if (f.until > SimTime::ns(0)) {
+      EXPECT_LT(f.from, spec.from_max);
+      EXPECT_GE(f.until - f.from, SimTime::ms(10));
+      EXPECT_LE(f.until - f.from, spec.length_max + SimTime::us(1));
+    }
+  }
+  EXPECT_EQ(kinds.size(), scenario::kFaultKindNames.size());
+  for (const auto& [kind, n] : kinds) EXPECT_EQ(n, 3);
+  const auto loaded = scenario::load_scenario_from_string(list, "random.yaml", {});
+  ASSERT_TRUE(loaded.ok()) << scenario::format(loaded.diagnostics);
+  EXPECT_EQ(loaded.scenario.faults.size(), a.size());
+  const auto b = detail::random_faults(spec, {});
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_EQ(detail::fault_yaml(a[i]), detail::fault_yaml(b[i]));
+  spec.seed = 8;
+  const auto c = detail::random_faults(spec, {});
+  int same = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    same += detail::fault_yaml(a[i]) == detail::fault_yaml(c[i]);
+  EXPECT_LT(same, 3);
+
+  TempDir dir;
+  dir.write("base.yaml", "name: base\n");
+  const Study s = load_study_or_throw(
+      dir.write("study.yaml", std::string(kHeader) + "random_faults: {seed: 7, count: 5}\n"));
+  ASSERT_EQ(s.campaign.size(), 5u);
+  EXPECT_EQ(s.campaign[0].name.rfind("random 0: ", 0), 0u) << s.campaign[0].name;
+  EXPECT_EQ(
+      errors_of(dir, std::string(kHeader) + "random_faults: {seed: 1, count: 0}\n"),
+      "study.yaml:2:33: error: random_faults.count: expected an integer in [1, 10000], got 0");
 }
 
 TEST(FaultsKind, Diagnostics) {

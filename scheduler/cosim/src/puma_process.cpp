@@ -58,6 +58,12 @@ void PumaProcess::command_tick() {
   models::CommandBytes bytes = buses_.command_register;
   // A dropped command never reaches the servo: the cycle it would drive gets none.
   if (faults_ && faults_->servo_command_dropped(kernel_.now())) bytes = {0, 0};
+  if (bytes != buses_.command_register)
+    report_.command_mismatch.note(
+        kernel_.now(), "the command register held (" + std::to_string(buses_.command_register[0]) +
+                           ", " + std::to_string(buses_.command_register[1]) +
+                           ") and the PUMA latched (" + std::to_string(bytes[0]) + ", " +
+                           std::to_string(bytes[1]) + ")");
   servo.on_command_tick(plant_.arm.state(), kernel_.now(), bytes);
   buses_.reported = plant_.reported();
   note_tracking();  // the position just reported, the planner's bytes in the register

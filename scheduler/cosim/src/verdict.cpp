@@ -192,6 +192,8 @@ RunVerdict judge_run(const scenario::Scenario& s, const CosimResult& r) {
       "an ADC sample's latched module and pair differed from the poll table's entry");
   bus(r.double_latch, "command_latches", "PUMA command interface",
       "a PUMA command tick latched two commands");
+  bus(r.command_mismatch, "command_latches", "PUMA command interface",
+      "a PUMA command tick latched another command than the command register's");
   const auto clock = [&](const ClockWatch& c, const char* who, const scenario::ClockParams& p) {
     if (!(c.max_deviation_ppm > kClockToleranceppm)) return;
     fail("clock_drift", format("%s clock", who), c.worst_at, c.max_deviation_ppm,

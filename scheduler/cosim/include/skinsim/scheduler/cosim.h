@@ -230,10 +230,11 @@ struct CosimResult {
   // that never rose): Senscon got the last conversion's byte again.
   std::int64_t stale_adc_reads = 0;
   SimTime first_stale_adc_read;
-  ClockWatch planner_clock, puma_clock;
+  ClockWatch planner_clock, puma_clock;  // the Planner's activations, the PUMA's command ticks
   // Bus checks a logic analyser makes (the run verdict's): an ADC byte more than 1 code from
   // the conversion of the voltage it sampled; a sample whose latched (module, pair) is not
-  // the poll table's entry; a PUMA command tick that latched two commands.
+  // the poll table's entry; a PUMA command tick that latched two commands, or another command
+  // than the register's.
   struct BusCheck {
     std::int64_t count = 0;
     SimTime first;
@@ -242,8 +243,7 @@ struct CosimResult {
       if (count++ == 0) first = t, what = text;
     }
   };
-  BusCheck adc_mismatch, select_mismatch,
-      double_latch;       // the Planner's activations, the PUMA's command ticks
+  BusCheck adc_mismatch, select_mismatch, double_latch, command_mismatch;
   SimTime max_poll_time;  // longest full poll observed
   std::string fidelity;
   std::vector<PathPoint> path;         // with CosimOptions::record_path
