@@ -343,3 +343,71 @@ TEST(Faults, WindowsAreRecordedInTheEventTraceAndNoFaultsMeansNoFaultEvent) {
 
 }  // namespace
 }  // namespace skinsim::scheduler
+
+namespace skinsim::scheduler {
+namespace {
+
+// The kinds of the second part, each against the fault-free run: a stuck select bit samples
+// the pair the stuck address names (bit 0 at 1: pair 2k+1 in place of 2k) and the verdict's
+// bus check counts it; a held reset reads the no-light code 255 of the module in its window;
+// a clock fault changes the activation intervals by its drift (the verdict's clock check
+// measures it); a VCO drift changes no sample at all (no light between modules here).
+TEST(Faults, SelectResetClockAndVcoFaultsActWhereTheHardwareWould) {
+  FaultParams sel = fault(FaultKind::kSelectBitStuck, 300, 600);
+  sel.bit = 0;
+  sel.value = 1;
+  scenario::Scenario s = motion();
+  s.faults = {sel};
+  const Traces a = run(s, "select");
+  std::size_t in_window = 0;
+  for (std::size_t i = 0; i < a.samples.rows(); ++i) {
+    const std::int64_t t = time_ns(a.samples, i);
+    if (t < 300 * kMs + 2 * kMs || t >= 600 * kMs) continue;
+    ++in_window;
+    EXPECT_EQ(static_cast<int>(at(a.samples, "pair", i)) % 2, 1) << "row " << i;
+  }
+  EXPECT_GT(in_window, 100u);
+  EXPECT_GT(a.result.select_mismatch.count, 0);
+  EXPECT_EQ(sound().result.select_mismatch.count, 0);
+
+  FaultParams reset = fault(FaultKind::kModuleReset, 300, 600);
+  reset.module = 2;
+  s.faults = {reset};
+  const Traces b = run(s, "reset");
+  std::size_t module2 = 0, module2_sound_below = 0;
+  for (std::size_t i = 0; i < b.samples.rows(); ++i) {
+    const std::int64_t t = time_ns(b.samples, i);
+    if (t < 300 * kMs || t >= 600 * kMs || at(b.samples, "module", i) != 2) continue;
+    ++module2;
+    EXPECT_EQ(at(b.samples, "code_count", i), 255) << "row " << i;
+  }
+  for (std::size_t i = 0; i < sound().samples.rows(); ++i) {
+    const std::int64_t t = time_ns(sound().samples, i);
+    if (t >= 300 * kMs && t < 600 * kMs && at(sound().samples, "module", i) == 2 &&
+        at(sound().samples, "code_count", i) < 255)
+      ++module2_sound_below;
+  }
+  EXPECT_GT(module2, 100u);
+  EXPECT_GT(module2_sound_below, 0u);  // the fault-free module sees the box in that window
+
+  FaultParams clock = fault(FaultKind::kClockDrift, 300, 600);
+  clock.computer = scenario::FaultComputer::kPuma;
+  clock.drift_ppm = 20000;
+  s.faults = {clock};
+  const Traces c = run(s, "clock");
+  EXPECT_NEAR(c.result.puma_clock.max_deviation_ppm, 20000, 1);
+  EXPECT_NEAR(c.result.puma_clock.worst_interval_s, 0.036 * (1 - 0.02), 1e-9);
+  EXPECT_LT(sound().result.puma_clock.max_deviation_ppm, 1.0);
+  EXPECT_LT(sound().result.planner_clock.max_deviation_ppm, 1.0);
+
+  FaultParams vco = fault(FaultKind::kVcoDrift, 300, 600);
+  vco.module = 2;
+  vco.offset_hz = 2000;
+  s.faults = {vco};
+  const Traces d = run(s, "vco");
+  EXPECT_EQ(same_samples_until(d, sound(), 1500 * kMs), sound().samples.rows());
+  EXPECT_GT(d.result.faults.at(0).acted, 0);
+}
+
+}  // namespace
+}  // namespace skinsim::scheduler
