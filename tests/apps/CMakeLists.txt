@@ -58,7 +58,7 @@ app_script_test(faults_campaign faults_campaign_check.sh)
 # The random faults' campaign (seeded generator, docs/verification.md "Random faults").
 add_test(NAME faults_random_campaign
   COMMAND bash ${apps_dir}/faults_campaign_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR}
-    studies/faults-random.yaml 40 0 0)
+    studies/faults-random.yaml 40 15 0.85)
 set_tests_properties(faults_random_campaign PROPERTIES TIMEOUT 900 LABELS long)
 # Issue 21: the hostile-input corpus (tests/apps/hostile/*.cases, one case per line), the
 # signals (SIGINT/SIGTERM stop run, timing, study cleanly: 130/143, no staging left) and

@@ -61,6 +61,44 @@ CosimResult passing() {
 
 TEST(RunVerdict, DefaultsPassASoundRun) { EXPECT_TRUE(judge_run(two_legs(), passing()).met()); }
 
+// The bus checks and the clock check (docs/verification.md, "Checks added for the campaign"):
+// each count names its property, component, first time and count; a clock within 100 ppm of
+// its stated drift passes, one beyond fails with both intervals.
+TEST(RunVerdict, BusAndClockChecksNameTheirComponent) {
+  const scenario::Scenario s = two_legs();
+  CosimResult r = passing();
+  r.double_latch.note(SimTime::ms(720), "the command tick latched its command twice");
+  r.double_latch.note(SimTime::ms(756), "later");
+  r.stale_adc_reads = 3;
+  r.first_stale_adc_read = SimTime::ms(400);
+  RunVerdict v = judge_run(s, r);
+  ASSERT_EQ(v.failures.size(), 2u);
+  EXPECT_EQ(v.failures[0].property, "adc_reads");
+  EXPECT_EQ(v.failures[0].value, 3);
+  EXPECT_EQ(v.failures[1].property, "command_latches");
+  EXPECT_EQ(v.failures[1].component, "PUMA command interface");
+  EXPECT_DOUBLE_EQ(v.failures[1].time_s, 0.72);
+  EXPECT_NE(v.failures[1].text.find("2 time(s), first at 0.720 s"), std::string::npos)
+      << v.failures[1].text;
+
+  r = passing();
+  // A 36 ms clock: 36.0035 ms apart is 97 ppm (passes), 36.0037 ms (103 ppm) fails.
+  r.puma_clock.note(SimTime::ns(0), 0.036);
+  r.puma_clock.note(SimTime::ns(36003500), 0.036);
+  EXPECT_TRUE(judge_run(s, r).met()) << r.puma_clock.max_deviation_ppm;
+  r.puma_clock.note(SimTime::ns(36003500 + 36003700), 0.036);
+  v = judge_run(s, r);
+  ASSERT_EQ(v.failures.size(), 1u);
+  EXPECT_EQ(v.failures[0].property, "clock_drift");
+  EXPECT_EQ(v.failures[0].component, "PUMA clock");
+  EXPECT_NEAR(v.failures[0].value, 102.8, 0.1);
+  // A task that skipped whole periods (between legs) is judged per period.
+  CosimResult q = passing();
+  q.planner_clock.note(SimTime::ms(0), 0.0016);
+  q.planner_clock.note(SimTime::us(16000), 0.0016);
+  EXPECT_TRUE(judge_run(s, q).met());
+}
+
 TEST(RunVerdict, ClearanceBelowTheFractionOfTheFollowingDistanceNamesTheNumbers) {
   const scenario::Scenario s = two_legs();
   CosimResult r = passing();
