@@ -151,7 +151,8 @@ host:
 sim:
   max_time: 17.5 s
 )";
-    // One fault of every kind, on the pairs that see the box.
+    // One fault of every kind, on the pairs that see the box; but vco_drift, whose offset
+    // changes nothing in a run (no light between modules: docs/faults.md).
     b["faults"] = std::string(kMotionYaml) + R"(faults:
   - {kind: dead_led, module: 2, pair: 8, from: 0.3 s, until: 0.8 s}
   - {kind: dead_detector, module: 2, pair: 9, from: 0.3 s, until: 0.8 s}
@@ -162,6 +163,10 @@ sim:
   - {kind: planner_step_late, delay: 1 ms, from: 0.6 s, until: 0.62 s}
   - {kind: servo_command_dropped, from: 0.7 s, until: 0.75 s}
   - {kind: servo_command_duplicated, from: 0.8 s, until: 0.85 s}
+  - {kind: detector_blinded, module: 2, pair: 11, ambient_a: 1e-5, ripple_a: 1e-6, from: 0.3 s, until: 0.8 s}
+  - {kind: select_bit_stuck, bit: 1, value: 1, from: 0.9 s, until: 0.92 s}
+  - {kind: clock_drift, computer: planner, drift_ppm: 5000, from: 0.3 s, until: 0.9 s}
+  - {kind: module_reset, module: 2, from: 0.95 s, until: 0.97 s}
 )";
     // The default timing section spelled out, so its keys exist.
     scenario::Scenario sc =
