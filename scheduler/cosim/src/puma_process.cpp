@@ -32,7 +32,17 @@ PumaProcess::PumaProcess(Kernel& kernel, OwnerId puma_owner, OwnerId servo_owner
                                         SimTime::from_seconds(1.0 / sc.arm.servo.inner_rate_hz),
                                         sc.computers.puma.drift_ppm),
           kPrioServoInner, servo_owner, "servo.inner_tick",
-          [this](Kernel&, std::int64_t) { inner_tick(); }) {}
+          [this](Kernel&, std::int64_t) { inner_tick(); }),
+      inner_period_(SimTime::from_seconds(1.0 / sc.arm.servo.inner_rate_hz)),
+      drift_ppm_(sc.computers.puma.drift_ppm),
+      command_period_s_(sc.computers.puma.period.seconds()) {}
+
+void PumaProcess::retime(double extra_ppm) {
+  const double ppm = drift_ppm_ + extra_ppm;
+  servo_task_.retime(kernel_, PeriodicClock::from_drift_ppm(SimTime::ns(0), inner_period_, ppm));
+  command_task_.retime(
+      kernel_, PeriodicClock::from_drift_ppm(SimTime::ns(0), command_task_.clock().period(), ppm));
+}
 
 void PumaProcess::start() {
   servo_task_.start(kernel_);
@@ -43,9 +53,17 @@ void PumaProcess::command_tick() {
   const models::PumaServo& servo = plant_.arm.servo();
   note_follow_smoothness();
   if (record_path_ && buses_.leg_active) record_path_point();
+  report_.puma_clock.note(kernel_.now(), command_period_s_ * (1.0 - drift_ppm_ * 1e-6));
+  if (faults_) faults_->note_activation(scenario::FaultComputer::kPuma, kernel_.now());
   models::CommandBytes bytes = buses_.command_register;
   // A dropped command never reaches the servo: the cycle it would drive gets none.
   if (faults_ && faults_->servo_command_dropped(kernel_.now())) bytes = {0, 0};
+  if (bytes != buses_.command_register)
+    report_.command_mismatch.note(
+        kernel_.now(), "the command register held (" + std::to_string(buses_.command_register[0]) +
+                           ", " + std::to_string(buses_.command_register[1]) +
+                           ") and the PUMA latched (" + std::to_string(bytes[0]) + ", " +
+                           std::to_string(bytes[1]) + ")");
   servo.on_command_tick(plant_.arm.state(), kernel_.now(), bytes);
   buses_.reported = plant_.reported();
   note_tracking();  // the position just reported, the planner's bytes in the register
@@ -57,6 +75,7 @@ void PumaProcess::command_tick() {
 // The same command latched a second time at its tick: it drives the cycle starting now (in
 // place of the one latched a tick earlier) and the next one.
 void PumaProcess::duplicate_command(const models::CommandBytes& bytes) {
+  report_.double_latch.note(kernel_.now(), "the command tick latched its command twice");
   plant_.arm.servo().on_command_tick(plant_.arm.state(), kernel_.now(), bytes);
   buses_.reported = plant_.reported();
 }

@@ -77,7 +77,7 @@ void SensconProcess::begin_entry(SimTime t) {
 void SensconProcess::select_latched() {
   const SimTime now = kernel_.now();
   const controller::PollEntry& e = poll_[poll_index_];
-  const std::uint8_t byte = controller::select_byte(e.module, e.pair, false);
+  const std::uint8_t byte = bus_byte(controller::select_byte(e.module, e.pair, false), now);
   const auto w = interface_.write(interface_state_, now, byte);
   buses_.mux_address = w.fields.pair;
   if (traces_) traces_->select_byte(now, byte);
@@ -92,6 +92,20 @@ void SensconProcess::select_latched() {
   pending_.clear();
   commit_index_ = 0;
   commit_next();
+}
+
+// The byte the interface latches for `byte` written at t (a stuck select bit).
+std::uint8_t SensconProcess::bus_byte(std::uint8_t byte, SimTime t) {
+  return faults_ ? faults_->select_byte(byte, t) : byte;
+}
+
+// A select fault's window opened between latch and start: every module to the new pair.
+void SensconProcess::relight_all(int pair) {
+  const SimTime now = kernel_.now();
+  buses_.mux_address = pair;
+  const models::JointAngles q = plant_.true_angles();
+  for (int m = 0; m < plant_.skin.modules(); ++m) plant_.light(m, pair, q, 0.0, now);
+  if (traces_) traces_->mux_address(now, pair);
 }
 
 // Commits the next tangent record of the previous address, or waits out the dwell.
@@ -121,17 +135,40 @@ void SensconProcess::adc_start() {
   const SimTime now = kernel_.now();
   const controller::PollEntry& e = poll_[poll_index_];
   // Bring bit 7 low first (in the same write cycle) so this write is a rising edge.
-  interface_.write(interface_state_, now, controller::select_byte(e.module, e.pair, false));
-  const auto w = interface_.write(interface_state_, now, e.select_byte);
-  if (traces_) traces_->select_byte(now, e.select_byte);
-  const auto& rx = plant_.skin.receiver(e.module);
+  interface_.write(interface_state_, now,
+                   bus_byte(controller::select_byte(e.module, e.pair, false), now));
+  const std::uint8_t start = bus_byte(e.select_byte, now);
+  const auto w = interface_.write(interface_state_, now, start);
+  if (traces_) traces_->select_byte(now, start);
+  if (!w.starts_conversion) {  // a stuck start bit: no edge, the ADC keeps its last byte
+    if (report_.stale_adc_reads++ == 0) report_.first_stale_adc_read = now;
+    const SimTime read_done = now + interface_.adc().conversion_time() + cost_("port_read");
+    kernel_.schedule(read_done, kPrioComputers, owner_, "senscon.adc_read", [this] { adc_read(); });
+    return;
+  }
+  // The module and pair the bus selected: the polled ones unless a select bit is stuck.
+  const int module = w.module >= 0 ? w.module : e.module;
+  if (faults_ && w.fields.pair != buses_.mux_address) relight_all(w.fields.pair);
+  if (faults_ && faults_->module_in_reset(module, now)) plant_.skin.restart(module);
+  const auto& rx = plant_.skin.receiver(module);
   hardware_models::AdcSample s =
       interface_.convert(interface_state_, now, w, rx.analog_out_v(), rx.settled_analog_out_v());
   if (faults_) {  // the faulty ADC gives this byte to Senscon and to the trace
     faults_->note_sample(e.module, e.pair, now);
+    const int converted = s.code;  // what a sound converter gives for s.voltage_v
     s.code = faults_->adc_byte(s.code, now);
     if (interface_state_.pending) interface_state_.pending->code = s.code;
+    if (std::abs(s.code - converted) > 1)
+      report_.adc_mismatch.note(
+          now, "module " + std::to_string(s.module) + " pair " + std::to_string(s.pair) +
+                   " sampled " + std::to_string(s.voltage_v) + " V, a conversion to code " +
+                   std::to_string(converted) + ", and gave the byte " + std::to_string(s.code));
   }
+  if (w.module != e.module || w.fields.pair != e.pair)
+    report_.select_mismatch.note(now, "the poll table's module " + std::to_string(e.module) +
+                                          " pair " + std::to_string(e.pair) +
+                                          " was sampled as module " + std::to_string(w.module) +
+                                          " pair " + std::to_string(w.fields.pair));
   const bool sensing = program_.calibration().distance_m(s.code).has_value();
   std::optional<HeldSample> held;
   if (const hardware_models::Receiver* h =
@@ -141,7 +178,7 @@ void SensconProcess::adc_start() {
                       plant_.skin.input_changed_since_hold(e.module)};
   }
   note_sample(s, sensing, held);
-  if (optics_check_) check_optics(e.module, rx.settled_analog_out_v());
+  if (optics_check_) check_optics(module, rx.settled_analog_out_v());
   if (traces_) traces_->conversion(now, e.module, s.ready);
   const SimTime read_done = s.ready + cost_("port_read");
   kernel_.schedule(read_done, kPrioComputers, owner_, "senscon.adc_read", [this] { adc_read(); });
@@ -151,6 +188,7 @@ void SensconProcess::adc_start() {
 void SensconProcess::adc_read() {
   const SimTime now = kernel_.now();
   const hardware_models::ReadResult r = interface_.read(interface_state_, now);
+  if (!r.complete && report_.stale_adc_reads++ == 0) report_.first_stale_adc_read = now;
   pending_.push_back({poll_[poll_index_], r.code});
   const SimTime lookup_done = now + cost_("table_lookup");
   poll_index_ = (poll_index_ + 1) % poll_.size();
