@@ -191,6 +191,7 @@ controller:
     target_capture_deg: 5               # [deg] following within this of T with the way free: leave for T
     veto_lookahead_v: 0.75              # [V] a crossed contact vetoes when Vs - reference is within this times d . N
     veto_min_rate: 0.25                 # a contact beyond the reference vetoes only moves with d . N at least this
+    veto_lever_ref_m: 0.5               # [m] link-1 contacts with a smaller lever (m/rad) get the look-ahead times lever / this; 0 = off
     follow_continuity_deg: 90           # [deg] contacts within this of the last followed normal are tried first
     hit_return_window_deg: 3            # [deg] returns to H count after 4 of these of path since H
     upper_width_m: 0.15                 # [m] assumed upper-arm width

@@ -32,8 +32,7 @@ bool crosses(const Eigen::Vector2d& d, const Contact& c, double tolerance) {
 bool vetoes(const Eigen::Vector2d& d, const Contact& c, const PlannerParams& p) {
   const double rate = d.dot(c.normal);
   if (c.vs_v > p.reference_v && rate < p.veto_min_rate) return false;  // passed at a slant
-  return rate > p.crossing_tolerance &&
-         c.vs_v - p.reference_v <= lookahead_v(c, p) * rate;
+  return rate > p.crossing_tolerance && c.vs_v - p.reference_v <= lookahead_v(c, p) * rate;
 }
 
 double lookahead_v(const Contact& c, const PlannerParams& p) {

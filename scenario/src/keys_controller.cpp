@@ -135,7 +135,8 @@ void visit(ParamVisitor& v, PlannerParams& p) {
   v.number("veto_min_rate", p.veto_min_rate, Range::closed(0, 1), "",
            "a contact beyond the reference vetoes only moves with d . N at least this");
   v.number("veto_lever_ref_m", p.veto_lever_ref_m, Range::closed(0, 100), "m",
-           "contacts with a smaller lever (m/rad) get the look-ahead times lever / this; 0 = off");
+           "link-1 contacts with a smaller lever (m/rad) get the look-ahead times lever / this; 0 "
+           "= off");
   v.number("follow_continuity_deg", p.follow_continuity_deg, Range::closed(0, 180), "deg",
            "contacts within this of the last followed normal are tried first");
   v.number("hit_return_window_deg", p.hit_return_window_deg, {0.0, 360.0, true, false}, "deg",

@@ -257,8 +257,8 @@ TEST(StepPlanner, FarWallLookAheadScalesWithThePairsLever) {
   for (double slant_deg : {30.0, 60.0, 89.0})
     for (double margin : {0.05, 0.1, 0.2, 0.4, 0.6, 0.7}) {
       const bool at_ref = vetoed(slant_deg, 3.0 + margin, p.veto_lever_ref_m);
-      EXPECT_EQ(vetoed(slant_deg, 3.0 + margin, 0.0), at_ref);       // unknown lever
-      EXPECT_EQ(vetoed(slant_deg, 3.0 + margin, 2.0), at_ref);       // above the reference
+      EXPECT_EQ(vetoed(slant_deg, 3.0 + margin, 0.0), at_ref);  // unknown lever
+      EXPECT_EQ(vetoed(slant_deg, 3.0 + margin, 2.0), at_ref);  // above the reference
       vetoes_at_ref += at_ref;
       for (double lever : {0.05, 0.1, 0.25}) {
         const bool small = vetoed(slant_deg, 3.0 + margin * lever / p.veto_lever_ref_m, lever);

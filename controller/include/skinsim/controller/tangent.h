@@ -44,8 +44,8 @@ struct Tangent {
   bool ok = false;
   Eigen::Vector2d direction = Eigen::Vector2d::Zero();        // unit, "left" orientation
   Eigen::Vector2d obstacle_normal = Eigen::Vector2d::Zero();  // unit, into the obstacle
-  double lever_m = 0;  // |constraint row|: the pair's distance change per rad along the normal
-  const char* reason = "";                                    // why not ok
+  double lever_m = 0;       // |constraint row|: the pair's distance change per rad along the normal
+  const char* reason = "";  // why not ok
 };
 
 // Type I: a pair on link 1 at distance s_m from J1 whose normal is psi from the link.
