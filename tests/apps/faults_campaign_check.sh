@@ -8,8 +8,8 @@
 #   faults_campaign_check.sh SKINSIM SOURCE_DIR [STUDY MIN_CASES MIN_CAUGHT MIN_FRACTION]
 set -euo pipefail
 skinsim="$1"; root="$2"
-study="${3:-studies/faults-campaign.yaml}"; min_cases="${4:-60}"; min_caught="${5:-40}"
-min_fraction="${6:-0.9}"
+study="${3:-studies/faults-campaign.yaml}"; min_cases="${4:-65}"; min_caught="${5:-45}"
+min_fraction="${6:-0.95}"
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
 "$skinsim" study "$root/$study" -o "$tmp/out" -j 2 -q
 python3 - "$tmp/out" "$study" "$min_cases" "$min_caught" "$min_fraction" <<'PY'
