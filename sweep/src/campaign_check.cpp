@@ -12,6 +12,7 @@
 
 #include "case_work_dir.h"
 #include "skinsim/core/error.h"
+#include "skinsim/core/printf_format.h"
 #include "skinsim/core/units.h"
 #include "skinsim/scheduler/stall_stop.h"
 #include "skinsim/traces/hash.h"
@@ -23,19 +24,10 @@ namespace {
 namespace fs = std::filesystem;
 namespace tm = scheduler::timing;
 
-std::string format(const char* f, ...) __attribute__((format(printf, 1, 2)));
-std::string format(const char* f, ...) {
-  char buf[1024];
-  va_list args;
-  va_start(args, f);
-  std::vsnprintf(buf, sizeof buf, f, args);
-  va_end(args);
-  return buf;
-}
-
 // A constraint's quantity in its unit: durations in ms, settling in ADC counts.
 std::string amount(double value, const std::string& unit) {
-  return unit == "ns" ? format("%.3f ms", value * 1e-6) : format("%.2f counts", value);
+  return unit == "ns" ? printf_format("%.3f ms", value * 1e-6)
+                      : printf_format("%.2f counts", value);
 }
 
 std::string constraint_name(const tm::ConstraintVerdict& v) {
@@ -57,11 +49,12 @@ void analysis_failures(const tm::Verification& t, std::vector<CheckFailure>& out
   if (!(s.travel_analytic_m < s.margin_m))
     out.push_back(
         {"safety", "timing model: obstacle_to_motion",
-         format("safety: the worst-case reaction %.1f ms at the fastest approach "
-                "%.3f m/s, with the servo's stopping distance, travels %.1f mm > the distance "
-                "budget %.1f mm",
-                s.reaction_worst_analytic.seconds() * 1e3, s.speed_m_s, s.travel_analytic_m * 1e3,
-                s.margin_m * 1e3),
+         printf_format(
+             "safety: the worst-case reaction %.1f ms at the fastest approach "
+             "%.3f m/s, with the servo's stopping distance, travels %.1f mm > the distance "
+             "budget %.1f mm",
+             s.reaction_worst_analytic.seconds() * 1e3, s.speed_m_s, s.travel_analytic_m * 1e3,
+             s.margin_m * 1e3),
          0.0});
 }
 
@@ -73,19 +66,19 @@ void monitor_failures(const tm::Verification& t, std::vector<CheckFailure>& out)
     const std::string who = "monitor: " + v.analysis.constraint.target;
     if (overrun && v.observed > 0) {
       out.push_back({v.analysis.constraint.name, who,
-                     format("%s: %.0f overrun(s) observed in the run, the first at %.3f s",
-                            constraint_name(v).c_str(), v.observed, when),
+                     printf_format("%s: %.0f overrun(s) observed in the run, the first at %.3f s",
+                                   constraint_name(v).c_str(), v.observed, when),
                      when});
     } else if (!overrun && v.occurrences > 0 && v.observed > v.analysis.limit) {
       out.push_back({v.analysis.constraint.name, who,
                      constraint_name(v) + ": observed " + amount(v.observed, v.analysis.unit) +
-                         format(" at %.3f s", when) + " > limit " +
+                         printf_format(" at %.3f s", when) + " > limit " +
                          amount(v.analysis.limit, v.analysis.unit),
                      when});
     } else if (!overrun && v.analysis_error) {
       out.push_back({v.analysis.constraint.name, who,
                      constraint_name(v) + ": observed " + amount(v.observed, v.analysis.unit) +
-                         format(" at %.3f s", when) + " above the analysis' worst case " +
+                         printf_format(" at %.3f s", when) + " above the analysis' worst case " +
                          amount(v.analysis.analytic, v.analysis.unit) + " (limit " +
                          amount(v.analysis.limit, v.analysis.unit) +
                          "): the run breaks the timing model",
@@ -94,12 +87,13 @@ void monitor_failures(const tm::Verification& t, std::vector<CheckFailure>& out)
   }
   const tm::SafetyVerdict& s = t.safety;
   if (!(s.travel_observed_m < s.margin_m))
-    out.push_back({"safety", "monitor: obstacle_to_motion",
-                   format("safety: the observed reaction %.1f ms at the fastest approach %.3f "
-                          "m/s travels %.1f mm > the distance budget %.1f mm",
-                          s.reaction_worst_observed.seconds() * 1e3, s.speed_m_s,
-                          s.travel_observed_m * 1e3, s.margin_m * 1e3),
-                   0.0});
+    out.push_back(
+        {"safety", "monitor: obstacle_to_motion",
+         printf_format("safety: the observed reaction %.1f ms at the fastest approach %.3f "
+                       "m/s travels %.1f mm > the distance budget %.1f mm",
+                       s.reaction_worst_observed.seconds() * 1e3, s.speed_m_s,
+                       s.travel_observed_m * 1e3, s.margin_m * 1e3),
+         0.0});
   std::stable_sort(out.begin(), out.end(), [](const CheckFailure& a, const CheckFailure& b) {
     return a.time_s < b.time_s;
   });
@@ -149,10 +143,11 @@ void margin_effect(std::vector<Effect>& out, const std::string& what, double bas
   const double margin = upper ? limit - mine : mine - limit;
   if (!(base_margin > 0) || !std::isfinite(base_margin) || !std::isfinite(margin)) return;
   const double used = (base_margin - margin) / base_margin;
-  out.push_back({used, format("%s %.3g %s against %.3g %s fault-free (limit %.3g %s): %.0f %% of "
-                              "its margin used",
-                              what.c_str(), mine * scale, unit.c_str(), base * scale, unit.c_str(),
-                              limit * scale, unit.c_str(), 100 * used)});
+  out.push_back(
+      {used, printf_format("%s %.3g %s against %.3g %s fault-free (limit %.3g %s): %.0f %% of "
+                           "its margin used",
+                           what.c_str(), mine * scale, unit.c_str(), base * scale, unit.c_str(),
+                           limit * scale, unit.c_str(), 100 * used)});
 }
 
 void change_effect(std::vector<Effect>& out, const std::string& what, double base, double mine,
@@ -160,8 +155,8 @@ void change_effect(std::vector<Effect>& out, const std::string& what, double bas
   if (!(base > 0)) return;
   const double change = std::abs(mine - base) / base;
   out.push_back(
-      {change, format("%s %.3g %s against %.3g %s fault-free (%.0f %% changed)", what.c_str(), mine,
-                      unit.c_str(), base, unit.c_str(), 100 * change)});
+      {change, printf_format("%s %.3g %s against %.3g %s fault-free (%.0f %% changed)",
+                             what.c_str(), mine, unit.c_str(), base, unit.c_str(), 100 * change)});
 }
 
 // Every quantity the run verdict bounds, each leg's duration (bounded by its timeout) and
@@ -172,11 +167,12 @@ std::vector<Effect> effects(const CheckedRun& c, const CheckedRun& base,
   const scheduler::CosimResult &r = c.run, &b = base.run;
   for (std::size_t i = 0; i < std::min(r.legs.size(), b.legs.size()); ++i)
     if (r.legs[i].result != b.legs[i].result)
-      out.push_back({1.0, format("leg %zu ended %s, fault-free %s", i,
-                                 scenario::to_string(r.legs[i].result).c_str(),
-                                 scenario::to_string(b.legs[i].result).c_str())});
+      out.push_back({1.0, printf_format("leg %zu ended %s, fault-free %s", i,
+                                        scenario::to_string(r.legs[i].result).c_str(),
+                                        scenario::to_string(b.legs[i].result).c_str())});
   if (r.legs.size() != b.legs.size())
-    out.push_back({1.0, format("%zu leg(s) run, fault-free %zu", r.legs.size(), b.legs.size())});
+    out.push_back(
+        {1.0, printf_format("%zu leg(s) run, fault-free %zu", r.legs.size(), b.legs.size())});
   const double clearance_limit =
       std::max(sc.expect.min_clearance_m,
                sc.expect.min_clearance_fraction * scheduler::following_distance_m(sc));
@@ -184,7 +180,7 @@ std::vector<Effect> effects(const CheckedRun& c, const CheckedRun& base,
                 "mm", 1e3);
   for (std::size_t i = 0; i < std::min(r.legs.size(), b.legs.size()); ++i) {
     const scheduler::LegResult &l = r.legs[i], &m = b.legs[i];
-    const std::string leg = format("leg %zu", i);
+    const std::string leg = printf_format("leg %zu", i);
     if (l.follow_cycles >= scheduler::kSmoothnessMinCycles &&
         m.follow_cycles >= scheduler::kSmoothnessMinCycles)
       margin_effect(out, leg + " mean turn while following", m.follow_turn_deg_mean,
@@ -214,7 +210,8 @@ std::string join(const std::vector<std::string>& parts, const std::string& sep) 
 // The fault's own record (the last of the run's faults: the case's), as "acted N times".
 std::string acted_text(const scheduler::CosimResult& r, bool fault) {
   if (!fault || r.faults.empty()) return "";
-  return format(" (the fault acted %lld times)", static_cast<long long>(r.faults.back().acted));
+  return printf_format(" (the fault acted %lld times)",
+                       static_cast<long long>(r.faults.back().acted));
 }
 
 }  // namespace
@@ -246,8 +243,8 @@ CheckedRun check_scenario(const scenario::Scenario& sc, scheduler::HardwareCache
     out.run = scheduler::run_cosimulation(rs, co, &dir_out);
     run_returned = true;
     if (out.run.status.reason == scheduler::RunStatus::kError)
-      return format("t=%.6f s in ", out.run.status.time.seconds()) + out.run.status.component +
-             ": " + out.run.status.message;
+      return printf_format("t=%.6f s in ", out.run.status.time.seconds()) +
+             out.run.status.component + ": " + out.run.status.message;
     dir_out.commit();
     out.trace_sha256 = traces::trace_sha256(dir);
     return "";
@@ -301,7 +298,7 @@ Classification classify(const CheckedRun& c, const CheckedRun& base, const scena
   }
   if (fault_free) {
     k.klass = "no-alarm";
-    k.text = format(
+    k.text = printf_format(
         "analysis, timing monitors and run verdict pass: min clearance %.1f mm, %zu "
         "leg(s) as expected",
         c.run.min_clearance_m * 1e3, c.run.legs.size());
@@ -318,7 +315,7 @@ Classification classify(const CheckedRun& c, const CheckedRun& base, const scena
       e.begin(), e.end(), [](const Effect& x, const Effect& y) { return x.used < y.used; });
   k.margin_used = worst == e.end() ? 0.0 : std::max(0.0, worst->used);
   const std::string path =
-      format("the path stays within %.2f deg of the fault-free path", k.path_deviation_deg);
+      printf_format("the path stays within %.2f deg of the fault-free path", k.path_deviation_deg);
   if (k.margin_used > kConsequenceFraction) {
     k.klass = "missed";
     k.check = "consequence";
