@@ -40,8 +40,9 @@ CaseMetrics evaluate_faults_case(const CaseInput& in, FaultsContext& context) {
               {"monitor_failures", static_cast<double>(own->monitors.size())},
               {"verdict_failures", static_cast<double>(own->verdict.size())},
               {"cause_time_s", k.time_s}};
-  m.labels = {{"change", change}, {"class", k.klass},         {"caught_by", k.caught_by},
-              {"check", k.check}, {"component", k.component}, {"result", scenario::to_string(r.result)},
+  m.labels = {{"change", change},         {"class", k.klass},
+              {"caught_by", k.caught_by}, {"check", k.check},
+              {"component", k.component}, {"result", scenario::to_string(r.result)},
               {"cause", k.text}};
   return m;
 }

@@ -28,11 +28,11 @@
 #include <string>
 #include <vector>
 
-#include "skinsim/report/run_summary.h"
 #include "skinsim/checks/consistency.h"
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/interference.h"
 #include "skinsim/hardware_models/receiver_model.h"
+#include "skinsim/report/run_summary.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/scenario/schema.h"
 #include "skinsim/scheduler/cosim.h"

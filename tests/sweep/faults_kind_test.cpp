@@ -20,17 +20,9 @@
 namespace skinsim::sweep {
 namespace {
 
+using testing::errors_of;
 using testing::slurp;
 using testing::TempDir;
-
-std::string errors_of(const TempDir& dir, const std::string& text) {
-  dir.write("base.yaml", "name: base\n");
-  const auto file = dir.write("study.yaml", text);
-  std::string out = scenario::format(load_study(file).diagnostics);
-  for (std::size_t at; (at = out.find(file.string())) != std::string::npos;)
-    out.replace(at, file.string().size(), "study.yaml");
-  return out;
-}
 
 constexpr const char* kHeader = "study: {name: f, kind: faults, base_scenario: base.yaml}\n";
 

@@ -7,20 +7,8 @@
 namespace skinsim::sweep {
 namespace {
 
+using testing::errors_of;
 using testing::TempDir;
-
-// Loads `study` (written as study.yaml next to a minimal base scenario) and returns the
-// formatted diagnostics, one per line.
-std::string errors_of(const TempDir& dir, const std::string& study) {
-  dir.write("base.yaml", "name: base\n");
-  const auto file = dir.write("study.yaml", study);
-  const StudyLoadResult r = load_study(file);
-  std::string out = scenario::format(r.diagnostics);
-  // Name the file relatively so the expected texts do not depend on the temp folder.
-  for (std::size_t at; (at = out.find(file.string())) != std::string::npos;)
-    out.replace(at, file.string().size(), "study.yaml");
-  return out;
-}
 
 TEST(StudyParse, ReadsEveryKindOfParameterAndPlot) {
   TempDir dir;

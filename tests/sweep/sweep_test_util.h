@@ -7,6 +7,9 @@
 #include <fstream>
 #include <string>
 
+#include "skinsim/scenario/load.h"
+#include "skinsim/sweep/study.h"
+
 namespace skinsim::sweep::testing {
 
 // A fresh temporary folder, removed at the end of the test.
@@ -37,6 +40,18 @@ class TempDir {
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Loads `study` (written as study.yaml next to a minimal base scenario) and returns the
+// formatted diagnostics, one per line, naming the file relatively so the expected texts do
+// not depend on the temporary folder.
+inline std::string errors_of(const TempDir& dir, const std::string& study) {
+  dir.write("base.yaml", "name: base\n");
+  const auto file = dir.write("study.yaml", study);
+  std::string out = scenario::format(load_study(file).diagnostics);
+  for (std::size_t at; (at = out.find(file.string())) != std::string::npos;)
+    out.replace(at, file.string().size(), "study.yaml");
+  return out;
 }
 
 }  // namespace skinsim::sweep::testing

@@ -101,9 +101,7 @@ ApproachSpeed fastest_approach_speed(const scenario::Scenario& sc) {
 }
 
 SafetyBudget safety_budget(const scenario::Scenario& sc, const ApproachSpeed& speed) {
-  SafetyBudget b;
-  b.sensing = sensing_distances(sc);
-  b.stop = servo_stopping(sc, speed.sigma_max_m_rad);
+  const SensingDistances sensing = sensing_distances(sc);
   // The clearance the run is judged against, at the following distance the analysis finds.
   const double frac = sc.expect.min_clearance_fraction;
   auto at = [&](const SensingEnd& e) {
@@ -119,15 +117,10 @@ SafetyBudget safety_budget(const scenario::Scenario& sc, const ApproachSpeed& sp
     if (!(e.detection_m > 0) || !(e.following_m > 0)) x.margin_m = std::min(x.margin_m, 0.0);
     return x;
   };
-  const SafetyBudget dark = at(b.sensing.dark), bright = at(b.sensing.bright);
-  const SafetyBudget& w = dark.margin_m <= bright.margin_m ? dark : bright;
-  b.albedo = w.albedo;
-  b.detection_m = w.detection_m;
-  b.nominal_m = w.nominal_m;
-  b.clearance_m = w.clearance_m;
-  b.approach_m = w.approach_m;
-  b.following_m = w.following_m;
-  b.margin_m = w.margin_m;
+  const SafetyBudget dark = at(sensing.dark), bright = at(sensing.bright);
+  SafetyBudget b = dark.margin_m <= bright.margin_m ? dark : bright;  // the least budget
+  b.sensing = sensing;
+  b.stop = servo_stopping(sc, speed.sigma_max_m_rad);
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "budget at albedo %.3g: min(detection %.2f - following %.2f = %.2f mm (the arm "
