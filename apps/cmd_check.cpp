@@ -1,7 +1,8 @@
 // `skinsim check SCENARIO [--set k=v]... [--json]`: the scenario's consistency checks
 // (checks/consistency.h, docs/verification.md): the poll table, the skin's dead zones, the
 // modules' VCO rates against the light between them, the ADC's LSB, the planner's assumed
-// arm. Prints one line per finding (or JSON). Exit status: 0 no finding, 1 findings,
+// arm; and the world against the skin: obstacle corners sharper than its rows protect.
+// Prints one line per finding (or JSON). Exit status: 0 no finding, 1 findings,
 // 2 bad input (FILE:LINE:COL diagnostics).
 #include <iostream>
 #include <memory>
@@ -36,7 +37,9 @@ nlohmann::json to_json(const scenario::Scenario& s, const std::vector<checks::Fi
 
 int run_check(const CheckOptions& o) {
   const scenario::Scenario s = load_from_options(o.scenario);
-  const std::vector<checks::Finding> fs = checks::check_consistency(s);
+  std::vector<checks::Finding> fs = checks::check_consistency(s);
+  const std::vector<checks::Finding> world = checks::check_corners(s);
+  fs.insert(fs.end(), world.begin(), world.end());
   if (o.json) {
     std::cout << traces::json_text(to_json(s, fs));
   } else {

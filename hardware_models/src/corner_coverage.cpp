@@ -63,8 +63,8 @@ double row_coupling(const Optics& optics, const HardwareParams& hw, const Corner
     const double y = kBenchHeight_m + k * b.spacing_m;
     const OrientedPoint led{{0.0, y - g, 0.0}, Eigen::Vector3d::UnitX()};
     const OrientedPoint det{{0.0, y + g, 0.0}, Eigen::Vector3d::UnitX()};
-    best = std::max(best,
-                    optics.coupling(world, scene, ws, led, det, models::kRayObstacles, false).total());
+    best = std::max(
+        best, optics.coupling(world, scene, ws, led, det, models::kRayObstacles, false).total());
   }
   return best;
 }
@@ -98,8 +98,8 @@ double corner_held_height_m(const Optics& optics, const HardwareParams& hw, cons
   return 0.0;
 }
 
-CornerResult corner_worst_case(const Optics& optics, const HardwareParams& hw,
-                               const CornerBench& b, double apex_deg) {
+CornerResult corner_worst_case(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                               double apex_deg) {
   CornerResult r;
   r.held_height_m = INFINITY;
   for (int i = 0; i < b.lateral_samples; ++i) {
@@ -129,6 +129,20 @@ double sharpest_protected_corner_deg(const Optics& optics, const HardwareParams&
     (corner_worst_case(optics, hw, b, mid).protected_corner ? hi : lo) = mid;
   }
   return hi;
+}
+
+std::vector<LinkCornerLimit> link_corner_limits(const Optics& optics, const HardwareParams& hw,
+                                                const SkinLayout& layout,
+                                                double required_clearance_m) {
+  std::vector<LinkCornerLimit> out;
+  for (int link : {1, 2}) {
+    CornerBench b;
+    b.spacing_m = layout.face_spacing_m(link);
+    b.required_clearance_m = required_clearance_m;
+    out.push_back({link, link == 1 ? "upper_arm" : "forearm", b.spacing_m,
+                   sharpest_protected_corner_deg(optics, hw, b)});
+  }
+  return out;
 }
 
 }  // namespace skinsim::hardware_models

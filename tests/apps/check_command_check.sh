@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# `skinsim check` (docs/verification.md): exit 0 and no finding on the reference and paper
-# scenarios, exit 1 with the finding's id on each check's fault scenario, exit 2 with
+# `skinsim check` (docs/verification.md): exit 0 and no finding on the reference, paper and
+# worlds regression scenarios, exit 1 with the finding's id on each check's fault scenario, exit 2 with
 # FILE:LINE:COL on a bad key; `skinsim timing` fails on a fault scenario with the finding in
 # its report and timing.json, and `expect.timing_pass: false` turns that failure into exit 0.
 set -u
@@ -10,7 +10,7 @@ export SKINSIM_CACHE_DIR="$tmp/cache"
 fail() { echo "FAIL: $*"; exit 1; }
 passed=0
 
-for f in "$root/scenarios/reference.yaml" "$root"/scenarios/paper/*.yaml; do
+for f in "$root/scenarios/reference.yaml" "$root"/scenarios/paper/*.yaml "$root"/scenarios/worlds/*.yaml; do
   out="$("$skinsim" check "$f")"; rc=$?
   [ $rc -eq 0 ] || fail "$f: exit $rc: $out"
   echo "$out" | grep -q 'consistent, no finding' || fail "$f: $out"
@@ -29,6 +29,7 @@ check_equal_vco_rates.yaml vco.rates-too-close
 check_adc_reference.yaml adc.lsb-mismatch
 check_velocity_scale.yaml planner.velocity-scale-mismatch
 check_planner_geometry.yaml planner.geometry-mismatch
+check_sharp_corner.yaml world.sharp-corner
 LIST
 
 # --set and --json; a finding from a --set alone.

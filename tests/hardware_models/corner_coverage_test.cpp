@@ -46,7 +46,8 @@ TEST(CornerBench, CornerOnAPairsAxisIsHeldFartherThanBetweenPairs) {
   const hw::CornerBench b = bench(kForearmSpacing_m);
   for (double apex : {60.0, 90.0, 120.0}) {
     const double on_axis = hw::corner_held_height_m(optics(), params(), b, apex, 0, 0);
-    const double between = hw::corner_held_height_m(optics(), params(), b, apex, 0.5 * b.spacing_m, 0);
+    const double between =
+        hw::corner_held_height_m(optics(), params(), b, apex, 0.5 * b.spacing_m, 0);
     EXPECT_GT(on_axis, between + 2e-3) << apex;
   }
 }
@@ -69,7 +70,8 @@ TEST(CornerBench, SharperCornersComeCloser) {
 // corners than the forearm's 36 mm, a row at half the spacing sharper still, and the
 // limit found is a boundary (protected at it, not 2 deg below).
 TEST(CornerBench, DenserRowsProtectSharperCorners) {
-  const double fore = hw::sharpest_protected_corner_deg(optics(), params(), bench(kForearmSpacing_m));
+  const double fore =
+      hw::sharpest_protected_corner_deg(optics(), params(), bench(kForearmSpacing_m));
   const double upper = hw::sharpest_protected_corner_deg(optics(), params(), bench(0.027));
   const double dense = hw::sharpest_protected_corner_deg(optics(), params(), bench(0.018));
   EXPECT_LT(upper, fore);

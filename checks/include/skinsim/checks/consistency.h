@@ -48,6 +48,14 @@ std::vector<Finding> check_vco_rates(const scenario::Scenario& s);
 std::vector<Finding> check_adc_lsb(const scenario::Scenario& s);
 std::vector<Finding> check_planner_model(const scenario::Scenario& s);
 
+// World check (not a parameter check, so not part of check_consistency nor of `skinsim
+// timing`; `skinsim check` runs it): world.sharp-corner, an obstacle corner sharper than
+// the skin's rows protect at the run verdict's required clearance (check_corners.cpp).
+std::vector<Finding> check_corners(const scenario::Scenario& s);
+// The corners of an obstacle's outline that point out (deg, inner angle): 4 x 90 for a
+// box, the convex vertices of a polygon, none for a cylinder.
+std::vector<double> convex_corner_angles_deg(const models::ObstacleParams& ob);
+
 // "ID component: message (name = value unit, ...)", one line.
 std::string format(const Finding& f);
 

@@ -14,8 +14,12 @@
 // needs: lag, the approach and the lost-contact turn only take it closer.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "skinsim/hardware_models/hardware_params.h"
 #include "skinsim/hardware_models/optics.h"
+#include "skinsim/hardware_models/skin_layout.h"
 
 namespace skinsim::hardware_models {
 
@@ -41,13 +45,25 @@ struct CornerResult {
 };
 
 // The worst case of a corner of full angle apex_deg over the bench's offsets and tilts.
-CornerResult corner_worst_case(const Optics& optics, const HardwareParams& hw,
-                               const CornerBench& b, double apex_deg);
+CornerResult corner_worst_case(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                               double apex_deg);
 
 // The sharpest full corner angle (deg, to 0.5 deg) the face protects; 180 if even a flat
 // wall (a 179 deg corner) is not protected, and the lower search bound when every corner
 // down to it is.
 double sharpest_protected_corner_deg(const Optics& optics, const HardwareParams& hw,
                                      const CornerBench& b, double min_deg = 10);
+
+// The sharpest corner each link's faces protect (both faces of a link share its spacing;
+// module 4's fans at the tips are not rows and are left out).
+struct LinkCornerLimit {
+  int link = 1;
+  std::string name;  // "upper_arm", "forearm"
+  double spacing_m = 0;
+  double sharpest_deg = 0;
+};
+std::vector<LinkCornerLimit> link_corner_limits(const Optics& optics, const HardwareParams& hw,
+                                                const SkinLayout& layout,
+                                                double required_clearance_m);
 
 }  // namespace skinsim::hardware_models
