@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <regex>
 #include <set>
 
 #include "skinsim/core/error.h"
@@ -72,6 +73,23 @@ TEST(Generate, FilesLoadAsTheSameWorldWithTheStatedClearance) {
     EXPECT_GE(w.world.obstacles.size(), 1u);
     EXPECT_LE(w.world.obstacles.size(), 4u);
   }
+}
+
+// Numbers in a generated file are plain YAML 1.1 floats (PyYAML reads "5e-04" as a string):
+// every exponent follows a decimal point, and the file loads back to the same numbers.
+TEST(Generate, SmallNumbersAreYamlOneOneFloats) {
+  GeneratedWorld w = generate_world(WorldGenParams{}, reference(), 2, 24);
+  ASSERT_FALSE(w.world.obstacles.empty());
+  auto& o = w.world.obstacles[0];
+  o.shape = models::ObstacleShape::kPolygon;
+  o.points_m = {5e-4, -8e-4, 0.05, 0.0, 0.0, 0.05};
+  const std::string text = world_scenario_yaml(w);
+  EXPECT_NE(text.find("5.0e-04, -8.0e-04"), std::string::npos) << text;
+  // A mantissa without a point right before an exponent: what YAML 1.1 does not resolve.
+  EXPECT_FALSE(std::regex_search(text, std::regex(R"((^|[^0-9.])[0-9]+e[-+])"))) << text;
+  const auto r = scenario::load_scenario_from_string(text, w.id + ".yaml");
+  ASSERT_TRUE(r.ok()) << scenario::format(r.diagnostics);
+  EXPECT_EQ(r.scenario.world.obstacles[0].points_m, o.points_m);
 }
 
 TEST(Generate, FiftyWorldsHaveBothLabelsMostLinesBlockedAndEveryShape) {

@@ -8,7 +8,14 @@
 namespace skinsim::worlds {
 namespace {
 
-using traces::format_double;
+// Shortest round-trip text, with a digit after a decimal point before any exponent: YAML
+// 1.1 readers (PyYAML) take "5e-04" for a string, "5.0e-04" for the same number.
+std::string format_double(double x) {
+  std::string t = traces::format_double(x);
+  const std::size_t e = t.find('e');
+  if (e != std::string::npos && t.find('.') == std::string::npos) t.insert(e, ".0");
+  return t;
+}
 
 // A number for the comment header: 5 significant digits.
 std::string brief(double x) {
