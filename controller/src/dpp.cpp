@@ -414,7 +414,12 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
                                     s.path_rad - s.path_at_hit >= 2 * kPi * 2 * return_window_
                                 ? 2 * return_window_
                                 : 0.0;
-      if (s.away_from_hit && settled && !retracing) {
+      // A loop round anything is longer than 4 windows: the f-contour of the smallest
+      // obstacle image is 2 pi f / lever long (26 deg at the arm's largest lever). Less is
+      // the arm's own lag: it runs on past H before the first follow command takes hold,
+      // more than 2 tolerances away, and the follower brings it back through H.
+      const bool looped = s.path_rad - s.path_at_hit >= 4 * return_window_;
+      if (s.away_from_hit && settled && !retracing && looped) {
         if (dh.norm() <= return_tol_ || crosses_gate(s, prev, pos)) {
           back = true;
         } else if (pr.on && pr.dist_to_goal >= s.hit_dist - beyond - mline_tol_ &&

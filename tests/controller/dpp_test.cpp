@@ -481,6 +481,32 @@ TEST(Dpp, LoopClosingJustBeyondHIsTheReturn) {
   EXPECT_EQ(drive(dpp, far, wide), DppMode::kFollow);
 }
 
+// seed 8 world-0073: the arm runs on 2.2 deg past H (up the wall, against the follow
+// direction) while the first follow commands take hold, then follows back down through H:
+// not a loop round anything (4 deg of path), so not "back at H".
+TEST(Dpp, OvershootPastHAndBackIsNotTheReturn) {
+  const Dpp dpp{PlannerParams{}};
+  DppState s = dpp.start(Vector2d(-0.5, 0), Vector2d(0.9, 0));
+  const Contact wall{Vector2d(1, 0), 3.0, 0};
+  ASSERT_TRUE(dpp.update(s, Vector2d(0, 0), std::span<const Contact>(&wall, 1)).hit);
+  const Vector2d overshoot(-0.03, 0.025);  // 2.2 deg from H
+  for (int i = 1; i <= 10; ++i)
+    ASSERT_EQ(dpp.update(s, overshoot * (i / 10.0), std::span<const Contact>(&wall, 1)).mode,
+              DppMode::kFollow);
+  // Back down along the wall, through the gate at H and on.
+  for (int i = 1; i <= 40; ++i) {
+    const Vector2d pos(0, overshoot.y() - 0.0025 * i);
+    ASSERT_EQ(dpp.update(s, pos, std::span<const Contact>(&wall, 1)).mode, DppMode::kFollow)
+        << "at " << pos.transpose();
+  }
+  // A real loop round the wall's obstacle still closes at H (the control).
+  DppState loop = dpp.start(Vector2d(-0.5, 0), Vector2d(0.9, 0));
+  ASSERT_TRUE(dpp.update(loop, Vector2d(0, 0), std::span<const Contact>(&wall, 1)).hit);
+  const std::vector<Vector2d> round = {{0, 0},     {0, -0.3}, {0.5, -0.3},
+                                       {0.5, 0.3}, {0, 0.3},  {0, -0.05}};
+  EXPECT_EQ(drive(dpp, loop, round), DppMode::kUnreachable);
+}
+
 TEST(Dpp, FarSideOfAThinObstacleIsNotTheReturn) {
   // An obstacle 0.08 rad thick: its far side crosses the M-line 4.6 deg beyond H, moving
   // down (the other way from the closing loop's crossing), with the way to T blocked there.
