@@ -55,6 +55,8 @@ worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 20 0 0 7200 LAB
 # Issue 16 part 4: the fault campaign (44 cases on the rectangle experiment, about a minute
 # on 2 cores): the base raises no alarm, the seeded timing faults are caught, the score.
 app_script_test(faults_campaign faults_campaign_check.sh)
+# 69 whole runs (some at circuit fidelity): more than the scripts' 300 s on a loaded machine.
+set_tests_properties(faults_campaign PROPERTIES TIMEOUT 900)
 # The random faults' campaign (seeded generator, docs/verification.md "Random faults").
 add_test(NAME faults_random_campaign
   COMMAND bash ${apps_dir}/faults_campaign_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR}
