@@ -42,21 +42,28 @@ constexpr double kDwellS = 1.25e-3;
 
 // Circuit, one module: 20 ms per iteration (16 reference dwells), sampled at each dwell
 // end, with the reference 120 Hz ripple. Args: rel_tol exponent, abs_tol exponent
-// (0 = the ReceiverParams defaults). Counters: real-time factor, CVODE steps and
+// (0 = the ReceiverParams defaults), integrator (0 Rosenbrock, the default; 1 CVODE), pulse
+// photocurrent in lock thresholds (0 = the nominal). Counters: real-time factor, steps and
 // right-hand-side and root-function evaluations and restarts (light edges) per VCO cycle.
 void BM_CircuitOneModule(benchmark::State& state) {
   const Setup& s = setup();
   hm::ReceiverParams p = s.params;
+  p.circuit_solver =
+      state.range(2) == 0 ? hm::CircuitSolver::kRosenbrock : hm::CircuitSolver::kCvode;
   if (state.range(0) != 0) p.rel_tol = std::pow(10.0, -static_cast<double>(state.range(0)));
   if (state.range(1) != 0) p.abs_tol = std::pow(10.0, -static_cast<double>(state.range(1)));
   hm::ReceiverInput in = s.input;
   in.ambient_ripple_a = hm::OpticsParams{}.ambient_ripple_a;
-  // Accuracy: analog out at the dwell ends against a run 1000x tighter in rel_tol (rel
-  // 1e-8, abs 1e-11) than the defaults.
-  static const std::vector<double> reference = [&] {
+  if (state.range(3) != 0)
+    in.pulse_photocurrent_a =
+        static_cast<double>(state.range(3)) * hm::lock_threshold_photocurrent_a(s.params, s.module);
+  // Accuracy: analog out at the dwell ends against a CVODE run 1000x tighter in rel_tol
+  // (rel 1e-8, abs 1e-11) than the defaults.
+  const std::vector<double> reference = [&] {
     hm::ReceiverParams tight = s.params;
     tight.rel_tol = 1e-8;
     tight.abs_tol = 1e-11;
+    tight.circuit_solver = hm::CircuitSolver::kCvode;
     hm::CircuitReceiver rx(tight, s.module, in);
     std::vector<double> out;
     for (int k = 1; k <= 16; ++k) {
@@ -89,14 +96,21 @@ void BM_CircuitOneModule(benchmark::State& state) {
   state.counters["max_err_mv"] = 1e3 * worst_v;
 }
 BENCHMARK(BM_CircuitOneModule)
-    ->Args({0, 0})
-    ->Args({5, 7})
-    ->Args({6, 9})
-    ->Args({5, 8})
-    ->Args({4, 7})
-    ->Args({4, 6})
-    ->Args({3, 6})
-    ->Args({3, 5})
+    ->Args({0, 0, 0, 0})
+    ->Args({0, 0, 0, 1})
+    ->Args({0, 0, 0, 16})
+    ->Args({0, 0, 1, 0})
+    ->Args({0, 0, 1, 1})
+    ->Args({0, 0, 1, 16})
+    ->Args({6, 8, 0, 0})
+    ->Args({4, 6, 0, 0})
+    ->Args({4, 6, 0, 1})
+    ->Args({4, 6, 0, 16})
+    ->Args({3, 5, 0, 0})
+    ->Args({3, 5, 0, 1})
+    ->Args({3, 5, 0, 16})
+    ->Args({4, 6, 1, 0})
+    ->Args({3, 5, 1, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
 

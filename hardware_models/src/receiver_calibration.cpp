@@ -18,7 +18,11 @@ CircuitSteadyState circuit_steady_state(const ReceiverParams& params, const Modu
   ReceiverInput in;
   in.pulse_photocurrent_a = pulse_photocurrent_a;
   in.ambient_a = ambient_a;
-  CircuitReceiver rx(params, module, in);
+  // The reference integrator: the tables and the calibration (and so every envelope run)
+  // stay what they were whichever integrator circuit runs use.
+  ReceiverParams ref = params;
+  ref.circuit_solver = CircuitSolver::kCvode;
+  CircuitReceiver rx(ref, module, in);
   constexpr double kSettleS = 2.5e-3;
   rx.advance_to(kSettleS);
   // Average over 4 whole VCO cycles from the circuit's integral states: aim at 4 cycles,

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <utility>
 
+#include "circuit_stepper.h"
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/envelope_model.h"
 #include "skinsim/hardware_models/envelope_tables.h"
@@ -21,6 +22,10 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // Most CVODE steps between two stops (edges, light edges, requested times) before the
 // integration counts as stuck (CVODE's CV_TOO_MUCH_WORK for one CVode call before).
 constexpr long kMaxStepsPerStop = 20000;
+// The Rosenbrock integrator's first step after a restart (light edges are where the
+// front end's fast transients start).
+constexpr double kRosenbrockInitStepS = 1e-7;
+constexpr double kRosenbrockTolScale = 10.0;
 
 // -(exp(-x) - 1) = 1 - exp(-x), accurate for small x.
 double one_minus_exp(double x) { return -std::expm1(-x); }
@@ -45,14 +50,16 @@ double expm1_over(double a, double dt) {
 // The ODE right-hand side and its Jacobian (nothing here depends on the reference signs).
 // The edge functions are not CVODE roots: the receiver checks them itself at every step
 // end (edges()) and locates crossings on CVODE's dense output (next_event()).
-class CircuitReceiver::System final : public numerics::OdeSystem {
+class CircuitReceiver::System final : public numerics::OdeSystem,
+                                      public numerics::RosenbrockSystem {
  public:
-  explicit System(const CircuitReceiver& owner) : r_(owner) {}
+  explicit System(const CircuitReceiver& owner) : r_(owner), k_(quotients(owner.params_)) {}
   std::size_t size() const override { return kSize; }
   bool has_jacobian() const override { return true; }
 
   // dy/dt of the CVODE states.
   void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
+    if (anchored_) return rhs_rosenbrock(t, y, ydot);
     const ReceiverParams& p = r_.params_;
     const double i_ph = r_.total_photocurrent_a(t);
     blocks::phototransistor_rates(p, y[kVb], y[kVe], i_ph, ydot[kVb], ydot[kVe]);
@@ -123,8 +130,148 @@ class CircuitReceiver::System final : public numerics::OdeSystem {
     return true;
   }
 
+  // Rosenbrock: the same Jacobian kept as its nonzeros. It is block lower triangular in
+  // the state order (vb, ve) | hp | va | u1 | u2 | p1 | p2 | (yu, yud), so a solve with
+  // shift*I - J is a 2x2 solve, forward substitution and another 2x2 solve.
+  // Also anchors the ripple's phase at t: the step's right-hand sides (all within one
+  // step of t) take sin(w t') by the angle-addition formula with Taylor series of the
+  // small offset, instead of calling sin each time.
+  void set_jacobian(double t, std::span<const double> y) override {
+    jac_.fill(0.0);
+    jacobian(t, y, jac_);
+    const ReceiverInput& in = r_.input_;
+    anchored_ = true;
+    anchor_t_ = t;
+    ripple_w_ = kTwoPi * in.ambient_ripple_hz;
+    anchor_sin_ = std::sin(ripple_w_ * t);
+    anchor_cos_ = std::cos(ripple_w_ * t);
+  }
+  bool time_derivative(double, std::span<const double>, std::span<double> ft) override {
+    const ReceiverParams& p = r_.params_;
+    const ReceiverInput& in = r_.input_;
+    if (in.ambient_ripple_a == 0.0 || in.ambient_ripple_hz == 0.0) return false;
+    const double di = in.ambient_ripple_a * ripple_w_ * anchor_cos_;  // d i_ph / dt
+    std::fill(ft.begin(), ft.end(), 0.0);
+    ft[kVb] = di / p.cjc_f;
+    ft[kVe] = di / p.cjc_f;
+    return true;
+  }
+  void factor(double shift) override {
+    shift_ = shift;
+    const double a = shift - J(kVb, kVb), b = -J(kVb, kVe), c = -J(kVe, kVb),
+                 d = shift - J(kVe, kVe);
+    const double det = a * d - b * c;
+    inv1_ = {d / det, -b / det, -c / det, a / det};
+    d_hp_ = 1.0 / (shift - J(kHpC, kHpC));
+    d_va_ = 1.0 / (shift - J(kVa, kVa));
+    d_u1_ = 1.0 / (shift - J(kU1, kU1));
+    d_u2_ = 1.0 / (shift - J(kU2, kU2));
+    const double e = shift - J(kYu, kYu), f = -J(kYu, kYud), g = -J(kYud, kYu),
+                 h = shift - J(kYud, kYud);
+    const double det2 = e * h - f * g;
+    inv2_ = {h / det2, -f / det2, -g / det2, e / det2};
+  }
+  void solve(std::span<double> x) const override {
+    const double b0 = x[kVb], b1 = x[kVe];
+    x[kVb] = inv1_[0] * b0 + inv1_[1] * b1;
+    x[kVe] = inv1_[2] * b0 + inv1_[3] * b1;
+    x[kHpC] = (x[kHpC] + J(kHpC, kVe) * x[kVe]) * d_hp_;
+    x[kVa] = (x[kVa] + J(kVa, kVe) * x[kVe] + J(kVa, kHpC) * x[kHpC]) * d_va_;
+    x[kU1] = (x[kU1] + J(kU1, kVa) * x[kVa]) * d_u1_;
+    x[kU2] = (x[kU2] + J(kU2, kVa) * x[kVa]) * d_u2_;
+    x[kP1] = (x[kP1] + x[kU1]) / shift_;
+    x[kP2] = (x[kP2] + x[kU2]) / shift_;
+    const double c0 = x[kYu] + J(kYu, kU1) * x[kU1], c1 = x[kYud] + J(kYud, kU1) * x[kU1];
+    x[kYu] = inv2_[0] * c0 + inv2_[1] * c1;
+    x[kYud] = inv2_[2] * c0 + inv2_[3] * c1;
+  }
+
  private:
+  double J(std::size_t i, std::size_t j) const { return jac_[j * kSize + i]; }
+
+  // The same equations as rhs with the parameter quotients precomputed and exp(x) - 1 for
+  // the forward junction (x > 1 there: as accurate as expm1, and cheaper). Rounds
+  // differently from rhs, so only the Rosenbrock integrator uses it (CVODE keeps rhs).
+  void rhs_rosenbrock(double t, std::span<const double> y, std::span<double> ydot) const {
+    const ReceiverParams& p = r_.params_;
+    const double i_ph = anchored_photocurrent_a(t);
+    const double xf = (y[kVb] - y[kVe]) * k_.inv_vt, xr = (y[kVb] - p.vcc_v) * k_.inv_vt;
+    const double em_f = xf > 1.0 && xf <= 40.0 ? std::exp(xf) - 1.0 : blocks::limited_expm1(xf);
+    const double i_f = p.is_a * em_f, i_r = p.is_a * blocks::limited_expm1(xr);
+    const double ic = i_f - i_r * k_.rev_ic;
+    const double ie = ic + i_f * k_.inv_bf + i_r * k_.inv_br;
+    const double i_load = y[kVe] * k_.inv_rl;
+    const double dvb = (i_ph + ic - i_load) * k_.inv_cjc;
+    ydot[kVb] = dvb;
+    ydot[kVe] = dvb - (i_load - ie) * k_.inv_cje;
+    const double v_hp = y[kVe] - y[kHpC];
+    ydot[kHpC] = v_hp * k_.whp;
+    ydot[kVa] = (p.amp_rail_v * std::tanh(v_hp * k_.amp_k) - y[kVa]) * k_.wa;
+    const double v_in = p.limiter_v * std::tanh(y[kVa] * k_.inv_lim);
+    ydot[kU1] = k_.gm_c3 * v_in - y[kU1] * k_.inv_tau1;
+    ydot[kU2] = k_.gm_c2 * v_in - y[kU2] * k_.inv_tau2;
+    ydot[kP1] = y[kU1];
+    ydot[kP2] = y[kU2];
+    const double u = -p.out_gain * y[kU1];
+    if (p.out_order == 1) {
+      ydot[kYu] = k_.w * (u - y[kYu]);
+      ydot[kYud] = 0.0;
+    } else {
+      ydot[kYu] = y[kYud];
+      ydot[kYud] = k_.w2 * (u - y[kYu]) - k_.sqrt2_w * y[kYud];
+    }
+  }
+  struct Quotients {
+    double inv_vt, rev_ic, inv_bf, inv_br, inv_rl, inv_cjc, inv_cje, whp, amp_k, wa, inv_lim, gm_c3,
+        gm_c2, inv_tau1, inv_tau2, w, w2, sqrt2_w;
+  };
+  static Quotients quotients(const ReceiverParams& p) {
+    Quotients q{};
+    q.inv_vt = 1.0 / p.thermal_voltage_v;
+    q.rev_ic = 1.0 + 1.0 / p.beta_r;
+    q.inv_bf = 1.0 / p.beta_f;
+    q.inv_br = 1.0 / p.beta_r;
+    q.inv_rl = 1.0 / p.load_ohm;
+    q.inv_cjc = 1.0 / p.cjc_f;
+    q.inv_cje = 1.0 / p.cje_f;
+    q.whp = kTwoPi * p.highpass_hz;
+    q.amp_k = p.amp_gain / p.amp_rail_v;
+    q.wa = kTwoPi * p.amp_pole_hz;
+    q.inv_lim = 1.0 / p.limiter_v;
+    q.gm_c3 = p.gm_a_v / p.c3_f;
+    q.gm_c2 = p.gm_a_v / p.c2_f;
+    q.inv_tau1 = 1.0 / (p.r3_ohm * p.c3_f);
+    q.inv_tau2 = 1.0 / (p.r2_ohm * p.c2_f);
+    q.w = kTwoPi * p.out_corner_hz;
+    q.w2 = q.w * q.w;
+    q.sqrt2_w = std::numbers::sqrt2 * q.w;
+    return q;
+  }
+  // total_photocurrent_a(t) with the ripple from the anchor of set_jacobian.
+  double anchored_photocurrent_a(double t) const {
+    const ReceiverInput& in = r_.input_;
+    const double x = ripple_w_ * (t - anchor_t_);
+    double ripple = 0.0;
+    if (std::abs(x) < 0.05) {  // Taylor terms beyond x^6 are below 1e-16
+      const double x2 = x * x;
+      const double c = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 / 720.0));
+      const double s = x * (1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 / 5040.0)));
+      ripple = anchor_sin_ * c + anchor_cos_ * s;
+    } else {
+      ripple = std::sin(ripple_w_ * t);
+    }
+    double i =
+        r_.params_.dark_current_a + in.ambient_a + in.ambient_ripple_a * ripple + r_.foreign_a_;
+    if (r_.led_on_) i += in.pulse_photocurrent_a;
+    return i;
+  }
   const CircuitReceiver& r_;
+  Quotients k_;
+  bool anchored_ = false;  // only the Rosenbrock integrator sets the anchor
+  double anchor_t_ = 0.0, ripple_w_ = 0.0, anchor_sin_ = 0.0, anchor_cos_ = 1.0;
+  std::array<double, kSize * kSize> jac_{};
+  double shift_ = 1.0, d_hp_ = 0.0, d_va_ = 0.0, d_u1_ = 0.0, d_u2_ = 0.0;
+  std::array<double, 4> inv1_{}, inv2_{};
 };
 
 // g0: the VCO phase reaches the next quarter-cycle boundary; g1, g2: the VCO's relative
@@ -249,7 +396,7 @@ CircuitReceiver::CircuitReceiver(const ReceiverParams& params, const ModuleParam
   y0[kHpC] = dc.ve;
   y0[kVa] = 0.0;
   quadrant_ = static_cast<long>(std::floor(4.0 * module_.phase0));
-  cvode_ = std::make_unique<numerics::Cvode>(*system_, 0.0, y0, cvode_options());
+  stepper_ = make_stepper(0.0, y0);
   y_ = y0;
   Detectors d;
   d.phi = module_.phase0 - std::floor(module_.phase0);
@@ -283,6 +430,23 @@ numerics::CvodeOptions CircuitReceiver::cvode_options() const {
   return o;
 }
 
+std::unique_ptr<detail::CircuitStepper> CircuitReceiver::make_stepper(double t,
+                                                                      std::span<const double> y) {
+  const numerics::CvodeOptions c = cvode_options();
+  if (params_.circuit_solver == CircuitSolver::kCvode)
+    return std::make_unique<detail::CvodeStepper>(*system_, t, y, c);
+  numerics::RosenbrockOptions o;
+  // The same weights 10x looser: at equal tolerances RODAS lands 15x closer than CVODE to
+  // a tight run; 10x looser it is still 2-4x closer (receiver_bench, docs/receiver.md).
+  o.rel_tol = c.rel_tol * kRosenbrockTolScale;
+  o.abs_tol = c.abs_tol_per_component;
+  for (double& a : o.abs_tol) a *= kRosenbrockTolScale;
+  o.init_step = kRosenbrockInitStepS;
+  o.max_steps = kMaxStepsPerStop;
+  o.name = c.name;
+  return std::make_unique<detail::RosenbrockStepper>(*system_, t, y, o);
+}
+
 // A copy in the same state: the plain state copied, a fresh integrator started at t_s_ from
 // y_ (so the copy continues within the solver's tolerance of the original, not bit for bit).
 CircuitReceiver::CircuitReceiver(const CircuitReceiver& o)
@@ -304,7 +468,7 @@ CircuitReceiver::CircuitReceiver(const CircuitReceiver& o)
       settled_cache_(o.settled_cache_),
       tables_(o.tables_) {
   system_ = std::make_unique<System>(*this);
-  cvode_ = std::make_unique<numerics::Cvode>(*system_, t_s_, y_, cvode_options());
+  stepper_ = make_stepper(t_s_, y_);
 }
 
 std::unique_ptr<Receiver> CircuitReceiver::clone() const {
@@ -315,7 +479,7 @@ CircuitReceiver::~CircuitReceiver() = default;
 
 std::span<const double> CircuitReceiver::state() const { return y_; }
 numerics::CvodeStats CircuitReceiver::stats() const {
-  numerics::CvodeStats s = cvode_->stats();
+  numerics::CvodeStats s = stepper_->stats();
   s.steps += stats_done_.steps;
   s.rhs_evals += stats_done_.rhs_evals;
   s.jac_evals += stats_done_.jac_evals;
@@ -362,7 +526,7 @@ void CircuitReceiver::set_input(const ReceiverInput& input) {
 }
 
 void CircuitReceiver::restart() {
-  const numerics::CvodeStats s = cvode_->stats();  // CVodeReInit zeroes the counters
+  const numerics::CvodeStats s = stepper_->stats();  // CVodeReInit zeroes the counters
   stats_done_.steps += s.steps;
   stats_done_.rhs_evals += s.rhs_evals;
   stats_done_.jac_evals += s.jac_evals;
@@ -374,7 +538,7 @@ void CircuitReceiver::restart() {
   seg_.p1 -= y_[kP1];
   seg_.p2 -= y_[kP2];
   y_[kP1] = y_[kP2] = 0.0;
-  cvode_->reset(t_s_, y_);
+  stepper_->reset(t_s_, y_);
   edges_valid_ = false;
 }
 
@@ -399,7 +563,7 @@ void CircuitReceiver::advance_to(double t_end) {
     try {
       r = next_event(t_stop);
     } catch (const std::exception& e) {
-      rethrow_named(e, cvode_->time());
+      rethrow_named(e, stepper_->time());
     }
     now_ = detectors_at(t_s_, y_);
     const double light_before_a = switched_light_a();
@@ -453,16 +617,16 @@ CircuitReceiver::Event CircuitReceiver::next_event(double t_stop) {
                            "more than " + std::to_string(kMaxStepsPerStop) +
                                " CVODE steps without reaching the next edge or stop");
     // An unexamined stretch (t_s_, t_hi] of the last step (never beyond t_stop).
-    const double t_hi = std::min(cvode_->time(), t_stop);
+    const double t_hi = std::min(stepper_->time(), t_stop);
     if (t_hi > t_s_) {
       if (!edges_valid_) {
         edges_lo_ = edges(t_s_, y_);
         edges_valid_ = true;
       }
-      std::span<const double> y_hi = cvode_->state();
+      std::span<const double> y_hi = stepper_->state();
       std::array<double, kSize> y_stop{};
-      if (t_hi < cvode_->time()) {
-        cvode_->interpolate(t_hi, y_stop);
+      if (t_hi < stepper_->time()) {
+        stepper_->interpolate(t_hi, y_stop);
         y_hi = y_stop;
       }
       const Edges g_hi = edges(t_hi, y_hi);
@@ -478,7 +642,7 @@ CircuitReceiver::Event CircuitReceiver::next_event(double t_stop) {
       }
     }
     if (t_s_ >= t_stop) return ev;
-    cvode_->step(t_stop);
+    stepper_->step(t_stop);
   }
 }
 
@@ -514,7 +678,7 @@ void CircuitReceiver::locate_edge(double t_hi, Edges g_hi, Event& ev) {
     const double w = t_hi - t_lo;
     if (!(t_mid - t_lo >= 0.5 * tol)) t_mid = t_lo + std::min(0.5 * w, 0.5 * tol);
     if (!(t_hi - t_mid >= 0.5 * tol)) t_mid = t_hi - std::min(0.5 * w, 0.5 * tol);
-    cvode_->interpolate(t_mid, y_mid);
+    stepper_->interpolate(t_mid, y_mid);
     const Edges g_mid = edges(t_mid, y_mid);
     bool left = false;
     for (int i = 0; i < 3; ++i) left = left || crosses(g_lo.g[i], g_mid.g[i]);
@@ -529,16 +693,22 @@ void CircuitReceiver::locate_edge(double t_hi, Edges g_hi, Event& ev) {
       side = 2;
     }
   }
-  if (t_hi == cvode_->time()) {
-    const auto y = cvode_->state();
-    std::copy(y.begin(), y.end(), y_.begin());
-  } else {
-    cvode_->interpolate(t_hi, y_);
-  }
-  t_s_ = t_hi;
   ev.root = true;
   for (int i = 0; i < 3; ++i)
     ev.directions[i] = crosses(g_lo.g[i], g_hi.g[i]) ? (g_hi.g[i] > g_lo.g[i] ? 1 : -1) : 0;
+  // A rising VCO edge fires a lit pulse and restarts there: take the state at the edge as
+  // accurately as a step end (the interpolant suffices for the closed forms elsewhere).
+  const bool fires_lit =
+      ev.directions[0] != 0 && local_quadrant() == 3 && input_.pulse_photocurrent_a != 0.0;
+  if (fires_lit) {
+    stepper_->state_for_restart(t_hi, y_);
+  } else if (t_hi == stepper_->time()) {
+    const auto y = stepper_->state();
+    std::copy(y.begin(), y.end(), y_.begin());
+  } else {
+    stepper_->interpolate(t_hi, y_);
+  }
+  t_s_ = t_hi;
 }
 
 void CircuitReceiver::update_digital() {

@@ -116,6 +116,8 @@ void visit(ParamVisitor& v, ReceiverParams& p) {
            "comparator hysteresis, fraction of threshold");
   v.number("rel_tol", p.rel_tol, {0.0, 1.0, true, true}, "", "integrator relative tolerance");
   v.number("abs_tol", p.abs_tol, {0.0, 1.0, true, false}, "", "integrator absolute tolerance");
+  v.choice("circuit_solver", p.circuit_solver, kCircuitSolverNames,
+           "circuit fidelity's integrator (cvode: the reference, docs/receiver.md)");
   check_less(v, "out_min_v", p.out_min_v, "out_max_v", p.out_max_v);
   // Calibration sets IC4's gain so that analog out falls from out_offset_v to 3 V.
   if (v.reading() && p.out_gain == 0.0 && !(p.out_offset_v > 3.0))

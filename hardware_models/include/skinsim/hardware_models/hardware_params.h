@@ -15,6 +15,12 @@ enum class Fidelity { kCircuit, kEnvelope };
 inline constexpr NameTable<Fidelity, 2> kFidelityNames{
     {{"circuit", Fidelity::kCircuit}, {"envelope", Fidelity::kEnvelope}}};
 
+// The circuit receiver's integrator: the Rosenbrock method, or CVODE (the reference, which
+// also builds the envelope tables and the calibration).
+enum class CircuitSolver { kRosenbrock, kCvode };
+inline constexpr NameTable<CircuitSolver, 2> kCircuitSolverNames{
+    {{"rosenbrock", CircuitSolver::kRosenbrock}, {"cvode", CircuitSolver::kCvode}}};
+
 // Section 3: 5 modules x 16 pairs.
 struct SkinLayoutParams {
   int modules = 5;
@@ -101,6 +107,7 @@ struct ReceiverParams {
   // Circuit integrator tolerances (deviation states): analog out within 1 mV of a run
   // 100x tighter (bench/hardware_models/receiver_bench, docs/receiver.md).
   double rel_tol = 1e-5, abs_tol = 1e-7;
+  CircuitSolver circuit_solver = CircuitSolver::kRosenbrock;
 };
 
 // The LED current the optical scale refers to (SYSTEM.md section 5: 1 A pulses). The

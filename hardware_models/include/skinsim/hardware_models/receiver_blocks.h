@@ -14,6 +14,9 @@ namespace skinsim::hardware_models::blocks {
 // exp(x) - 1 continued linearly above x = 40 so Newton trial points cannot overflow.
 inline double limited_expm1(double x) {
   constexpr double kMax = 40.0;
+  // expm1 is exactly -1 in double below about -38 (e^x under half an ulp of 1); the
+  // reverse-biased collector junction sits there always, so skip the call (same result).
+  if (x < -45.0) return -1.0;
   if (x <= kMax) return std::expm1(x);
   return std::exp(kMax) * (1.0 + (x - kMax)) - 1.0;
 }

@@ -34,6 +34,9 @@ namespace skinsim::hardware_models {
 namespace envelope {
 struct EnvelopeTables;
 }
+namespace detail {
+class CircuitStepper;
+}
 
 class CircuitReceiver final : public Receiver {
  public:
@@ -109,6 +112,8 @@ class CircuitReceiver final : public Receiver {
   };
   CircuitReceiver(const CircuitReceiver& other);  // for clone()
   numerics::CvodeOptions cvode_options() const;
+  // The integrator params_.circuit_solver names, started at (t, y).
+  std::unique_ptr<detail::CircuitStepper> make_stepper(double t, std::span<const double> y);
   Detectors detectors_at(double t, std::span<const double> y) const;
   Edges edges(double t, std::span<const double> y) const;
   Event next_event(double t_stop);
@@ -128,7 +133,7 @@ class CircuitReceiver final : public Receiver {
   ModuleParams module_;
   ReceiverInput input_;
   std::unique_ptr<System> system_;
-  std::unique_ptr<numerics::Cvode> cvode_;
+  std::unique_ptr<detail::CircuitStepper> stepper_;
   double t_s_ = 0.0;
   std::array<double, kSize> y_{};  // the CVODE states at t_s_ (CVODE itself may be ahead)
   Edges edges_lo_;                 // edges(t_s_, y_) when edges_valid_
