@@ -139,6 +139,18 @@ double Rosenbrock::step(double t_stop) {
     jac_valid_ = true;
   }
   if (!(h_ > 0.0)) h_ = initial_step(t_stop);
+  // A stop within round-off of t (two roundings of the same instant): one Euler step of
+  // that length, which is exact to far below the tolerance, instead of an underflow.
+  const double eps = std::numeric_limits<double>::epsilon();
+  if (t_stop - t_ <= 64.0 * eps * std::max(std::abs(t_), std::abs(t_stop))) {
+    t_prev_ = t_;
+    y_prev_ = y_;
+    f_prev_ = f_;
+    for (std::size_t i = 0; i < n_; ++i) y_[i] += (t_stop - t_) * f_[i];
+    t_ = t_stop;
+    ++stats_.steps;
+    return t_;
+  }
   for (long tries = 0;; ++tries) {
     if (tries > opt_.max_steps) throw NumericalError(opt_.name, t_, "too many rejected steps");
     const double remaining = t_stop - t_;
@@ -151,7 +163,7 @@ double Rosenbrock::step(double t_stop) {
       h = remaining;
     else if (remaining < 2.0 * h)
       h = 0.5 * remaining;
-    if (!(h > 16.0 * std::numeric_limits<double>::epsilon() * std::abs(t_)))
+    if (!(h > 16.0 * eps * std::abs(t_)))
       throw NumericalError(opt_.name, t_, "step size underflow (h = " + std::to_string(h) + ")");
     const double err = attempt(h);
     const double fac = factor_for(err);

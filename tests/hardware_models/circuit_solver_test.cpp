@@ -84,10 +84,12 @@ TEST_P(CircuitSolvers, RosenbrockAgreesWithCvodeAndItsTightRun) {
   RecordProperty("cvode_vs_tight_mv", std::to_string(1e3 * d_cvode_ref));
   // The signal is real: analog out moves by far more than the tolerance.
   EXPECT_GT(max_diff(ros.out, std::vector<double>(ros.out.size(), ros.out.front())), 0.05);
-  // Within 1 mV of analog out (1/20 of an ADC count; the ngspice check allows 10 mV) of
-  // both, and no further from the tight run than twice the reference integrator is.
-  EXPECT_LT(d_cvode, 1e-3) << c.name;
-  EXPECT_LT(d_ref, std::max(1e-3, 2.0 * d_cvode_ref)) << c.name;
+  // Within 0.5 mV of the tight run (measured 0.03-0.24 mV; CVODE at its defaults is
+  // 0.05-1.7 mV from it) and within 2.5 mV of CVODE (1/8 of an ADC count; the ngspice check
+  // allows 10 mV): the difference between the two is mostly CVODE's own error.
+  EXPECT_LT(d_ref, 0.5e-3) << c.name;
+  EXPECT_LT(d_cvode, 2.5e-3) << c.name;
+  EXPECT_LT(d_cvode, d_cvode_ref + 0.5e-3) << c.name;
   EXPECT_LT(max_diff(ros.v1, ref.v1), 2e-5) << c.name;  // 1/5 of a mV at analog out
   EXPECT_LT(max_diff(ros.v2, ref.v2), 2e-5) << c.name;
   EXPECT_EQ(ros.pulses, ref.pulses) << c.name;

@@ -32,22 +32,29 @@ TEST_P(SpiceReference, AnalogOutWithin10mVAtSampleInstants) {
   ASSERT_GT(spice.t.size(), 1000u);
   ASSERT_NEAR(spice.t.back(), bench.duration_s, 1e-7);
 
-  hm::CircuitReceiver rx(params, module, bench.input);
-  double worst = 0.0, worst_t = 0.0;
-  // Both start in the same DC operating point (the deck's .ic, with linear junction
-  // capacitors): compare the whole run, every 50 us, start-up transient included.
-  for (int k = 1; k <= 40; ++k) {
-    const double t = 50e-6 * k;
-    rx.advance_to(t);
-    const double d = rx.analog_out_v() - spice.at(t);
-    if (std::abs(d) > worst) {
-      worst = std::abs(d);
-      worst_t = t;
+  // Both integrators: the default (Rosenbrock) and the reference (CVODE).
+  for (const hm::CircuitSolver solver :
+       {hm::CircuitSolver::kRosenbrock, hm::CircuitSolver::kCvode}) {
+    hm::ReceiverParams p = params;
+    p.circuit_solver = solver;
+    const std::string name(skinsim::name_of(hm::kCircuitSolverNames, solver));
+    hm::CircuitReceiver rx(p, module, bench.input);
+    double worst = 0.0, worst_t = 0.0;
+    // Both start in the same DC operating point (the deck's .ic, with linear junction
+    // capacitors): compare the whole run, every 50 us, start-up transient included.
+    for (int k = 1; k <= 40; ++k) {
+      const double t = 50e-6 * k;
+      rx.advance_to(t);
+      const double d = rx.analog_out_v() - spice.at(t);
+      if (std::abs(d) > worst) {
+        worst = std::abs(d);
+        worst_t = t;
+      }
+      EXPECT_NEAR(rx.analog_out_v(), spice.at(t), 0.010) << name << ", t = " << t;
     }
-    EXPECT_NEAR(rx.analog_out_v(), spice.at(t), 0.010) << "t = " << t;
+    RecordProperty(name + "_worst_abs_diff_v", std::to_string(worst));
+    RecordProperty(name + "_worst_at_s", std::to_string(worst_t));
   }
-  RecordProperty("worst_abs_diff_v", std::to_string(worst));
-  RecordProperty("worst_at_s", std::to_string(worst_t));
   if (!HasFailure()) std::filesystem::remove_all(dir);  // kept for inspection otherwise
 }
 
