@@ -120,6 +120,7 @@ hardware:
     digital_hysteresis: 0.1             # comparator hysteresis, fraction of threshold
     rel_tol: 1e-05                      # integrator relative tolerance
     abs_tol: 1e-07                      # integrator absolute tolerance
+    circuit_solver: "rosenbrock"        # circuit fidelity's integrator (cvode: the reference, docs/receiver.md); one of rosenbrock | cvode
   modules:
     - f0_hz: 9000                       # [Hz] free-running VCO frequency
       phase0: 0                         # [cycles] initial VCO phase
