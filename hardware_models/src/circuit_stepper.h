@@ -3,6 +3,7 @@
 // checks and locates its edges between steps in the same way for both.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <span>
 
@@ -20,6 +21,8 @@ class CircuitStepper {
   virtual void step(double t_stop) = 0;
   // The last step's dense output at t.
   virtual void interpolate(double t, std::span<double> y) const = 0;
+  // The same, required only for the states the edge functions read (kU2, kP2).
+  virtual void interpolate_edge_states(double t, std::span<double> y) const { interpolate(t, y); }
   // The state at t inside the last step as accurately as at a step end (for a restart
   // there; the integrator may be left at t).
   virtual void state_for_restart(double t, std::span<double> y) = 0;
@@ -54,12 +57,15 @@ class CvodeStepper final : public CircuitStepper {
 class RosenbrockStepper final : public CircuitStepper {
  public:
   RosenbrockStepper(numerics::RosenbrockSystem& sys, double t0, std::span<const double> y0,
-                    numerics::RosenbrockOptions o)
-      : ros_(sys, t0, y0, std::move(o)) {}
+                    numerics::RosenbrockOptions o, std::array<std::size_t, 2> edge_states)
+      : ros_(sys, t0, y0, std::move(o)), edge_states_(edge_states) {}
   double time() const override { return ros_.time(); }
   std::span<const double> state() const override { return ros_.state(); }
   void step(double t_stop) override { ros_.step(t_stop); }
   void interpolate(double t, std::span<double> y) const override { ros_.interpolate(t, y); }
+  void interpolate_edge_states(double t, std::span<double> y) const override {
+    ros_.interpolate(t, y, edge_states_);
+  }
   void state_for_restart(double t, std::span<double> y) override {
     if (t == ros_.time()) {
       const auto s = ros_.state();
@@ -85,6 +91,7 @@ class RosenbrockStepper final : public CircuitStepper {
 
  private:
   numerics::Rosenbrock ros_;
+  std::array<std::size_t, 2> edge_states_;
   numerics::RosenbrockStats base_;
 };
 

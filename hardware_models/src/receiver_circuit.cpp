@@ -444,7 +444,8 @@ std::unique_ptr<detail::CircuitStepper> CircuitReceiver::make_stepper(double t,
   o.init_step = kRosenbrockInitStepS;
   o.max_steps = kMaxStepsPerStop;
   o.name = c.name;
-  return std::make_unique<detail::RosenbrockStepper>(*system_, t, y, o);
+  return std::make_unique<detail::RosenbrockStepper>(*system_, t, y, o,
+                                                     std::array<std::size_t, 2>{kU2, kP2});
 }
 
 // A copy in the same state: the plain state copied, a fresh integrator started at t_s_ from
@@ -678,7 +679,7 @@ void CircuitReceiver::locate_edge(double t_hi, Edges g_hi, Event& ev) {
     const double w = t_hi - t_lo;
     if (!(t_mid - t_lo >= 0.5 * tol)) t_mid = t_lo + std::min(0.5 * w, 0.5 * tol);
     if (!(t_hi - t_mid >= 0.5 * tol)) t_mid = t_hi - std::min(0.5 * w, 0.5 * tol);
-    stepper_->interpolate(t_mid, y_mid);
+    stepper_->interpolate_edge_states(t_mid, y_mid);
     const Edges g_mid = edges(t_mid, y_mid);
     bool left = false;
     for (int i = 0; i < 3; ++i) left = left || crosses(g_lo.g[i], g_mid.g[i]);

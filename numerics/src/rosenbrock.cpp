@@ -200,6 +200,16 @@ void Rosenbrock::interpolate(double t, std::span<double> y) const {
     y[i] = h00 * y_prev_[i] + h10 * h * f_prev_[i] + h01 * y_[i] + h11 * h * f_[i];
 }
 
+void Rosenbrock::interpolate(double t, std::span<double> y,
+                             std::span<const std::size_t> components) const {
+  const double h = t_ - t_prev_;
+  const double s = h > 0.0 ? (t - t_prev_) / h : 1.0;
+  const double h00 = (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s), h10 = s * (1.0 - s) * (1.0 - s);
+  const double h01 = s * s * (3.0 - 2.0 * s), h11 = s * s * (s - 1.0);
+  for (const std::size_t i : components)
+    y[i] = h00 * y_prev_[i] + h10 * h * f_prev_[i] + h01 * y_[i] + h11 * h * f_[i];
+}
+
 void Rosenbrock::restep_to(double t, std::span<double> y) {
   if (!(t > t_prev_ && t <= t_))
     throw NumericalError(opt_.name, t, "restep_to outside the last step");

@@ -64,6 +64,8 @@ class Rosenbrock {
   double step(double t_stop);
   // The last step's cubic Hermite interpolant at t (t within that step).
   void interpolate(double t, std::span<double> y) const;
+  // The same for the listed components only (the others of y are left as they are).
+  void interpolate(double t, std::span<double> y, std::span<const std::size_t> components) const;
   // Recomputes the last step from its start to t (t within it) as one step, writes the
   // state at t to y and makes (t, y) the current point.
   void restep_to(double t, std::span<double> y);
