@@ -1,15 +1,15 @@
 // Real-time factor of the co-simulation on the paper's rectangle experiment: simulated
 // seconds per wall-clock second and per CPU second, at envelope and at circuit fidelity,
-// one core, no output files. The first iteration pays the receiver calibration (cached in
-// memory afterwards), so the benchmark runs a warm-up first; set SKINSIM_CACHE_DIR to cache
-// it on disk too. The *Reference benchmarks run without the speed approximations of
-// sim.* (sim.arm_rk4_substeps=0: CVODE arm; sim.optics_reuse_below_m=0: optics at every
-// servo tick), for comparison.
-// Environment, for measurements: COSIM_BENCH_SIM_S overrides the simulated time of the
-// envelope runs (s); COSIM_BENCH_REUSE_M sets sim.optics_reuse_below_m of the default runs;
-// COSIM_BENCH_CHECK (any value) turns on the optics check mode and reports its errors;
-// COSIM_BENCH_SUBSTEPS sets sim.arm_rk4_substeps of the default runs; COSIM_BENCH_SET adds
-// scenario overrides (key=value, separated by spaces) to every run.
+// one core, no output files. A warm-up run builds the envelope tables first (set
+// SKINSIM_CACHE_DIR to keep them on disk); every timed run still compiles its hardware,
+// receiver calibration included, except in BM_RectangleCircuitCompiled. The *Reference benchmarks
+// run without the speed approximations of sim.* (sim.arm_rk4_substeps=0: CVODE arm;
+// sim.optics_reuse_below_m=0: optics at every servo tick), for comparison. Environment, for
+// measurements: COSIM_BENCH_SIM_S overrides the simulated time of the envelope runs (s);
+// COSIM_BENCH_REUSE_M sets sim.optics_reuse_below_m of the default runs; COSIM_BENCH_CHECK (any
+// value) turns on the optics check mode and reports its errors; COSIM_BENCH_SUBSTEPS sets
+// sim.arm_rk4_substeps of the default runs; COSIM_BENCH_SET adds scenario overrides (key=value,
+// separated by spaces) to every run.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "skinsim/scenario/load.h"
+#include "skinsim/scheduler/compiled_model.h"
 #include "skinsim/scheduler/cosim.h"
 
 namespace {
@@ -34,7 +35,11 @@ double cpu_s() {
 // The approximations of sim.* at their defaults (fast) or off (the reference).
 enum class Mode { kFast, kReference };
 
-void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s, Mode mode) {
+// With `reuse_hardware`, the warm-up's compiled hardware (optical scale, lock threshold and
+// IC4 gain from CVODE circuit runs, the range table) is reused by the timed runs, as a
+// study's cases reuse it: the figure is then the run alone, without the compile.
+void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s, Mode mode,
+                   bool reuse_hardware = false) {
   if (const char* e = std::getenv("COSIM_BENCH_SIM_S"); e && std::string(fidelity) == "envelope")
     sim_s = std::atof(e);
   const std::string file = std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml";
@@ -55,6 +60,8 @@ void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s, 
     for (std::string w; words >> w;) sets.push_back(w);
   }
   const skinsim::scenario::Scenario s = skinsim::scenario::load_scenario_or_throw(file, sets);
+  skinsim::scheduler::HardwareCache hardware;
+  if (reuse_hardware) o.hardware = &hardware;
   {  // warm-up: calibration and envelope tables
     skinsim::scenario::Scenario warm = s;
     warm.sim.max_time = skinsim::SimTime::ms(10);
@@ -87,6 +94,11 @@ void BM_RectangleEnvelope(benchmark::State& state) {
 void BM_RectangleCircuit(benchmark::State& state) {
   run_rectangle(state, "circuit", 0.05, Mode::kFast);
 }
+// The same with the compiled hardware reused: at 0.05 s simulated, the compile (every run
+// calibrates the receiver again on CVODE circuit runs) is most of BM_RectangleCircuit.
+void BM_RectangleCircuitCompiled(benchmark::State& state) {
+  run_rectangle(state, "circuit", 0.05, Mode::kFast, true);
+}
 void BM_RectangleEnvelopeReference(benchmark::State& state) {
   run_rectangle(state, "envelope", 10.0, Mode::kReference);
 }
@@ -96,6 +108,7 @@ void BM_RectangleCircuitReference(benchmark::State& state) {
 
 BENCHMARK(BM_RectangleEnvelope)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_RectangleCircuit)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_RectangleCircuitCompiled)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_RectangleEnvelopeReference)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_RectangleCircuitReference)->Unit(benchmark::kSecond)->Iterations(1);
 
