@@ -233,6 +233,8 @@ inline KeySetting key_setting(const std::string& path) {
       {"hardware.optics.bundle_rings", {"motion", {"hardware.optics.bundle=rings"}, {}}},
       {"hardware.optics.responsivity_a", {"motion", {}, {"1e-9", "3e-9"}}},
       {"hardware.receiver.out_gain", {"motion", {}, {"100", "130"}}},
+      // Only circuit runs read the integrator (the tables and the calibration are CVODE's).
+      {"hardware.receiver.circuit_solver", {"motion", {"sim.fidelity=circuit"}, {"cvode"}}},
       {"hardware.receiver.nominal_photocurrent_a", {"motion", {}, {"1e-7", "3e-7"}}},
       {"hardware.layout.standoff_m", {"motion", {}, {"0.003"}}},
       {"controller.senscon.custom_order",
