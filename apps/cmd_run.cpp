@@ -41,6 +41,7 @@ struct RunOptions {
   bool quiet = false;
   bool progress = false;
   bool held_reference = false;
+  bool full_traces = false;
   bool force = false;
   double max_output_gb = 2.0;
   double max_events = 1e9;
@@ -63,6 +64,7 @@ int run_run(const RunOptions& o) {
   scheduler::CosimOptions& co = opts.cosim;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
   co.held_reference = o.held_reference;
+  co.full_traces = o.full_traces;
   co.max_output_bytes = o.max_output_gb * 1e9;
   co.max_events = o.max_events;
   // A stall stops the run as a signal would (exit 3); one stuck inside an event is ended.
@@ -123,6 +125,9 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
   sub.add_flag("--held-reference", o->held_reference,
                "Also record each ADC sample's held-input reference (settling after the address "
                "step alone)");
+  sub.add_flag("--full-traces", o->full_traces,
+               "Write trace.events, adc_samples.csv and digital.vcd uncompressed (event trace "
+               "v1) and digital.fst beside the VCD (docs/traces.md); default: compressed .gz");
   sub.add_option("--max-output-gb", o->max_output_gb,
                  "Refuse a run whose traces are estimated above this many GB (default 2)")
       ->check(CLI::PositiveNumber);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "skinsim/models/cspace.h"
 #include "skinsim/models/world.h"
 #include "skinsim/traces/gnuplot.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/number_format.h"
 #include "skinsim/traces/signal_trace.h"
 
@@ -285,16 +287,21 @@ std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s, const fs::
                                          const RunVerdict& v) {
   const tr::SignalTrace sig = tr::read_signal_trace(dir / "signals.csv");
   const tr::SignalTrace plan = tr::read_signal_trace(dir / "planner.csv");
-  std::error_code ec;
   std::optional<tr::SignalTrace> adc;
-  if (fs::is_regular_file(dir / "adc_samples.csv", ec))
-    adc = tr::read_signal_trace(dir / "adc_samples.csv");
+  if (const auto file = tr::find_trace(dir, "adc_samples.csv"))  // plain or .gz
+    adc = tr::read_signal_trace(*file);
   return {{"cspace_path.gp", cspace_script(s, dir, sig, plan, v)},
           {"workspace.gp", workspace_script(s, dir, sig, adc ? &*adc : nullptr)}};
 }
 
 void write_run_plots(const scenario::Scenario& s, const fs::path& dir, const RunVerdict& v) {
-  for (const auto& p : run_plot_scripts(s, dir, v)) tr::run_gnuplot(dir, p.name, p.text);
+  // Each gnuplot is a process of its own: all at once (the first error is thrown).
+  const std::vector<PlotScript> scripts = run_plot_scripts(s, dir, v);
+  std::vector<std::future<void>> runs;
+  for (const auto& p : scripts)
+    runs.push_back(std::async(std::launch::async, [&dir, &p] { tr::run_gnuplot(dir, p.name, p.text); }));
+  for (auto& r : runs) r.wait();
+  for (auto& r : runs) r.get();
 }
 
 }  // namespace skinsim::report

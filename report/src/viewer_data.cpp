@@ -13,6 +13,7 @@
 #include "skinsim/models/world.h"
 #include "skinsim/report/viewer_pack.h"
 #include "skinsim/report/viewer_read.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/json_io.h"
 #include "skinsim/traces/signal_trace.h"
 
@@ -214,13 +215,14 @@ json viewer_data(const scenario::Scenario& s, const fs::path& run_dir) {
   pack_signals(pack, run_dir / "signals.csv", modes);
   pack_planner(pack, run_dir / "planner.csv", modes);
   std::error_code ec;
-  d["has_adc"] = fs::is_regular_file(run_dir / "adc_samples.csv", ec);
+  // Each as written: plain or compressed (traces/gzip.h).
+  const auto adc = tr::find_trace(run_dir, "adc_samples.csv");
+  d["has_adc"] = adc.has_value();
   throw_if_interrupted();  // each large trace read is a poll point (core/interrupt.h)
-  if (d["has_adc"]) pack_samples(pack, run_dir / "adc_samples.csv", d["skin"]["pairs_per_module"]);
+  if (adc) pack_samples(pack, *adc, d["skin"]["pairs_per_module"]);
   throw_if_interrupted();
-  d["digital"] = fs::is_regular_file(run_dir / "digital.vcd", ec)
-                     ? pack_digital(pack, run_dir / "digital.vcd")
-                     : json::array();
+  const auto vcd = tr::find_trace(run_dir, "digital.vcd");
+  d["digital"] = vcd ? pack_digital(pack, *vcd) : json::array();
   throw_if_interrupted();
   d["modes"] = modes;
   d["pack"] = pack.finish();

@@ -2,11 +2,11 @@
 #include "skinsim/report/viewer_read.h"
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 
 #include "skinsim/core/error.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/number_format.h"
 #include "skinsim/traces/text_lines.h"
 
@@ -14,11 +14,6 @@ namespace skinsim::report {
 namespace {
 namespace fs = std::filesystem;
 
-std::ifstream open(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("cannot open " + file.string());
-  return in;
-}
 
 InputError error_at(const fs::path& file, std::size_t line, std::size_t col, const std::string& m) {
   return InputError(file.string() + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " +
@@ -42,10 +37,10 @@ std::vector<std::string_view> words(std::string_view s) {
 
 std::vector<std::vector<std::int64_t>> read_columns(const fs::path& file,
                                                     const std::vector<ColumnRequest>& columns) {
-  std::ifstream in = open(file);
+  traces::TraceLineReader in(file);  // plain or gzip (gzip.h)
   std::string line;
   std::size_t n = 0;
-  while (std::getline(in, line)) {  // comments, then the header
+  while (in.getline(line)) {  // comments, then the header
     ++n;
     if (line.empty() || line[0] != '#') break;
   }
@@ -59,7 +54,7 @@ std::vector<std::vector<std::int64_t>> read_columns(const fs::path& file,
     at.push_back(k);
   }
   std::vector<std::vector<std::int64_t>> out(columns.size());
-  while (std::getline(in, line)) {
+  while (in.getline(line)) {
     ++n;
     if (line.empty()) continue;
     const auto cells = traces::split(line, ',');
@@ -84,7 +79,7 @@ std::vector<std::vector<std::int64_t>> read_columns(const fs::path& file,
 }
 
 std::vector<VcdLine> read_vcd_lines(const fs::path& file) {
-  std::ifstream in = open(file);
+  traces::TraceLineReader in(file);
   std::vector<VcdLine> vars;
   std::map<std::string, std::size_t, std::less<>> by_id;
   std::set<std::string, std::less<>> real_ids;  // real variables: the viewer draws lines only
@@ -102,7 +97,7 @@ std::vector<VcdLine> read_vcd_lines(const fs::path& file) {
     vars[it->second].times_ns.push_back(now);
     vars[it->second].values.push_back(v);
   };
-  while (std::getline(in, line)) {
+  while (in.getline(line)) {
     ++n;
     const auto w = words(line);
     if (w.empty()) continue;

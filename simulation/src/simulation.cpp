@@ -13,6 +13,7 @@
 #include "skinsim/scheduler/stall_watch.h"
 #include "skinsim/simulation/calibration_check.h"
 #include "skinsim/traces/event_trace.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/hash.h"
 #include "skinsim/traces/json_io.h"
 #include "skinsim/traces/output_dir.h"
@@ -224,9 +225,10 @@ const SimulationResult& Simulation::finish(bool run_to_end) {
     r.run = session().finish(run_to_end);
     if (watch_) watch_->detach();
   }
+  std::future<void> plots;  // drawn while the summary and the viewer are written
   if (!r.failed()) {
     WallTimer timer{wall_s_};
-    write_outputs(r);
+    write_outputs(r, plots);
   }
   r.wall_time_s = wall_s_;
   if (!r.failed()) r.summary["wall_time_s"] = wall_s_;
@@ -234,6 +236,7 @@ const SimulationResult& Simulation::finish(bool run_to_end) {
     out_->write("summary.json", traces::json_text(r.summary));
     // Reads the traces and summary.json back from the staging folder (not in wall_time_s).
     if (options_.viewer) report::write_viewer(initial_, out_->staging(), out_->path("viewer.html"));
+    if (plots.valid()) plots.get();  // a plot's error is the run's
     out_->commit();
     r.out = out_->final_dir();
   } else if (out_) {
@@ -243,7 +246,7 @@ const SimulationResult& Simulation::finish(bool run_to_end) {
   return *result_;
 }
 
-void Simulation::write_outputs(SimulationResult& r) {
+void Simulation::write_outputs(SimulationResult& r, std::future<void>& plots) {
   const scenario::Scenario& now_sc = session_->scenario();
   if (out_) {
     out_->write("scenario.yaml", scenario::to_yaml(initial_));
@@ -258,7 +261,10 @@ void Simulation::write_outputs(SimulationResult& r) {
       if (legs[i].value("result", std::string()) != "reached")
         v.cause = "leg " + std::to_string(i) + " " + legs[i].value("result", std::string()) + ": " +
                   legs[i].value("reason", std::string());
-    report::write_run_plots(now_sc, out_->staging(), v);
+    // Plots are not traces: the hash below and the viewer do not wait for them.
+    plots = std::async(std::launch::async, [&now_sc, dir = out_->staging(), v] {
+      report::write_run_plots(now_sc, dir, v);
+    });
   }
   if (out_) r.summary["trace_sha256"] = traces::trace_sha256(out_->staging());
   if (!edits_.empty()) {
@@ -274,8 +280,8 @@ scheduler::timing::MonitorResult Simulation::timing_monitors() const {
     throw InputError(
         "timing monitors: they read a finished run's outputs (finish a run with an "
         "output folder first)");
-  const std::filesystem::path events = result_->out / "trace.events";
-  if (!std::filesystem::exists(events))
+  const auto events = traces::find_trace(result_->out, "trace.events");  // or .gz
+  if (!events)
     throw InputError("timing monitors: the run wrote no trace.events (sim.event_trace is off)");
   const scenario::Scenario& s = scenario();
   int groups = 0;
@@ -284,7 +290,7 @@ scheduler::timing::MonitorResult Simulation::timing_monitors() const {
   const scheduler::timing::MonitorConfig mc{std::max(1, groups),
                                             s.hardware.layout.pairs_per_module};
   return scheduler::timing::monitor_trace(
-      traces::read_event_trace(events),
+      traces::read_event_trace(*events),
       scheduler::timing::read_adc_samples(result_->out / "adc_samples.csv"), mc);
 }
 

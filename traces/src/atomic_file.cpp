@@ -12,6 +12,8 @@
 
 #include "skinsim/core/error.h"
 #include "skinsim/core/input_file.h"
+#include "skinsim/traces/background_writer.h"
+#include "skinsim/traces/gzip.h"
 
 namespace skinsim::traces {
 namespace fs = std::filesystem;
@@ -62,8 +64,10 @@ void check_output_file(const fs::path& target) {
                             "regular files; name a new or regular file)");
 }
 
-AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
+AtomicFile::AtomicFile(fs::path target, FileOptions options)
+    : target_(std::move(target)), writer_(options.writer) {
   check_output_file(target_);
+  if (options.gzip) gzip_ = std::make_unique<GzipEncoder>();
   temp_ = unique_temp_sibling(target_);
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
@@ -73,12 +77,48 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
 
 AtomicFile::~AtomicFile() {
   if (committed_) return;
+  wait_for_writer();  // its jobs refer to this file
   out_.close();
   std::error_code ec;
   fs::remove(temp_, ec);  // a destructor must not throw; a leftover temp is harmless
 }
 
+void AtomicFile::put(const std::string& chunk, bool last) {
+  if (write_failed_) return;
+  try {
+    if (gzip_) {
+      packed_.clear();
+      gzip_->add(chunk, packed_, last);
+      out_.write(packed_.data(), static_cast<std::streamsize>(packed_.size()));
+    } else {
+      out_.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    }
+    if (!out_) write_failed_ = true;
+  } catch (...) {  // zlib out of memory: commit() reports it
+    write_failed_ = true;
+  }
+}
+
+void AtomicFile::send_chunk(bool last) {
+  if (!writer_) {
+    put(buffer_, last);
+    buffer_.clear();
+    return;
+  }
+  auto chunk = std::make_shared<std::string>(std::move(buffer_));
+  buffer_ = std::string();
+  buffer_.reserve(kChunkBytes + 4096);
+  writer_->post([this, chunk, last] { put(*chunk, last); });
+}
+
+void AtomicFile::wait_for_writer() {
+  if (writer_) writer_->drain();
+}
+
 void AtomicFile::commit() {
+  send_chunk(true);
+  wait_for_writer();
+  if (write_failed_) out_.setstate(std::ios::badbit);
   out_.flush();
   const bool write_ok = static_cast<bool>(out_);
   out_.close();

@@ -2,10 +2,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "skinsim/core/error.h"
 #include "skinsim/traces/diff.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/hash.h"
 #include "skinsim/traces/number_format.h"
 
@@ -114,15 +116,20 @@ DiffReport diff_dirs(const fs::path& golden_dir, const fs::path& run_dir, const 
   DiffReport report;
   report.golden_dir = golden_dir.string();
   report.run_dir = run_dir.string();
-  const auto gf = trace_files(golden_dir);
-  const auto rf = trace_files(run_dir);
-  std::set<std::string> all(gf.begin(), gf.end());
-  all.insert(rf.begin(), rf.end());
-  const std::set<std::string> in_g(gf.begin(), gf.end()), in_r(rf.begin(), rf.end());
+  // Files pair by their name without ".gz": a compressed trace compares with a plain one.
+  const auto by_name = [](const fs::path& dir) {
+    std::map<std::string, std::string> m;
+    for (const auto& f : trace_files(dir)) m.emplace(std::string(logical_trace_name(f)), f);
+    return m;
+  };
+  const auto in_g = by_name(golden_dir), in_r = by_name(run_dir);
+  std::set<std::string> all;
+  for (const auto& [name, file] : in_g) all.insert(name);
+  for (const auto& [name, file] : in_r) all.insert(name);
   std::set<std::string> used_keys;
   for (const auto& f : all) {
     if (only_golden_files && !in_g.count(f)) {
-      report.ignored.push_back(f);
+      report.ignored.push_back(in_r.at(f));
       continue;
     }
     FileDiff fd{.file = f, .kind = kind_of_file(f)};
@@ -130,14 +137,15 @@ DiffReport diff_dirs(const fs::path& golden_dir, const fs::path& run_dir, const 
       fd.status = DiffStatus::kMissingInRun;
     } else if (!in_g.count(f)) {
       fd.status = DiffStatus::kMissingInGolden;
-    } else if (fd.kind == "signals") {
-      fd.signals = diff_signal_traces(f, read_signal_trace(golden_dir / f),
-                                      read_signal_trace(run_dir / f), tol);
-    } else if (fd.kind == "events") {
-      fd.signals = diff_event_traces(read_event_trace(golden_dir / f),
-                                     read_event_trace(run_dir / f), tol.event_time_ns);
     } else {
-      fd.signals = diff_vcd(read_vcd(golden_dir / f), read_vcd(run_dir / f), tol.vcd_time_ns);
+      const fs::path g = golden_dir / in_g.at(f), r = run_dir / in_r.at(f);
+      if (fd.kind == "signals")
+        fd.signals = diff_signal_traces(f, read_signal_trace(g), read_signal_trace(r), tol);
+      else if (fd.kind == "events")
+        fd.signals =
+            diff_event_traces(read_event_trace(g), read_event_trace(r), tol.event_time_ns);
+      else
+        fd.signals = diff_vcd(read_vcd(g), read_vcd(r), tol.vcd_time_ns);
     }
     for (const auto& s : fd.signals) {
       if (s.status != DiffStatus::kSame && fd.status == DiffStatus::kSame)

@@ -3,6 +3,7 @@
 
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/number_format.h"
 #include "skinsim/traces/text_lines.h"
 
@@ -13,6 +14,9 @@ namespace {
 constexpr std::string_view kMagic = "# skinsim event trace v1";
 constexpr std::string_view kColumns =
     "# time_ns priority owner name sequence scheduled_at_ns [key=value ...]";
+constexpr std::string_view kMagicV2 = "# skinsim event trace v2";
+constexpr std::string_view kColumnsV2 =
+    "# dt_ns priority owner name dsequence dscheduled_ns [key=value ...]";
 
 // No white space, no '=', not empty.
 bool is_event_token(std::string_view s) {
@@ -36,12 +40,17 @@ void check_event(const EventRecord& e) {
   }
 }
 
-std::string header() {
-  std::string s(kMagic);
+std::string header(bool compact = false) {
+  std::string s(compact ? kMagicV2 : kMagic);
   s += '\n';
-  s += kColumns;
+  s += compact ? kColumnsV2 : kColumns;
   s += '\n';
   return s;
+}
+
+bool owner_prefixed(std::string_view owner, std::string_view name) {
+  return name.size() > owner.size() + 1 && name.compare(0, owner.size(), owner) == 0 &&
+         name[owner.size()] == '.';
 }
 }  // namespace
 
@@ -66,24 +75,69 @@ std::string format_event(const EventRecord& e) {
   return s;
 }
 
-EventTraceWriter::EventTraceWriter(const fs::path& file)
-    : file_(std::make_unique<AtomicFile>(file)) {
-  file_->write(header());
+EventTraceWriter::EventTraceWriter(const fs::path& file, EventTraceOptions options)
+    : file_(std::make_unique<AtomicFile>(file, options.file)), compact_(options.compact) {
+  file_->write(header(compact_));
 }
 
 EventTraceWriter::~EventTraceWriter() = default;
 
 void EventTraceWriter::on_event(const EventRecord& event) {
   if (!file_) throw skinsim::InputError("event trace already finished");
-  check_event(event);
+  // The kernel's tokens repeat: check a pair once until it changes.
+  if (!event.payload.empty() || event.owner != checked_owner_ || event.name != checked_name_) {
+    check_event(event);
+    if (compact_ && event.name[0] == '.')
+      throw skinsim::InputError("event " + event.owner + "/" + event.name +
+                                ": a name beginning with '.' has no compact form");
+    checked_owner_ = event.owner;
+    checked_name_ = event.name;
+  }
   if (count_ > 0 && event.time_ns < last_time_ns_) {
     throw skinsim::InputError(file_->target().string() + ": event " + event.owner + "/" +
                               event.name + " at " + std::to_string(event.time_ns) +
                               " ns is earlier than the previous one");
   }
+  std::string& l = line_;
+  l.clear();
+  if (compact_) {
+    append_int(l, event.time_ns - last_time_ns_);
+    l += ' ';
+    append_int(l, event.priority);
+    l += ' ';
+    l += event.owner;
+    l += ' ';
+    if (owner_prefixed(event.owner, event.name))
+      l.append(event.name, event.owner.size(), std::string::npos);
+    else
+      l += event.name;
+    l += ' ';
+    append_int(l, static_cast<std::int64_t>(event.sequence - last_sequence_));
+    l += ' ';
+    append_int(l, event.scheduled_at_ns - last_time_ns_);
+  } else {
+    append_int(l, event.time_ns);
+    l += ' ';
+    append_int(l, event.priority);
+    l += ' ';
+    l += event.owner;
+    l += ' ';
+    l += event.name;
+    l += ' ';
+    append_int(l, static_cast<std::int64_t>(event.sequence));
+    l += ' ';
+    append_int(l, event.scheduled_at_ns);
+  }
+  for (const auto& [k, v] : event.payload) {
+    l += ' ';
+    l += k;
+    l += '=';
+    l += v;
+  }
+  l += '\n';
+  file_->write(l);
   last_time_ns_ = event.time_ns;
-  file_->write(format_event(event));
-  file_->write("\n");
+  last_sequence_ = event.sequence;
   ++count_;
 }
 
@@ -97,7 +151,13 @@ std::vector<EventRecord> parse_event_trace(std::string_view text, const std::str
   LineReader lines(text, origin);
   std::vector<EventRecord> events;
   std::string_view line;
+  bool first = true, compact = false;
+  std::int64_t last_time = 0, last_sequence = 0;
   while (lines.next(line)) {
+    if (first) {
+      compact = line == kMagicV2;
+      first = false;
+    }
     if (line.empty() || line[0] == '#') continue;
     const auto f = split(line, ' ');
     std::vector<std::size_t> col(f.size());
@@ -109,18 +169,39 @@ std::vector<EventRecord> parse_event_trace(std::string_view text, const std::str
       throw lines.error(1, "an event needs 6 fields, found " + std::to_string(f.size()));
     EventRecord e;
     std::int64_t v = 0;
-    if (!parse_int(f[0], e.time_ns)) throw lines.error(col[0], "time_ns is not an integer");
+    if (!compact && !parse_int(f[0], e.time_ns))
+      throw lines.error(col[0], "time_ns is not an integer");
     if (!parse_int(f[1], v) || v < INT32_MIN || v > INT32_MAX)
       throw lines.error(col[1], "bad priority");
     e.priority = static_cast<int>(v);
     if (!is_event_token(f[2])) throw lines.error(col[2], "bad owner");
     e.owner = f[2];
     if (!is_event_token(f[3])) throw lines.error(col[3], "bad name");
-    e.name = f[3];
-    if (!parse_int(f[4], v) || v < 0) throw lines.error(col[4], "bad sequence");
+    if (compact && f[3][0] == '.') {
+      if (f[3].size() < 2) throw lines.error(col[3], "bad name");
+      e.name = e.owner;
+      e.name += f[3];
+    } else {
+      e.name = f[3];
+    }
+    if (compact) {
+      std::int64_t dt = 0, dseq = 0, dsched = 0;
+      if (!parse_int(f[0], dt) || dt < 0)
+        throw lines.error(col[0], "dt_ns is not a non-negative integer");
+      e.time_ns = last_time + dt;
+      if (!parse_int(f[4], dseq) || last_sequence + dseq < 0)
+        throw lines.error(col[4], "bad dsequence");
+      v = last_sequence + dseq;
+      if (!parse_int(f[5], dsched)) throw lines.error(col[5], "dscheduled_ns is not an integer");
+      e.scheduled_at_ns = last_time + dsched;
+      last_time = e.time_ns;
+      last_sequence = v;
+    } else {
+      if (!parse_int(f[4], v) || v < 0) throw lines.error(col[4], "bad sequence");
+      if (!parse_int(f[5], e.scheduled_at_ns))
+        throw lines.error(col[5], "scheduled_at_ns is not an integer");
+    }
     e.sequence = static_cast<std::uint64_t>(v);
-    if (!parse_int(f[5], e.scheduled_at_ns))
-      throw lines.error(col[5], "scheduled_at_ns is not an integer");
     for (std::size_t i = 6; i < f.size(); ++i) {
       const std::size_t eq = f[i].find('=');
       if (eq == std::string_view::npos || eq == 0 || eq + 1 == f[i].size()) {
@@ -139,7 +220,7 @@ std::vector<EventRecord> parse_event_trace(std::string_view text, const std::str
 }
 
 std::vector<EventRecord> read_event_trace(const fs::path& file) {
-  return parse_event_trace(read_file(file), file.string());
+  return parse_event_trace(read_trace_text(file), file.string());
 }
 
 std::string format_event_trace(const std::vector<EventRecord>& events) {

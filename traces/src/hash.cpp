@@ -76,6 +76,7 @@ std::string sha256_file(const fs::path& file) {
 }
 
 bool is_trace_file(std::string_view p) {
+  if (ends_with(p, ".gz")) p.remove_suffix(3);  // the compact outputs (gzip.h)
   return ends_with(p, ".csv") || ends_with(p, ".events") || ends_with(p, ".vcd");
 }
 

@@ -34,6 +34,12 @@ std::string format_int(std::int64_t v) {
   return std::string(buf.data(), r.ptr);
 }
 
+void append_int(std::string& out, std::int64_t v) {
+  std::array<char, 24> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  out.append(buf.data(), r.ptr);
+}
+
 bool parse_double(std::string_view text, double& out) {
   if (text == "nan" || text == "-nan") {
     out = std::nan("");

@@ -83,13 +83,14 @@ OutputRule make_rule(std::string command, bool force, std::vector<std::string> r
 
 OutputRule run_output_rule(bool force) {
   return make_rule("run", force, {"summary.json", "scenario.yaml"},
-                   {".csv", ".events", ".vcd", ".yaml", ".json", ".png", ".svg", ".gp", ".dat",
-                    ".html", ".gtkw", ".filter", ".fst"});
+                   {".csv", ".events", ".vcd", ".csv.gz", ".events.gz", ".vcd.gz", ".yaml", ".json",
+                    ".png", ".svg", ".gp", ".dat", ".html", ".gtkw", ".filter", ".fst"});
 }
 OutputRule timing_output_rule(bool force) {
   return make_rule(
       "timing", force, {"timing.json"},
-      {".json", ".md", ".vcd", ".png", ".svg", ".gp", ".dat", ".gtkw", ".filter", ".fst"});
+      {".json", ".md", ".vcd", ".vcd.gz", ".png", ".svg", ".gp", ".dat", ".gtkw", ".filter",
+       ".fst"});
 }
 OutputRule cspace_output_rule(bool force) {
   return make_rule("cspace", force, {"cspace.csv"}, {".csv", ".png", ".svg", ".gp", ".dat"});

@@ -5,6 +5,7 @@
 
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/number_format.h"
 #include "skinsim/traces/text_lines.h"
 
@@ -89,10 +90,11 @@ std::string_view column_type_name(ColumnType t) {
   return "?";
 }
 
-SignalTraceWriter::SignalTraceWriter(const fs::path& file, std::vector<ColumnSpec> columns)
+SignalTraceWriter::SignalTraceWriter(const fs::path& file, std::vector<ColumnSpec> columns,
+                                     FileOptions options)
     : columns_(std::move(columns)) {
   check_columns(columns_, file.string());
-  file_ = std::make_unique<AtomicFile>(file);
+  file_ = std::make_unique<AtomicFile>(file, options);
   file_->write(header_text(columns_));
 }
 
@@ -122,7 +124,7 @@ SignalTraceWriter& SignalTraceWriter::add_int(std::int64_t v) {
     last_time_ = static_cast<double>(v);
     has_time_ = true;
   }
-  line_ += format_int(v);
+  append_int(line_, v);
   ++cell_;
   return *this;
 }
@@ -318,7 +320,7 @@ SignalTrace parse_signal_trace(std::string_view text, const std::string& origin)
 }
 
 SignalTrace read_signal_trace(const fs::path& file) {
-  return parse_signal_trace(read_file(file), file.string());
+  return parse_signal_trace(read_trace_text(file), file.string());
 }
 
 std::string format_signal_trace(const SignalTrace& trace) {

@@ -1,6 +1,7 @@
 // VCD writer (declaration-ordered, deterministic) and a reader for the diff.
 #include "skinsim/traces/vcd.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/number_format.h"
 
 namespace skinsim::traces {
@@ -47,8 +49,8 @@ std::string VcdWriter::id_code(std::size_t i) {
   return s;
 }
 
-VcdWriter::VcdWriter(const fs::path& file, std::string top_scope)
-    : file_(std::make_unique<AtomicFile>(file)), top_(std::move(top_scope)) {
+VcdWriter::VcdWriter(const fs::path& file, std::string top_scope, FileOptions options)
+    : file_(std::make_unique<AtomicFile>(file, options)), top_(std::move(top_scope)) {
   if (!is_vcd_name(top_)) throw skinsim::InputError("bad VCD top scope '" + top_ + "'");
 }
 
@@ -103,6 +105,22 @@ std::string VcdWriter::value_text(const Signal& s, std::uint64_t v) const {
   return bits + " " + s.id;
 }
 
+void VcdWriter::append_value(std::string& out, const Signal& s) const {
+  if (s.real) {
+    out += 'r';
+    append_double(out, s.real_value);
+    out += ' ';
+  } else if (s.width == 1) {
+    out += s.value ? '1' : '0';
+  } else {
+    out += 'b';
+    for (int b = s.width - 1; b >= 0; --b) out += ((s.value >> b) & 1u) ? '1' : '0';
+    out += ' ';
+  }
+  out += s.id;
+  out += '\n';
+}
+
 void VcdWriter::write_header() {
   std::string h = "$version skinsim $end\n$timescale 1 ns $end\n";
   h += "$scope module " + top_ + " $end\n";
@@ -152,9 +170,12 @@ void VcdWriter::write_header() {
 }
 
 void VcdWriter::flush_pending() {
-  std::string out;
-  for (auto& s : signals_) {
-    if (!s.has_pending) continue;
+  if (pending_.empty()) return;
+  // Declaration order within the instant (the list holds each signal once).
+  std::sort(pending_.begin(), pending_.end());
+  out_.clear();
+  for (const std::size_t i : pending_) {
+    Signal& s = signals_[i];
     s.has_pending = false;
     if (s.real) {  // bitwise: -0 and 0 differ, a NaN never reaches here
       if (std::memcmp(&s.real_pending, &s.real_value, sizeof(double)) == 0) continue;
@@ -163,14 +184,18 @@ void VcdWriter::flush_pending() {
       if (s.pending == s.value) continue;
       s.value = s.pending;
     }
-    out += value_text(s, s.value) + "\n";
+    append_value(out_, s);
   }
-  if (out.empty()) return;
+  pending_.clear();
+  if (out_.empty()) return;
   if (current_time_ns_ != last_written_time_ns_) {
-    file_->write("#" + format_int(current_time_ns_) + "\n");
+    std::string stamp = "#";
+    append_int(stamp, current_time_ns_);
+    stamp += '\n';
+    file_->write(stamp);
     last_written_time_ns_ = current_time_ns_;
   }
-  file_->write(out);
+  file_->write(out_);
 }
 
 VcdWriter::Signal& VcdWriter::at_time(SimTime t, VcdSignal sig) {
@@ -201,6 +226,7 @@ void VcdWriter::change(SimTime t, VcdSignal sig, std::uint64_t value) {
   }
   Signal& s = at_time(t, sig);
   s.pending = value;
+  if (!s.has_pending) pending_.push_back(sig.index);
   s.has_pending = true;
 }
 
@@ -213,6 +239,7 @@ void VcdWriter::change_real(SimTime t, VcdSignal sig, double value) {
   }
   Signal& s = at_time(t, sig);
   s.real_pending = value;
+  if (!s.has_pending) pending_.push_back(sig.index);
   s.has_pending = true;
 }
 
@@ -374,6 +401,8 @@ VcdTrace parse_vcd(std::string_view text, const std::string& origin) {
   return trace;
 }
 
-VcdTrace read_vcd(const fs::path& file) { return parse_vcd(read_file(file), file.string()); }
+VcdTrace read_vcd(const fs::path& file) {
+  return parse_vcd(read_trace_text(file), file.string());
+}
 
 }  // namespace skinsim::traces

@@ -55,7 +55,8 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
     host_.end_leg(result, reason);
   };
   if (out)
-    traces_ = std::make_unique<RunTraces>(*out, sc, plant_.skin, options_.held_reference, kernel_);
+    traces_ = std::make_unique<RunTraces>(*out, sc, plant_.skin, options_.held_reference,
+                                          options_.full_traces, kernel_);
   if (!sc.faults.empty()) make_fault_injector();
   if (traces_) {
     senscon_.trace_to(traces_.get());

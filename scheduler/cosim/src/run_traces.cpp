@@ -41,8 +41,17 @@ class EventTraceObserver : public KernelObserver {
 }  // namespace
 
 RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
-                     bool held_reference, Kernel& kernel, const FaultInjector* faults)
-    : out_(out), kernel_(kernel), skin_(skin), held_reference_(held_reference) {
+                     bool held_reference, bool full, Kernel& kernel, const FaultInjector* faults)
+    : out_(out),
+      full_(full),
+      vcd_name_(full ? "digital.vcd" : "digital.vcd.gz"),
+      writer_(full ? nullptr : std::make_unique<traces::BackgroundWriter>()),
+      kernel_(kernel),
+      skin_(skin),
+      held_reference_(held_reference) {
+  // The high-rate traces: compressed on the writer thread unless full.
+  const traces::FileOptions bulk{.gzip = !full, .writer = writer_.get()};
+  const std::string gz = full ? "" : ".gz";
   signals_ = std::make_unique<traces::SignalTraceWriter>(
       out.path("signals.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
                                                                {"leg", ColumnType::kInt},
@@ -72,8 +81,8 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
     sample_columns.push_back({"held_error_count", ColumnType::kReal});
     sample_columns.push_back({"input_changed", ColumnType::kInt});
   }
-  samples_ =
-      std::make_unique<traces::SignalTraceWriter>(out.path("adc_samples.csv"), sample_columns);
+  samples_ = std::make_unique<traces::SignalTraceWriter>(out.path("adc_samples.csv" + gz),
+                                                         sample_columns, bulk);
   planner_ = std::make_unique<traces::SignalTraceWriter>(
       out.path("planner.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
                                                                {"leg", ColumnType::kInt},
@@ -92,8 +101,9 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
                                                                {"hit1_rad", ColumnType::kReal},
                                                                {"hit2_rad", ColumnType::kReal}});
   if (sc.sim.event_trace)
-    events_ = std::make_unique<traces::EventTraceWriter>(out.path("trace.events"));
-  vcd_ = std::make_unique<traces::VcdWriter>(out.path("digital.vcd"));
+    events_ = std::make_unique<traces::EventTraceWriter>(
+        out.path("trace.events" + gz), traces::EventTraceOptions{.compact = !full, .file = bulk});
+  vcd_ = std::make_unique<traces::VcdWriter>(out.path(vcd_name_), "skinsim", bulk);
   mux_addr_ = vcd_->add_signal("senscon", "mux_addr", 4);
   module_select_ = vcd_->add_signal("senscon", "module_select", 3);
   adc_busy_ = vcd_->add_signal("senscon", "adc_busy", 1);
@@ -241,13 +251,14 @@ void RunTraces::write_gtkwave_files(SimTime end) {
                     {GtkwTrace{"skinsim.servo.cmd1_count[7:0]", g::kDec | g::kSigned},
                      GtkwTrace{"skinsim.servo.cmd2_count[7:0]", g::kDec | g::kSigned}}});
   traces::write_file_atomic(out_.path("digital.gtkw"),
-                            traces::gtkw_text("digital.vcd", groups, end.count_ns()));
+                            traces::gtkw_text(vcd_name_, groups, end.count_ns()));
   std::vector<std::pair<std::int64_t, std::string>> modes{{0, "idle"}};
   for (const auto m : {controller::DppMode::kMoveToTarget, controller::DppMode::kFollow,
                        controller::DppMode::kReached, controller::DppMode::kUnreachable})
     modes.emplace_back(1 + static_cast<std::int64_t>(m), controller::dpp_mode_name(m));
   traces::write_file_atomic(out_.path("digital_mode.filter"), traces::gtkw_filter_text(modes));
-  traces::write_fst(out_.path("digital.vcd"), out_.path("digital.fst"));
+  // vcd2fst reads plain VCD only, and costs a quarter of a run's CPU: full traces only.
+  if (full_) traces::write_fst(out_.path("digital.vcd"), out_.path("digital.fst"));
 }
 
 }  // namespace skinsim::scheduler::cosim

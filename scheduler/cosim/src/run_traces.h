@@ -16,6 +16,7 @@
 #include "faults.h"
 #include "skinsim/controller/planner.h"
 #include "skinsim/scheduler/event_kernel.h"
+#include "skinsim/traces/background_writer.h"
 #include "skinsim/traces/event_trace.h"
 #include "skinsim/traces/output_dir.h"
 #include "skinsim/traces/signal_trace.h"
@@ -32,10 +33,12 @@ struct HeldSample {
 class RunTraces {
  public:
   // Opens the files in `out` and feeds the kernel's dispatches to trace.events (when
-  // sim.event_trace); `held_reference` adds its columns to adc_samples.csv.
+  // sim.event_trace); `held_reference` adds its columns to adc_samples.csv. `full`: the
+  // full traces (CosimOptions::full_traces), else the compact ones on a writer thread.
   // `faults` (may be null) adds each fault window event's description to its record.
   RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
-            bool held_reference, Kernel& kernel, const FaultInjector* faults = nullptr);
+            bool held_reference, bool full, Kernel& kernel,
+            const FaultInjector* faults = nullptr);
   // From now on the fault window events carry `faults`' descriptions.
   void describe_faults(const FaultInjector* faults);
   RunTraces(const RunTraces&) = delete;
@@ -69,6 +72,10 @@ class RunTraces {
   void write_gtkwave_files(SimTime end);
 
   traces::OutputDir& out_;
+  bool full_;
+  std::string vcd_name_;  // digital.vcd or digital.vcd.gz
+  // Declared before the writers: it outlives them (their destructors wait for its jobs).
+  std::unique_ptr<traces::BackgroundWriter> writer_;
   Kernel& kernel_;
   const SkinModel& skin_;
   bool held_reference_;

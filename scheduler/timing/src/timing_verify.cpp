@@ -18,6 +18,7 @@
 #include "skinsim/core/rng.h"
 #include "skinsim/scheduler/cosim.h"
 #include "skinsim/scheduler/stall_stop.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/output_dir.h"
 
 namespace skinsim::scheduler::timing {
@@ -82,13 +83,6 @@ void check_guards(const scenario::Scenario& sc, const std::vector<RunSetup>& set
                      "), more than the limit of " + text(o.max_output_bytes / 1e9) +
                      " GB: shorten --sim-time, lower --threads, lengthen sim.trace_signal_period, "
                      "or raise --max-output-gb");
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 int groups_per_poll(const scenario::Scenario& sc) {
@@ -273,7 +267,7 @@ void focus_on(Verification& v, int run, const Measurement& m,
   v.focus_samples.clear();
   for (const auto& s : samples)
     if (s.time >= v.focus_from && s.time <= v.focus_to) v.focus_samples.push_back(s);
-  v.focus_vcd = read_text(dir / "digital.vcd");
+  v.focus_vcd = traces::read_trace_text(dir / "digital.vcd");  // or .gz: plain text
 }
 }  // namespace
 

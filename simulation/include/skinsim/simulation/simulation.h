@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -125,7 +126,8 @@ class Simulation {
   void prepare(const std::string& file, const std::vector<std::string>& sets);
   scheduler::CosimSession& session();
   const scheduler::CosimSession& session() const;
-  void write_outputs(SimulationResult& r);
+  // Starts the plots on their own thread into `plots` (joined before the commit).
+  void write_outputs(SimulationResult& r, std::future<void>& plots);
 
   scenario::Scenario initial_;
   SimulationOptions options_;

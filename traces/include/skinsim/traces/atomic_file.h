@@ -5,10 +5,19 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <string_view>
 
 namespace skinsim::traces {
+
+class BackgroundWriter;
+class GzipEncoder;
+
+struct FileOptions {
+  bool gzip = false;                   // the bytes go out as one gzip member (gzip.h)
+  BackgroundWriter* writer = nullptr;  // compressed and written on that thread; null: here
+};
 
 // A file being written under a temporary name next to `target`. commit() makes it appear
 // as `target`; destroying it without commit() removes the temporary and leaves `target`
@@ -17,27 +26,36 @@ class AtomicFile {
  public:
   // Opens `target`.tmp-<unique> for writing; throws skinsim::InputError if it cannot or if
   // `target` is not a regular file (check_output_file).
-  explicit AtomicFile(std::filesystem::path target);
+  explicit AtomicFile(std::filesystem::path target, FileOptions options = {});
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   ~AtomicFile();
 
-  // The stream to write to (binary mode: bytes are written as given).
-  std::ostream& stream() { return out_; }
-  // Appends raw bytes.
+  // Appends raw bytes (buffered; whole chunks go to the writer thread when there is one).
   void write(std::string_view bytes) {
-    out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    buffer_.append(bytes);
+    if (buffer_.size() >= kChunkBytes) send_chunk(false);
   }
   // Flushes, fsyncs and renames onto the target; throws skinsim::InputError on any I/O
-  // failure (the temporary is then removed).
+  // failure (the temporary is then removed). With a writer thread, waits for its jobs.
   void commit();
   const std::filesystem::path& target() const { return target_; }
   const std::filesystem::path& temp_path() const { return temp_; }
 
  private:
+  static constexpr std::size_t kChunkBytes = 1 << 18;
+  void send_chunk(bool last);
+  void put(const std::string& chunk, bool last);  // on the writer thread, or here
+  void wait_for_writer();
+
   std::filesystem::path target_;
   std::filesystem::path temp_;
   std::ofstream out_;
+  std::string buffer_;
+  std::unique_ptr<GzipEncoder> gzip_;
+  std::string packed_;  // gzip output of one chunk (writer side)
+  BackgroundWriter* writer_ = nullptr;
+  bool write_failed_ = false;  // set by put(); read after wait_for_writer()
   bool committed_ = false;
 };
 

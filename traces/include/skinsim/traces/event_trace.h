@@ -9,6 +9,18 @@
 // integers. owner and name are tokens (no white space, no '='); payload values are tokens
 // too, numbers written in shortest round-trip form. Payload keys keep the order given.
 //
+// The compact form (v2, EventTraceOptions::compact) holds the same records in fewer bytes,
+// each line relative to the one before (so gzip finds the repeats):
+//
+//   # skinsim event trace v2
+//   # dt_ns priority owner name dsequence dscheduled_ns [key=value ...]
+//   1600000 2 planner .step 17 -1600000 mode=free q1_rad=0.25
+//
+// dt_ns = time_ns - the previous line's time_ns, dsequence = sequence - the previous
+// line's sequence, dscheduled_ns = scheduled_at_ns - the previous line's time_ns (before
+// the first line all three are 0); a name that begins with "owner." is written without
+// the owner (".step"). The reader takes either form and gives the same records.
+//
 // The scheduler's observer feeds an EventSink; traces does not depend on the scheduler.
 #pragma once
 
@@ -21,6 +33,7 @@
 #include <vector>
 
 #include "skinsim/core/sim_time.h"
+#include "skinsim/traces/atomic_file.h"
 
 namespace skinsim::traces {
 
@@ -57,13 +70,17 @@ class EventBuffer : public EventSink {
   std::vector<EventRecord> events;
 };
 
-class AtomicFile;
+struct EventTraceOptions {
+  bool compact = false;  // the v2 lines above
+  FileOptions file;      // gzip, writer thread
+};
 
 // Streams events to a file, which appears (atomically) at finish(). Throws
-// skinsim::InputError for a token with white space or '=' or a time that goes backwards.
+// skinsim::InputError for a token with white space or '=' or a time that goes backwards
+// (and, compact, a name beginning with '.').
 class EventTraceWriter : public EventSink {
  public:
-  explicit EventTraceWriter(const std::filesystem::path& file);
+  explicit EventTraceWriter(const std::filesystem::path& file, EventTraceOptions options = {});
   ~EventTraceWriter() override;  // without finish() the file is discarded
   void on_event(const EventRecord& event) override;
   void finish();
@@ -71,13 +88,19 @@ class EventTraceWriter : public EventSink {
 
  private:
   std::unique_ptr<AtomicFile> file_;
+  bool compact_ = false;
   std::size_t count_ = 0;
   std::int64_t last_time_ns_ = 0;
+  std::uint64_t last_sequence_ = 0;
+  std::string line_;
+  std::string checked_owner_, checked_name_;  // the last tokens found valid
 };
 
 // One event as a line (without '\n').
 std::string format_event(const EventRecord& e);
-// Parses an event trace; errors are "ORIGIN:LINE:COL: message" (skinsim::InputError).
+// Parses an event trace (v1 or v2); errors are "ORIGIN:LINE:COL: message"
+// (skinsim::InputError). read_event_trace inflates gzip content and reads FILE.gz when only
+// that exists (gzip.h).
 std::vector<EventRecord> parse_event_trace(std::string_view text, const std::string& origin);
 std::vector<EventRecord> read_event_trace(const std::filesystem::path& file);
 // The whole file text for a list of events (header + lines).

@@ -14,8 +14,9 @@ std::string sha256_hex(std::string_view bytes);
 std::string sha256_file(const std::filesystem::path& file);
 
 // The trace files of a run folder: every regular file (recursively) whose name ends in
-// .csv, .events or .vcd, as '/'-separated relative paths sorted bytewise. Plots, the
-// summary and other files are not traces.
+// .csv, .events or .vcd, or one of those with .gz (compressed, gzip.h), as '/'-separated
+// relative paths sorted bytewise. Plots, the summary and other files are not traces. A
+// compressed file is hashed as stored (its bytes are fixed: gzip.h).
 std::vector<std::string> trace_files(const std::filesystem::path& dir);
 // True if a relative path names a trace file by the rule above.
 bool is_trace_file(std::string_view relative_path);

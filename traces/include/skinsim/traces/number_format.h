@@ -15,6 +15,8 @@ std::string format_double(double v);
 void append_double(std::string& out, double v);
 // Decimal text of an integer.
 std::string format_int(std::int64_t v);
+// Appends format_int(v) to `out` (no temporary string).
+void append_int(std::string& out, std::int64_t v);
 // Parses a whole field as a double (accepts what format_double writes); false if invalid.
 bool parse_double(std::string_view text, double& out);
 // Parses a whole field as a signed 64-bit integer; false if invalid or out of range.

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "skinsim/core/sim_time.h"
+#include "skinsim/traces/atomic_file.h"
 
 namespace skinsim::traces {
 
@@ -42,7 +43,8 @@ class AtomicFile;
 // left to right and must match the column types; throws skinsim::InputError on misuse.
 class SignalTraceWriter {
  public:
-  SignalTraceWriter(const std::filesystem::path& file, std::vector<ColumnSpec> columns);
+  SignalTraceWriter(const std::filesystem::path& file, std::vector<ColumnSpec> columns,
+                    FileOptions options = {});
   ~SignalTraceWriter();  // without finish() the file is discarded
 
   SignalTraceWriter& add_int(std::int64_t v);
@@ -96,7 +98,8 @@ struct SignalTrace {
 // A file without the "# types:" line is accepted: each column is int if every value is an
 // integer, real if every value is a number, text otherwise.
 SignalTrace parse_signal_trace(std::string_view text, const std::string& origin);
-// Reads and parses a file; throws skinsim::InputError.
+// Reads and parses a file (gzip content inflated, FILE.gz read when only that exists,
+// gzip.h); throws skinsim::InputError.
 SignalTrace read_signal_trace(const std::filesystem::path& file);
 // The exact bytes SignalTraceWriter would produce for `trace` (used to check round trips).
 std::string format_signal_trace(const SignalTrace& trace);

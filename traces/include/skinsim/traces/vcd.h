@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "skinsim/core/sim_time.h"
+#include "skinsim/traces/atomic_file.h"
 
 namespace skinsim::traces {
 
@@ -38,7 +39,8 @@ struct VcdSignal {
 
 class VcdWriter {
  public:
-  explicit VcdWriter(const std::filesystem::path& file, std::string top_scope = "skinsim");
+  explicit VcdWriter(const std::filesystem::path& file, std::string top_scope = "skinsim",
+                     FileOptions options = {});
   ~VcdWriter();  // without finish() the file is discarded
 
   // Declares a signal before the first change(); `scope` may be "" (top) or dotted
@@ -74,10 +76,13 @@ class VcdWriter {
   void write_header();
   void flush_pending();
   std::string value_text(const Signal& s, std::uint64_t v) const;
+  void append_value(std::string& out, const Signal& s) const;  // value_text + '\n'
 
   std::unique_ptr<AtomicFile> file_;
   std::string top_;
   std::vector<Signal> signals_;
+  std::vector<std::size_t> pending_;  // signals with has_pending, in order of their change
+  std::string out_;                   // one instant's text
   bool header_written_ = false;
   std::int64_t current_time_ns_ = 0;
   std::int64_t last_written_time_ns_ = 0;

@@ -63,6 +63,11 @@ struct CosimOptions {
   // input_changed). An envelope copy continues bit for bit; a circuit copy restarts its
   // integrator (within its tolerance). Off by default; `skinsim timing` turns it on.
   bool held_reference = false;
+  // The full traces (docs/traces.md): trace.events, adc_samples.csv and digital.vcd plain,
+  // the event trace in its v1 lines, and digital.fst beside the VCD. Off: the compact
+  // outputs, trace.events.gz (v2 lines), adc_samples.csv.gz and digital.vcd.gz, written
+  // on a writer thread, no FST. signals.csv and planner.csv are the same either way.
+  bool full_traces = false;
   // Path record (studies of generated worlds, docs/studies.md): CosimResult::path gets the
   // true joint angles at every PUMA command tick of a leg and at each leg's end, and
   // CosimResult::path_events the planner's hit and leave points. Adds no event and changes
