@@ -46,6 +46,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(ZLIB REQUIRED)
+# Compressed traces: libdeflate compresses (about 3x zlib's speed at its ratio), zlib reads.
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Threads REQUIRED)
 # The Python package (python/, docs/python.md). Debian's pybind11 and numpy belong to
 # /usr/bin/python3, while the `python3` on PATH may be another interpreter (pyenv): that one

@@ -13,7 +13,7 @@ PACKAGES=(
   libsundials-dev libeigen3-dev libode-dev libyaml-cpp-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox ngspice zlib1g-dev python3
+  gnuplot-nox ngspice zlib1g-dev libdeflate-dev python3
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   chromium gtkwave

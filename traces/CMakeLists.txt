@@ -3,4 +3,4 @@
 file(GLOB traces_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 skinsim_library(traces SOURCES ${traces_sources}
   PUBLIC_DEPS skinsim::core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS OpenSSL::Crypto fmt::fmt yaml-cpp ZLIB::ZLIB)
+  PRIVATE_DEPS OpenSSL::Crypto fmt::fmt yaml-cpp ZLIB::ZLIB PkgConfig::LIBDEFLATE)

@@ -4,6 +4,7 @@ traces of the same run; digital.gtkw names only variables the VCD has; digital.f
 vcd2fst made it, reads back through GTKWave's fst2vcd with the same changes.
 Usage: waves_check.py RUN_DIR"""
 import csv
+import gzip
 import math
 import os
 import shutil
@@ -119,8 +120,15 @@ def value_at(changes, t):
     return changes[lo - 1][1]
 
 
+def open_trace(path):
+    """A trace as written: the plain file (--full-traces) or its .gz (the default)."""
+    if os.path.isfile(path):
+        return open(path)
+    return gzip.open(path + ".gz", "rt")
+
+
 def rows(path):
-    with open(path) as f:
+    with open_trace(path) as f:
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
@@ -129,7 +137,9 @@ def signed8(v):
 
 
 def main(run):
-    vcd = parse_vcd(open(os.path.join(run, "digital.vcd")).read())
+    with open_trace(os.path.join(run, "digital.vcd")) as f:
+        vcd = parse_vcd(f.read())
+    full = os.path.isfile(os.path.join(run, "digital.vcd"))
     modes = dict(line.split(None, 1) for line in open(os.path.join(run, "digital_mode.filter")))
     modes = {int(k): v.strip() for k, v in modes.items()}
     samples = rows(os.path.join(run, "adc_samples.csv"))
@@ -185,7 +195,9 @@ def main(run):
     if missing or set(names) != set(vcd):
         fail("digital.gtkw names %s; VCD has %s" % (sorted(names), sorted(vcd)))
     fst = os.path.join(run, "digital.fst")
-    if shutil.which("vcd2fst"):
+    if not full and os.path.exists(fst):
+        fail("digital.fst beside the compact digital.vcd.gz (written with --full-traces only)")
+    if full and shutil.which("vcd2fst"):
         if not os.path.isfile(fst):
             fail("vcd2fst is on PATH but no digital.fst")
         back = subprocess.run(["fst2vcd", fst], check=True, capture_output=True, text=True).stdout

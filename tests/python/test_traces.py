@@ -11,7 +11,9 @@ import pytest
 from conftest import cli, cli_trace_hash
 
 SHORT = {"sim.max_time": 4}
-TRACES = ["signals.csv", "adc_samples.csv", "planner.csv", "trace.events", "digital.vcd"]
+TRACES = [
+    "signals.csv", "adc_samples.csv.gz", "planner.csv", "trace.events.gz", "digital.vcd.gz"
+]
 
 
 def read(path):

@@ -27,8 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kRectangle = std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml";
-const std::vector<std::string> kTraceFiles{"signals.csv", "adc_samples.csv", "planner.csv",
-                                           "trace.events", "digital.vcd"};
+const std::vector<std::string> kTraceFiles{"signals.csv", "adc_samples.csv.gz", "planner.csv",
+                                           "trace.events.gz", "digital.vcd.gz"};
 
 std::string file_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

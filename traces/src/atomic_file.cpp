@@ -83,12 +83,12 @@ AtomicFile::~AtomicFile() {
   fs::remove(temp_, ec);  // a destructor must not throw; a leftover temp is harmless
 }
 
-void AtomicFile::put(const std::string& chunk, bool last) {
+void AtomicFile::put(const std::string& chunk) {
   if (write_failed_) return;
   try {
     if (gzip_) {
       packed_.clear();
-      gzip_->add(chunk, packed_, last);
+      gzip_->add_member(chunk, packed_);
       out_.write(packed_.data(), static_cast<std::streamsize>(packed_.size()));
     } else {
       out_.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
@@ -99,16 +99,16 @@ void AtomicFile::put(const std::string& chunk, bool last) {
   }
 }
 
-void AtomicFile::send_chunk(bool last) {
+void AtomicFile::send_chunk() {
   if (!writer_) {
-    put(buffer_, last);
+    put(buffer_);
     buffer_.clear();
     return;
   }
   auto chunk = std::make_shared<std::string>(std::move(buffer_));
   buffer_ = std::string();
   buffer_.reserve(kChunkBytes + 4096);
-  writer_->post([this, chunk, last] { put(*chunk, last); });
+  writer_->post([this, chunk] { put(*chunk); });
 }
 
 void AtomicFile::wait_for_writer() {
@@ -116,7 +116,7 @@ void AtomicFile::wait_for_writer() {
 }
 
 void AtomicFile::commit() {
-  send_chunk(true);
+  send_chunk();
   wait_for_writer();
   if (write_failed_) out_.setstate(std::ios::badbit);
   out_.flush();

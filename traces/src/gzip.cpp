@@ -1,6 +1,7 @@
 // gzip members with a fixed header (gzip.h).
 #include "skinsim/traces/gzip.h"
 
+#include <libdeflate.h>
 #include <zlib.h>
 
 #include <cerrno>
@@ -13,47 +14,29 @@
 namespace skinsim::traces {
 namespace fs = std::filesystem;
 
-struct GzipEncoder::State {
-  z_stream s{};
-  gz_header header{};
-};
-
-GzipEncoder::GzipEncoder(int level) : z_(std::make_unique<State>()) {
-  // windowBits 15 + 16: a gzip wrapper; memLevel 8 is zlib's default.
-  if (deflateInit2(&z_->s, level, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
-    throw std::runtime_error("zlib: deflateInit2 failed");
-  z_->header.time = 0;  // no timestamp: the same input gives the same file
-  z_->header.os = 3;    // Unix, whatever the build host says
-  if (deflateSetHeader(&z_->s, &z_->header) != Z_OK) {
-    deflateEnd(&z_->s);
-    throw std::runtime_error("zlib: deflateSetHeader failed");
-  }
+GzipEncoder::GzipEncoder(int level) : compressor_(libdeflate_alloc_compressor(level)) {
+  if (!compressor_) throw std::runtime_error("libdeflate: cannot allocate a compressor");
 }
 
-GzipEncoder::~GzipEncoder() { deflateEnd(&z_->s); }
+GzipEncoder::~GzipEncoder() {
+  libdeflate_free_compressor(static_cast<libdeflate_compressor*>(compressor_));
+}
 
-void GzipEncoder::add(std::string_view bytes, std::string& out, bool finish) {
-  z_stream& s = z_->s;
-  s.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
-  s.avail_in = static_cast<uInt>(bytes.size());
-  const int flush = finish ? Z_FINISH : Z_NO_FLUSH;
-  for (;;) {
-    const std::size_t used = out.size();
-    const std::size_t room = deflateBound(&s, s.avail_in) + 64;
-    out.resize(used + room);
-    s.next_out = reinterpret_cast<Bytef*>(out.data() + used);
-    s.avail_out = static_cast<uInt>(room);
-    const int rc = deflate(&s, flush);
-    out.resize(used + (room - s.avail_out));
-    if (rc == Z_STREAM_ERROR) throw std::runtime_error("zlib: deflate failed");
-    if (finish ? rc == Z_STREAM_END : (s.avail_in == 0 && s.avail_out != 0)) break;
-  }
+void GzipEncoder::add_member(std::string_view bytes, std::string& out) {
+  if (bytes.empty()) return;
+  auto* c = static_cast<libdeflate_compressor*>(compressor_);
+  const std::size_t used = out.size();
+  out.resize(used + libdeflate_gzip_compress_bound(c, bytes.size()));
+  const std::size_t n =
+      libdeflate_gzip_compress(c, bytes.data(), bytes.size(), out.data() + used, out.size() - used);
+  if (n == 0) throw std::runtime_error("libdeflate: gzip output larger than its bound");
+  out.resize(used + n);
 }
 
 std::string gzip_compress(std::string_view bytes, int level) {
   GzipEncoder e(level);
   std::string out;
-  e.add(bytes, out, true);
+  e.add_member(bytes, out);
   return out;
 }
 

@@ -34,7 +34,7 @@ class AtomicFile {
   // Appends raw bytes (buffered; whole chunks go to the writer thread when there is one).
   void write(std::string_view bytes) {
     buffer_.append(bytes);
-    if (buffer_.size() >= kChunkBytes) send_chunk(false);
+    if (buffer_.size() >= kChunkBytes) send_chunk();
   }
   // Flushes, fsyncs and renames onto the target; throws skinsim::InputError on any I/O
   // failure (the temporary is then removed). With a writer thread, waits for its jobs.
@@ -44,8 +44,8 @@ class AtomicFile {
 
  private:
   static constexpr std::size_t kChunkBytes = 1 << 18;
-  void send_chunk(bool last);
-  void put(const std::string& chunk, bool last);  // on the writer thread, or here
+  void send_chunk();
+  void put(const std::string& chunk);  // on the writer thread, or here
   void wait_for_writer();
 
   std::filesystem::path target_;

@@ -1,7 +1,8 @@
-// gzip (RFC 1952) through zlib, with a fixed header, so the same bytes in give the same
-// bytes out: modification time 0, no file name, OS byte 3 (Unix), a fixed level. pandas
-// reads these files by their ".gz" ending (`pd.read_csv("adc_samples.csv.gz", comment="#")`),
-// so do zcat and GTKWave.
+// gzip (RFC 1952) files: written by libdeflate as a series of members, one per chunk of
+// the writer (the same bytes in give the same bytes out: modification time 0, no file
+// name, a fixed level and chunk size); read by zlib. A file of several members is one
+// gzip file to every reader (RFC 1952 2.2): pandas reads them by their ".gz" ending
+// (`pd.read_csv("adc_samples.csv.gz", comment="#")`), so do zcat, Python's gzip and GTKWave.
 #pragma once
 
 #include <filesystem>
@@ -12,22 +13,23 @@
 
 namespace skinsim::traces {
 
-// The level every compressed trace is written with (changing it changes the bytes).
-inline constexpr int kGzipLevel = 3;
+// The libdeflate level every compressed trace is written with (changing it, or the
+// library's version, changes the bytes but not the content). Level 1: measured on the
+// rectangle's traces, 3x zlib's speed at zlib level 3's size.
+inline constexpr int kGzipLevel = 1;
 
-// A gzip member built chunk by chunk: add() returns the compressed bytes so far.
+// Compresses chunks into gzip members; one per thread at a time.
 class GzipEncoder {
  public:
   explicit GzipEncoder(int level = kGzipLevel);
   GzipEncoder(const GzipEncoder&) = delete;
   GzipEncoder& operator=(const GzipEncoder&) = delete;
   ~GzipEncoder();
-  // Compresses `bytes`, appending output to `out`; `finish` ends the member.
-  void add(std::string_view bytes, std::string& out, bool finish = false);
+  // Appends `bytes` as one gzip member to `out` (nothing for no bytes).
+  void add_member(std::string_view bytes, std::string& out);
 
  private:
-  struct State;
-  std::unique_ptr<State> z_;
+  void* compressor_;  // libdeflate_compressor
 };
 
 // The whole of `bytes` as one gzip member.
