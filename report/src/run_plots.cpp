@@ -15,6 +15,8 @@
 #include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/models/arm_kinematics.h"
 #include "skinsim/models/cspace.h"
+#include "skinsim/report/obstacle_map.h"
+#include "skinsim/report/viewer_read.h"
 #include "skinsim/models/world.h"
 #include "skinsim/traces/gnuplot.h"
 #include "skinsim/traces/gzip.h"
@@ -49,9 +51,7 @@ const tr::SignalColumn& column(const tr::SignalTrace& t, const char* name, const
 
 // The true C-space obstacle image over the joint limits, as gnuplot image rows.
 std::vector<std::vector<double>> obstacle_image(const scenario::Scenario& s) {
-  const models::World world(s.world, s.arm.geometry);
-  const models::CspaceMap map =
-      models::compute_cspace(world, models::joint_range_grid(s.arm.geometry, 1.0), 2);
+  const models::CspaceMap& map = *obstacle_map(s);  // shared with the viewer
   std::vector<std::vector<double>> rows;
   for (int i2 = 0; i2 < map.n2; ++i2)
     for (int i1 = 0; i1 < map.n1; ++i1)
@@ -177,18 +177,18 @@ void add_box(std::vector<std::vector<double>>& rows, const models::LinkBox& b) {
   rows.push_back({});
 }
 
+// The ADC samples' time, module, pair and sensing columns (read_columns, streamed).
+using AdcColumns = std::vector<std::vector<std::int64_t>>;
+
 // The pair each module had lit at t (the last sample at or before t): (module, pair, sensing).
-std::vector<std::array<int, 3>> lit_pairs(const tr::SignalTrace* adc, std::int64_t t_ns) {
+std::vector<std::array<int, 3>> lit_pairs(const AdcColumns* adc, std::int64_t t_ns) {
   std::vector<std::array<int, 3>> out;
-  if (!adc || adc->rows() == 0) return out;
-  const auto& time = column(*adc, "time_ns", "adc_samples.csv");
-  const auto& module = column(*adc, "module", "adc_samples.csv");
-  const auto& pair = column(*adc, "pair", "adc_samples.csv");
-  const auto& sensing = column(*adc, "sensing", "adc_samples.csv");
+  if (!adc || adc->at(0).empty()) return out;
+  const auto &time = (*adc)[0], &module = (*adc)[1], &pair = (*adc)[2], &sensing = (*adc)[3];
   std::map<int, std::array<int, 3>> last;  // by module: ordered
-  for (std::size_t i = 0; i < adc->rows() && time.ints[i] <= t_ns; ++i) {
-    const int m = static_cast<int>(module.ints[i]);
-    last[m] = {m, static_cast<int>(pair.ints[i]), static_cast<int>(sensing.ints[i])};
+  for (std::size_t i = 0; i < time.size() && time[i] <= t_ns; ++i) {
+    const int m = static_cast<int>(module[i]);
+    last[m] = {m, static_cast<int>(pair[i]), static_cast<int>(sensing[i])};
   }
   for (const auto& [m, p] : last) out.push_back(p);
   return out;
@@ -197,7 +197,7 @@ std::vector<std::array<int, 3>> lit_pairs(const tr::SignalTrace* adc, std::int64
 // Workspace snapshots: the arm at evenly spaced instants over the obstacles, each with its
 // time, the pair each module had lit and its beam; the target poses as ghosts.
 std::string workspace_script(const scenario::Scenario& s, const fs::path& dir,
-                             const tr::SignalTrace& sig, const tr::SignalTrace* adc) {
+                             const tr::SignalTrace& sig, const AdcColumns* adc) {
   using namespace plot_style;
   const models::World world(s.world, s.arm.geometry);
   const models::ArmKinematics& kin = world.kinematics();
@@ -287,9 +287,9 @@ std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s, const fs::
                                          const RunVerdict& v) {
   const tr::SignalTrace sig = tr::read_signal_trace(dir / "signals.csv");
   const tr::SignalTrace plan = tr::read_signal_trace(dir / "planner.csv");
-  std::optional<tr::SignalTrace> adc;
+  std::optional<AdcColumns> adc;  // the four columns the snapshots need, not the whole trace
   if (const auto file = tr::find_trace(dir, "adc_samples.csv"))  // plain or .gz
-    adc = tr::read_signal_trace(*file);
+    adc = read_columns(*file, {{"time_ns"}, {"module"}, {"pair"}, {"sensing"}});
   return {{"cspace_path.gp", cspace_script(s, dir, sig, plan, v)},
           {"workspace.gp", workspace_script(s, dir, sig, adc ? &*adc : nullptr)}};
 }

@@ -11,6 +11,7 @@
 #include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/models/cspace.h"
 #include "skinsim/models/world.h"
+#include "skinsim/report/obstacle_map.h"
 #include "skinsim/report/viewer_pack.h"
 #include "skinsim/report/viewer_read.h"
 #include "skinsim/traces/gzip.h"
@@ -102,9 +103,8 @@ json skin_json(const scenario::Scenario& s) {
 }
 
 // The true C-space obstacle image at 1 degree over the joint limits, one bit a cell.
-json cspace_json(const scenario::Scenario& s, const models::World& world) {
-  const models::CspaceMap map =
-      models::compute_cspace(world, models::joint_range_grid(s.arm.geometry, 1.0), 2);
+json cspace_json(const scenario::Scenario& s) {
+  const models::CspaceMap& map = *obstacle_map(s);  // shared with the plots
   std::string bits((static_cast<std::size_t>(map.n1) * map.n2 + 7) / 8, '\0');
   for (int i2 = 0; i2 < map.n2; ++i2)
     for (int i1 = 0; i1 < map.n1; ++i1)
@@ -208,7 +208,7 @@ json viewer_data(const scenario::Scenario& s, const fs::path& run_dir) {
   for (const auto& t : s.host.targets) d["targets_deg"].push_back({t.theta1_deg, t.theta2_deg});
   d["obstacles"] = obstacles_json(world);
   d["skin"] = skin_json(s);
-  d["cspace"] = cspace_json(s, world);
+  d["cspace"] = cspace_json(s);
   d["summary"] = summary_json(run_dir / "summary.json");
   SeriesPack pack;
   std::vector<std::string> modes;

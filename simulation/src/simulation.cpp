@@ -6,6 +6,7 @@
 
 #include "skinsim/controller/poll_schedule.h"
 #include "skinsim/core/error.h"
+#include "skinsim/report/obstacle_map.h"
 #include "skinsim/report/run_plots.h"
 #include "skinsim/report/viewer_page.h"
 #include "skinsim/scenario/load.h"
@@ -72,6 +73,10 @@ void Simulation::prepare(const std::string& file, const std::vector<std::string>
   // The guards before the compile, as run_cosimulation; the session checks them again.
   scheduler::refuse_beyond_limits(initial_, co, options_.out.has_value());
   model_ = scheduler::compile(initial_, initial_.sim.fidelity, co.hardware);
+  // The plots' and the viewer's C-space map depends on the scenario alone: made on a thread
+  // of its own while the run simulates (one thread: the other core runs the simulation).
+  if (options_.out && (options_.plots || options_.viewer))
+    obstacle_map_ = std::async(std::launch::async, [s = initial_] { report::obstacle_map(s, 1); });
 }
 
 void Simulation::set_output(const std::optional<std::filesystem::path>& out, bool force, bool plots,

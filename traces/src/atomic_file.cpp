@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <mutex>
+#include <set>
 #include <cerrno>
 #include <cstring>
 #include <sstream>
@@ -21,6 +23,15 @@ namespace fs = std::filesystem;
 namespace {
 std::atomic<unsigned long> temp_counter{0};
 
+struct DeferredFolders {
+  std::mutex mutex;
+  std::set<std::string> folders;  // with a trailing '/'
+};
+DeferredFolders& deferred() {
+  static DeferredFolders d;
+  return d;
+}
+
 // fsync a path opened read-only (file or folder); best effort for folders.
 bool fsync_path(const fs::path& p, int flags) {
   const int fd = ::open(p.c_str(), flags);
@@ -30,6 +41,24 @@ bool fsync_path(const fs::path& p, int flags) {
   return ok;
 }
 }  // namespace
+
+void defer_sync_under(const fs::path& folder) {
+  std::lock_guard lock(deferred().mutex);
+  deferred().folders.insert(folder.string() + "/");
+}
+
+void end_defer_sync(const fs::path& folder) {
+  std::lock_guard lock(deferred().mutex);
+  deferred().folders.erase(folder.string() + "/");
+}
+
+bool sync_deferred(const fs::path& file) {
+  const std::string f = file.string();
+  std::lock_guard lock(deferred().mutex);
+  for (const auto& d : deferred().folders)
+    if (f.compare(0, d.size(), d) == 0) return true;
+  return false;
+}
 
 fs::path unique_temp_sibling(const fs::path& target) {
   std::string name = target.filename().string();
@@ -128,7 +157,8 @@ void AtomicFile::commit() {
     committed_ = true;
     throw skinsim::InputError("cannot write " + target_.string());
   }
-  if (!fsync_path(temp_, O_RDONLY)) {
+  const bool deferred_sync = sync_deferred(target_);  // the folder is flushed as a whole
+  if (!deferred_sync && !fsync_path(temp_, O_RDONLY)) {
     fs::remove(temp_, ec);
     committed_ = true;
     throw skinsim::InputError("cannot flush " + temp_.string() + ": " + std::strerror(errno));
@@ -146,6 +176,7 @@ void AtomicFile::commit() {
     fs::remove(temp_, ec);
     throw skinsim::InputError("cannot rename onto " + target_.string() + ": " + ec.message());
   }
+  if (deferred_sync) return;
   const fs::path parent = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
   fsync_path(parent, O_RDONLY | O_DIRECTORY);  // makes the rename durable (best effort)
 }

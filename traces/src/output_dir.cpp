@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <future>
+#include <vector>
 
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
@@ -34,6 +36,42 @@ bool exchange_paths(const fs::path& a, const fs::path& b) {
   errno = ENOSYS;
   return false;
 #endif
+}
+
+bool fsync_file(const fs::path& p, int flags) {
+  const int fd = ::open(p.c_str(), flags);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  ::close(fd);
+  return ok;
+}
+
+// Every file under `dir`, then `dir`, on disk. The files' fsyncs run at once: the file
+// system commits them together (one journal commit for all instead of one each; syncfs
+// would also wait for every other program's writes).
+bool sync_tree(const fs::path& dir) {
+  std::vector<fs::path> files, dirs{dir};
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::file_status st = it->symlink_status(ec);
+    if (fs::is_regular_file(st)) files.push_back(it->path());
+    if (fs::is_directory(st)) dirs.push_back(it->path());
+  }
+  if (ec) return false;
+  std::vector<std::future<bool>> done;
+  for (const auto& f : files)
+    done.push_back(std::async(std::launch::async, [&f] { return fsync_file(f, O_RDONLY); }));
+  bool ok = true;
+  for (auto& d : done) ok = d.get() && ok;
+  for (const auto& d : dirs) ok = fsync_file(d, O_RDONLY | O_DIRECTORY) && ok;
+  return ok;
+}
+
+void sync_folder(const fs::path& dir) {  // best effort
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
 }
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -208,6 +246,7 @@ OutputDir::OutputDir(fs::path final_dir, OutputRule rule)
                               std::strerror(errno));
   }
   staging_ = templ;
+  defer_sync_under(staging_);  // flushed at commit(), all files at once
   // mkdtemp makes the folder 0700; a published run folder is readable like any other.
   fs::permissions(staging_,
                   fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
@@ -227,6 +266,7 @@ OutputDir::~OutputDir() {
 
 void OutputDir::discard() {
   if (staging_.empty()) return;
+  end_defer_sync(staging_);
   std::error_code ec;
   fs::remove_all(staging_, ec);  // nothing to do about a failure here; DIR is untouched
   staging_.clear();
@@ -262,6 +302,13 @@ void OutputDir::commit() {
     discard();
     throw;
   }
+  // Every file on disk before the folder appears (the files skipped their own fsyncs).
+  end_defer_sync(staging_);
+  if (!sync_tree(staging_)) {
+    const std::string why = std::strerror(errno);
+    discard();
+    throw skinsim::InputError("cannot flush " + final_.string() + " to disk: " + why);
+  }
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(final_, ec))) {
     fs::rename(staging_, final_, ec);
@@ -286,6 +333,7 @@ void OutputDir::commit() {
   }
   committed_ = true;
   staging_.clear();
+  sync_folder(final_.parent_path().empty() ? fs::path(".") : final_.parent_path());  // the rename
 }
 
 std::vector<std::string> list_files(const fs::path& dir) {

@@ -59,6 +59,13 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Files under `folder` (an OutputDir's staging folder) skip their own fsyncs: the folder's
+// files are flushed together before it is published (output_dir.h). A file of a
+// folder not registered so is flushed at its commit, as before.
+void defer_sync_under(const std::filesystem::path& folder);
+void end_defer_sync(const std::filesystem::path& folder);
+bool sync_deferred(const std::filesystem::path& file);
+
 // Throws skinsim::InputError unless `target` may be replaced by a new file: it does not
 // exist yet, or it is a regular file. A folder, a symbolic link, a device, a fifo or a
 // socket is refused (the rename would replace the node itself, not write into it).
