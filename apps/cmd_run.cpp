@@ -1,7 +1,8 @@
 // `skinsim run SCENARIO -o DIR [--fidelity circuit|envelope] [--shuffle SEED] [--no-plot]
-// [--force]`: the whole system in co-simulation (issue 6). Writes into DIR (the output
-// folder rule of traces/output_dir.h), completely or not at all:
-// the traces (signals.csv, adc_samples.csv, planner.csv, trace.events, digital.vcd), the
+// [--full-traces] [--force]`: the whole system in co-simulation (issue 6). Writes into DIR
+// (the output folder rule of traces/output_dir.h), completely or not at all:
+// the traces (signals.csv, planner.csv, and adc_samples.csv, trace.events, digital.vcd
+// gzip-compressed, or plain with digital.fst with --full-traces: docs/traces.md), the
 // effective scenario (scenario.yaml), summary.json, the plots (cspace_path.png/.svg,
 // workspace.png) and the run viewer (viewer.html, docs/viewer.md; not with --no-viewer).
 // Progress on stderr only when it is a terminal, or with --progress (docs/cli.md).

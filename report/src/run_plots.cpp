@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <future>
 #include <optional>
@@ -177,27 +178,32 @@ void add_box(std::vector<std::vector<double>>& rows, const models::LinkBox& b) {
   rows.push_back({});
 }
 
-// The ADC samples' time, module, pair and sensing columns (read_columns, streamed).
-using AdcColumns = std::vector<std::vector<std::int64_t>>;
-
-// The pair each module had lit at t (the last sample at or before t): (module, pair, sensing).
-std::vector<std::array<int, 3>> lit_pairs(const AdcColumns* adc, std::int64_t t_ns) {
-  std::vector<std::array<int, 3>> out;
-  if (!adc || adc->at(0).empty()) return out;
-  const auto &time = (*adc)[0], &module = (*adc)[1], &pair = (*adc)[2], &sensing = (*adc)[3];
+// The pairs each module had lit at each of the times `at_ns` (ascending): for each time the
+// last sample of each module at or before it, (module, pair, sensing). One streamed pass
+// over adc_samples.csv (or .gz), four columns, nothing kept but the last pair per module.
+using LitPairs = std::vector<std::vector<std::array<int, 3>>>;
+LitPairs lit_pairs(const fs::path& adc, const std::vector<std::int64_t>& at_ns) {
+  LitPairs out(at_ns.size());
   std::map<int, std::array<int, 3>> last;  // by module: ordered
-  for (std::size_t i = 0; i < time.size() && time[i] <= t_ns; ++i) {
-    const int m = static_cast<int>(module[i]);
-    last[m] = {m, static_cast<int>(pair[i]), static_cast<int>(sensing[i])};
-  }
-  for (const auto& [m, p] : last) out.push_back(p);
+  std::size_t k = 0;
+  const auto close_until = [&](std::int64_t t) {
+    for (; k < at_ns.size() && at_ns[k] < t; ++k)
+      for (const auto& [m, p] : last) out[k].push_back(p);
+  };
+  for_each_row(adc, {{"time_ns"}, {"module"}, {"pair"}, {"sensing"}},
+               [&](const std::vector<std::int64_t>& r) {
+                 close_until(r[0]);
+                 const int m = static_cast<int>(r[1]);
+                 last[m] = {m, static_cast<int>(r[2]), static_cast<int>(r[3])};
+               });
+  close_until(std::numeric_limits<std::int64_t>::max());
   return out;
 }
 
 // Workspace snapshots: the arm at evenly spaced instants over the obstacles, each with its
 // time, the pair each module had lit and its beam; the target poses as ghosts.
 std::string workspace_script(const scenario::Scenario& s, const fs::path& dir,
-                             const tr::SignalTrace& sig, const AdcColumns* adc) {
+                             const tr::SignalTrace& sig, const std::optional<fs::path>& adc) {
   using namespace plot_style;
   const models::World world(s.world, s.arm.geometry);
   const models::ArmKinematics& kin = world.kinematics();
@@ -227,9 +233,13 @@ std::string workspace_script(const scenario::Scenario& s, const fs::path& dir,
   const auto& t1 = column(sig, "theta1_rad", "signals.csv");
   const auto& t2 = column(sig, "theta2_rad", "signals.csv");
   const std::size_t n = sig.rows(), snaps = std::min<std::size_t>(12, sig.rows());
+  const auto row_of = [&](std::size_t k) { return snaps == 1 ? 0 : k * (n - 1) / (snaps - 1); };
+  std::vector<std::int64_t> snap_ns;
+  for (std::size_t k = 0; k < snaps; ++k) snap_ns.push_back(time.ints[row_of(k)]);
+  const LitPairs lit = adc ? lit_pairs(*adc, snap_ns) : LitPairs(snaps);
   std::string labels;
   for (std::size_t k = 0; k < snaps; ++k) {
-    const std::size_t i = snaps == 1 ? 0 : k * (n - 1) / (snaps - 1);
+    const std::size_t i = row_of(k);
     const models::JointAngles q{t1.number(i), t2.number(i)};
     add_box(k + 1 == snaps ? last : arms, kin.upper_arm(q));
     add_box(k + 1 == snaps ? last : arms, kin.forearm(q));
@@ -241,7 +251,7 @@ std::string workspace_script(const scenario::Scenario& s, const fs::path& dir,
               tr::format_double(w.y()) + " offset 0.6,0.6 font ',8' tc rgb '" + std::string(kPath) +
               "' front\n";
     const auto frames = hardware_models::SkinLayout::frames(kin, q);
-    for (const auto& [m, p, sensing] : lit_pairs(adc, time.ints[i])) {
+    for (const auto& [m, p, sensing] : lit[k]) {
       if (m < 0 || m >= layout.modules() || p < 0 || p >= layout.pairs_per_module()) continue;
       const auto pose = layout.pose(frames, m * layout.pairs_per_module() + p);
       const Eigen::Vector3d a = pose.site.position, b = a + pose.site.normal * beam_m;
@@ -287,11 +297,9 @@ std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s, const fs::
                                          const RunVerdict& v) {
   const tr::SignalTrace sig = tr::read_signal_trace(dir / "signals.csv");
   const tr::SignalTrace plan = tr::read_signal_trace(dir / "planner.csv");
-  std::optional<AdcColumns> adc;  // the four columns the snapshots need, not the whole trace
-  if (const auto file = tr::find_trace(dir, "adc_samples.csv"))  // plain or .gz
-    adc = read_columns(*file, {{"time_ns"}, {"module"}, {"pair"}, {"sensing"}});
+  const auto adc = tr::find_trace(dir, "adc_samples.csv");  // plain or .gz
   return {{"cspace_path.gp", cspace_script(s, dir, sig, plan, v)},
-          {"workspace.gp", workspace_script(s, dir, sig, adc ? &*adc : nullptr)}};
+          {"workspace.gp", workspace_script(s, dir, sig, adc)}};
 }
 
 void write_run_plots(const scenario::Scenario& s, const fs::path& dir, const RunVerdict& v) {

@@ -2,6 +2,7 @@
 #include "skinsim/report/viewer_data.h"
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -165,31 +166,49 @@ void pack_planner(SeriesPack& pack, const fs::path& file, std::vector<std::strin
   pack.add_ints("plan.leave", ints_of(column(t, "leave", file)), false);
 }
 
-// Every ADC sample: time, pair index (module * pairs + pair), code, analog out in uV.
+// Every ADC sample: time, pair index (module * pairs + pair), code, analog out in uV;
+// streamed into the pack (a 600 s run has 2.4 million samples).
 void pack_samples(SeriesPack& pack, const fs::path& file, int pairs_per_module) {
-  auto cols = read_columns(
-      file, {{"time_ns"}, {"module"}, {"pair"}, {"code_count"}, {"sampled_V", 1e6}, {"sensing"}});
-  std::vector<std::int64_t>& index = cols[1];
-  for (std::size_t i = 0; i < index.size(); ++i)
-    index[i] = index[i] * pairs_per_module + cols[2][i];
-  pack.add_ints("adc.t", cols[0], true, 1e-9);
-  pack.add_ints("adc.pair", index, true);
-  pack.add_ints("adc.code", cols[3], true);
-  pack.add_ints("adc.v", cols[4], true, 1e-6);
-  pack.add_ints("adc.sensing", cols[5], false);
+  IntSeries t("adc.t", true, 1e-9), pair("adc.pair", true), code("adc.code", true),
+      v("adc.v", true, 1e-6), sensing("adc.sensing", false);
+  for_each_row(
+      file, {{"time_ns"}, {"module"}, {"pair"}, {"code_count"}, {"sampled_V", 1e6}, {"sensing"}},
+      [&](const std::vector<std::int64_t>& r) {
+        t.push(r[0]);
+        pair.push(r[1] * pairs_per_module + r[2]);
+        code.push(r[3]);
+        v.push(r[4]);
+        sensing.push(r[5]);
+      });
+  for (IntSeries* s : {&t, &pair, &code, &v, &sensing}) pack.add(std::move(*s));
 }
 
-// Every change of every VCD line.
+// Every change of every VCD line, streamed into the pack.
 json pack_digital(SeriesPack& pack, const fs::path& file) {
   json lines = json::array();
-  int k = 0;
-  for (const auto& var : read_vcd_lines(file)) {
-    // The bus lines; planner and servo have their own lanes from signals.csv.
-    if (!var.name.starts_with("senscon.") && !var.name.starts_with("modules.")) continue;
-    const std::string id = "dig" + std::to_string(k++);
-    pack.add_ints(id + ".t", var.times_ns, true, 1e-9);
-    pack.add_ints(id + ".v", var.values, true);
-    lines.push_back({{"name", var.name}, {"width", var.width}, {"id", id}});
+  std::vector<std::optional<std::pair<IntSeries, IntSeries>>> series;  // by variable
+  for_each_vcd_change(
+      file,
+      [&](const VcdLine& var) {
+        // The bus lines; planner and servo have their own lanes from signals.csv.
+        if (!var.name.starts_with("senscon.") && !var.name.starts_with("modules.")) {
+          series.emplace_back();
+          return;
+        }
+        const std::string id = "dig" + std::to_string(lines.size());
+        series.emplace_back(std::in_place, IntSeries(id + ".t", true, 1e-9),
+                            IntSeries(id + ".v", true));
+        lines.push_back({{"name", var.name}, {"width", var.width}, {"id", id}});
+      },
+      [&](std::size_t k, std::int64_t t, std::int64_t v) {
+        if (!series[k]) return;
+        series[k]->first.push(t);
+        series[k]->second.push(v);
+      });
+  for (auto& s : series) {
+    if (!s) continue;
+    pack.add(std::move(s->first));
+    pack.add(std::move(s->second));
   }
   return lines;
 }

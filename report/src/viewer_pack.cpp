@@ -22,34 +22,78 @@ void put_varint(std::string& out, std::int64_t v) {
 
 }  // namespace
 
+void IntSeries::push(std::int64_t v) {
+  put_varint(bytes_, delta_ ? v - prev_ : v);
+  prev_ = v;
+  ++count_;
+}
+
+struct SeriesPack::Deflater {
+  z_stream s{};
+};
+
+SeriesPack::SeriesPack() : z_(std::make_unique<Deflater>()) {
+  if (deflateInit(&z_->s, 1) != Z_OK) throw std::runtime_error("zlib deflateInit failed");
+}
+
+SeriesPack::~SeriesPack() { deflateEnd(&z_->s); }
+
+void SeriesPack::append(std::string_view bytes) {
+  pending_.append(bytes);
+  size_ += bytes.size();
+  if (pending_.size() >= (1u << 20)) deflate_pending(false);
+}
+
+void SeriesPack::deflate_pending(bool finish) {
+  z_stream& z = z_->s;
+  z.next_in = reinterpret_cast<Bytef*>(pending_.data());
+  z.avail_in = static_cast<uInt>(pending_.size());
+  for (;;) {
+    const std::size_t used = packed_.size();
+    const std::size_t room = deflateBound(&z, z.avail_in) + 256;
+    packed_.resize(used + room);
+    z.next_out = reinterpret_cast<Bytef*>(packed_.data() + used);
+    z.avail_out = static_cast<uInt>(room);
+    const int rc = deflate(&z, finish ? Z_FINISH : Z_NO_FLUSH);
+    packed_.resize(used + (room - z.avail_out));
+    if (rc == Z_STREAM_ERROR) throw std::runtime_error("zlib deflate failed");
+    if (finish ? rc == Z_STREAM_END : (z.avail_in == 0 && z.avail_out != 0)) break;
+  }
+  pending_.clear();
+}
+
+void SeriesPack::add(IntSeries&& s) {
+  append(s.bytes_);
+  series_.push_back({{"name", s.name_},
+                     {"kind", "varint"},
+                     {"count", s.count_},
+                     {"delta", s.delta_},
+                     {"scale", s.scale_}});
+  s.bytes_ = std::string();
+}
+
 void SeriesPack::add_ints(const std::string& name, const std::vector<std::int64_t>& values,
                           bool delta, double scale) {
-  std::int64_t prev = 0;
-  for (const std::int64_t v : values) {
-    put_varint(bytes_, delta ? v - prev : v);
-    prev = v;
-  }
-  series_.push_back({{"name", name},
-                     {"kind", "varint"},
-                     {"count", values.size()},
-                     {"delta", delta},
-                     {"scale", scale}});
+  IntSeries s(name, delta, scale);
+  for (const std::int64_t v : values) s.push(v);
+  add(std::move(s));
 }
 
 void SeriesPack::add_reals(const std::string& name, const std::vector<double>& values) {
   static_assert(std::endian::native == std::endian::little, "the page reads little-endian");
-  const std::size_t at = bytes_.size();
-  bytes_.resize(at + values.size() * sizeof(double));
-  if (!values.empty())
-    std::memcpy(bytes_.data() + at, values.data(), values.size() * sizeof(double));
+  std::string bytes(values.size() * sizeof(double), '\0');
+  if (!values.empty()) std::memcpy(bytes.data(), values.data(), bytes.size());
+  append(bytes);
   series_.push_back({{"name", name}, {"kind", "f64"}, {"count", values.size()}});
 }
 
-nlohmann::json SeriesPack::finish() const {
-  return {{"encoding", "zlib-base64"},
-          {"series", series_},
-          {"bytes", bytes_.size()},
-          {"data", base64(deflate_zlib(bytes_))}};
+nlohmann::json SeriesPack::finish() {
+  deflate_pending(true);
+  nlohmann::json j = {{"encoding", "zlib-base64"}, {"series", std::move(series_)}, {"bytes", size_}};
+  j["data"] = base64(packed_);
+  std::string().swap(packed_);
+  series_ = nlohmann::json::array();
+  return j;
 }
 
 std::string deflate_zlib(const std::string& bytes) {

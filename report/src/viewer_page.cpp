@@ -19,27 +19,40 @@ void fill(std::string& page, std::string_view marker, std::string_view content) 
   page.replace(at, marker.size(), content);
 }
 
-}  // namespace
-
-std::string viewer_html(const nlohmann::json& data) {
-  // '<' only occurs inside JSON strings, where \u003c means the same: no "</script>" or
-  // "<!--" can end the data block early.
-  std::string json;
-  for (const char c : data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) {
+// The data block's text. '<' only occurs inside JSON strings, where \u003c means the same:
+// no "</script>" or "<!--" can end the data block early.
+std::string data_text(const nlohmann::json& data) {
+  std::string json = data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (json.find('<') == std::string::npos) return json;  // the common case: no second copy
+  std::string out;
+  for (const char c : json) {
     if (c == '<')
-      json += "\\u003c";
+      out += "\\u003c";
     else
-      json += c;
+      out += c;
   }
+  return out;
+}
+
+std::string page_text(std::string_view data) {
   std::string page(kViewerHtml);
   fill(page, "/*@SKINSIM_SCRIPT@*/", kViewerJs);
-  fill(page, "/*@SKINSIM_DATA@*/", json);
+  fill(page, "/*@SKINSIM_DATA@*/", data);
   return page;
 }
 
+}  // namespace
+
+std::string viewer_html(const nlohmann::json& data) { return page_text(data_text(data)); }
+
 void write_viewer(const scenario::Scenario& s, const std::filesystem::path& run_dir,
                   const std::filesystem::path& file) {
-  traces::write_file_atomic(file, viewer_html(viewer_data(s, run_dir)));
+  std::string data;
+  {  // the data as JSON and as text are not held at once (a 600 s run: 33 MB each)
+    const nlohmann::json d = viewer_data(s, run_dir);
+    data = data_text(d);
+  }
+  traces::write_file_atomic(file, page_text(data));
 }
 
 }  // namespace skinsim::report

@@ -35,8 +35,8 @@ std::vector<std::string_view> words(std::string_view s) {
 
 }  // namespace
 
-std::vector<std::vector<std::int64_t>> read_columns(const fs::path& file,
-                                                    const std::vector<ColumnRequest>& columns) {
+void for_each_row(const fs::path& file, const std::vector<ColumnRequest>& columns,
+                  const std::function<void(const std::vector<std::int64_t>&)>& row) {
   traces::TraceLineReader in(file);  // plain or gzip (gzip.h)
   std::string line;
   std::size_t n = 0;
@@ -53,7 +53,7 @@ std::vector<std::vector<std::int64_t>> read_columns(const fs::path& file,
       throw error_at(file, n, 1, "no column " + c.name + " (not a skinsim run?)");
     at.push_back(k);
   }
-  std::vector<std::vector<std::int64_t>> out(columns.size());
+  std::vector<std::int64_t> values(columns.size());
   while (in.getline(line)) {
     ++n;
     if (line.empty()) continue;
@@ -68,19 +68,41 @@ std::vector<std::vector<std::int64_t>> read_columns(const fs::path& file,
       double d = 0;
       if (columns[c].scale == 0 ? traces::parse_int(cell, i)
                                 : traces::parse_double(cell, d) && std::isfinite(d)) {
-        out[c].push_back(columns[c].scale == 0 ? i : std::llround(d * columns[c].scale));
+        values[c] = columns[c].scale == 0 ? i : std::llround(d * columns[c].scale);
         continue;
       }
       throw error_at(file, n, static_cast<std::size_t>(cell.data() - line.data()) + 1,
                      "bad value '" + std::string(cell) + "' in column " + columns[c].name);
     }
+    row(values);
   }
+}
+
+std::vector<std::vector<std::int64_t>> read_columns(const fs::path& file,
+                                                    const std::vector<ColumnRequest>& columns) {
+  std::vector<std::vector<std::int64_t>> out(columns.size());
+  for_each_row(file, columns, [&](const std::vector<std::int64_t>& v) {
+    for (std::size_t c = 0; c < v.size(); ++c) out[c].push_back(v[c]);
+  });
   return out;
 }
 
 std::vector<VcdLine> read_vcd_lines(const fs::path& file) {
-  traces::TraceLineReader in(file);
   std::vector<VcdLine> vars;
+  for_each_vcd_change(
+      file, [&](const VcdLine& v) { vars.push_back(v); },
+      [&](std::size_t k, std::int64_t t, std::int64_t v) {
+        vars[k].times_ns.push_back(t);
+        vars[k].values.push_back(v);
+      });
+  return vars;
+}
+
+void for_each_vcd_change(
+    const fs::path& file, const std::function<void(const VcdLine&)>& var,
+    const std::function<void(std::size_t, std::int64_t, std::int64_t)>& on_change) {
+  traces::TraceLineReader in(file);
+  std::size_t vars = 0;
   std::map<std::string, std::size_t, std::less<>> by_id;
   std::set<std::string, std::less<>> real_ids;  // real variables: the viewer draws lines only
   std::vector<std::string> scopes;
@@ -94,8 +116,7 @@ std::vector<VcdLine> read_vcd_lines(const fs::path& file) {
     if (it == by_id.end()) throw fail("unknown VCD identifier '" + std::string(id) + "'");
     std::int64_t v = 0;
     for (const char c : digits) v = (c == '0' || c == '1') && v >= 0 ? v * 2 + (c - '0') : -1;
-    vars[it->second].times_ns.push_back(now);
-    vars[it->second].values.push_back(v);
+    on_change(it->second, now, v);
   };
   while (in.getline(line)) {
     ++n;
@@ -120,8 +141,8 @@ std::vector<VcdLine> read_vcd_lines(const fs::path& file) {
         if (!traces::parse_int(w[2], width) || width < 1 || width > 62)
           throw fail("bad $var width");
         v.width = static_cast<int>(width);
-        by_id.emplace(std::string(w[3]), vars.size());
-        vars.push_back(std::move(v));
+        by_id.emplace(std::string(w[3]), vars++);
+        var(v);
       } else if (w[0] == "$timescale") {
         const bool ns =
             (w.size() >= 3 && w[1] == "1" && w[2] == "ns") || (w.size() >= 2 && w[1] == "1ns");
@@ -148,7 +169,6 @@ std::vector<VcdLine> read_vcd_lines(const fs::path& file) {
     }
   }
   if (header) throw fail("no $enddefinitions");
-  return vars;
 }
 
 }  // namespace skinsim::report

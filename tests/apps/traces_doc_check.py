@@ -2,6 +2,7 @@
 ways: every file listed is there (unless its row says "only ..."), every file there is
 listed, each CSV's header is its row's column list, in order, and every CSV header is in
 the name_unit style. Usage: traces_doc_check.py DOCS_TRACES_MD RUN_DIR"""
+import gzip
 import os
 import re
 import sys
@@ -52,9 +53,11 @@ def main(md, run):
         fail("the run wrote files docs/traces.md does not list: %s" % extra)
     csvs = 0
     for f in sorted(present):
-        if not f.endswith(".csv"):
+        if not f.endswith(".csv") and not f.endswith(".csv.gz"):
             continue
-        lines = [l for l in open(os.path.join(run, f)) if not l.startswith("#")]
+        path = os.path.join(run, f)
+        with (gzip.open(path, "rt") if f.endswith(".gz") else open(path)) as fh:
+            lines = [l for l in fh if not l.startswith("#")]
         header = lines[0].rstrip("\n").split(",")
         if header != listed[f][1]:
             fail("%s: header %s, docs/traces.md says %s" % (f, header, listed[f][1]))

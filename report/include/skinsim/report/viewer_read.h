@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct ColumnRequest {
 std::vector<std::vector<std::int64_t>> read_columns(const std::filesystem::path& file,
                                                     const std::vector<ColumnRequest>& columns);
 
+// The same, streamed: `row` gets each row's requested values in request order.
+void for_each_row(const std::filesystem::path& file, const std::vector<ColumnRequest>& columns,
+                  const std::function<void(const std::vector<std::int64_t>&)>& row);
+
 // One VCD variable: its dotted name below the top scope, width and value changes (x or z
 // read as -1), the $dumpvars value first.
 struct VcdLine {
@@ -34,5 +39,10 @@ struct VcdLine {
 // Every variable of a VCD as VcdWriter writes it (traces/vcd.h: one statement a line,
 // timescale 1 ns), in declaration order. Throws skinsim::InputError "FILE:LINE: ...".
 std::vector<VcdLine> read_vcd_lines(const std::filesystem::path& file);
+// The same, streamed: `var` for each variable as it is declared (its name and width, no
+// changes; the k-th call is variable k), then `change(k, time_ns, value)` for every change.
+void for_each_vcd_change(
+    const std::filesystem::path& file, const std::function<void(const VcdLine&)>& var,
+    const std::function<void(std::size_t, std::int64_t, std::int64_t)>& change);
 
 }  // namespace skinsim::report
