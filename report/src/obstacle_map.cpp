@@ -52,8 +52,8 @@ Map obstacle_map(const scenario::Scenario& s, int threads) {
   if (compute) {
     try {
       const models::World world(s.world, s.arm.geometry);
-      mine.set_value(std::make_shared<const models::CspaceMap>(models::compute_cspace(
-          world, models::joint_range_grid(s.arm.geometry, 1.0), threads)));
+      mine.set_value(std::make_shared<const models::CspaceMap>(
+          models::compute_cspace(world, models::joint_range_grid(s.arm.geometry, 1.0), threads)));
     } catch (...) {
       mine.set_exception(std::current_exception());
     }

@@ -5,9 +5,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <limits>
 #include <map>
-#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,9 +16,9 @@
 #include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/models/arm_kinematics.h"
 #include "skinsim/models/cspace.h"
+#include "skinsim/models/world.h"
 #include "skinsim/report/obstacle_map.h"
 #include "skinsim/report/viewer_read.h"
-#include "skinsim/models/world.h"
 #include "skinsim/traces/gnuplot.h"
 #include "skinsim/traces/gzip.h"
 #include "skinsim/traces/number_format.h"
@@ -307,7 +307,8 @@ void write_run_plots(const scenario::Scenario& s, const fs::path& dir, const Run
   const std::vector<PlotScript> scripts = run_plot_scripts(s, dir, v);
   std::vector<std::future<void>> runs;
   for (const auto& p : scripts)
-    runs.push_back(std::async(std::launch::async, [&dir, &p] { tr::run_gnuplot(dir, p.name, p.text); }));
+    runs.push_back(
+        std::async(std::launch::async, [&dir, &p] { tr::run_gnuplot(dir, p.name, p.text); }));
   for (auto& r : runs) r.wait();
   for (auto& r : runs) r.get();
 }

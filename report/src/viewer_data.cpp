@@ -171,15 +171,15 @@ void pack_planner(SeriesPack& pack, const fs::path& file, std::vector<std::strin
 void pack_samples(SeriesPack& pack, const fs::path& file, int pairs_per_module) {
   IntSeries t("adc.t", true, 1e-9), pair("adc.pair", true), code("adc.code", true),
       v("adc.v", true, 1e-6), sensing("adc.sensing", false);
-  for_each_row(
-      file, {{"time_ns"}, {"module"}, {"pair"}, {"code_count"}, {"sampled_V", 1e6}, {"sensing"}},
-      [&](const std::vector<std::int64_t>& r) {
-        t.push(r[0]);
-        pair.push(r[1] * pairs_per_module + r[2]);
-        code.push(r[3]);
-        v.push(r[4]);
-        sensing.push(r[5]);
-      });
+  for_each_row(file,
+               {{"time_ns"}, {"module"}, {"pair"}, {"code_count"}, {"sampled_V", 1e6}, {"sensing"}},
+               [&](const std::vector<std::int64_t>& r) {
+                 t.push(r[0]);
+                 pair.push(r[1] * pairs_per_module + r[2]);
+                 code.push(r[3]);
+                 v.push(r[4]);
+                 sensing.push(r[5]);
+               });
   for (IntSeries* s : {&t, &pair, &code, &v, &sensing}) pack.add(std::move(*s));
 }
 

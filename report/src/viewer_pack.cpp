@@ -89,7 +89,8 @@ void SeriesPack::add_reals(const std::string& name, const std::vector<double>& v
 
 nlohmann::json SeriesPack::finish() {
   deflate_pending(true);
-  nlohmann::json j = {{"encoding", "zlib-base64"}, {"series", std::move(series_)}, {"bytes", size_}};
+  nlohmann::json j = {
+      {"encoding", "zlib-base64"}, {"series", std::move(series_)}, {"bytes", size_}};
   j["data"] = base64(packed_);
   std::string().swap(packed_);
   series_ = nlohmann::json::array();

@@ -14,7 +14,6 @@ namespace skinsim::report {
 namespace {
 namespace fs = std::filesystem;
 
-
 InputError error_at(const fs::path& file, std::size_t line, std::size_t col, const std::string& m) {
   return InputError(file.string() + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " +
                     m);

@@ -72,8 +72,9 @@ TEST(CompactTraces, SameRecordsAndMonitorsAsTheFullTraces) {
   const auto ec = traces::read_event_trace(compact.dir / "trace.events");
   ASSERT_GT(ef.size(), 10000u);
   EXPECT_TRUE(ef == ec);
-  EXPECT_EQ(traces::format_signal_trace(traces::read_signal_trace(full.dir / "adc_samples.csv")),
-            traces::format_signal_trace(traces::read_signal_trace(compact.dir / "adc_samples.csv")));
+  EXPECT_EQ(
+      traces::format_signal_trace(traces::read_signal_trace(full.dir / "adc_samples.csv")),
+      traces::format_signal_trace(traces::read_signal_trace(compact.dir / "adc_samples.csv")));
   const auto vf = traces::read_vcd(full.dir / "digital.vcd");
   const auto vc = traces::read_vcd(compact.dir / "digital.vcd");
   ASSERT_EQ(vf.vars.size(), vc.vars.size());

@@ -66,7 +66,8 @@ void write_events(const fs::path& file, const std::vector<tr::EventRecord>& ev,
 TEST(Gzip, RoundTripAndFixedHeader) {
   skinsim::Rng rng(11, "gzip");
   std::string text;
-  for (int i = 0; i < 200000; ++i) text += tr::format_int(static_cast<std::int64_t>(rng.next_u64() % 1000)) + ",";
+  for (int i = 0; i < 200000; ++i)
+    text += tr::format_int(static_cast<std::int64_t>(rng.next_u64() % 1000)) + ",";
   const std::string z = tr::gzip_compress(text);
   ASSERT_TRUE(tr::is_gzip(z));
   EXPECT_LT(z.size(), text.size() / 2);
@@ -162,7 +163,8 @@ TEST(CompactTrace, SignalsAndVcdGzipHoldThePlainBytes) {
   for (int i = 0; i < 100000; ++i) {
     const double v = rng.uniform(-5, 5);
     const auto t = skinsim::SimTime::ns(i * 1000);
-    for (auto* w : {&plain, &packed}) w->add_time(t).add_real(v).add_text(i % 3 ? "free" : "follow").end_row();
+    for (auto* w : {&plain, &packed})
+      w->add_time(t).add_real(v).add_text(i % 3 ? "free" : "follow").end_row();
     vp.change(t, a, i % 16);
     vz.change(t, az, i % 16);
     vp.change_real(t, r, v);

@@ -5,10 +5,10 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <mutex>
-#include <set>
 #include <cerrno>
 #include <cstring>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <system_error>
 

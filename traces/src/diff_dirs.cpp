@@ -142,8 +142,7 @@ DiffReport diff_dirs(const fs::path& golden_dir, const fs::path& run_dir, const 
       if (fd.kind == "signals")
         fd.signals = diff_signal_traces(f, read_signal_trace(g), read_signal_trace(r), tol);
       else if (fd.kind == "events")
-        fd.signals =
-            diff_event_traces(read_event_trace(g), read_event_trace(r), tol.event_time_ns);
+        fd.signals = diff_event_traces(read_event_trace(g), read_event_trace(r), tol.event_time_ns);
       else
         fd.signals = diff_vcd(read_vcd(g), read_vcd(r), tol.vcd_time_ns);
     }

@@ -68,8 +68,7 @@ std::string gunzip(std::string_view bytes, const std::string& origin) {
     if (rc != Z_OK || (s.avail_in == 0 && s.avail_out != 0)) {
       inflateEnd(&s);
       throw skinsim::InputError(origin + ": damaged or truncated gzip data (zlib: " +
-                                (s.msg ? std::string(s.msg) : std::string("unexpected end")) +
-                                ")");
+                                (s.msg ? std::string(s.msg) : std::string("unexpected end")) + ")");
     }
   }
   inflateEnd(&s);

@@ -125,10 +125,9 @@ OutputRule run_output_rule(bool force) {
                     ".png", ".svg", ".gp", ".dat", ".html", ".gtkw", ".filter", ".fst"});
 }
 OutputRule timing_output_rule(bool force) {
-  return make_rule(
-      "timing", force, {"timing.json"},
-      {".json", ".md", ".vcd", ".vcd.gz", ".png", ".svg", ".gp", ".dat", ".gtkw", ".filter",
-       ".fst"});
+  return make_rule("timing", force, {"timing.json"},
+                   {".json", ".md", ".vcd", ".vcd.gz", ".png", ".svg", ".gp", ".dat", ".gtkw",
+                    ".filter", ".fst"});
 }
 OutputRule cspace_output_rule(bool force) {
   return make_rule("cspace", force, {"cspace.csv"}, {".csv", ".png", ".svg", ".gp", ".dat"});

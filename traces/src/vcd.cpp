@@ -401,8 +401,6 @@ VcdTrace parse_vcd(std::string_view text, const std::string& origin) {
   return trace;
 }
 
-VcdTrace read_vcd(const fs::path& file) {
-  return parse_vcd(read_trace_text(file), file.string());
-}
+VcdTrace read_vcd(const fs::path& file) { return parse_vcd(read_trace_text(file), file.string()); }
 
 }  // namespace skinsim::traces

@@ -37,8 +37,7 @@ class RunTraces {
   // full traces (CosimOptions::full_traces), else the compact ones on a writer thread.
   // `faults` (may be null) adds each fault window event's description to its record.
   RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
-            bool held_reference, bool full, Kernel& kernel,
-            const FaultInjector* faults = nullptr);
+            bool held_reference, bool full, Kernel& kernel, const FaultInjector* faults = nullptr);
   // From now on the fault window events carry `faults`' descriptions.
   void describe_faults(const FaultInjector* faults);
   RunTraces(const RunTraces&) = delete;

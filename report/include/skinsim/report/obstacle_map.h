@@ -14,7 +14,6 @@ namespace skinsim::report {
 // The map of `s.world` for `s.arm.geometry` on `threads` threads; a later call for the same
 // world and arm (compared by their YAML text) returns the same map, waiting for a
 // computation in progress. The last few worlds are kept.
-std::shared_ptr<const models::CspaceMap> obstacle_map(const scenario::Scenario& s,
-                                                      int threads = 2);
+std::shared_ptr<const models::CspaceMap> obstacle_map(const scenario::Scenario& s, int threads = 2);
 
 }  // namespace skinsim::report

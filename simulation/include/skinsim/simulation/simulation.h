@@ -138,7 +138,8 @@ class Simulation {
   std::vector<SimulationEdit> edits_;
   std::optional<SimulationResult> result_;
   double wall_s_ = 0;
-  std::future<void> obstacle_map_;  // the plots' C-space map, computed ahead (report/obstacle_map.h)
+  std::future<void>
+      obstacle_map_;  // the plots' C-space map, computed ahead (report/obstacle_map.h)
 };
 
 }  // namespace skinsim
