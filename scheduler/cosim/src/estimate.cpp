@@ -14,6 +14,10 @@ constexpr double kSampleRowBytes = 120;   // adc_samples.csv
 constexpr double kPlannerRowBytes = 200;  // planner.csv
 constexpr double kEventBytes = 80;        // trace.events, one dispatched event
 constexpr double kVcdChangeBytes = 24;    // digital.vcd, one value change
+// What the compressed form (the default, not --full-traces) keeps of each, measured on the
+// rectangle (docs/traces.md) and rounded up: events v2 2.9 of 25.9 MB, samples 1.29 of
+// 7.6 MB, VCD 1.89 of 6.79 MB.
+constexpr double kEventsKept = 0.15, kSamplesKept = 0.2, kVcdKept = 0.3;
 
 double per_second(SimTime period) { return period > SimTime::ns(0) ? 1.0 / period.seconds() : 0.0; }
 
@@ -24,7 +28,7 @@ std::string short_number(double x) {
 }
 }  // namespace
 
-RunEstimate estimate_run(const scenario::Scenario& sc, const CosimOptions&, bool with_output) {
+RunEstimate estimate_run(const scenario::Scenario& sc, const CosimOptions& options, bool with_output) {
   RunEstimate e;
   // The host ends the run after its last leg: every leg lasts at most its timeout.
   double t = sc.sim.max_time.seconds();
@@ -45,9 +49,11 @@ RunEstimate estimate_run(const scenario::Scenario& sc, const CosimOptions&, bool
   e.events = events_hz * t;
   double bytes_hz = 0;
   if (with_output) {
-    bytes_hz = kSignalRowBytes * trace_hz + kSampleRowBytes * modules * dwell_hz +
-               kPlannerRowBytes * planner_hz + kVcdChangeBytes * dwell_hz * (2.0 + 3.0 * modules);
-    if (sc.sim.event_trace) bytes_hz += kEventBytes * events_hz;
+    const bool full = options.full_traces;
+    bytes_hz = kSignalRowBytes * trace_hz + kPlannerRowBytes * planner_hz +
+               (full ? 1 : kSamplesKept) * kSampleRowBytes * modules * dwell_hz +
+               (full ? 1 : kVcdKept) * kVcdChangeBytes * dwell_hz * (2.0 + 3.0 * modules);
+    if (sc.sim.event_trace) bytes_hz += (full ? 1 : kEventsKept) * kEventBytes * events_hz;
   }
   e.output_bytes = bytes_hz * t;
   e.detail = short_number(t) + " s simulated x " + short_number(events_hz) + " events/s" +

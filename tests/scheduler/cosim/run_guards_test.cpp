@@ -37,21 +37,26 @@ std::uintmax_t folder_bytes(const fs::path& dir) {
 }
 
 // The estimate is an upper bound of a real run's events and bytes, and not far above it
-// (within 4x), so the limits refuse what is really too big.
+// (within 4x), so the limits refuse what is really too big: for the compressed traces (the
+// default) and the full ones.
 TEST(RunGuards, EstimateBoundsARealRun) {
   const auto s = rectangle({"sim.max_time=2"});
-  const fs::path dir = fs::temp_directory_path() / "skinsim_guard_estimate";
-  fs::remove_all(dir);
-  traces::OutputDir out(dir);
-  const CosimResult r = run_cosimulation(s, {}, &out);
-  out.commit();
-  ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const RunEstimate e = estimate_run(s, {}, true);
-  EXPECT_DOUBLE_EQ(e.sim_seconds, 2.0);
-  const double bytes = static_cast<double>(folder_bytes(dir));
-  EXPECT_GE(e.output_bytes, bytes);
-  EXPECT_LE(e.output_bytes, 4.0 * bytes);
-  fs::remove_all(dir);
+  for (const bool full : {false, true}) {
+    const fs::path dir = fs::temp_directory_path() / "skinsim_guard_estimate";
+    fs::remove_all(dir);
+    traces::OutputDir out(dir);
+    CosimOptions o;
+    o.full_traces = full;
+    const CosimResult r = run_cosimulation(s, o, &out);
+    out.commit();
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    const RunEstimate e = estimate_run(s, o, true);
+    EXPECT_DOUBLE_EQ(e.sim_seconds, 2.0);
+    const double bytes = static_cast<double>(folder_bytes(dir));
+    EXPECT_GE(e.output_bytes, bytes) << "full " << full;
+    EXPECT_LE(e.output_bytes, 4.0 * bytes) << "full " << full;
+    fs::remove_all(dir);
+  }
 }
 
 TEST(RunGuards, LimitsRefuseBeforeTheRunStarts) {
