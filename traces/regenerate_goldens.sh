@@ -36,8 +36,8 @@ for name in "${names[@]}"; do
   "$SKINSIM" trace diff "$tmp/$name.a" "$tmp/$name.b" -q ||
     { echo "regenerate_goldens: $name is not reproducible; golden not replaced" >&2; exit 1; }
   # The golden keeps the signal and planner traces (compared by tests/apps/golden_check.sh)
-  # and the summary (for review). The high-rate traces (trace.events, adc_samples.csv,
-  # digital.vcd: tens of MB) are checked for bit-identity by the determinism test instead.
+  # and the summary (for review). The high-rate traces (trace.events.gz, adc_samples.csv.gz,
+  # digital.vcd.gz: MB) are checked for bit-identity by the determinism test instead.
   find "$tmp/$name.a" -type f ! -name signals.csv ! -name planner.csv ! -name summary.json -delete
   rm -rf "$ROOT/traces/golden/$name"
   mv "$tmp/$name.a" "$ROOT/traces/golden/$name"
