@@ -28,7 +28,8 @@ std::string short_number(double x) {
 }
 }  // namespace
 
-RunEstimate estimate_run(const scenario::Scenario& sc, const CosimOptions& options, bool with_output) {
+RunEstimate estimate_run(const scenario::Scenario& sc, const CosimOptions& options,
+                         bool with_output) {
   RunEstimate e;
   // The host ends the run after its last leg: every leg lasts at most its timeout.
   double t = sc.sim.max_time.seconds();
