@@ -123,7 +123,7 @@ void AtomicFile::put(const std::string& chunk) {
       out_.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     }
     if (!out_) write_failed_ = true;
-  } catch (...) {  // zlib out of memory: commit() reports it
+  } catch (...) {  // libdeflate out of memory: commit() reports it
     write_failed_ = true;
   }
 }
