@@ -1,7 +1,8 @@
 // `skinsim run SCENARIO -o DIR [--fidelity circuit|envelope] [--shuffle SEED] [--no-plot]
-// [--force]`: the whole system in co-simulation (issue 6). Writes into DIR (the output
-// folder rule of traces/output_dir.h), completely or not at all:
-// the traces (signals.csv, adc_samples.csv, planner.csv, trace.events, digital.vcd), the
+// [--full-traces] [--force]`: the whole system in co-simulation (issue 6). Writes into DIR
+// (the output folder rule of traces/output_dir.h), completely or not at all:
+// the traces (signals.csv, planner.csv, and adc_samples.csv, trace.events, digital.vcd
+// gzip-compressed, or plain with digital.fst with --full-traces: docs/traces.md), the
 // effective scenario (scenario.yaml), summary.json, the plots (cspace_path.png/.svg,
 // workspace.png) and the run viewer (viewer.html, docs/viewer.md; not with --no-viewer).
 // Progress on stderr only when it is a terminal, or with --progress (docs/cli.md).
@@ -41,6 +42,7 @@ struct RunOptions {
   bool quiet = false;
   bool progress = false;
   bool held_reference = false;
+  bool full_traces = false;
   bool force = false;
   double max_output_gb = 2.0;
   double max_events = 1e9;
@@ -63,6 +65,7 @@ int run_run(const RunOptions& o) {
   scheduler::CosimOptions& co = opts.cosim;
   if (o.shuffle >= 0) co.shuffle_seed = static_cast<std::uint64_t>(o.shuffle);
   co.held_reference = o.held_reference;
+  co.full_traces = o.full_traces;
   co.max_output_bytes = o.max_output_gb * 1e9;
   co.max_events = o.max_events;
   // A stall stops the run as a signal would (exit 3); one stuck inside an event is ended.
@@ -123,6 +126,9 @@ void setup_run(CLI::App& sub, CommandContext& ctx) {
   sub.add_flag("--held-reference", o->held_reference,
                "Also record each ADC sample's held-input reference (settling after the address "
                "step alone)");
+  sub.add_flag("--full-traces", o->full_traces,
+               "Write trace.events, adc_samples.csv and digital.vcd uncompressed (event trace "
+               "v1) and digital.fst beside the VCD (docs/traces.md); default: compressed .gz");
   sub.add_option("--max-output-gb", o->max_output_gb,
                  "Refuse a run whose traces are estimated above this many GB (default 2)")
       ->check(CLI::PositiveNumber);

@@ -2,6 +2,7 @@
 #include "skinsim/report/viewer_data.h"
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,10 @@
 #include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/models/cspace.h"
 #include "skinsim/models/world.h"
+#include "skinsim/report/obstacle_map.h"
 #include "skinsim/report/viewer_pack.h"
 #include "skinsim/report/viewer_read.h"
+#include "skinsim/traces/gzip.h"
 #include "skinsim/traces/json_io.h"
 #include "skinsim/traces/signal_trace.h"
 
@@ -101,9 +104,8 @@ json skin_json(const scenario::Scenario& s) {
 }
 
 // The true C-space obstacle image at 1 degree over the joint limits, one bit a cell.
-json cspace_json(const scenario::Scenario& s, const models::World& world) {
-  const models::CspaceMap map =
-      models::compute_cspace(world, models::joint_range_grid(s.arm.geometry, 1.0), 2);
+json cspace_json(const scenario::Scenario& s) {
+  const models::CspaceMap& map = *obstacle_map(s);  // shared with the plots
   std::string bits((static_cast<std::size_t>(map.n1) * map.n2 + 7) / 8, '\0');
   for (int i2 = 0; i2 < map.n2; ++i2)
     for (int i1 = 0; i1 < map.n1; ++i1)
@@ -164,31 +166,49 @@ void pack_planner(SeriesPack& pack, const fs::path& file, std::vector<std::strin
   pack.add_ints("plan.leave", ints_of(column(t, "leave", file)), false);
 }
 
-// Every ADC sample: time, pair index (module * pairs + pair), code, analog out in uV.
+// Every ADC sample: time, pair index (module * pairs + pair), code, analog out in uV;
+// streamed into the pack (a 600 s run has 2.4 million samples).
 void pack_samples(SeriesPack& pack, const fs::path& file, int pairs_per_module) {
-  auto cols = read_columns(
-      file, {{"time_ns"}, {"module"}, {"pair"}, {"code_count"}, {"sampled_V", 1e6}, {"sensing"}});
-  std::vector<std::int64_t>& index = cols[1];
-  for (std::size_t i = 0; i < index.size(); ++i)
-    index[i] = index[i] * pairs_per_module + cols[2][i];
-  pack.add_ints("adc.t", cols[0], true, 1e-9);
-  pack.add_ints("adc.pair", index, true);
-  pack.add_ints("adc.code", cols[3], true);
-  pack.add_ints("adc.v", cols[4], true, 1e-6);
-  pack.add_ints("adc.sensing", cols[5], false);
+  IntSeries t("adc.t", true, 1e-9), pair("adc.pair", true), code("adc.code", true),
+      v("adc.v", true, 1e-6), sensing("adc.sensing", false);
+  for_each_row(file,
+               {{"time_ns"}, {"module"}, {"pair"}, {"code_count"}, {"sampled_V", 1e6}, {"sensing"}},
+               [&](const std::vector<std::int64_t>& r) {
+                 t.push(r[0]);
+                 pair.push(r[1] * pairs_per_module + r[2]);
+                 code.push(r[3]);
+                 v.push(r[4]);
+                 sensing.push(r[5]);
+               });
+  for (IntSeries* s : {&t, &pair, &code, &v, &sensing}) pack.add(std::move(*s));
 }
 
-// Every change of every VCD line.
+// Every change of every VCD line, streamed into the pack.
 json pack_digital(SeriesPack& pack, const fs::path& file) {
   json lines = json::array();
-  int k = 0;
-  for (const auto& var : read_vcd_lines(file)) {
-    // The bus lines; planner and servo have their own lanes from signals.csv.
-    if (!var.name.starts_with("senscon.") && !var.name.starts_with("modules.")) continue;
-    const std::string id = "dig" + std::to_string(k++);
-    pack.add_ints(id + ".t", var.times_ns, true, 1e-9);
-    pack.add_ints(id + ".v", var.values, true);
-    lines.push_back({{"name", var.name}, {"width", var.width}, {"id", id}});
+  std::vector<std::optional<std::pair<IntSeries, IntSeries>>> series;  // by variable
+  for_each_vcd_change(
+      file,
+      [&](const VcdLine& var) {
+        // The bus lines; planner and servo have their own lanes from signals.csv.
+        if (!var.name.starts_with("senscon.") && !var.name.starts_with("modules.")) {
+          series.emplace_back();
+          return;
+        }
+        const std::string id = "dig" + std::to_string(lines.size());
+        series.emplace_back(std::in_place, IntSeries(id + ".t", true, 1e-9),
+                            IntSeries(id + ".v", true));
+        lines.push_back({{"name", var.name}, {"width", var.width}, {"id", id}});
+      },
+      [&](std::size_t k, std::int64_t t, std::int64_t v) {
+        if (!series[k]) return;
+        series[k]->first.push(t);
+        series[k]->second.push(v);
+      });
+  for (auto& s : series) {
+    if (!s) continue;
+    pack.add(std::move(s->first));
+    pack.add(std::move(s->second));
   }
   return lines;
 }
@@ -207,20 +227,21 @@ json viewer_data(const scenario::Scenario& s, const fs::path& run_dir) {
   for (const auto& t : s.host.targets) d["targets_deg"].push_back({t.theta1_deg, t.theta2_deg});
   d["obstacles"] = obstacles_json(world);
   d["skin"] = skin_json(s);
-  d["cspace"] = cspace_json(s, world);
+  d["cspace"] = cspace_json(s);
   d["summary"] = summary_json(run_dir / "summary.json");
   SeriesPack pack;
   std::vector<std::string> modes;
   pack_signals(pack, run_dir / "signals.csv", modes);
   pack_planner(pack, run_dir / "planner.csv", modes);
   std::error_code ec;
-  d["has_adc"] = fs::is_regular_file(run_dir / "adc_samples.csv", ec);
+  // Each as written: plain or compressed (traces/gzip.h).
+  const auto adc = tr::find_trace(run_dir, "adc_samples.csv");
+  d["has_adc"] = adc.has_value();
   throw_if_interrupted();  // each large trace read is a poll point (core/interrupt.h)
-  if (d["has_adc"]) pack_samples(pack, run_dir / "adc_samples.csv", d["skin"]["pairs_per_module"]);
+  if (adc) pack_samples(pack, *adc, d["skin"]["pairs_per_module"]);
   throw_if_interrupted();
-  d["digital"] = fs::is_regular_file(run_dir / "digital.vcd", ec)
-                     ? pack_digital(pack, run_dir / "digital.vcd")
-                     : json::array();
+  const auto vcd = tr::find_trace(run_dir, "digital.vcd");
+  d["digital"] = vcd ? pack_digital(pack, *vcd) : json::array();
   throw_if_interrupted();
   d["modes"] = modes;
   d["pack"] = pack.finish();

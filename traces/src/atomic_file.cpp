@@ -7,17 +7,30 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <system_error>
 
 #include "skinsim/core/error.h"
 #include "skinsim/core/input_file.h"
+#include "skinsim/traces/background_writer.h"
+#include "skinsim/traces/gzip.h"
 
 namespace skinsim::traces {
 namespace fs = std::filesystem;
 
 namespace {
 std::atomic<unsigned long> temp_counter{0};
+
+struct DeferredFolders {
+  std::mutex mutex;
+  std::set<std::string> folders;  // with a trailing '/'
+};
+DeferredFolders& deferred() {
+  static DeferredFolders d;
+  return d;
+}
 
 // fsync a path opened read-only (file or folder); best effort for folders.
 bool fsync_path(const fs::path& p, int flags) {
@@ -28,6 +41,24 @@ bool fsync_path(const fs::path& p, int flags) {
   return ok;
 }
 }  // namespace
+
+void defer_sync_under(const fs::path& folder) {
+  std::lock_guard lock(deferred().mutex);
+  deferred().folders.insert(folder.string() + "/");
+}
+
+void end_defer_sync(const fs::path& folder) {
+  std::lock_guard lock(deferred().mutex);
+  deferred().folders.erase(folder.string() + "/");
+}
+
+bool sync_deferred(const fs::path& file) {
+  const std::string f = file.string();
+  std::lock_guard lock(deferred().mutex);
+  for (const auto& d : deferred().folders)
+    if (f.compare(0, d.size(), d) == 0) return true;
+  return false;
+}
 
 fs::path unique_temp_sibling(const fs::path& target) {
   std::string name = target.filename().string();
@@ -62,8 +93,10 @@ void check_output_file(const fs::path& target) {
                             "regular files; name a new or regular file)");
 }
 
-AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
+AtomicFile::AtomicFile(fs::path target, FileOptions options)
+    : target_(std::move(target)), writer_(options.writer) {
   check_output_file(target_);
+  if (options.gzip) gzip_ = std::make_unique<GzipEncoder>();
   temp_ = unique_temp_sibling(target_);
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
@@ -73,12 +106,48 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
 
 AtomicFile::~AtomicFile() {
   if (committed_) return;
+  wait_for_writer();  // its jobs refer to this file
   out_.close();
   std::error_code ec;
   fs::remove(temp_, ec);  // a destructor must not throw; a leftover temp is harmless
 }
 
+void AtomicFile::put(const std::string& chunk) {
+  if (write_failed_) return;
+  try {
+    if (gzip_) {
+      packed_.clear();
+      gzip_->add_member(chunk, packed_);
+      out_.write(packed_.data(), static_cast<std::streamsize>(packed_.size()));
+    } else {
+      out_.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    }
+    if (!out_) write_failed_ = true;
+  } catch (...) {  // libdeflate out of memory: commit() reports it
+    write_failed_ = true;
+  }
+}
+
+void AtomicFile::send_chunk() {
+  if (!writer_) {
+    put(buffer_);
+    buffer_.clear();
+    return;
+  }
+  auto chunk = std::make_shared<std::string>(std::move(buffer_));
+  buffer_ = std::string();
+  buffer_.reserve(kChunkBytes + 4096);
+  writer_->post([this, chunk] { put(*chunk); });
+}
+
+void AtomicFile::wait_for_writer() {
+  if (writer_) writer_->drain();
+}
+
 void AtomicFile::commit() {
+  send_chunk();
+  wait_for_writer();
+  if (write_failed_) out_.setstate(std::ios::badbit);
   out_.flush();
   const bool write_ok = static_cast<bool>(out_);
   out_.close();
@@ -88,7 +157,8 @@ void AtomicFile::commit() {
     committed_ = true;
     throw skinsim::InputError("cannot write " + target_.string());
   }
-  if (!fsync_path(temp_, O_RDONLY)) {
+  const bool deferred_sync = sync_deferred(target_);  // the folder is flushed as a whole
+  if (!deferred_sync && !fsync_path(temp_, O_RDONLY)) {
     fs::remove(temp_, ec);
     committed_ = true;
     throw skinsim::InputError("cannot flush " + temp_.string() + ": " + std::strerror(errno));
@@ -106,6 +176,7 @@ void AtomicFile::commit() {
     fs::remove(temp_, ec);
     throw skinsim::InputError("cannot rename onto " + target_.string() + ": " + ec.message());
   }
+  if (deferred_sync) return;
   const fs::path parent = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
   fsync_path(parent, O_RDONLY | O_DIRECTORY);  // makes the rename durable (best effort)
 }

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -125,7 +126,8 @@ class Simulation {
   void prepare(const std::string& file, const std::vector<std::string>& sets);
   scheduler::CosimSession& session();
   const scheduler::CosimSession& session() const;
-  void write_outputs(SimulationResult& r);
+  // Starts the plots on their own thread into `plots` (joined before the commit).
+  void write_outputs(SimulationResult& r, std::future<void>& plots);
 
   scenario::Scenario initial_;
   SimulationOptions options_;
@@ -136,6 +138,8 @@ class Simulation {
   std::vector<SimulationEdit> edits_;
   std::optional<SimulationResult> result_;
   double wall_s_ = 0;
+  std::future<void>
+      obstacle_map_;  // the plots' C-space map, computed ahead (report/obstacle_map.h)
 };
 
 }  // namespace skinsim
