@@ -248,8 +248,8 @@ interference:
   aggressor_pair: -1                    # lit aggressor pair; -1 = auto (the pair that couples into the victim most)
   theta1_deg: 0                         # [deg] bench pose: shoulder
   theta2_deg: 153                       # [deg] bench pose: elbow; angle between the links = 180 - |theta2|; limits not enforced
-  df_hz: 0                              # [Hz] aggressor f0 minus victim f0 (overrides the aggressor's hardware.modules f0)
-  rates_from_modules: false             # the aggressor runs at its own hardware.modules f0 (df_hz must be 0)
+  rates: "modules"                      # modules: both f0s from hardware.modules; df: the aggressor's = victim f0 + df_hz (chosen by giving df_hz); one of modules | df
+  df_hz: 0                              # [Hz] with rates df: aggressor f0 minus victim f0 (overrides hardware.modules)
   aggressor_phase_cycles: 0             # [cycles] aggressor's initial VCO phase minus the victim's
   coupling: "optics"                    # foreign light from the optics at the pose, or foreign_photocurrent_a; one of optics | photocurrent
   coupling_scale: 1                     # multiplies the optical coupling (occlusion, what-if)

@@ -6,7 +6,9 @@
 // the arm's range in kVcoScanStepDeg steps (theta1 moves the arm rigidly, so it does not
 // change the light between its own modules). Light counts when the foreign pulse
 // photocurrent reaches kForeignLightFloor of the lock threshold (1 count at equal rates).
-// Only module pairs with close rates are scanned: none in the reference design.
+// Only module pairs with close rates are scanned: none in the reference design. A module's
+// rate is its f0 and, with vco_drift faults, every rate its drifts reach (docs/faults.md):
+// two modules are close when those ranges come within the capture range.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -64,10 +66,29 @@ double light_per_lock(const scenario::Scenario& s, const hw::Optics& optics, int
 
 std::vector<Finding> check_vco_rates(const scenario::Scenario& s) {
   const auto& modules = s.hardware.modules;
+  // Each module's lowest and highest rate over the run (its drifts add up).
+  std::vector<double> lo, hi;
+  for (const auto& m : modules) {
+    lo.push_back(m.f0_hz);
+    hi.push_back(m.f0_hz);
+  }
+  std::vector<double> down(modules.size(), 0.0), up(modules.size(), 0.0);
+  for (const scenario::FaultParams& f : s.faults)
+    if (f.kind == scenario::FaultKind::kVcoDrift && f.module >= 0 &&
+        static_cast<std::size_t>(f.module) < modules.size())
+      (f.offset_hz < 0 ? down : up)[static_cast<std::size_t>(f.module)] += f.offset_hz;
+  for (std::size_t m = 0; m < modules.size(); ++m) {
+    lo[m] += down[m];
+    hi[m] += up[m];
+  }
+  // How close two modules' rates come.
+  const auto gap = [&](std::size_t a, std::size_t b) {
+    return std::max({0.0, lo[a] - hi[b], lo[b] - hi[a]});
+  };
   std::vector<std::pair<int, int>> close;
   for (std::size_t a = 0; a < modules.size(); ++a)
     for (std::size_t b = a + 1; b < modules.size(); ++b)
-      if (std::fabs(modules[a].f0_hz - modules[b].f0_hz) <= kVcoCaptureRangeHz)
+      if (gap(a, b) <= kVcoCaptureRangeHz)
         close.emplace_back(static_cast<int>(a), static_cast<int>(b));
   if (close.empty()) return {};
 
@@ -109,8 +130,7 @@ std::vector<Finding> check_vco_rates(const scenario::Scenario& s) {
     const Light& l = a_lights_b ? ab : ba;
     const double ratio = l.coupling_per_m2 * light_per_lock(s, optics, to);
     if (!(ratio >= kForeignLightFloor)) continue;
-    const double df = std::fabs(modules[static_cast<std::size_t>(a)].f0_hz -
-                                modules[static_cast<std::size_t>(b)].f0_hz);
+    const double df = gap(static_cast<std::size_t>(a), static_cast<std::size_t>(b));
     Finding f;
     f.id = "vco.rates-too-close";
     f.component =
@@ -123,12 +143,12 @@ std::vector<Finding> check_vco_rates(const scenario::Scenario& s) {
                 {"led_pair", static_cast<double>(l.led_pair), ""},
                 {"detector_pair", static_cast<double>(l.detector_pair), ""}};
     char b_[320];
-    std::snprintf(b_, sizeof b_,
-                  "modules %d and %d run %.0f Hz apart, within the %.0f Hz capture range the "
-                  "interference study measured, and module %d's LED pair %d lights module %d's "
-                  "detector pair %d at %.3g times the lock threshold (elbow at %.0f deg): ",
-                  a, b, df, kVcoCaptureRangeHz, from, l.led_pair, to, l.detector_pair, ratio,
-                  l.theta2_deg);
+    std::snprintf(
+        b_, sizeof b_,
+        "modules %d and %d run (or drift to) %.0f Hz apart, within the %.0f Hz capture range the "
+        "interference study measured, and module %d's LED pair %d lights module %d's "
+        "detector pair %d at %.3g times the lock threshold (elbow at %.0f deg): ",
+        a, b, df, kVcoCaptureRangeHz, from, l.led_pair, to, l.detector_pair, ratio, l.theta2_deg);
     char effect[160];
     if (ratio >= kLockingLight)
       std::snprintf(effect, sizeof effect,

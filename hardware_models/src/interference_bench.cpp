@@ -130,7 +130,7 @@ InterferenceResult run_bench(const InterferenceParams& p, const HardwareParams& 
   InterferenceResult r;
   ModuleParams victim = hw.modules[static_cast<std::size_t>(p.victim_module)];
   ModuleParams aggressor = victim;
-  aggressor.f0_hz = p.rates_from_modules
+  aggressor.f0_hz = p.rates == RateSource::kModules
                         ? hw.modules[static_cast<std::size_t>(p.aggressor_module)].f0_hz
                         : victim.f0_hz + p.df_hz;
   aggressor.phase0 = victim.phase0 + p.aggressor_phase_cycles;

@@ -46,7 +46,7 @@ void validate_interference(const InterferenceParams& p, const HardwareParams& hw
       "interference: 0 <= settle < duration, sample_period > 0");
   const double f_v = hw.modules[static_cast<std::size_t>(p.victim_module)].f0_hz;
   SKINSIM_INVARIANT(f_v + p.df_hz > 0.0, "interference: the aggressor's f0 (victim f0 + df) > 0");
-  SKINSIM_INVARIANT(!p.rates_from_modules || p.df_hz == 0.0,
+  SKINSIM_INVARIANT(p.rates == RateSource::kDf || p.df_hz == 0.0,
                     "interference: df_hz is 0 when the rates come from the module table");
 }
 

@@ -137,10 +137,10 @@ CircuitReceiver::Edges CircuitReceiver::edges(double t, std::span<const double> 
   const double e2 = seg_.r_loop * y[kU2] + c2 * (1.0 + em1);
   double phi = 0.0;
   if (seg_.clamp != 0) {
-    phi = seg_.at0.phi + module_.f0_hz * (1.0 + seg_.clamp * params_.vco_clamp) * dt;
+    phi = seg_.at0.phi + f0_hz_ * (1.0 + seg_.clamp * params_.vco_clamp) * dt;
   } else {
     const double i2 = seg_.r_loop * (y[kP2] - seg_.p2) - c2 * tau2_s_ * em1;
-    phi = seg_.at0.phi + module_.f0_hz * (dt + params_.kv_per_v * i2);
+    phi = seg_.at0.phi + f0_hz_ * (dt + params_.kv_per_v * i2);
   }
   const double dev = params_.kv_per_v * e2;
   return {phi - static_cast<double>(local_quadrant() + 1) / 4.0, dev - params_.vco_clamp,
@@ -149,11 +149,10 @@ CircuitReceiver::Edges CircuitReceiver::edges(double t, std::span<const double> 
 
 double CircuitReceiver::phi_at(double t, std::span<const double> y) const {
   const double dt = t - seg_.t0;
-  if (seg_.clamp != 0)
-    return seg_.at0.phi + module_.f0_hz * (1.0 + seg_.clamp * params_.vco_clamp) * dt;
+  if (seg_.clamp != 0) return seg_.at0.phi + f0_hz_ * (1.0 + seg_.clamp * params_.vco_clamp) * dt;
   const double c2 = seg_.at0.e2 - seg_.r_loop * seg_.u2;
   const double i2 = seg_.r_loop * (y[kP2] - seg_.p2) + c2 * tau2_s_ * one_minus_exp(dt / tau2_s_);
-  return seg_.at0.phi + module_.f0_hz * (dt + params_.kv_per_v * i2);
+  return seg_.at0.phi + f0_hz_ * (dt + params_.kv_per_v * i2);
 }
 
 CircuitReceiver::Detectors CircuitReceiver::detectors_at(double t,
@@ -238,6 +237,7 @@ CircuitReceiver::CircuitReceiver(const ReceiverParams& params, const ModuleParam
                                  std::shared_ptr<const envelope::EnvelopeTables> tables)
     : params_(params), module_(module), input_(input), tables_(std::move(tables)) {
   validate_receiver_params(params_, module_);
+  f0_hz_ = module_.f0_hz;
   tau1_s_ = params_.r3_ohm * params_.c3_f;
   tau2_s_ = params_.r2_ohm * params_.c2_f;
   system_ = std::make_unique<System>(*this);
@@ -301,6 +301,9 @@ CircuitReceiver::CircuitReceiver(const CircuitReceiver& o)
       foreign_a_(o.foreign_a_),
       digital_(o.digital_),
       pulses_(o.pulses_),
+      f0_hz_(o.f0_hz_),
+      log_pulses_(o.log_pulses_),
+      pulse_log_(o.pulse_log_),
       settled_cache_(o.settled_cache_),
       tables_(o.tables_) {
   system_ = std::make_unique<System>(*this);
@@ -382,6 +385,38 @@ void CircuitReceiver::fire_one_shot() {
   led_on_ = true;
   led_off_s_ = t_s_ + params_.pulse_width_s;
   ++pulses_;
+  if (log_pulses_) pulse_log_.push_back(t_s_);
+}
+
+void CircuitReceiver::set_vco_offset_hz(double offset_hz) {
+  const double f0 = module_.f0_hz + offset_hz;
+  if (f0 == f0_hz_) return;
+  if (!(f0 > 0.0))
+    throw InputError("receiver circuit: VCO rate " + std::to_string(f0) +
+                     " Hz after an offset of " + std::to_string(offset_hz) + " Hz");
+  // The phase so far at the old rate, from here on at the new one.
+  begin_segment(detectors_at(t_s_, y_));
+  f0_hz_ = f0;
+}
+
+double CircuitReceiver::earliest_next_fire_s() const {
+  const double phase = phase_cycles();
+  const double left = std::floor(phase) + 1.0 - phase;  // in (0, 1]
+  // The fastest rate, with a margin for the edges' location tolerance.
+  const double fastest_hz = f0_hz_ * (1.0 + params_.vco_clamp) * (1.0 + 1e-9);
+  return t_s_ + std::max(1e-9, left / fastest_hz);
+}
+
+void CircuitReceiver::set_pulse_log(bool on) {
+  if (on && !log_pulses_ && led_on_) pulse_log_.push_back(last_pulse_start_s());  // lit now
+  if (!on) pulse_log_.clear();
+  log_pulses_ = on;
+}
+
+void CircuitReceiver::forget_pulses_before(double t_s) {
+  std::size_t n = 0;
+  while (n < pulse_log_.size() && pulse_log_[n] + params_.pulse_width_s <= t_s) ++n;
+  pulse_log_.erase(pulse_log_.begin(), pulse_log_.begin() + static_cast<std::ptrdiff_t>(n));
 }
 
 void CircuitReceiver::advance_to(double t_end) {
@@ -550,7 +585,7 @@ void CircuitReceiver::update_digital() {
 
 double CircuitReceiver::analog_out_v() const { return blocks::output_clamp_v(params_, now_.y); }
 
-double CircuitReceiver::vco_hz() const { return blocks::vco_hz(params_, module_.f0_hz, v2_v()); }
+double CircuitReceiver::vco_hz() const { return blocks::vco_hz(params_, f0_hz_, v2_v()); }
 
 double CircuitReceiver::limiter_out_v() const { return blocks::limiter_v(params_, state()[kVa]); }
 

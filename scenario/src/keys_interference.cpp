@@ -33,14 +33,17 @@ void visit(ParamVisitor& v, InterferenceParams& p) {
   v.number("theta1_deg", p.theta1_deg, Range::closed(-360, 360), "deg", "bench pose: shoulder");
   v.number("theta2_deg", p.theta2_deg, Range::closed(-180, 180), "deg",
            "bench pose: elbow; angle between the links = 180 - |theta2|; limits not enforced");
+  v.choice("rates", p.rates, kRateSourceNames,
+           "modules: both f0s from hardware.modules; df: the aggressor's = victim f0 + df_hz "
+           "(chosen by giving df_hz)");
   v.number("df_hz", p.df_hz, Range::closed(-1e6, 1e6), "Hz",
-           "aggressor f0 minus victim f0 (overrides the aggressor's hardware.modules f0)");
-  v.boolean("rates_from_modules", p.rates_from_modules,
-            "the aggressor runs at its own hardware.modules f0 (df_hz must be 0)");
-  if (v.reading() && p.rates_from_modules && p.df_hz != 0.0)
+           "with rates df: aggressor f0 minus victim f0 (overrides hardware.modules)");
+  // df_hz given without `rates` is the override it names.
+  if (v.reading() && v.given("df_hz") && !v.given("rates")) p.rates = RateSource::kDf;
+  if (v.reading() && p.rates == RateSource::kModules && p.df_hz != 0.0)
     v.error("df_hz",
-            "expected 0 when rates_from_modules is true (the module table gives the "
-            "aggressor's f0), got " +
+            "expected 0 with rates: modules (the module table gives both f0s; rates: df "
+            "takes df_hz), got " +
                 scenario::format_number(p.df_hz));
   v.number("aggressor_phase_cycles", p.aggressor_phase_cycles, Range::closed(-1e3, 1e3), "cycles",
            "aggressor's initial VCO phase minus the victim's");

@@ -1,6 +1,8 @@
 // Study kind "faults": a fault campaign's case through every check (campaign_check.h) and
 // its class against the fault-free run of the base scenario, which is computed once per
-// evaluator (a study run) and shared by the cases.
+// evaluator (a study run) and shared by the cases. A fault that only the circuit receivers
+// model is judged at circuit fidelity, against the base at circuit fidelity.
+#include <optional>
 #include <string>
 
 #include "campaign_check.h"
@@ -9,9 +11,27 @@
 #include "skinsim/scenario/load.h"
 
 namespace skinsim::sweep {
+namespace {
 
-CaseMetrics evaluate_faults_case(const CaseInput& in, FaultsContext& context) {
-  if (!in.baseline) throw std::logic_error("kind faults: the case has no fault-free scenario");
+// A drifting VCO acts where the receivers have one: its own pulse rate and the light of the
+// other modules meeting it (docs/faults.md); the envelope has neither.
+bool needs_circuit(const CaseInput& in) {
+  return in.change && in.change->fault && !in.scenario.faults.empty() &&
+         in.scenario.faults.back().kind == scenario::FaultKind::kVcoDrift &&
+         in.scenario.sim.fidelity == hardware_models::Fidelity::kEnvelope;
+}
+
+}  // namespace
+
+CaseMetrics evaluate_faults_case(const CaseInput& given, FaultsContext& context) {
+  if (!given.baseline) throw std::logic_error("kind faults: the case has no fault-free scenario");
+  std::optional<CaseInput> at_circuit;
+  if (needs_circuit(given)) {
+    at_circuit.emplace(given);
+    at_circuit->scenario.sim.fidelity = hardware_models::Fidelity::kCircuit;
+    at_circuit->baseline->sim.fidelity = hardware_models::Fidelity::kCircuit;
+  }
+  const CaseInput& in = at_circuit ? *at_circuit : given;
   const scenario::Scenario& base_sc = *in.baseline;
   const auto base = context.baselines.get(scenario::scenario_hash(base_sc), [&] {
     return detail::check_scenario(base_sc, &context.hardware, "base", in.index, in.stall_timeout_s);

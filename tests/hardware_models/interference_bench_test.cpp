@@ -25,6 +25,7 @@ InterferenceParams given_light(double own_a, double foreign_a, double df_hz) {
   p.foreign_photocurrent_a = foreign_a;
   p.victim_signal.source = own_a > 0.0 ? SignalSource::kPhotocurrent : SignalSource::kNone;
   p.victim_signal.photocurrent_a = own_a;
+  p.rates = RateSource::kDf;
   p.df_hz = df_hz;
   return p;
 }
@@ -77,6 +78,7 @@ TEST(InterferenceBench, ZeroCouplingGivesZeroErrorBitExactly) {
   InterferenceParams b = a;
   b.theta2_deg = 153.0;
   b.coupling_scale = 0.0;
+  b.rates = RateSource::kDf;
   b.df_hz = 700.0;
   for (const InterferenceParams& p : {a, b}) {
     const InterferenceResult r = run_interference(p, hw, arm, world, 1);
@@ -228,8 +230,8 @@ TEST(InterferenceBench, InPhaseAtEqualRateEqualsAddingThePhotocurrent) {
   EXPECT_NEAR(r.with_aggressor.mean_vco_hz, ref.mean_vco_hz, 0.05);
 }
 
-// rates_from_modules: the aggressor's free-running rate is the module table's, measured on
-// its pulse train (no own signal: it runs at f0); without it, victim f0 + df.
+// rates modules: the aggressor's free-running rate is the module table's, measured on its
+// pulse train (no own signal: it runs at f0); rates df: victim f0 + df.
 TEST(InterferenceBench, AggressorRateFromTheModuleTableOrFromDf) {
   HardwareParams hw;
   hw.modules[2].f0_hz = 10350.0;
@@ -242,7 +244,7 @@ TEST(InterferenceBench, AggressorRateFromTheModuleTableOrFromDf) {
   EXPECT_EQ(by_df.aggressor_f0_hz, 9700.0);
   EXPECT_NEAR(by_df.aggressor_mean_hz, 9700.0, 1.0);
   p.df_hz = 0.0;
-  p.rates_from_modules = true;
+  p.rates = RateSource::kModules;
   const InterferenceResult table = run_interference(p, hw, arm, world, 1);
   EXPECT_EQ(table.aggressor_f0_hz, 10350.0);
   EXPECT_NEAR(table.aggressor_mean_hz, 10350.0, 1.0);

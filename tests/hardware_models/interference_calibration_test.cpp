@@ -14,6 +14,7 @@ InterferenceParams facing_bench() {
   p.victim_signal.source = SignalSource::kTarget;
   p.theta2_deg = 153.0;
   p.coupling_scale = 0.01;
+  p.rates = RateSource::kDf;
   p.df_hz = 1200.0;
   p.settle = SimTime::ms(3);
   p.duration = SimTime::ms(5);

@@ -83,13 +83,17 @@ SkinOptics::SkinOptics(const scenario::Scenario& sc, const CompiledModel& model)
       world_(sc.world, sc.arm.geometry),
       responsivity_a_(model.hardware->calibration.responsivity_a),
       lever_m_(units::in_to_m(sc.hardware.optics.detection_distance_in)),
-      last_(static_cast<std::size_t>(sc.hardware.layout.modules)) {}
+      last_(static_cast<std::size_t>(sc.hardware.layout.modules)),
+      last_foreign_(last_.size(), std::vector<LastForeign>(last_.size())),
+      foreign_a_(last_.size(), std::vector<double>(last_.size(), 0.0)) {}
 
 void SkinOptics::set_world(const models::WorldParams& world, const models::ArmGeometryParams& arm) {
   world_ = models::World(world, arm);
   own_scene_ = std::make_unique<hw::OpticsScene>(world_);
   scene_ = own_scene_.get();
   for (Last& l : last_) l = Last{};
+  for (auto& row : last_foreign_)
+    for (LastForeign& l : row) l = LastForeign{};
 }
 
 double SkinOptics::photocurrent_a(int module, int pair, const models::JointAngles& q) {
@@ -140,91 +144,6 @@ double SkinOptics::evaluate(const hw::PairPose& pose, const models::JointAngles&
   const hw::Coupling c = optics_.coupling(world_, *scene_, workspace_, pose.led, pose.detector,
                                           models::kRayAll, false);
   return responsivity_a_ * c.total();
-}
-
-SkinModel::SkinModel(const std::vector<hw::ReceiverModel>& receivers,
-                     const hw::OpticsParams& optics)
-    : held_(receivers.size()),
-      photocurrent_a_(receivers.size(), 0.0),
-      held_photocurrent_a_(receivers.size(), 0.0),
-      detector_gain_(receivers.size(), 1.0),
-      lamp_a_(receivers.size(), 0.0),
-      lamp_ripple_a_(receivers.size(), 0.0),
-      optics_(optics) {
-  for (const hw::ReceiverModel& m : receivers) {
-    rx_.push_back(hw::make_receiver(m));
-    rx_.back()->set_input(hw::receiver_input(optics_, 0.0));
-    power_on_.push_back(rx_.back()->clone());
-  }
-}
-
-void SkinModel::restart(int module) {
-  const auto m = static_cast<std::size_t>(module);
-  std::unique_ptr<hw::Receiver> r = power_on_.at(m)->clone();
-  // Settled in the no-light input it started in: one closed-form step to now (envelope).
-  if (r->time_s() < t_.seconds()) r->advance_to(t_.seconds());
-  rx_[m] = std::move(r);
-  const double current = photocurrent_a_[m];
-  photocurrent_a_[m] = -1.0;  // force the present input onto the new receiver
-  set_photocurrent(module, current, detector_gain_[m], lamp_a_[m], lamp_ripple_a_[m]);
-}
-
-const hw::Receiver& SkinModel::receiver(int module) const {
-  hw::Receiver& r = *rx_.at(static_cast<std::size_t>(module));
-  const double t_s = t_.seconds();
-  if (r.time_s() < t_s) r.advance_to(t_s);
-  return r;
-}
-
-std::unique_ptr<hw::Receiver> SkinModel::copy_at_time(int module) const {
-  std::unique_ptr<hw::Receiver> r = rx_.at(static_cast<std::size_t>(module))->clone();
-  if (r->time_s() < t_.seconds()) r->advance_to(t_.seconds());
-  return r;
-}
-
-void SkinModel::hold_reference(int module) {
-  const auto m = static_cast<std::size_t>(module);
-  held_.at(m) = receiver(module).clone();
-  held_photocurrent_a_[m] = photocurrent_a_[m];
-}
-
-const hw::Receiver* SkinModel::held_reference(int module) const {
-  hw::Receiver* r = held_.at(static_cast<std::size_t>(module)).get();
-  if (r && r->time_s() < t_.seconds()) r->advance_to(t_.seconds());
-  return r;
-}
-
-bool SkinModel::input_changed_since_hold(int module) const {
-  const auto m = static_cast<std::size_t>(module);
-  return photocurrent_a_.at(m) != held_photocurrent_a_.at(m);
-}
-
-void SkinModel::set_photocurrent(int module, double photocurrent_a, double detector_gain,
-                                 double lamp_a, double lamp_ripple_a) {
-  const auto m = static_cast<std::size_t>(module);
-  auto& current = photocurrent_a_.at(m);
-  auto& gain = detector_gain_[m];
-  // Unchanged input: keep the integrator's history.
-  if (current == photocurrent_a && gain == detector_gain && lamp_a_[m] == lamp_a &&
-      lamp_ripple_a_[m] == lamp_ripple_a)
-    return;
-  current = photocurrent_a;
-  gain = detector_gain;
-  lamp_a_[m] = lamp_a;
-  lamp_ripple_a_[m] = lamp_ripple_a;
-  hw::Receiver& r = *rx_[static_cast<std::size_t>(module)];
-  const double t_s = t_.seconds();
-  if (r.time_s() < t_s) r.advance_to(t_s);  // the old input up to now
-  hw::ReceiverInput in = hw::receiver_input(optics_, photocurrent_a);
-  in.ambient_a += lamp_a;  // a lamp's light passes the detector as the room's does
-  in.ambient_ripple_a += lamp_ripple_a;
-  if (detector_gain != 1.0) {  // a faulty detector passes this part of all its light
-    in.pulse_photocurrent_a *= detector_gain;
-    in.ambient_a *= detector_gain;
-    in.ambient_ripple_a *= detector_gain;
-    for (auto& f : in.foreign) f.amplitude_a *= detector_gain;
-  }
-  r.set_input(in);
 }
 
 namespace {

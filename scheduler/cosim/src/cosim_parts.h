@@ -21,6 +21,8 @@
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/hardware_models/receiver.h"
+#include "skinsim/hardware_models/receiver_circuit.h"
+#include "skinsim/hardware_models/receiver_lockstep.h"
 #include "skinsim/hardware_models/receiver_model.h"
 #include "skinsim/hardware_models/sensor_interface.h"
 #include "skinsim/hardware_models/skin_layout.h"
@@ -115,6 +117,15 @@ class SkinOptics {
                                double reuse_below_m);
   // The exact photocurrent (always evaluated, not remembered): for the check mode.
   double exact_photocurrent_a(int module, int pair, const models::JointAngles& q);
+  // The light of every other module's LED (its pair `pair`, addressed with the victim's)
+  // into module `victim`'s detector of pair `pair`: responsivity x coupling (line of sight
+  // and one bounce), per module; 0 for the victim itself and wherever the LED's cone and the
+  // detector's cannot meet (not evaluated). An entry is evaluated again only when its LED
+  // or detector has moved `reuse_below_m` since (as photocurrent_if_moved).
+  const std::vector<double>& foreign_photocurrents_a(int victim, int pair,
+                                                     const models::JointAngles& q,
+                                                     double reuse_below_m);
+  std::int64_t foreign_evaluations() const { return foreign_evaluations_; }
   std::int64_t evaluations() const { return evaluations_; }
   std::int64_t reuses() const { return reuses_; }
   const hardware_models::SkinLayout& layout() const { return layout_; }
@@ -149,6 +160,17 @@ class SkinOptics {
 
   std::vector<Last> last_;
   std::int64_t evaluations_ = 0, reuses_ = 0;
+  struct LastForeign {  // an (aggressor LED, victim detector) pair's last evaluation
+    int pair = -1;
+    hardware_models::OrientedPoint led, detector;
+    double photocurrent_a = 0.0;
+  };
+  std::vector<std::vector<LastForeign>> last_foreign_;  // [victim][aggressor]
+  std::vector<std::vector<double>> foreign_a_;          // [victim][aggressor], the answers
+  std::int64_t foreign_evaluations_ = 0;
+  // Whether the LED's beam and the detector's acceptance cone share a point in range.
+  bool cones_may_meet(const hardware_models::OrientedPoint& led,
+                      const hardware_models::OrientedPoint& detector) const;
   bool frames_valid_ = false;
   models::JointAngles frames_q_;
   hardware_models::SkinLayout::LinkFrames frames_;
@@ -173,6 +195,15 @@ class SkinModel : public ContinuousModel {
   // A lamp blinding the detector adds `lamp_a` to the ambient and `lamp_ripple_a` to its ripple.
   void set_photocurrent(int module, double photocurrent_a, double detector_gain = 1.0,
                         double lamp_a = 0.0, double lamp_ripple_a = 0.0);
+  // The light of the other modules' LEDs in module m's detector from now on: entry a is the
+  // photocurrent while module a's LED is on (before m's detector faults; 0 = none). Circuit
+  // receivers only (the envelope has no pulse train: ignored); while any entry of any module
+  // is non-zero, the receivers advance together (hardware_models/receiver_lockstep.h).
+  void set_foreign(int module, const std::vector<double>& photocurrent_a);
+  // Module m's VCO rate from now on: its f0 plus `offset_hz` (a vco_drift fault).
+  void set_vco_offset(int module, double offset_hz);
+  // Whether the circuit receivers are lit by each other now (some foreign entry non-zero).
+  bool foreign_lit() const { return lit_; }
   // Module m's receiver restarts now from its power-on state (settled without its LED's
   // light), then follows its present input (a module_reset fault; envelope receivers only).
   void restart(int module);
@@ -199,6 +230,20 @@ class SkinModel : public ContinuousModel {
   std::vector<std::unique_ptr<hardware_models::Receiver>> power_on_;  // at time 0, no light
   hardware_models::OpticsParams optics_;
   SimTime t_;
+
+  // Foreign light (circuit receivers only, see set_foreign).
+  std::vector<hardware_models::CircuitReceiver*> circuit_;  // rx_ as circuits, or empty
+  std::vector<std::vector<double>> foreign_a_;              // [victim][aggressor]
+  std::vector<hardware_models::ReceiverInput> base_;        // each input without it
+  std::vector<double> vco_offset_hz_;
+  bool lit_ = false;
+  // The lockstep group over `receivers` (rx_ or copies of it), detector gains applied.
+  hardware_models::LitGroup group(const std::vector<hardware_models::CircuitReceiver*>& rx) const;
+  // Module m brought to time() under its present input: alone, or, while lit, the whole
+  // group together.
+  void advance(int module) const;
+  // Module m's input from now: base_[m], with the foreign light while lit.
+  void apply_input(int module);
 };
 
 // The controller's map of the skin, built from the hardware layout (what the engineers

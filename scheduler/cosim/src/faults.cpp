@@ -67,6 +67,7 @@ void FaultInjector::schedule_window(std::size_t i) {
     if (relight) relight(module);
     if (g.kind == FaultKind::kModuleReset && reset) reset(g.module);
     if (g.kind == FaultKind::kClockDrift && retime) retime(g.computer);
+    if (g.kind == FaultKind::kVcoDrift && retune) retune(g.module);
   };
   const EventHandle open =
       kernel_.schedule(f.from, kPriority, owner_, "fault.open", [this, i, edge] {

@@ -39,6 +39,9 @@ class FaultInjector {
   std::function<void(int module)> relight;
   // Called at each window's edge of a module_reset fault: restart that module's receiver.
   std::function<void(int module)> reset;
+  // Called at each window's edge of a vco_drift fault: set that module's VCO rate (between
+  // the edges the ramp follows at the receivers' relights).
+  std::function<void(int module)> retune;
   // Called at each window's edge of a clock_drift fault: retime that computer's clock.
   std::function<void(scenario::FaultComputer)> retime;
   // Schedules the windows' events (opening at `from`, closing at `until` when set).

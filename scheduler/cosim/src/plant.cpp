@@ -16,7 +16,8 @@ Plant::Plant(const scenario::Scenario& sc, std::shared_ptr<const CompiledModel> 
       skin(model->hardware->receivers, sc.hardware.optics),
       optics(sc, *model),
       truth(sc.world, sc.arm.geometry),
-      arm_geometry(sc.arm.geometry) {}
+      arm_geometry(sc.arm.geometry),
+      foreign_light(sc.sim.fidelity == hw::Fidelity::kCircuit) {}
 
 void Plant::set_world(const models::WorldParams& world) {
   truth = models::World(world, arm_geometry);
@@ -30,13 +31,25 @@ Eigen::Vector2d Plant::reported() const {
 
 void Plant::light(int module, int pair, const models::JointAngles& q, double reuse_below_m,
                   SimTime t) {
+  if (foreign_light) light_foreign(module, pair, q, reuse_below_m, t);
   const double photocurrent_a = optics.photocurrent_if_moved(module, pair, q, reuse_below_m);
   if (!faults) {
     skin.set_photocurrent(module, photocurrent_a);
     return;
   }
+  skin.set_vco_offset(module, faults->vco_offset_hz(module, t));
   const PairLight f = faults->pair_light(module, pair, t);
   skin.set_photocurrent(module, photocurrent_a * f.led, f.detector, f.lamp_a, f.lamp_ripple_a);
+}
+
+void Plant::light_foreign(int module, int pair, const models::JointAngles& q, double reuse_below_m,
+                          SimTime t) {
+  foreign_a_ = optics.foreign_photocurrents_a(module, pair, q, reuse_below_m);
+  if (faults)  // a dead or weak LED sends the others less as well
+    for (std::size_t a = 0; a < foreign_a_.size(); ++a)
+      if (foreign_a_[a] != 0.0)
+        foreign_a_[a] *= faults->pair_light(static_cast<int>(a), pair, t).led;
+  skin.set_foreign(module, foreign_a_);
 }
 
 }  // namespace skinsim::scheduler::cosim

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "cosim_parts.h"
 #include "faults.h"
@@ -24,7 +25,8 @@ struct Plant {
   Eigen::Vector2d reported() const;
   // Module m's receiver input from now (t) on: the light of its pair `pair` at q (the
   // module's last evaluation reused below `reuse_below_m`, SkinOptics), through the pair's
-  // LED and detector faults at t.
+  // LED and detector faults at t; its VCO's drift at t; at circuit fidelity also the light
+  // of the other modules' LEDs of that pair (through their LED faults at t).
   void light(int module, int pair, const models::JointAngles& q, double reuse_below_m, SimTime t);
   // The true world from now on (geometry and optics; the arm's geometry stays).
   void set_world(const models::WorldParams& world);
@@ -37,6 +39,12 @@ struct Plant {
   models::World truth;  // the host's true geometry (watchdog, clearance)
   models::ArmGeometryParams arm_geometry;
   const FaultInjector* faults = nullptr;  // the run's injected faults, if any
+  bool foreign_light;                     // sim.fidelity circuit: modules light each other
+
+ private:
+  void light_foreign(int module, int pair, const models::JointAngles& q, double reuse_below_m,
+                     SimTime t);
+  std::vector<double> foreign_a_;  // scratch
 };
 
 }  // namespace skinsim::scheduler::cosim

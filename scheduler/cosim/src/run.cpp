@@ -73,10 +73,16 @@ void Run::make_fault_injector() {
   // itself is the last evaluation's: nothing has moved at this instant).
   faults_->relight = [this](int module) {
     if (module < 0 || buses_.mux_address < 0) return;
-    plant_.light(module, buses_.mux_address, plant_.true_angles(),
-                 std::numeric_limits<double>::infinity(), kernel_.now());
+    // With foreign light an LED fault also changes what the other modules receive.
+    for (int m = 0; m < plant_.skin.modules(); ++m)
+      if (m == module || plant_.foreign_light)
+        plant_.light(m, buses_.mux_address, plant_.true_angles(),
+                     std::numeric_limits<double>::infinity(), kernel_.now());
   };
   faults_->reset = [this](int module) { plant_.skin.restart(module); };
+  faults_->retune = [this](int module) {
+    plant_.skin.set_vco_offset(module, faults_->vco_offset_hz(module, kernel_.now()));
+  };
   faults_->retime = [this](scenario::FaultComputer c) {
     const double ppm = faults_->clock_drift_ppm(c, kernel_.now());
     if (c == scenario::FaultComputer::kPlanner)

@@ -6,13 +6,13 @@
 // coupling aggressor LED -> victim detector comes from the optics (foreign_couplings:
 // direct line of sight plus one Lambertian bounce off obstacles and the links, whose
 // albedo is world.arm_albedo), or is given as a photocurrent. The aggressor's receiver is
-// integrated (circuit fidelity) with its own signal at f0 = victim f0 + df_hz and initial
-// phase victim phase + aggressor_phase_cycles; its one-shot firing times become a train of
-// ForeignPulse of amplitude responsivity x coupling. The victim's circuit receiver is run
-// twice from the same start: without (baseline) and with the train. One-way: the victim's
-// light back into the aggressor is not modelled (swap the roles for the other direction).
-// Only the `circuit` fidelity resolves the beat between two frequencies; the `envelope`
-// model has no notion of a foreign pulse train, so the bench refuses it.
+// integrated (circuit fidelity) with its own signal at its module table f0 (or victim f0 +
+// df_hz) and initial phase victim phase + aggressor_phase_cycles; its one-shot firing times become
+// a train of ForeignPulse of amplitude responsivity x coupling. The victim's circuit receiver is
+// run twice from the same start: without (baseline) and with the train. One-way: the victim's light
+// back into the aggressor is not modelled (swap the roles for the other direction). Only the
+// `circuit` fidelity resolves the beat between two frequencies; the `envelope` model has no notion
+// of a foreign pulse train, so the bench refuses it.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +36,11 @@ inline constexpr NameTable<SignalSource, 4> kSignalSourceNames{
      {"target", SignalSource::kTarget},
      {"pose", SignalSource::kPose},
      {"photocurrent", SignalSource::kPhotocurrent}}};
+// The two modules' free-running rates: each its own hardware.modules f0 (the design as
+// tabulated), or the aggressor at the victim's f0 + df_hz (a what-if).
+enum class RateSource { kModules, kDf };
+inline constexpr NameTable<RateSource, 2> kRateSourceNames{
+    {{"modules", RateSource::kModules}, {"df", RateSource::kDf}}};
 // The foreign light: from the optics at the bench pose, or a given photocurrent.
 enum class CouplingSource { kOptics, kPhotocurrent };
 inline constexpr NameTable<CouplingSource, 2> kCouplingSourceNames{
@@ -59,10 +64,10 @@ struct InterferenceParams {
   // enforced (facing of the side faces starts beyond them, docs/interference.md).
   double theta1_deg = 0.0;
   double theta2_deg = 153.0;
-  // Aggressor f0 = victim f0 + df_hz (overrides the module table's aggressor f0), or, with
-  // rates_from_modules, the module table's own f0 of the aggressor (df_hz then 0).
+  // Both f0s from the module table, or (kDf) the aggressor's = victim f0 + df_hz (df_hz is
+  // 0 with the table's rates; a scenario giving df_hz chooses kDf, docs/interference.md).
+  RateSource rates = RateSource::kModules;
   double df_hz = 0.0;
-  bool rates_from_modules = false;
   double aggressor_phase_cycles = 0.0;  // aggressor's initial VCO phase minus the victim's
   CouplingSource coupling = CouplingSource::kOptics;  // photocurrent: foreign_photocurrent_a
   double coupling_scale = 1.0;  // multiplies the optical coupling (occlusion, what-if)

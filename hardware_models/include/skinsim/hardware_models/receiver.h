@@ -27,7 +27,7 @@ struct ReceiverInput {
   double ambient_a = 0.0;             // DC ambient photocurrent
   double ambient_ripple_a = 0.0;      // amplitude of the ambient ripple, sin(2 pi f t)
   double ambient_ripple_hz = 120.0;
-  std::vector<ForeignPulse> foreign;  // sorted by start_s, non-overlapping (circuit only)
+  std::vector<ForeignPulse> foreign;  // by start_s; overlapping pulses add (circuit only)
 };
 
 // Parses "circuit" / "envelope" (a command-line option); throws InputError otherwise.
@@ -49,6 +49,9 @@ class Receiver {
   virtual double v2_v() const = 0;
   // The value analog out would settle to if the present input stayed (no ripple).
   virtual double settled_analog_out_v() const = 0;
+  // The VCO's free-running rate from now on: the module's f0 plus `offset_hz` (a drifting
+  // VCO, docs/faults.md). The envelope model has no VCO and ignores it.
+  virtual void set_vco_offset_hz(double offset_hz) { (void)offset_hz; }
   // An independent copy of this receiver in its present state and input (the co-simulation's
   // held-input reference, docs/timing.md).
   virtual std::unique_ptr<Receiver> clone() const = 0;

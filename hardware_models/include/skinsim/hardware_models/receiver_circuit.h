@@ -25,6 +25,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/numerics/cvode.h"
@@ -53,6 +54,8 @@ class CircuitReceiver final : public Receiver {
   std::unique_ptr<Receiver> clone() const override;
 
   void set_input(const ReceiverInput& input) override;
+  // Starts a new segment at time_s() with the new rate (the phase is continuous).
+  void set_vco_offset_hz(double offset_hz) override;
   void advance_to(double t_s) override;
   double time_s() const override { return t_s_; }
   double analog_out_v() const override;
@@ -71,6 +74,16 @@ class CircuitReceiver final : public Receiver {
   double last_pulse_start_s() const {
     return pulses_ > 0 ? led_off_s_ - params_.pulse_width_s : -1.0;
   }
+  // The earliest instant the one-shot can fire next, from the phase now and the VCO's
+  // fastest rate f0 (1 + vco_clamp); never before time_s() + 1 ns (the co-simulation's
+  // lockstep of modules lighting each other, docs/interference.md).
+  double earliest_next_fire_s() const;
+  // With the log on, every firing time of the one-shot is appended to pulse_log() (the
+  // light this module's LED sends to other modules; a pulse lit when the log is turned on
+  // is its first entry); forget_pulses_before(t) drops those that ended before t.
+  void set_pulse_log(bool on);
+  const std::vector<double>& pulse_log() const { return pulse_log_; }
+  void forget_pulses_before(double t_s);
   // Summed over all restarts; root_evals counts the edge-function evaluations (edges()).
   numerics::CvodeStats stats() const;
   long restarts() const { return restarts_; }
@@ -144,6 +157,9 @@ class CircuitReceiver final : public Receiver {
   double foreign_a_ = 0.0;  // foreign photocurrent in the current segment
   bool digital_ = false;
   long pulses_ = 0;
+  double f0_hz_ = 0.0;  // the VCO's free-running rate now (module f0 + offset)
+  bool log_pulses_ = false;
+  std::vector<double> pulse_log_;
   mutable std::optional<double> settled_cache_;
   mutable std::shared_ptr<const envelope::EnvelopeTables> tables_;  // this receiver's own
   numerics::CvodeStats stats_done_;
