@@ -7,6 +7,7 @@
 
 #include "fault_checks.h"
 #include "skinsim/scenario/keys.h"
+#include "skinsim/scenario/number_text.h"
 
 namespace skinsim::scenario {
 
@@ -151,6 +152,21 @@ void check_fault_targets(ParamVisitor& v, const Scenario& s) {
     if (fault_targets_select_bit(f.kind) && f.bit >= 8)
       v.error(at + "bit",
               "expected a bit of the 8-bit select bus (0..7), got " + std::to_string(f.bit));
+    if (f.kind == FaultKind::kVcoDrift && f.module >= 0 &&
+        static_cast<std::size_t>(f.module) < s.hardware.modules.size()) {
+      // The drifts of one module add up; its VCO must keep a positive rate.
+      double down = 0.0;
+      for (const FaultParams& g : s.faults)
+        if (g.kind == FaultKind::kVcoDrift && g.module == f.module && g.offset_hz < 0)
+          down += g.offset_hz;
+      const double f0 = s.hardware.modules[static_cast<std::size_t>(f.module)].f0_hz;
+      if (f.offset_hz < 0 && !(f0 + down > 0))
+        v.error(at + "offset_hz",
+                "expected the module's VCO to keep a positive rate: "
+                "hardware.modules[" +
+                    std::to_string(f.module) + "].f0_hz " + format_number(f0) +
+                    " Hz with the drifts' " + format_number(down) + " Hz");
+    }
   }
 }
 

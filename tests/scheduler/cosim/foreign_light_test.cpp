@@ -1,6 +1,6 @@
 // Light between modules in the co-simulation at circuit fidelity (docs/interference.md, "In
 // the co-simulation"), against the interference bench's own implementation as the oracle:
-// scenarios/faults/shared_obstacle.yaml, where module 2's pair 9 lights module 0's pair 9
+// scenarios/interference/shared_obstacle.yaml, where module 2's pair 9 lights module 0's pair 9
 // through a box, with module 2's detector dead (its VCO runs free: one-way light, as on the
 // bench) and its rate moved by a vco_drift fault. The victim's samples must follow the bench
 // victim run with the aggressor's pulse train (the aggressor run alone, its firing times
@@ -38,7 +38,7 @@ constexpr double kFromS = 10e-3;  // compared from here on (the start's transien
 
 scenario::Scenario shared(const std::vector<std::string>& sets) {
   return scenario::load_scenario_or_throw(
-      std::string(SKINSIM_SOURCE_DIR) + "/scenarios/faults/shared_obstacle.yaml", sets);
+      std::string(SKINSIM_SOURCE_DIR) + "/scenarios/interference/shared_obstacle.yaml", sets);
 }
 
 // The faults of a case: the aggressor's detector dead, its VCO moved by `offset_hz`, its
@@ -167,7 +167,9 @@ TEST(ForeignLight, RatesFarApartChangeWhatTheBenchSays) {
     // 0.55 and 0.55, 0.05 apart.
     EXPECT_LT(cosim_effect, effect + 0.5) << "LED x " << led;
     EXPECT_LT(err, 1.0) << "LED x " << led;
-    if (led < 1.0) EXPECT_LT(cosim_effect, 1.0);
+    if (led < 1.0) {
+      EXPECT_LT(cosim_effect, 1.0);
+    }
   }
 }
 
