@@ -52,9 +52,11 @@ worlds_planning_test(worlds_shuffle_planning worlds-shuffle.yaml 30 0 0 600)
 worlds_planning_test(worlds_long_planning worlds.yaml 319 1 0 3600 LABELS long)
 worlds_planning_test(worlds_variants_planning worlds-variants.yaml 120 0 0 3600 LABELS long)
 worlds_planning_test(worlds_circuit_planning worlds-circuit.yaml 20 0 0 7200 LABELS long)
-# Issue 16 part 4: the fault campaign (44 cases on the rectangle experiment, about a minute
-# on 2 cores): the base raises no alarm, the seeded timing faults are caught, the score.
+# Issue 16 part 4: the fault campaign (69 cases on the rectangle experiment, about 200 s of
+# CPU, 140 s of it the VCO drifts and their base at circuit fidelity): the base raises no
+# alarm, the seeded timing faults are caught, the score.
 app_script_test(faults_campaign faults_campaign_check.sh)
+set_tests_properties(faults_campaign PROPERTIES TIMEOUT 900)
 # The random faults' campaign (seeded generator, docs/verification.md "Random faults").
 add_test(NAME faults_random_campaign
   COMMAND bash ${apps_dir}/faults_campaign_check.sh $<TARGET_FILE:skinsim> ${PROJECT_SOURCE_DIR}
