@@ -144,6 +144,25 @@ TEST(Consistency, VcoRatesWithinTheCaptureRangeAreFoundOnlyWhereTheLightReaches)
   EXPECT_GE(value(wide[0], "foreign_light_over_lock_threshold"), 50);
 }
 
+// A vco_drift fault counts with every rate it reaches: module 3 drifting up by 550 Hz comes
+// to 50 Hz of module 4 (the pair of the test above), by 440 Hz to 160 Hz (outside); two
+// drifts of one module add up. Down by 550 Hz it comes to 50 Hz of module 2 instead, whose
+// light never reaches it (the forearm's other face): nothing.
+TEST(Consistency, VcoRatesCountTheRatesTheDriftsReach) {
+  auto drift = [](const std::string& faults) {
+    return check_vco_rates(defaults({"faults=[" + faults + "]"}));
+  };
+  const auto close = drift("{kind: vco_drift, module: 3, offset_hz: 550, from: 1 s, until: 2 s}");
+  ASSERT_EQ(close.size(), 1u);
+  EXPECT_NEAR(value(close[0], "df"), 50, 1e-9);
+  EXPECT_TRUE(drift("{kind: vco_drift, module: 3, offset_hz: 440}").empty());
+  const auto two = drift(
+      "{kind: vco_drift, module: 3, offset_hz: 300}, {kind: vco_drift, module: 3, offset_hz: 200}");
+  ASSERT_EQ(two.size(), 1u);
+  EXPECT_NEAR(value(two[0], "df"), 100, 1e-9);
+  EXPECT_TRUE(drift("{kind: vco_drift, module: 3, offset_hz: -550}").empty());
+}
+
 TEST(Consistency, AdcCheckComparesSensconsVoltsPerCodeWithVrefOver2PowBits) {
   EXPECT_TRUE(check_adc_lsb(defaults({})).empty());
   // 8 bits at 5.12 V: an LSB of 20 mV, as Senscon is told.
