@@ -3,8 +3,10 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 namespace skinsim::sweep {
 
@@ -33,8 +35,15 @@ void MpiSession::send(int to, int tag, const std::string& text) const {
 }
 
 void MpiSession::receive_any(int& source, int& tag, std::string& text) const {
+  // OpenMPI's blocking probe spins: rank 0's main thread would take a core from its own
+  // worker threads for the whole study (2 ranks x 1 thread ran at 64 % efficiency). Poll
+  // instead, sleeping 1 ms between probes: cases take 0.1 s and more.
   MPI_Status status;
-  MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+  for (int flag = 0;;) {
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+    if (flag) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   int count = 0;
   MPI_Get_count(&status, MPI_CHAR, &count);
   text.assign(static_cast<std::size_t>(count), '\0');
