@@ -192,6 +192,14 @@ class CircuitReceiver::System final : public numerics::OdeSystem,
   // The same equations as rhs with the parameter quotients precomputed and exp(x) - 1 for
   // the forward junction (x > 1 there: as accurate as expm1, and cheaper). Rounds
   // differently from rhs, so only the Rosenbrock integrator uses it (CVODE keeps rhs).
+  // tanh through one exp: glibc's tanh goes through expm1, twice the cost (29 % of a circuit
+  // run). Absolute error a few ulps of 1, which is what the rails and the limiter multiply;
+  // exactly +-1 beyond |x| = 20 (tanh is 1 in double from 19.1).
+  static double tanh_by_exp(double x) {
+    if (x > 20.0) return 1.0;
+    if (x < -20.0) return -1.0;
+    return 1.0 - 2.0 / (std::exp(2.0 * x) + 1.0);
+  }
   void rhs_rosenbrock(double t, std::span<const double> y, std::span<double> ydot) const {
     const ReceiverParams& p = r_.params_;
     const double i_ph = anchored_photocurrent_a(t);
@@ -206,8 +214,8 @@ class CircuitReceiver::System final : public numerics::OdeSystem,
     ydot[kVe] = dvb - (i_load - ie) * k_.inv_cje;
     const double v_hp = y[kVe] - y[kHpC];
     ydot[kHpC] = v_hp * k_.whp;
-    ydot[kVa] = (p.amp_rail_v * std::tanh(v_hp * k_.amp_k) - y[kVa]) * k_.wa;
-    const double v_in = p.limiter_v * std::tanh(y[kVa] * k_.inv_lim);
+    ydot[kVa] = (p.amp_rail_v * tanh_by_exp(v_hp * k_.amp_k) - y[kVa]) * k_.wa;
+    const double v_in = p.limiter_v * tanh_by_exp(y[kVa] * k_.inv_lim);
     ydot[kU1] = k_.gm_c3 * v_in - y[kU1] * k_.inv_tau1;
     ydot[kU2] = k_.gm_c2 * v_in - y[kU2] * k_.inv_tau2;
     ydot[kP1] = y[kU1];
