@@ -10,6 +10,7 @@
 #include "command.h"
 #include "number_checks.h"
 #include "scenario_options.h"
+#include "skinsim/checks/consistency.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/corner_coverage.h"
 #include "skinsim/hardware_models/skin_layout_coverage.h"
@@ -30,8 +31,7 @@ struct CoverageOptions {
 // The sharpest corner each link's rows protect at the run verdict's required clearance.
 std::vector<hw::LinkCornerLimit> corner_limits(const scenario::Scenario& s,
                                                const hw::SkinLayout& layout, double& required_m) {
-  const double f_m = units::in_to_m(s.hardware.optics.nominal_distance_in);
-  required_m = std::max(s.expect.min_clearance_fraction * f_m, s.expect.min_clearance_m);
+  required_m = checks::required_clearance_m(s);
   const hw::Optics optics(s.hardware.optics, s.hardware.layout, s.sim.seed);
   return hw::link_corner_limits(optics, s.hardware, layout, required_m);
 }

@@ -43,11 +43,14 @@ std::vector<double> convex_corner_angles_deg(const models::ObstacleParams& ob) {
   return out;
 }
 
+double required_clearance_m(const scenario::Scenario& s) {
+  const double f_m = units::in_to_m(s.hardware.optics.nominal_distance_in);
+  return std::max(s.expect.min_clearance_fraction * f_m, s.expect.min_clearance_m);
+}
+
 std::vector<Finding> check_corners(const scenario::Scenario& s) {
   namespace hw = hardware_models;
-  const double f_m = units::in_to_m(s.hardware.optics.nominal_distance_in);
-  const double required_m =
-      std::max(s.expect.min_clearance_fraction * f_m, s.expect.min_clearance_m);
+  const double required_m = required_clearance_m(s);
   const hw::SkinLayout layout(s.hardware.layout, s.arm.geometry);
   const hw::Optics optics(s.hardware.optics, s.hardware.layout, s.sim.seed);
   std::vector<Finding> out;

@@ -55,6 +55,9 @@ std::vector<Finding> check_corners(const scenario::Scenario& s);
 // The corners of an obstacle's outline that point out (deg, inner angle): 4 x 90 for a
 // box, the convex vertices of a polygon, none for a cylinder.
 std::vector<double> convex_corner_angles_deg(const models::ObstacleParams& ob);
+// The clearance the run verdict requires (m): expect.min_clearance_fraction of the
+// following distance, or expect.min_clearance_m if larger.
+double required_clearance_m(const scenario::Scenario& s);
 
 // "ID component: message (name = value unit, ...)", one line.
 std::string format(const Finding& f);
