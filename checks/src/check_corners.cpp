@@ -64,8 +64,8 @@ std::vector<Finding> check_corners(const scenario::Scenario& s) {
       hw::CornerBench b;
       b.spacing_m = layout.face_spacing_m(link);
       b.required_clearance_m = required_m;
+      if (hw::corner_is_protected(optics, s.hardware, b, sharpest)) continue;
       const hw::CornerResult r = hw::corner_worst_case(optics, s.hardware, b, sharpest);
-      if (r.protected_corner) continue;
       if (!limit_deg.count(link))
         limit_deg[link] = hw::sharpest_protected_corner_deg(optics, s.hardware, b);
       const char* face = link == 1 ? "upper arm" : "forearm";

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "skinsim/core/error.h"
+#include "skinsim/core/interrupt.h"
 #include "skinsim/core/units.h"
 #include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/models/world.h"
@@ -71,28 +72,90 @@ double row_coupling(const Optics& optics, const HardwareParams& hw, const Corner
 
 }  // namespace
 
-double corner_held_height_m(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
-                            double apex_deg, double lateral_m, double tilt_deg) {
+namespace {
+
+// The bench's heights: a scan down from 3 f in steps of f / 16, then a bisection.
+struct HeightGrid {
+  double top_m, step_m;
+  explicit HeightGrid(const HardwareParams& hw)
+      : top_m(3 * units::in_to_m(hw.optics.nominal_distance_in)), step_m(top_m / 48) {}
+};
+
+void check_bench(const CornerBench& b, double apex_deg) {
   if (!(apex_deg > 0 && apex_deg < 180) || !(b.spacing_m > 0))
     throw InputError("corner bench needs a corner angle in (0, 180) deg and a spacing > 0");
-  const double level = following_coupling(optics, hw);
-  const double f = units::in_to_m(hw.optics.nominal_distance_in);
+  throw_if_interrupted();  // a poll point: a link's limit takes thousands of ray casts
+}
+
+// The largest height in (lo, hi) that reads, by bisection; reads at lo, not at hi.
+template <class Reads>
+double bisect_held(Reads&& reads, double lo, double hi) {
+  for (int i = 0; i < 12; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (reads(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// Whether the held height of one wedge is at least floor_m, the same answer as
+// corner_held_height_m(...) >= floor_m for fewer readings: a grid height at or above the
+// floor that reads means yes (the scan from the top stops there or higher); otherwise only
+// the grid height just below the floor can hold the wedge above it, through the bisection.
+bool held_at_least(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                   double level, double apex_deg, double lateral_m, double tilt_deg,
+                   double floor_m) {
+  check_bench(b, apex_deg);
   auto reads = [&](double h) {
     return row_coupling(optics, hw, b, apex_deg, lateral_m, tilt_deg, h) >= level;
   };
-  // Scan down from 3 f in steps of f / 16 for the first height that reads, then bisect.
-  const double step = f / 16;
-  double hi = 3 * f;
-  if (reads(hi)) return hi;
-  for (double h = hi - step; h > 0.25e-3; h -= step) {
-    if (reads(h)) {
-      double lo = h;  // reads at lo, not at hi
-      for (int i = 0; i < 12; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (reads(mid) ? lo : hi) = mid;
-      }
-      return lo;
+  const HeightGrid g(hw);
+  // Grid heights are top - k step, k = 0, 1, ..., above 0.25 mm, as the scan's.
+  int k_floor = -1;  // the largest k whose height is at least floor_m
+  for (int k = 0; g.top_m - k * g.step_m > 0.25e-3 && g.top_m - k * g.step_m >= floor_m; ++k)
+    k_floor = k;
+  for (int k = k_floor; k >= 0; --k)  // upwards: a held wedge usually reads near the floor
+    if (reads(g.top_m - k * g.step_m)) return true;
+  const int k_below = k_floor + 1;
+  const double h = g.top_m - k_below * g.step_m;
+  if (!(h > 0.25e-3) || !reads(h)) return false;
+  return bisect_held(reads, h, h + g.step_m) >= floor_m;
+}
+
+// Whether a corner of full angle apex_deg is protected at every offset and tilt of the bench
+// (corner_worst_case(...).protected_corner). Stops at the first offset and tilt that fails,
+// trying first the one that failed last (*last_failed, an index into the samples).
+bool corner_protected(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                      double level, double apex_deg, int* last_failed) {
+  const int n = b.lateral_samples * b.tilt_samples;
+  for (int m = 0; m < n; ++m) {
+    const int idx = (m + *last_failed) % n;
+    const int i = idx / b.tilt_samples, j = idx % b.tilt_samples;
+    const double u = b.lateral_samples > 1 ? 0.5 * b.spacing_m * i / (b.lateral_samples - 1) : 0;
+    const double t =
+        b.tilt_samples > 1 ? -b.max_tilt_deg + 2 * b.max_tilt_deg * j / (b.tilt_samples - 1) : 0;
+    if (!held_at_least(optics, hw, b, level, apex_deg, u, t, b.required_clearance_m)) {
+      *last_failed = idx;
+      return false;
     }
+  }
+  return true;
+}
+
+}  // namespace
+
+double corner_held_height_m(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                            double apex_deg, double lateral_m, double tilt_deg) {
+  check_bench(b, apex_deg);
+  const double level = following_coupling(optics, hw);
+  auto reads = [&](double h) {
+    return row_coupling(optics, hw, b, apex_deg, lateral_m, tilt_deg, h) >= level;
+  };
+  const HeightGrid g(hw);
+  double hi = g.top_m;
+  if (reads(hi)) return hi;
+  for (int k = 1; g.top_m - k * g.step_m > 0.25e-3; ++k) {
+    const double h = g.top_m - k * g.step_m;
+    if (reads(h)) return bisect_held(reads, h, hi);
     hi = h;
   }
   return 0.0;
@@ -119,14 +182,22 @@ CornerResult corner_worst_case(const Optics& optics, const HardwareParams& hw, c
   return r;
 }
 
+bool corner_is_protected(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                         double apex_deg) {
+  int last_failed = 0;
+  return corner_protected(optics, hw, b, following_coupling(optics, hw), apex_deg, &last_failed);
+}
+
 double sharpest_protected_corner_deg(const Optics& optics, const HardwareParams& hw,
                                      const CornerBench& b, double min_deg) {
-  if (!corner_worst_case(optics, hw, b, 179).protected_corner) return 180;
-  if (corner_worst_case(optics, hw, b, min_deg).protected_corner) return min_deg;
+  const double level = following_coupling(optics, hw);
+  int last_failed = 0;
+  if (!corner_protected(optics, hw, b, level, 179, &last_failed)) return 180;
+  if (corner_protected(optics, hw, b, level, min_deg, &last_failed)) return min_deg;
   double lo = min_deg, hi = 179;  // not protected at lo, protected at hi
   while (hi - lo > 0.5) {
     const double mid = 0.5 * (lo + hi);
-    (corner_worst_case(optics, hw, b, mid).protected_corner ? hi : lo) = mid;
+    (corner_protected(optics, hw, b, level, mid, &last_failed) ? hi : lo) = mid;
   }
   return hi;
 }

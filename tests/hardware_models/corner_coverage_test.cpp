@@ -83,6 +83,28 @@ TEST(CornerBench, DenserRowsProtectSharperCorners) {
   EXPECT_FALSE(hw::corner_worst_case(optics(), params(), b, fore - 2).protected_corner);
 }
 
+// The quick protection check (early stops, scans only down to the floor) gives the full
+// worst case's answer, across corner angles and required clearances on both sides of the
+// limits, including clearances inside the response's fold (below 19 mm).
+TEST(CornerBench, QuickCheckAgreesWithTheFullWorstCase) {
+  hw::CornerBench b = bench(kForearmSpacing_m);
+  b.lateral_samples = 3;
+  b.tilt_samples = 3;
+  int protected_count = 0, total = 0;
+  for (double clearance_mm : {5.0, 12.0, 15.875, 21.0, 30.0}) {
+    b.required_clearance_m = clearance_mm * 1e-3;
+    for (double apex : {35.0, 55.0, 62.0, 75.0, 110.0, 170.0}) {
+      const bool full = hw::corner_worst_case(optics(), params(), b, apex).protected_corner;
+      EXPECT_EQ(hw::corner_is_protected(optics(), params(), b, apex), full)
+          << apex << " deg at " << clearance_mm << " mm";
+      protected_count += full;
+      ++total;
+    }
+  }
+  EXPECT_GT(protected_count, 0);  // both answers occur, so the comparison means something
+  EXPECT_LT(protected_count, total);
+}
+
 TEST(CornerBench, RejectsImpossibleCorners) {
   const hw::CornerBench b = bench(kForearmSpacing_m);
   EXPECT_THROW(hw::corner_held_height_m(optics(), params(), b, 0, 0, 0), skinsim::InputError);

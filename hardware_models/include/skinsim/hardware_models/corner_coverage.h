@@ -48,6 +48,11 @@ struct CornerResult {
 CornerResult corner_worst_case(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
                                double apex_deg);
 
+// corner_worst_case(...).protected_corner at a fraction of the cost: stops at the first
+// offset and tilt that fails, and scans each only down to the required clearance.
+bool corner_is_protected(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                         double apex_deg);
+
 // The sharpest full corner angle (deg, to 0.5 deg) the face protects; 180 if even a flat
 // wall (a 179 deg corner) is not protected, and the lower search bound when every corner
 // down to it is.
