@@ -165,11 +165,18 @@ CornerResult corner_worst_case(const Optics& optics, const HardwareParams& hw, c
                                double apex_deg) {
   CornerResult r;
   r.held_height_m = INFINITY;
+  const double level = following_coupling(optics, hw);
   for (int i = 0; i < b.lateral_samples; ++i) {
     const double u = b.lateral_samples > 1 ? 0.5 * b.spacing_m * i / (b.lateral_samples - 1) : 0;
     for (int j = 0; j < b.tilt_samples; ++j) {
       const double t =
           b.tilt_samples > 1 ? -b.max_tilt_deg + 2 * b.max_tilt_deg * j / (b.tilt_samples - 1) : 0;
+      if (r.held_height_m == 0) break;  // nothing is held lower
+      // Only a wedge held lower than the least so far changes the result: the quick test
+      // first, the full scan for the few that are.
+      if (std::isfinite(r.held_height_m) &&
+          held_at_least(optics, hw, b, level, apex_deg, u, t, r.held_height_m))
+        continue;
       const double h = corner_held_height_m(optics, hw, b, apex_deg, u, t);
       if (h < r.held_height_m) {
         r.held_height_m = h;

@@ -105,6 +105,32 @@ TEST(CornerBench, QuickCheckAgreesWithTheFullWorstCase) {
   EXPECT_LT(protected_count, total);
 }
 
+// The worst case skips the wedges the quick test holds at least as high as the least so
+// far; brute force over every offset and tilt gives the same height and place.
+TEST(CornerBench, WorstCaseIsTheBruteForceMinimum) {
+  hw::CornerBench b = bench(kForearmSpacing_m);
+  b.lateral_samples = 3;
+  b.tilt_samples = 4;
+  for (double apex : {45.0, 70.0, 120.0}) {
+    double least = INFINITY, at_u = 0, at_t = 0;
+    for (int i = 0; i < b.lateral_samples; ++i)
+      for (int j = 0; j < b.tilt_samples; ++j) {
+        const double u = 0.5 * b.spacing_m * i / (b.lateral_samples - 1);
+        const double t = -b.max_tilt_deg + 2 * b.max_tilt_deg * j / (b.tilt_samples - 1);
+        const double h = hw::corner_held_height_m(optics(), params(), b, apex, u, t);
+        if (h < least) {
+          least = h;
+          at_u = u;
+          at_t = t;
+        }
+      }
+    const hw::CornerResult r = hw::corner_worst_case(optics(), params(), b, apex);
+    EXPECT_EQ(r.held_height_m, least) << apex;
+    EXPECT_EQ(r.lateral_m, at_u) << apex;
+    EXPECT_EQ(r.tilt_deg, at_t) << apex;
+  }
+}
+
 TEST(CornerBench, RejectsImpossibleCorners) {
   const hw::CornerBench b = bench(kForearmSpacing_m);
   EXPECT_THROW(hw::corner_held_height_m(optics(), params(), b, 0, 0, 0), skinsim::InputError);
