@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "evaluators.h"
+#include "skinsim/checks/consistency.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/units.h"
 #include "skinsim/scheduler/cosim.h"
@@ -66,6 +67,9 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
   const double closing_bound = worlds::bug2_bound_over_rad(
       w.map, s_rad, t_rad, w.following_distance_m, closing_m, kBoundStep_m, w.limit_margin_deg);
   const scenario::LegOutcome got = detail::world_got(r);
+  // What `skinsim check` says of the world before any run: a corner sharper than the skin's
+  // rows protect (a contact there is the skin's limit, named beforehand).
+  const bool sharp_corner = !checks::check_corners(sc).empty();
   const bool verdict = scenario::is_verdict(got);
   // The planner's path (up to T's tolerance disc), against Bug2's bound for the planner.
   const double path = leg ? leg->path_to_target_rad : 0.0;
@@ -87,6 +91,7 @@ CaseMetrics evaluate_worlds_case(const CaseInput& input, scheduler::HardwareCach
       {"distance_rad", w.bound.distance_rad},
       {"mline_blocked", w.bound.mline_blocked ? 1.0 : 0.0},
       {"obstacles", static_cast<double>(w.world.obstacles.size())},
+      {"sharp_corner", sharp_corner ? 1.0 : 0.0},
       {"hits", leg ? static_cast<double>(leg->hits) : 0.0},
       {"leaves", leg ? static_cast<double>(leg->leaves) : 0.0},
       {"contact_count", static_cast<double>(r.contact_count)},

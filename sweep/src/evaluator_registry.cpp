@@ -58,6 +58,7 @@ const std::vector<std::string>* known_metrics(const std::string& kind) {
                                                   "distance_rad",
                                                   "mline_blocked",
                                                   "obstacles",
+                                                  "sharp_corner",
                                                   "hits",
                                                   "leaves",
                                                   "contact_count",

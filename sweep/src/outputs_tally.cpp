@@ -12,6 +12,7 @@ nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
   std::size_t correct = 0, wrong = 0, timeout = 0, contact = 0, error = 0;
   double worst_ratio = NAN, worst_closing = NAN, min_clearance = NAN, max_time = NAN;
   std::size_t over_bound = 0, over_closing = 0;
+  std::size_t flagged = 0, flagged_contact = 0;  // worlds `skinsim check` flags (sharp corner)
   auto take_max = [](double& acc, double x) {
     if (std::isfinite(x)) acc = std::isnan(acc) ? x : std::max(acc, x);
   };
@@ -22,6 +23,9 @@ nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
     wrong += outcome == "wrong";
     timeout += outcome == "timeout";
     contact += outcome == "contact";
+    const bool sharp = value_of(r.metrics, "sharp_corner") == 1;
+    flagged += sharp;
+    flagged_contact += sharp && outcome == "contact";
     error +=
         outcome != "correct" && outcome != "wrong" && outcome != "timeout" && outcome != "contact";
     if (outcome == "correct" || outcome == "wrong") {
@@ -41,7 +45,8 @@ nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
                           {"world", label_of(r.metrics, "world_id")},
                           {"expected", label_of(r.metrics, "expected")},
                           {"got", label_of(r.metrics, "got")},
-                          {"outcome", outcome}});
+                          {"outcome", outcome},
+                          {"sharp_corner", sharp}});
   }
   auto number_or_null = [](double x) {
     return std::isnan(x) ? nlohmann::json() : nlohmann::json(x);
@@ -51,6 +56,9 @@ nlohmann::json worlds_tally(const std::vector<CaseRecord>& records) {
           {"wrong", wrong},
           {"timeout", timeout},
           {"contact", contact},
+          {"contact_unflagged", contact - flagged_contact},
+          {"sharp_corner_worlds", flagged},
+          {"sharp_corner_contacts", flagged_contact},
           {"error", error},
           {"worst_path_bound_ratio", number_or_null(worst_ratio)},
           {"over_bound", over_bound},

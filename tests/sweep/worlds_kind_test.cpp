@@ -105,6 +105,43 @@ CaseMetrics fake_world(const CaseInput& in) {
   return m;
 }
 
+// Fakes three runs: world 0 correct with a corner `skinsim check` flags, world 1 a contact
+// in a flagged world, world 2 a contact in an unflagged one.
+CaseMetrics fake_contacts(const CaseInput& in) {
+  CaseMetrics m;
+  const std::size_t i = in.world->index;
+  const bool contact = i > 0;
+  m.values = {{"correct", contact ? 0.0 : 1.0},
+              {"sharp_corner", i < 2 ? 1.0 : 0.0},
+              {"min_clearance_m", contact ? 0.0 : 0.02}};
+  m.labels = {{"world_id", "world-000" + std::to_string(i)},
+              {"expected", "reached"},
+              {"got", contact ? "collision" : "reached"},
+              {"outcome", contact ? "contact" : "correct"}};
+  return m;
+}
+
+// Contacts in worlds the corner check flags are told apart from the others.
+TEST(WorldsKind, TallySeparatesContactsTheCornerCheckNamed) {
+  TempDir dir;
+  const Study s = worlds_study(dir, "{seed: 3, count: 3}", "");
+  RunnerOptions o;
+  o.out_dir = dir.path() / "out";
+  o.jobs = 1;
+  o.quiet = true;
+  o.plots = false;
+  o.evaluator = &fake_contacts;
+  run_study(s, o);
+  const auto t = nlohmann::json::parse(slurp(o.out_dir / "summary.json")).at("tally");
+  EXPECT_EQ(t.at("contact"), 2);
+  EXPECT_EQ(t.at("sharp_corner_worlds"), 2);
+  EXPECT_EQ(t.at("sharp_corner_contacts"), 1);
+  EXPECT_EQ(t.at("contact_unflagged"), 1);
+  ASSERT_EQ(t.at("failures").size(), 2u);
+  EXPECT_EQ(t.at("failures")[0].at("sharp_corner"), true);
+  EXPECT_EQ(t.at("failures")[1].at("sharp_corner"), false);
+}
+
 TEST(WorldsKind, RunnerWritesWorldColumnTallyAndGallery) {
   TempDir dir;
   const Study s = worlds_study(dir, "{seed: 3, count: 2}", "");
