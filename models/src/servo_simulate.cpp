@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "skinsim/core/interrupt.h"
+
 namespace skinsim::models {
 
 ServoRun simulate(const PumaServo& servo, const JointAngles& q0, SimTime duration,
@@ -23,6 +25,7 @@ ServoRun simulate(const PumaServo& servo, const JointAngles& q0, SimTime duratio
       ++kc;
     }
     if (ti == t) {
+      if ((ki & 1023) == 0) throw_if_interrupted();  // SIGINT: unwind (core/interrupt.h)
       servo.on_inner_tick(s, t);
       if (record_samples)
         run.samples.push_back({t.seconds(), s.angles(), s.velocity_rad_s(), s.torque_nm,
