@@ -73,6 +73,15 @@ class EnvelopeReceiver final : public Receiver {
     in_ = in;
     const double amb = in.ambient_a, r = std::abs(in.ambient_ripple_a);
     const double lo = std::max(0.0, amb - r), hi = amb + r;
+    // Beyond the tables' ambient grid the rises would be the edge's: a wrong result, not
+    // a reading. compile_hardware sizes the grid for the scene's light, so this is a gap
+    // in that sizing, reported as such.
+    if (!tables_->ambient_grid_a.empty() && hi > tables_->ambient_grid_a.back() * (1 + 1e-9))
+      throw NumericalError(
+          "receiver envelope (module f0 " + std::to_string(m_.f0_hz) + " Hz)", t_s_,
+          "ambient photocurrent " + std::to_string(hi * 1e6) + " uA beyond the envelope tables' " +
+              std::to_string(tables_->ambient_grid_a.back() * 1e6) +
+              " uA; run at sim.fidelity=circuit");
     const double ambients[3] = {amb, hi, lo};
     double e1[3], e2[3];
     tables_->rises_at_ambients(in.pulse_photocurrent_a, ambients, r > 0.0 ? 3 : 1, e1, e2);

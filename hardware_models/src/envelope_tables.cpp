@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string>
 
+#include "skinsim/core/error.h"
 #include "skinsim/hardware_models/envelope_model.h"
 #include "skinsim/hardware_models/table_cache.h"
 
@@ -72,24 +74,102 @@ std::vector<double> pulse_slopes(const std::vector<double>& pulse_grid, std::siz
   return slopes;
 }
 
-// Runs the circuit over the grid.
-EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m) {
+// The ambient grid is refined where it is too coarse for the circuit (envelope_tables.h):
+// the loss of lock near 9-10 uA (module 2: analog out 3.69 V at 8 uA, 4.89 V at 10 uA for a
+// pulse of 3x lock) is such a place; the base grid's cubic put 3.83 V at 10 uA.
+constexpr double kRefineOut_v = kTableRefineOut_v;
+constexpr double kMinAmbientStep_a = kTableMinAmbientStep_a;
+
+struct Column {
+  std::vector<double> v1, v2;  // rises at the pulse grid's nodes
+};
+
+Column column(const ReceiverParams& p, const ModuleParams& m, const std::vector<double>& pulses,
+              double ambient_a) {
+  Column c;
+  for (double ip : pulses) {
+    const CircuitSteadyState s = circuit_steady_state(p, m, ip, ambient_a);
+    c.v1.push_back(s.v1_mean_v - p.v1_quiescent_v);
+    c.v2.push_back(s.v2_mean_v - p.v2_quiescent_v);
+  }
+  return c;
+}
+
+// The cubic in ambient through the columns at pulse node k, at ambient x.
+double cubic_at(const std::vector<double>& nodes, const std::vector<Column>& cols, std::size_t k,
+                double x, std::vector<double> Column::*rise = &Column::v1) {
+  std::vector<double> y(nodes.size());
+  for (std::size_t a = 0; a < nodes.size(); ++a) y[a] = (cols[a].*rise)[k];
+  return monotone_cubic(nodes, y.data(), bracket(nodes, x));
+}
+
+// Runs the circuit over the grid, refining it in ambient. Only pulse nodes whose rise
+// changes by more than the tolerance across an interval are tried at its midpoint: the
+// rise is monotone in ambient there, and so is the cubic, so both lie between the ends.
+EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m,
+                     const std::vector<double>& ambient_grid_a) {
   EnvelopeTables t;
   t.lock_threshold_a = lock_threshold_photocurrent_a(p, m);
   for (double r : kPulseGridRel) t.pulse_grid_a.push_back(r * t.lock_threshold_a);
-  t.ambient_grid_a = kAmbientGridA;
-  for (double amb : t.ambient_grid_a)
-    for (double ip : t.pulse_grid_a) {
-      const CircuitSteadyState s = circuit_steady_state(p, m, ip, amb);
-      t.v1_rise_v.push_back(s.v1_mean_v - p.v1_quiescent_v);
-      t.v2_rise_v.push_back(s.v2_mean_v - p.v2_quiescent_v);
+  const std::size_t np = t.pulse_grid_a.size();
+  const double tol_v = kRefineOut_v / std::max(std::abs(p.out_gain), 1e-300);  // in v1's rise
+  std::vector<double> nodes = ambient_grid_a;
+  std::vector<Column> cols;
+  for (double amb : nodes) cols.push_back(column(p, m, t.pulse_grid_a, amb));
+  for (std::size_t k = 0; k + 1 < nodes.size();) {  // left to right: deterministic
+    const double a = nodes[k], b = nodes[k + 1];
+    if (b - a <= 1.001 * kMinAmbientStep_a) {
+      ++k;
+      continue;
     }
+    const double mid = 0.5 * (a + b);
+    Column c;
+    c.v1.assign(np, NAN);
+    c.v2.assign(np, NAN);
+    bool refine = false;
+    for (std::size_t j = 0; j < np && !refine; ++j) {
+      if (std::abs(cols[k].v1[j] - cols[k + 1].v1[j]) <= tol_v) continue;
+      const CircuitSteadyState st = circuit_steady_state(p, m, t.pulse_grid_a[j], mid);
+      c.v1[j] = st.v1_mean_v - p.v1_quiescent_v;
+      c.v2[j] = st.v2_mean_v - p.v2_quiescent_v;
+      refine = std::abs(cubic_at(nodes, cols, j, mid) - c.v1[j]) > tol_v;
+    }
+    if (!refine) {
+      ++k;
+      continue;
+    }
+    // The rest of the new column: the circuit where the rise changes across the interval,
+    // the cubic where it changes by less than the tolerance (and so is within it).
+    for (std::size_t j = 0; j < np; ++j) {
+      if (!std::isnan(c.v1[j])) continue;
+      if (std::abs(cols[k].v1[j] - cols[k + 1].v1[j]) <= tol_v) {
+        c.v1[j] = cubic_at(nodes, cols, j, mid);
+        c.v2[j] = cubic_at(nodes, cols, j, mid, &Column::v2);
+        continue;
+      }
+      const CircuitSteadyState st = circuit_steady_state(p, m, t.pulse_grid_a[j], mid);
+      c.v1[j] = st.v1_mean_v - p.v1_quiescent_v;
+      c.v2[j] = st.v2_mean_v - p.v2_quiescent_v;
+    }
+    nodes.insert(nodes.begin() + static_cast<std::ptrdiff_t>(k) + 1, mid);
+    cols.insert(cols.begin() + static_cast<std::ptrdiff_t>(k) + 1, std::move(c));
+  }
+  t.ambient_grid_a = nodes;
+  for (const Column& c : cols) {
+    t.v1_rise_v.insert(t.v1_rise_v.end(), c.v1.begin(), c.v1.end());
+    t.v2_rise_v.insert(t.v2_rise_v.end(), c.v2.begin(), c.v2.end());
+  }
   return t;
 }
 
-// A cached table on this build's grid (its lock threshold times the pulse grid, exactly).
-bool on_this_grid(const EnvelopeTables& t) {
-  if (t.ambient_grid_a != kAmbientGridA || t.pulse_grid_a.size() != kPulseGridRel.size())
+// A cached table on this build's grid: its lock threshold times the pulse grid, exactly,
+// and an ambient grid that holds the base grid's nodes (refined between them).
+bool on_this_grid(const EnvelopeTables& t, const std::vector<double>& ambient_grid_a) {
+  if (t.pulse_grid_a.size() != kPulseGridRel.size() ||
+      !std::is_sorted(t.ambient_grid_a.begin(), t.ambient_grid_a.end()) ||
+      !std::includes(t.ambient_grid_a.begin(), t.ambient_grid_a.end(), ambient_grid_a.begin(),
+                     ambient_grid_a.end()) ||
+      t.ambient_grid_a.back() != ambient_grid_a.back())
     return false;
   for (std::size_t i = 0; i < kPulseGridRel.size(); ++i)
     if (t.pulse_grid_a[i] != kPulseGridRel[i] * t.lock_threshold_a) return false;
@@ -97,6 +177,18 @@ bool on_this_grid(const EnvelopeTables& t) {
 }
 
 }  // namespace
+
+std::vector<double> ambient_grid_for(double max_ambient_a) {
+  if (!(max_ambient_a <= kMaxTableAmbientA))  // NaN too
+    throw InputError("an ambient photocurrent of " + std::to_string(max_ambient_a * 1e6) +
+                     " uA (hardware.optics.ambient_dc_a + ambient_ripple_a + the lamps of "
+                     "detector_blinded faults) is beyond the envelope receiver's range (" +
+                     std::to_string(kMaxTableAmbientA * 1e6) +
+                     " uA): the phototransistor is deep in saturation there");
+  std::vector<double> grid = kAmbientGridA;
+  while (grid.back() < max_ambient_a) grid.push_back(2 * grid.back());
+  return grid;
+}
 
 double EnvelopeTables::interpolate(const std::vector<double>& table, double pulse_a,
                                    double ambient_a) const {
@@ -110,7 +202,7 @@ double EnvelopeTables::interpolate(const std::vector<double>& table, double puls
 
 void EnvelopeTables::rises_at_ambients(double pulse_a, const double* ambient_a, std::size_t n,
                                        double* v1_rise_out, double* v2_rise_out) const {
-  constexpr std::size_t kMaxAmbient = 32;
+  constexpr std::size_t kMaxAmbient = 64;
   const std::size_t np = pulse_grid_a.size(), na = ambient_grid_a.size();
   double c1[kMaxAmbient], c2[kMaxAmbient];
   if (na > kMaxAmbient) {
@@ -142,27 +234,37 @@ void EnvelopeTables::prepare_slopes() {
 }
 
 std::string tables_cache_key(const ReceiverParams& params, const ModuleParams& module,
-                             int code_version) {
+                             int code_version, double max_ambient_a) {
   // Every parameter, IC4's too: its carriers are CVODE states, so its gain moves the step
   // sizes and with them the v1 / v2 means at the tolerance level (a key without IC4's
   // fields served one command's table to another, whose own build differs by ~1e-4).
-  return table_cache_key(params, module, code_version);
+  std::string key = table_cache_key(params, module, code_version);
+  // A grid extended for a bright scene is another table; the default grid keeps its key.
+  const std::vector<double> grid = ambient_grid_for(max_ambient_a);
+  if (grid.size() > kAmbientGridA.size())
+    key += "\nambient_grid_top_a " + std::to_string(grid.back());
+  return key;
 }
 
-std::filesystem::path tables_cache_file(const ReceiverParams& params, const ModuleParams& module) {
+std::filesystem::path tables_cache_file(const ReceiverParams& params, const ModuleParams& module,
+                                        double max_ambient_a) {
   const std::filesystem::path dir = table_cache_dir();
   if (dir.empty()) return {};
-  return dir / table_cache_file_name(tables_cache_key(params, module));
+  return dir /
+         table_cache_file_name(tables_cache_key(params, module, kTablesCodeVersion, max_ambient_a));
 }
 
 std::shared_ptr<const EnvelopeTables> load_tables(const ReceiverParams& params,
-                                                  const ModuleParams& module) {
-  const std::string key = tables_cache_key(params, module);
-  const std::filesystem::path file =
-      table_cache_enabled() ? tables_cache_file(params, module) : std::filesystem::path();
+                                                  const ModuleParams& module,
+                                                  double max_ambient_a) {
+  const std::vector<double> grid = ambient_grid_for(max_ambient_a);
+  const std::string key = tables_cache_key(params, module, kTablesCodeVersion, max_ambient_a);
+  const std::filesystem::path file = table_cache_enabled()
+                                         ? tables_cache_file(params, module, max_ambient_a)
+                                         : std::filesystem::path();
   auto tables = std::make_shared<EnvelopeTables>();
-  if (file.empty() || !read_table_file(file, key, *tables) || !on_this_grid(*tables)) {
-    *tables = build(params, module);
+  if (file.empty() || !read_table_file(file, key, *tables) || !on_this_grid(*tables, grid)) {
+    *tables = build(params, module, grid);
     if (!file.empty()) write_table_file(file, key, *tables);
   }
   tables->prepare_slopes();

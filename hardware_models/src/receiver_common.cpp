@@ -82,10 +82,10 @@ double digital_threshold_v(const ReceiverParams& p) {
 }
 
 ReceiverModel compile_receiver(const ReceiverParams& params, const ModuleParams& module,
-                               Fidelity fidelity) {
+                               Fidelity fidelity, double max_ambient_a) {
   validate_receiver_params(params, module);
   ReceiverModel m{with_calibrated_gain(params, module), module, fidelity, nullptr};
-  m.tables = envelope::load_tables(m.params, module);
+  m.tables = envelope::load_tables(m.params, module, max_ambient_a);
   return m;
 }
 

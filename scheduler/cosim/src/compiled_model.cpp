@@ -1,11 +1,35 @@
 // The compile step of a co-simulation (see compiled_model.h).
 #include "skinsim/scheduler/compiled_model.h"
 
+#include <cmath>
+
+#include "skinsim/hardware_models/envelope_tables.h"
 #include "skinsim/models/world.h"
 #include "skinsim/scenario/load.h"
 
 namespace skinsim::scheduler {
 namespace {
+
+// The brightest lamp light the scenario's faults can put on one detector at once: every
+// detector_blinded lamp (DC + ripple) summed, as if all shone on one pair together.
+double fault_lamps_a(const scenario::Scenario& sc) {
+  double sum = 0;
+  for (const scenario::FaultParams& f : sc.faults)
+    if (f.kind == scenario::FaultKind::kDetectorBlinded)
+      sum += std::abs(f.ambient_a) + std::abs(f.ripple_a);
+  return sum;
+}
+
+// What compile_hardware is given besides the hardware: the ambient its tables must reach.
+double max_ambient_a(const scenario::Scenario& sc) {
+  return sc.hardware.optics.ambient_dc_a + std::abs(sc.hardware.optics.ambient_ripple_a) +
+         fault_lamps_a(sc);
+}
+
+hardware_models::HardwareModel compile_hardware_of(const scenario::Scenario& sc,
+                                                   hardware_models::Fidelity fidelity) {
+  return hardware_models::compile_hardware(sc.hardware, fidelity, sc.sim.seed, max_ambient_a(sc));
+}
 
 // The defaults, but for what compile_hardware reads.
 scenario::Scenario hardware_inputs(const scenario::Scenario& sc,
@@ -20,7 +44,14 @@ scenario::Scenario hardware_inputs(const scenario::Scenario& sc,
 }  // namespace
 
 std::string hardware_key(const scenario::Scenario& sc, hardware_models::Fidelity fidelity) {
-  return scenario::to_yaml(hardware_inputs(sc, fidelity));
+  std::string key = scenario::to_yaml(hardware_inputs(sc, fidelity));
+  // Lamps only matter through the tables' ambient grid (the hardware's own ambient is in
+  // the text already).
+  if (fault_lamps_a(sc) > 0)
+    key += "# ambient grid to " +
+           std::to_string(hardware_models::envelope::ambient_grid_for(max_ambient_a(sc)).back()) +
+           "\n";
+  return key;
 }
 
 std::string compile_key(const scenario::Scenario& sc, hardware_models::Fidelity fidelity) {
@@ -33,10 +64,9 @@ std::string compile_key(const scenario::Scenario& sc, hardware_models::Fidelity 
 std::shared_ptr<const CompiledModel> compile(const scenario::Scenario& sc,
                                              hardware_models::Fidelity fidelity,
                                              HardwareCache* cache) {
-  auto hardware = cache
-                      ? cache->get(sc, fidelity)
-                      : std::make_shared<const hardware_models::HardwareModel>(
-                            hardware_models::compile_hardware(sc.hardware, fidelity, sc.sim.seed));
+  auto hardware = cache ? cache->get(sc, fidelity)
+                        : std::make_shared<const hardware_models::HardwareModel>(
+                              compile_hardware_of(sc, fidelity));
   return std::make_shared<const CompiledModel>(
       CompiledModel{compile_key(sc, fidelity), std::move(hardware),
                     hardware_models::OpticsScene(models::World(sc.world, sc.arm.geometry))});
@@ -44,9 +74,8 @@ std::shared_ptr<const CompiledModel> compile(const scenario::Scenario& sc,
 
 std::shared_ptr<const hardware_models::HardwareModel> HardwareCache::get(
     const scenario::Scenario& sc, hardware_models::Fidelity fidelity) {
-  return hardware_.get(hardware_key(sc, fidelity), [&] {
-    return hardware_models::compile_hardware(sc.hardware, fidelity, sc.sim.seed);
-  });
+  return hardware_.get(hardware_key(sc, fidelity),
+                       [&] { return compile_hardware_of(sc, fidelity); });
 }
 
 }  // namespace skinsim::scheduler

@@ -15,8 +15,28 @@ namespace skinsim::hardware_models::envelope {
 // the circuit model, its integration or the table construction (grids, steady-state
 // criterion) changes what a table holds, so a cache written by an older build is never
 // read. v6: caches of v5 were found written with an older lock threshold; v7: the cache
-// file gained a checksum and the key the SUNDIALS version.
-inline constexpr int kTablesCodeVersion = 7;
+// file gained a checksum and the key the SUNDIALS version; v8: the ambient grid is refined
+// where the cubic misses the circuit (envelope_tables.cpp).
+inline constexpr int kTablesCodeVersion = 8;
+
+// The tables' base ambient grid (refined between its nodes where the circuit needs it,
+// envelope_tables.cpp): 0, 1, 2, 4, 8, 16 uA, doubled on until it reaches
+// max_ambient_a (the brightest DC + ripple a scene can put on a detector), so no input
+// falls beyond the grid; more than kMaxTableAmbientA is an InputError.
+inline constexpr double kMaxTableAmbientA =
+    4.096e-3;  // 16 uA x 2^8: two 1 mA lamps with 1 mA ripple
+std::vector<double> ambient_grid_for(double max_ambient_a);
+
+// Refinement of the ambient grid: between two nodes the circuit is run at the midpoint for
+// the pulse nodes whose rise changes across the interval by more than kTableRefineOut_v at
+// analog out (v1's rise times IC4's gain); where the cubic through the nodes misses it by
+// more, the midpoint becomes a node and both halves are examined again, down to intervals
+// of kTableMinAmbientStep_a. The rise is monotone in ambient, so a pulse node whose ends
+// differ by less than the tolerance is within it all along (the new node takes the cubic's
+// value there). Within an interval of the minimum width the cubic can still miss a loss
+// of lock by up to the ends' difference.
+inline constexpr double kTableRefineOut_v = 0.04;  // about two ADC counts (5 V / 256 each)
+inline constexpr double kTableMinAmbientStep_a = 0.25e-6;
 
 struct EnvelopeTables {
   double lock_threshold_a = 0.0;
@@ -27,7 +47,8 @@ struct EnvelopeTables {
   // match the tables, so call prepare_slopes() again after changing a table.
   std::vector<double> v1_pulse_slope_v, v2_pulse_slope_v;
   void prepare_slopes();
-  // Monotone cubic in pulse photocurrent, then in ambient; flat outside the grid.
+  // Monotone cubic in pulse photocurrent, then in ambient; flat outside the grid (the
+  // receiver refuses an ambient beyond it: envelope_receiver.cpp).
   double interpolate(const std::vector<double>& table, double pulse_a, double ambient_a) const;
   double v1_rise(double pulse_a, double ambient_a) const {
     return interpolate(v1_rise_v, pulse_a, ambient_a);
@@ -46,12 +67,15 @@ struct EnvelopeTables {
 // (about 110 steady states) and written there; neither while the cache is switched off
 // (--no-cache). Nothing is kept in memory: the caller keeps the result
 // (ReceiverModel::tables) for as long as it needs it.
+// max_ambient_a extends the ambient grid (ambient_grid_for).
 std::shared_ptr<const EnvelopeTables> load_tables(const ReceiverParams& params,
-                                                  const ModuleParams& module);
+                                                  const ModuleParams& module,
+                                                  double max_ambient_a = 0);
 // The cache key (table_cache.h) and file that load_tables uses for these parameters (the
 // file empty: no cache folder).
 std::string tables_cache_key(const ReceiverParams& params, const ModuleParams& module,
-                             int code_version = kTablesCodeVersion);
-std::filesystem::path tables_cache_file(const ReceiverParams& params, const ModuleParams& module);
+                             int code_version = kTablesCodeVersion, double max_ambient_a = 0);
+std::filesystem::path tables_cache_file(const ReceiverParams& params, const ModuleParams& module,
+                                        double max_ambient_a = 0);
 
 }  // namespace skinsim::hardware_models::envelope

@@ -25,6 +25,9 @@ struct HardwareModel {
 // Builds the bundle once, calibrates the optical scale and IC4's gain on module 0, compiles
 // each module's receiver at `fidelity` and measures the range table with module 0's.
 // Throws InputError for bad parameters (hw.modules must have hw.layout.modules entries).
-HardwareModel compile_hardware(const HardwareParams& hw, Fidelity fidelity, std::uint64_t seed);
+// max_ambient_a: the brightest ambient a detector can get beyond hw's own (lamps of faults);
+// the receivers' tables reach it and hw's ambient DC + ripple.
+HardwareModel compile_hardware(const HardwareParams& hw, Fidelity fidelity, std::uint64_t seed,
+                               double max_ambient_a = 0);
 
 }  // namespace skinsim::hardware_models
