@@ -23,10 +23,10 @@ namespace skinsim::hardware_models {
 namespace {
 
 // Rays start this far off a surface so they do not meet the surface they leave.
-constexpr double kSurfaceEps_m = 1e-5;
+constexpr double kSurfaceEps_m = kRayStartOffset_m;
 constexpr double kMaxRange_m = 2.0;  // farther surfaces send nothing measurable
 
-// A unit vector perpendicular to unit `a`.
+// A unit vector perpendicular to unit `a` (optics.h: bundle_e1).
 Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& a) {
   const Eigen::Vector3d t =
       std::fabs(a.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
@@ -43,6 +43,8 @@ bool line_of_sight(const models::World& world, const Eigen::Vector3d& a, const E
 }
 
 }  // namespace
+
+Eigen::Vector3d bundle_e1(const Eigen::Vector3d& a) { return any_perpendicular(a); }
 
 // The profile spiral: the golden spiral with ray i at the cos(theta) where the profile's
 // cumulative power (from the axis) is (i + 1/2) / N (table of 4000 trapezoids in u,

@@ -15,7 +15,10 @@
 #include "skinsim/hardware_models/adc.h"
 #include "skinsim/hardware_models/envelope_tables.h"
 #include "skinsim/hardware_models/hardware_model.h"
+#include "skinsim/checks/consistency.h"
 #include "skinsim/hardware_models/optics.h"
+#include "skinsim/hardware_models/optics_bound.h"
+#include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/hardware_models/receiver_blocks.h"
 #include "skinsim/scenario/scenario.h"
 #include "skinsim/scheduler/timing_model.h"
@@ -226,11 +229,34 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
   // 0.25 in) scaled to albedo 1, and at least the top of the calibration tables (beyond it
   // the settled value is the tables' end value).
   const double lock = hwm.calibration.lock_threshold_a;
-  double top = 64.0 * lock;
+  double table_top = 64.0 * lock;
   if (const auto& t = hwm.receivers.at(0).tables; t && !t->pulse_grid_a.empty())
-    top = std::max(top, t->pulse_grid_a.back());
+    table_top = std::max(table_top, t->pulse_grid_a.back());
   for (const auto& row : hwm.calibration.range_table)
-    top = std::max(top, row.photocurrent_a / std::max(op.calibration_albedo, 1e-9));
+    table_top = std::max(table_top, row.photocurrent_a / std::max(op.calibration_albedo, 1e-9));
+  // And up to the light ceiling of each module (optics_bound.h): whatever the scene, with
+  // obstacles kept the judged clearance from the detectors (less the standoff) and the arm's
+  // own links as near as they come (module 4's tail pairs see the upper arm from < 1 mm).
+  // The range table's target alone misses that: a tail pair reaches 168x lock at theta2 50.
+  double obstacle_albedo = 0;
+  for (const auto& ob : sc.world.obstacles) obstacle_albedo = std::max(obstacle_albedo, ob.albedo);
+  const double floor_m =
+      std::max(0.0, checks::required_clearance_m(sc) - sc.hardware.layout.standoff_m);
+  const hw::SkinLayout layout(sc.hardware.layout, sc.arm.geometry);
+  const std::vector<hw::ModuleCeiling> ceilings = hw::module_light_ceilings(
+      hwm.optics, layout, sc.arm.geometry, sc.world.arm_albedo, obstacle_albedo, floor_m);
+  const double responsivity = hwm.calibration.responsivity_a;
+  std::vector<double> top(hwm.receivers.size(), table_top);
+  std::string scope;
+  for (std::size_t m = 0; m < top.size(); ++m) {
+    const double ceiling_a = responsivity * ceilings.at(m).per_m2;
+    if (std::isfinite(ceiling_a)) top[m] = std::max(top[m], ceiling_a);
+    char b[200];
+    std::snprintf(b, sizeof b, "%s%zu: %.4g /m^2 (pair %d, nearest countable hit %.2f mm) = %.4g uA",
+                  m ? ", " : "", m, ceilings[m].per_m2, ceilings[m].pair,
+                  ceilings[m].nearest_r_m * 1e3, ceiling_a * 1e6);
+    scope += b;
+  }
   std::string per_module;
   int worst_module = 0;
   ReceiverSettling w;
@@ -240,7 +266,7 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
   std::vector<std::exception_ptr> failed(per.size());
   auto work = [&] {
     for (std::size_t m; (m = next.fetch_add(1)) < per.size();) try {
-        per[m] = receiver_settling(hwm.receivers[m], op, lsb, lock, top, window_min.seconds());
+        per[m] = receiver_settling(hwm.receivers[m], op, lsb, lock, top[m], window_min.seconds());
       } catch (...) {
         failed[m] = std::current_exception();  // rethrown below, the lowest module first
       }
@@ -255,8 +281,9 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
   for (std::size_t m = 0; m < per.size(); ++m) {
     ReceiverSettling& r = per[m];
     char b[160];
-    std::snprintf(b, sizeof b, "%s%zu: %.3f (worst %.3f at %.2f x lock)", m ? ", " : "", m,
-                  r.steady.bound, r.steady.worst, r.steady.worst_pulse_a / lock);
+    std::snprintf(b, sizeof b, "%s%zu: %.3f (worst %.3f at %.2f x lock, grid to %.1f x)",
+                  m ? ", " : "", m, r.steady.bound, r.steady.worst, r.steady.worst_pulse_a / lock,
+                  r.steady.pulse_a.back() / lock);
     per_module += b;
     if (m == 0 || r.bound_counts > w.bound_counts) {
       w = std::move(r);
@@ -275,7 +302,7 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
   std::string poles;
   for (std::size_t i = 0; i < chain.taus_s.size(); ++i)
     poles += (i ? ", " : "") + chain.names[i] + " " + us(chain.taus_s[i]);
-  char buf[2048];
+  char buf[4096];
   std::snprintf(
       buf, sizeof buf,
       "fidelity %s\n"
@@ -285,17 +312,24 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
       "0.1 us grid)\n"
       "  worst residual after the window = %.3g x %.1f counts = %.3f counts\n"
       "  settling to within %.3g counts takes %s\n"
+      "scope: pulse photocurrents up to max(the tables' top, the range table's strongest at "
+      "albedo 1) = %.4g uA and each module's light ceiling = responsivity %.4g A m^2 x max over "
+      "its pairs of sum_i w_i / pi max(arm albedo %.2f / r_i^2, obstacle albedo %.2f / max(r_i, "
+      "clearance %.2f mm)^2), r_i = ray i's nearest countable hit: %s\n"
       "steady: |analog out - settled| of each module's %s model from %.2f ms after a quiescent "
-      "start, every %.2f us over %.3f ms, at %zu pulse photocurrents (0, then 2^(1/6) apart "
-      "from 1/8 of the lock threshold %.4g nA to %.1f x it)\n"
+      "start, every %.2f us over %.3f ms, at pulse photocurrents 0, then 2^(1/6) apart "
+      "from 1/8 of the lock threshold %.4g nA to the module's scope (module %d: %zu, to %.1f x "
+      "it)\n"
       "  per module (bound = worst + grid margin + sampling margin): %s\n"
       "  module %d: %.3f + %.3f + %.3f = %.3f counts\n"
       "bound = transient %.3f + steady %.3f = %.3f counts",
       s.fidelity.c_str(), format_time(window_min).c_str(), window_derivation.c_str(),
       s.swing_counts, lsb * 1e3, poles.c_str(), chain.order, chain.corner_hz, s.residual,
       s.swing_counts, s.transient_counts, counts, format_time(s.settle_time).c_str(),
-      s.fidelity.c_str(), d.settle_s * 1e3, d.sample_step_s * 1e6, d.window_s * 1e3,
-      d.pulse_a.size(), lock * 1e9, d.pulse_a.back() / lock, per_module.c_str(), worst_module,
+      table_top * 1e6, responsivity, sc.world.arm_albedo, obstacle_albedo, floor_m * 1e3,
+      scope.c_str(), s.fidelity.c_str(), d.settle_s * 1e3, d.sample_step_s * 1e6,
+      d.window_s * 1e3, lock * 1e9, worst_module, d.pulse_a.size(), d.pulse_a.back() / lock,
+      per_module.c_str(), worst_module,
       d.worst, d.grid_margin, d.sampling_margin, d.bound, s.transient_counts, s.steady_counts,
       s.bound_counts);
   s.derivation = buf;

@@ -40,6 +40,12 @@ namespace skinsim::hardware_models {
 
 // Seed of the optics ray bundle when a caller has none (the scenario's run seed otherwise).
 inline constexpr std::uint64_t kDefaultOpticsSeed = 1989;
+// A bundle's rays start this far ahead of the LED along its axis (and shadow rays this far
+// off the surface they leave), so they do not meet the surface they leave.
+inline constexpr double kRayStartOffset_m = 1e-5;
+// The bundle's frame about an LED axis a (unit): its ray (x, y, z) points along
+// x e1 + y e2 + z a, e1 = bundle_e1(a), e2 = a x e1.
+Eigen::Vector3d bundle_e1(const Eigen::Vector3d& a);
 
 // Light from one LED towards one detector, split by path.
 struct Coupling {
