@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <vector>
 #include <numbers>
+#include <vector>
 
 #include "skinsim/core/rng.h"
 #include "skinsim/core/units.h"
@@ -109,10 +109,11 @@ TEST(OwnCouplingBound, NoPoseWithABoxBeyondTheFloorExceedsTheModuleCeiling) {
   // quarter of module 4's).
   const SelfView self = self_view(optics, layout, arm, arm_albedo, 0.01);
   for (std::size_t m = 0; m < ceiling.size(); ++m) {
-    std::printf("module %zu: ceiling %.4g /m^2 (pair %d; nearest countable hit %.3f mm), arm "
-                "alone at most %.4g /m^2 (pair %d at theta2 %.2f deg)\n",
-                m, ceiling[m].per_m2, ceiling[m].pair, ceiling[m].nearest_r_m * 1e3,
-                self.per_m2[m], self.pair[m], self.theta2_deg[m]);
+    std::printf(
+        "module %zu: ceiling %.4g /m^2 (pair %d; nearest countable hit %.3f mm), arm "
+        "alone at most %.4g /m^2 (pair %d at theta2 %.2f deg)\n",
+        m, ceiling[m].per_m2, ceiling[m].pair, ceiling[m].nearest_r_m * 1e3, self.per_m2[m],
+        self.pair[m], self.theta2_deg[m]);
     EXPECT_LE(self.per_m2[m], ceiling[m].per_m2);
   }
   // The tail pairs look along the upper arm where the links overlap: brighter than any box.

@@ -12,14 +12,14 @@
 #include <thread>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "skinsim/checks/consistency.h"
 #include "skinsim/hardware_models/adc.h"
 #include "skinsim/hardware_models/envelope_tables.h"
 #include "skinsim/hardware_models/hardware_model.h"
-#include "skinsim/checks/consistency.h"
 #include "skinsim/hardware_models/optics.h"
 #include "skinsim/hardware_models/optics_bound.h"
-#include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/hardware_models/receiver_blocks.h"
+#include "skinsim/hardware_models/skin_layout.h"
 #include "skinsim/scenario/scenario.h"
 #include "skinsim/scheduler/timing_model.h"
 
@@ -252,7 +252,8 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
     const double ceiling_a = responsivity * ceilings.at(m).per_m2;
     if (std::isfinite(ceiling_a)) top[m] = std::max(top[m], ceiling_a);
     char b[200];
-    std::snprintf(b, sizeof b, "%s%zu: %.4g /m^2 (pair %d, nearest countable hit %.2f mm) = %.4g uA",
+    std::snprintf(b, sizeof b,
+                  "%s%zu: %.4g /m^2 (pair %d, nearest countable hit %.2f mm) = %.4g uA",
                   m ? ", " : "", m, ceilings[m].per_m2, ceilings[m].pair,
                   ceilings[m].nearest_r_m * 1e3, ceiling_a * 1e6);
     scope += b;
@@ -327,11 +328,10 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
       s.swing_counts, lsb * 1e3, poles.c_str(), chain.order, chain.corner_hz, s.residual,
       s.swing_counts, s.transient_counts, counts, format_time(s.settle_time).c_str(),
       table_top * 1e6, responsivity, sc.world.arm_albedo, obstacle_albedo, floor_m * 1e3,
-      scope.c_str(), s.fidelity.c_str(), d.settle_s * 1e3, d.sample_step_s * 1e6,
-      d.window_s * 1e3, lock * 1e9, worst_module, d.pulse_a.size(), d.pulse_a.back() / lock,
-      per_module.c_str(), worst_module,
-      d.worst, d.grid_margin, d.sampling_margin, d.bound, s.transient_counts, s.steady_counts,
-      s.bound_counts);
+      scope.c_str(), s.fidelity.c_str(), d.settle_s * 1e3, d.sample_step_s * 1e6, d.window_s * 1e3,
+      lock * 1e9, worst_module, d.pulse_a.size(), d.pulse_a.back() / lock, per_module.c_str(),
+      worst_module, d.worst, d.grid_margin, d.sampling_margin, d.bound, s.transient_counts,
+      s.steady_counts, s.bound_counts);
   s.derivation = buf;
   if (s.steady_counts > counts)
     s.derivation += "\nthe steady term alone exceeds " + std::to_string(counts) +
