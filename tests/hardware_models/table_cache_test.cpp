@@ -155,8 +155,10 @@ class LoadTablesCache : public ::testing::Test {
   void SetUp() override {
     dir_ = temp_dir("load");
     ::setenv("SKINSIM_CACHE_DIR", dir_.c_str(), 1);
-    p_.rel_tol = 1e-3;
-    p_.abs_tol = 1e-5;
+    // 10x looser than the defaults (rel 1e-3 made CVODE diverge at an ambient the grid's
+    // refinement probes: a NumericalError, as it should be).
+    p_.rel_tol = 1e-4;
+    p_.abs_tol = 1e-6;
     p_ = hm::with_calibrated_gain(p_, m_);
     file_ = env::tables_cache_file(p_, m_);
     key_ = env::tables_cache_key(p_, m_);
