@@ -18,6 +18,7 @@
 #include "skinsim/models/cspace.h"
 #include "skinsim/models/world.h"
 #include "skinsim/report/obstacle_map.h"
+#include "skinsim/report/traced_series.h"
 #include "skinsim/report/viewer_read.h"
 #include "skinsim/traces/gnuplot.h"
 #include "skinsim/traces/gzip.h"
@@ -179,10 +180,12 @@ void add_box(std::vector<std::vector<double>>& rows, const models::LinkBox& b) {
 }
 
 // The pairs each module had lit at each of the times `at_ns` (ascending): for each time the
-// last sample of each module at or before it, (module, pair, sensing). One streamed pass
-// over adc_samples.csv (or .gz), four columns, nothing kept but the last pair per module.
+// last sample of each module at or before it, (module, pair, sensing). One pass over the
+// samples (the run's own records, or adc_samples.csv or .gz streamed, four columns),
+// nothing kept but the last pair per module.
 using LitPairs = std::vector<std::vector<std::array<int, 3>>>;
-LitPairs lit_pairs(const fs::path& adc, const std::vector<std::int64_t>& at_ns) {
+LitPairs lit_pairs(const fs::path& adc, const TracedSeries* tap,
+                   const std::vector<std::int64_t>& at_ns) {
   LitPairs out(at_ns.size());
   std::map<int, std::array<int, 3>> last;  // by module: ordered
   std::size_t k = 0;
@@ -190,12 +193,19 @@ LitPairs lit_pairs(const fs::path& adc, const std::vector<std::int64_t>& at_ns) 
     for (; k < at_ns.size() && at_ns[k] < t; ++k)
       for (const auto& [m, p] : last) out[k].push_back(p);
   };
-  for_each_row(adc, {{"time_ns"}, {"module"}, {"pair"}, {"sensing"}},
-               [&](const std::vector<std::int64_t>& r) {
-                 close_until(r[0]);
-                 const int m = static_cast<int>(r[1]);
-                 last[m] = {m, static_cast<int>(r[2]), static_cast<int>(r[3])};
-               });
+  const auto sample = [&](std::int64_t t, int m, int pair, int sensing) {
+    close_until(t);
+    last[m] = {m, pair, sensing};
+  };
+  if (tap && tap->lit_pairs_exact()) {
+    tap->for_each_sample(sample);
+  } else {
+    for_each_row(adc, {{"time_ns"}, {"module"}, {"pair"}, {"sensing"}},
+                 [&](const std::vector<std::int64_t>& r) {
+                   sample(r[0], static_cast<int>(r[1]), static_cast<int>(r[2]),
+                          static_cast<int>(r[3]));
+                 });
+  }
   close_until(std::numeric_limits<std::int64_t>::max());
   return out;
 }
@@ -203,7 +213,8 @@ LitPairs lit_pairs(const fs::path& adc, const std::vector<std::int64_t>& at_ns) 
 // Workspace snapshots: the arm at evenly spaced instants over the obstacles, each with its
 // time, the pair each module had lit and its beam; the target poses as ghosts.
 std::string workspace_script(const scenario::Scenario& s, const fs::path& dir,
-                             const tr::SignalTrace& sig, const std::optional<fs::path>& adc) {
+                             const tr::SignalTrace& sig, const std::optional<fs::path>& adc,
+                             const TracedSeries* tap) {
   using namespace plot_style;
   const models::World world(s.world, s.arm.geometry);
   const models::ArmKinematics& kin = world.kinematics();
@@ -236,7 +247,7 @@ std::string workspace_script(const scenario::Scenario& s, const fs::path& dir,
   const auto row_of = [&](std::size_t k) { return snaps == 1 ? 0 : k * (n - 1) / (snaps - 1); };
   std::vector<std::int64_t> snap_ns;
   for (std::size_t k = 0; k < snaps; ++k) snap_ns.push_back(time.ints[row_of(k)]);
-  const LitPairs lit = adc ? lit_pairs(*adc, snap_ns) : LitPairs(snaps);
+  const LitPairs lit = adc ? lit_pairs(*adc, tap, snap_ns) : LitPairs(snaps);
   std::string labels;
   for (std::size_t k = 0; k < snaps; ++k) {
     const std::size_t i = row_of(k);
@@ -294,17 +305,18 @@ std::string workspace_script(const scenario::Scenario& s, const fs::path& dir,
 }  // namespace
 
 std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s, const fs::path& dir,
-                                         const RunVerdict& v) {
+                                         const RunVerdict& v, const TracedSeries* tap) {
   const tr::SignalTrace sig = tr::read_signal_trace(dir / "signals.csv");
   const tr::SignalTrace plan = tr::read_signal_trace(dir / "planner.csv");
   const auto adc = tr::find_trace(dir, "adc_samples.csv");  // plain or .gz
   return {{"cspace_path.gp", cspace_script(s, dir, sig, plan, v)},
-          {"workspace.gp", workspace_script(s, dir, sig, adc)}};
+          {"workspace.gp", workspace_script(s, dir, sig, adc, tap)}};
 }
 
-void write_run_plots(const scenario::Scenario& s, const fs::path& dir, const RunVerdict& v) {
+void write_run_plots(const scenario::Scenario& s, const fs::path& dir, const RunVerdict& v,
+                     const TracedSeries* tap) {
   // Each gnuplot is a process of its own: all at once (the first error is thrown).
-  const std::vector<PlotScript> scripts = run_plot_scripts(s, dir, v);
+  const std::vector<PlotScript> scripts = run_plot_scripts(s, dir, v, tap);
   std::vector<std::future<void>> runs;
   for (const auto& p : scripts)
     runs.push_back(

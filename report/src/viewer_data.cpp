@@ -13,6 +13,7 @@
 #include "skinsim/models/cspace.h"
 #include "skinsim/models/world.h"
 #include "skinsim/report/obstacle_map.h"
+#include "skinsim/report/traced_series.h"
 #include "skinsim/report/viewer_pack.h"
 #include "skinsim/report/viewer_read.h"
 #include "skinsim/traces/gzip.h"
@@ -215,7 +216,17 @@ json pack_digital(SeriesPack& pack, const fs::path& file) {
 
 }  // namespace
 
-json viewer_data(const scenario::Scenario& s, const fs::path& run_dir) {
+json viewer_data(const scenario::Scenario& s, const fs::path& run_dir, const TracedSeries* tap) {
+  json d = viewer_series(s, run_dir, tap);
+  add_viewer_summary(d, run_dir / "summary.json");
+  return d;
+}
+
+void add_viewer_summary(json& d, const fs::path& summary_file) {
+  d["summary"] = summary_json(summary_file);
+}
+
+json viewer_series(const scenario::Scenario& s, const fs::path& run_dir, const TracedSeries* tap) {
   const models::World world(s.world, s.arm.geometry);
   json d;
   d["format_version"] = 1;
@@ -228,7 +239,6 @@ json viewer_data(const scenario::Scenario& s, const fs::path& run_dir) {
   d["obstacles"] = obstacles_json(world);
   d["skin"] = skin_json(s);
   d["cspace"] = cspace_json(s);
-  d["summary"] = summary_json(run_dir / "summary.json");
   SeriesPack pack;
   std::vector<std::string> modes;
   pack_signals(pack, run_dir / "signals.csv", modes);
@@ -238,10 +248,17 @@ json viewer_data(const scenario::Scenario& s, const fs::path& run_dir) {
   const auto adc = tr::find_trace(run_dir, "adc_samples.csv");
   d["has_adc"] = adc.has_value();
   throw_if_interrupted();  // each large trace read is a poll point (core/interrupt.h)
-  if (adc) pack_samples(pack, *adc, d["skin"]["pairs_per_module"]);
+  // The run's own records when they read as the files would (traced_series.h).
+  if (adc && tap && tap->adc_exact())
+    tap->add_samples(pack);
+  else if (adc)
+    pack_samples(pack, *adc, d["skin"]["pairs_per_module"]);
   throw_if_interrupted();
   const auto vcd = tr::find_trace(run_dir, "digital.vcd");
-  d["digital"] = vcd ? pack_digital(pack, *vcd) : json::array();
+  if (vcd && tap && tap->vcd_exact())
+    d["digital"] = tap->add_digital(pack);
+  else
+    d["digital"] = vcd ? pack_digital(pack, *vcd) : json::array();
   throw_if_interrupted();
   d["modes"] = modes;
   d["pack"] = pack.finish();

@@ -28,6 +28,21 @@ void IntSeries::push(std::int64_t v) {
   ++count_;
 }
 
+bool IntSeries::Reader::next(std::int64_t& value) {
+  const std::string& b = s_.bytes_;
+  if (at_ >= b.size()) return false;
+  std::uint64_t z = 0;
+  for (int shift = 0; at_ < b.size(); shift += 7) {
+    const auto c = static_cast<unsigned char>(b[at_++]);
+    z |= static_cast<std::uint64_t>(c & 0x7f) << shift;
+    if (c < 0x80) break;
+  }
+  const auto v = static_cast<std::int64_t>((z >> 1) ^ (~(z & 1) + 1));  // zigzag undone
+  prev_ = s_.delta_ ? prev_ + v : v;
+  value = prev_;
+  return true;
+}
+
 struct SeriesPack::Deflater {
   z_stream s{};
 };
@@ -63,13 +78,17 @@ void SeriesPack::deflate_pending(bool finish) {
 }
 
 void SeriesPack::add(IntSeries&& s) {
+  add(static_cast<const IntSeries&>(s));
+  s.bytes_ = std::string();
+}
+
+void SeriesPack::add(const IntSeries& s) {
   append(s.bytes_);
   series_.push_back({{"name", s.name_},
                      {"kind", "varint"},
                      {"count", s.count_},
                      {"delta", s.delta_},
                      {"scale", s.scale_}});
-  s.bytes_ = std::string();
 }
 
 void SeriesPack::add_ints(const std::string& name, const std::vector<std::int64_t>& values,

@@ -47,12 +47,13 @@ std::string viewer_html(const nlohmann::json& data) { return page_text(data_text
 
 void write_viewer(const scenario::Scenario& s, const std::filesystem::path& run_dir,
                   const std::filesystem::path& file) {
-  std::string data;
-  {  // the data as JSON and as text are not held at once (a 600 s run: 33 MB each)
-    const nlohmann::json d = viewer_data(s, run_dir);
-    data = data_text(d);
-  }
-  traces::write_file_atomic(file, page_text(data));
+  write_viewer_page(viewer_data(s, run_dir), file);
+}
+
+void write_viewer_page(nlohmann::json&& data, const std::filesystem::path& file) {
+  std::string text = data_text(data);
+  data = nlohmann::json();  // the data as JSON and as text are not held at once (600 s: 33 MB)
+  traces::write_file_atomic(file, page_text(text));
 }
 
 }  // namespace skinsim::report

@@ -8,6 +8,8 @@
 #include "skinsim/core/error.h"
 #include "skinsim/report/obstacle_map.h"
 #include "skinsim/report/run_plots.h"
+#include "skinsim/report/traced_series.h"
+#include "skinsim/report/viewer_data.h"
 #include "skinsim/report/viewer_page.h"
 #include "skinsim/scenario/load.h"
 #include "skinsim/scheduler/compiled_model.h"
@@ -97,6 +99,11 @@ void Simulation::set_output(const std::optional<std::filesystem::path>& out, boo
 scheduler::CosimSession& Simulation::session() {
   if (!session_) {
     if (result_) throw InputError("the run is finished");
+    // The viewer and the plots take the ADC samples and VCD values as they are written.
+    if (out_ && (options_.plots || options_.viewer)) {
+      traced_ = std::make_unique<report::TracedSeries>(initial_);
+      options_.cosim.trace_tap = traced_.get();
+    }
     session_ =
         std::make_unique<scheduler::CosimSession>(initial_, options_.cosim, out_.get(), model_);
     if (watch_) watch_->attach(session_->kernel());
@@ -231,6 +238,13 @@ const SimulationResult& Simulation::finish(bool run_to_end) {
     if (watch_) watch_->detach();
   }
   std::future<void> plots;  // drawn while the summary and the viewer are written
+  // The viewer's data but its summary, packed on a thread of its own while the traces are
+  // hashed (not in wall_time_s: it overlaps the summary and the plots).
+  std::future<nlohmann::json> viewer;
+  if (out_ && !r.failed() && options_.viewer)
+    viewer = std::async(std::launch::async, [this] {
+      return report::viewer_series(initial_, out_->staging(), traced_.get());
+    });
   if (!r.failed()) {
     WallTimer timer{wall_s_};
     write_outputs(r, plots);
@@ -239,8 +253,11 @@ const SimulationResult& Simulation::finish(bool run_to_end) {
   if (!r.failed()) r.summary["wall_time_s"] = wall_s_;
   if (out_ && !r.failed()) {
     out_->write("summary.json", traces::json_text(r.summary));
-    // Reads the traces and summary.json back from the staging folder (not in wall_time_s).
-    if (options_.viewer) report::write_viewer(initial_, out_->staging(), out_->path("viewer.html"));
+    if (viewer.valid()) {
+      nlohmann::json d = viewer.get();
+      report::add_viewer_summary(d, out_->staging() / "summary.json");
+      report::write_viewer_page(std::move(d), out_->path("viewer.html"));
+    }
     if (plots.valid()) plots.get();  // a plot's error is the run's
     out_->commit();
     r.out = out_->final_dir();
@@ -267,8 +284,8 @@ void Simulation::write_outputs(SimulationResult& r, std::future<void>& plots) {
         v.cause = "leg " + std::to_string(i) + " " + legs[i].value("result", std::string()) + ": " +
                   legs[i].value("reason", std::string());
     // Plots are not traces: the hash below and the viewer do not wait for them.
-    plots = std::async(std::launch::async, [&now_sc, dir = out_->staging(), v] {
-      report::write_run_plots(now_sc, dir, v);
+    plots = std::async(std::launch::async, [this, &now_sc, dir = out_->staging(), v] {
+      report::write_run_plots(now_sc, dir, v, traced_.get());
     });
   }
   if (out_) r.summary["trace_sha256"] = traces::trace_sha256(out_->staging());

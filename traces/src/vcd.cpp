@@ -147,9 +147,14 @@ void VcdWriter::write_header() {
     }
     n->signals.push_back(i);
   }
-  std::function<void(const Node&)> emit = [&](const Node& n) {
+  header_position_.assign(signals_.size(), 0);
+  std::size_t position = 0;
+  std::function<void(const Node&, const std::string&)> emit = [&](const Node& n,
+                                                                  const std::string& path) {
     for (std::size_t i : n.signals) {
       const Signal& s = signals_[i];
+      header_position_[i] = position++;
+      if (listener_) listener_->vcd_variable(path + s.name, s.width, s.real);
       h += std::string(s.real ? "$var real " : "$var wire ") + std::to_string(s.width) + " " +
            s.id + " " + s.name;
       if (s.width > 1 && !s.real) h += " [" + std::to_string(s.width - 1) + ":0]";
@@ -157,13 +162,17 @@ void VcdWriter::write_header() {
     }
     for (const auto& c : n.children) {
       h += "$scope module " + c->name + " $end\n";
-      emit(*c);
+      emit(*c, path + c->name + ".");
       h += "$upscope $end\n";
     }
   };
-  emit(root);
+  emit(root, "");
   h += "$upscope $end\n$enddefinitions $end\n#0\n$dumpvars\n";
-  for (const auto& s : signals_) h += value_text(s, s.value) + "\n";
+  for (std::size_t i = 0; i < signals_.size(); ++i) {
+    const Signal& s = signals_[i];
+    h += value_text(s, s.value) + "\n";
+    if (listener_ && !s.real) listener_->vcd_value(header_position_[i], 0, s.value);
+  }
   h += "$end\n";
   file_->write(h);
   header_written_ = true;
@@ -183,6 +192,7 @@ void VcdWriter::flush_pending() {
     } else {
       if (s.pending == s.value) continue;
       s.value = s.pending;
+      if (listener_) listener_->vcd_value(header_position_[i], current_time_ns_, s.value);
     }
     append_value(out_, s);
   }

@@ -55,8 +55,9 @@ Run::Run(const scenario::Scenario& sc, const CosimOptions& options, traces::Outp
     host_.end_leg(result, reason);
   };
   if (out)
-    traces_ = std::make_unique<RunTraces>(*out, sc, plant_.skin, options_.held_reference,
-                                          options_.full_traces, kernel_);
+    traces_ =
+        std::make_unique<RunTraces>(*out, sc, plant_.skin, options_.held_reference,
+                                    options_.full_traces, kernel_, nullptr, options_.trace_tap);
   if (!sc.faults.empty()) make_fault_injector();
   if (traces_) {
     senscon_.trace_to(traces_.get());

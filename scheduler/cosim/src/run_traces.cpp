@@ -38,17 +38,34 @@ class EventTraceObserver : public KernelObserver {
   const FaultInjector* faults_;
   traces::EventRecord record_;
 };
+
+// The VCD writer's listener, handing on to a TraceTap (which knows no traces type).
+class VcdToTap : public traces::VcdListener {
+ public:
+  explicit VcdToTap(TraceTap& tap) : tap_(tap) {}
+  void vcd_variable(const std::string& name, int width, bool real) override {
+    tap_.vcd_variable(name, width, real);
+  }
+  void vcd_value(std::size_t variable, std::int64_t time_ns, std::uint64_t value) override {
+    tap_.vcd_value(variable, time_ns, value);
+  }
+
+ private:
+  TraceTap& tap_;
+};
 }  // namespace
 
 RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
-                     bool held_reference, bool full, Kernel& kernel, const FaultInjector* faults)
+                     bool held_reference, bool full, Kernel& kernel, const FaultInjector* faults,
+                     TraceTap* tap)
     : out_(out),
       full_(full),
       vcd_name_(full ? "digital.vcd" : "digital.vcd.gz"),
       writer_(full ? nullptr : std::make_unique<traces::BackgroundWriter>()),
       kernel_(kernel),
       skin_(skin),
-      held_reference_(held_reference) {
+      held_reference_(held_reference),
+      tap_(tap) {
   // The high-rate traces: compressed on the writer thread unless full.
   const traces::FileOptions bulk{.gzip = !full, .writer = writer_.get()};
   const std::string gz = full ? "" : ".gz";
@@ -104,6 +121,10 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
     events_ = std::make_unique<traces::EventTraceWriter>(
         out.path("trace.events" + gz), traces::EventTraceOptions{.compact = !full, .file = bulk});
   vcd_ = std::make_unique<traces::VcdWriter>(out.path(vcd_name_), "skinsim", bulk);
+  if (tap_) {
+    vcd_tap_ = std::make_unique<VcdToTap>(*tap_);
+    vcd_->set_listener(vcd_tap_.get());
+  }
   mux_addr_ = vcd_->add_signal("senscon", "mux_addr", 4);
   module_select_ = vcd_->add_signal("senscon", "module_select", 3);
   adc_busy_ = vcd_->add_signal("senscon", "adc_busy", 1);
@@ -145,6 +166,8 @@ void RunTraces::sample(const hardware_models::AdcSample& smp, bool sensing,
     s.add_real(h.voltage_v).add_real(h.error_counts).add_int(h.input_changed ? 1 : 0);
   }
   s.end_row();
+  if (tap_)
+    tap_->adc_sample(smp.time.count_ns(), smp.module, smp.pair, smp.code, smp.voltage_v, sensing);
   if (smp.module >= 0 && smp.module < skin_.modules()) {
     const auto m = static_cast<std::size_t>(smp.module);
     vcd_real(smp.time, analog_[m], smp.voltage_v);

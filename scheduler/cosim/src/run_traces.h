@@ -16,6 +16,7 @@
 #include "faults.h"
 #include "skinsim/controller/planner.h"
 #include "skinsim/scheduler/event_kernel.h"
+#include "skinsim/scheduler/trace_tap.h"
 #include "skinsim/traces/background_writer.h"
 #include "skinsim/traces/event_trace.h"
 #include "skinsim/traces/output_dir.h"
@@ -36,8 +37,10 @@ class RunTraces {
   // sim.event_trace); `held_reference` adds its columns to adc_samples.csv. `full`: the
   // full traces (CosimOptions::full_traces), else the compact ones on a writer thread.
   // `faults` (may be null) adds each fault window event's description to its record.
+  // `tap` (may be null) is told the ADC samples and VCD values as they are written.
   RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const SkinModel& skin,
-            bool held_reference, bool full, Kernel& kernel, const FaultInjector* faults = nullptr);
+            bool held_reference, bool full, Kernel& kernel, const FaultInjector* faults = nullptr,
+            TraceTap* tap = nullptr);
   // From now on the fault window events carry `faults`' descriptions.
   void describe_faults(const FaultInjector* faults);
   RunTraces(const RunTraces&) = delete;
@@ -85,6 +88,8 @@ class RunTraces {
   std::vector<traces::VcdSignal> digital_, analog_, code_;  // per module
   std::optional<SimTime> busy_falls_at_;                    // end of the conversion in progress
   std::unique_ptr<KernelObserver> observer_;                // feeds events_ (an EventTraceObserver)
+  TraceTap* tap_;
+  std::unique_ptr<traces::VcdListener> vcd_tap_;  // passes the VCD's values on to tap_
   std::string last_planner_row_;
 };
 

@@ -27,14 +27,18 @@ struct PlotScript {
   std::string text;
 };
 
+class TracedSeries;
+
 // Writes the plots' data files into `dir` (from signals.csv, planner.csv, adc_samples.csv
-// there) and returns the scripts, not yet run (the tests read them).
+// there; the samples from `tap` instead when given, traced_series.h) and returns the
+// scripts, not yet run (the tests read them).
 std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s,
-                                         const std::filesystem::path& dir, const RunVerdict& v);
+                                         const std::filesystem::path& dir, const RunVerdict& v,
+                                         const TracedSeries* tap = nullptr);
 
 // The same, run through gnuplot: cspace_path.png/.svg and workspace.png in `dir`. Throws
 // traces::GnuplotError or InputError.
 void write_run_plots(const scenario::Scenario& s, const std::filesystem::path& dir,
-                     const RunVerdict& v);
+                     const RunVerdict& v, const TracedSeries* tap = nullptr);
 
 }  // namespace skinsim::report

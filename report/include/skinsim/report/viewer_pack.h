@@ -21,6 +21,18 @@ class IntSeries {
   IntSeries(std::string name, bool delta, double scale = 1.0)
       : name_(std::move(name)), delta_(delta), scale_(scale) {}
   void push(std::int64_t v);
+  std::size_t count() const { return count_; }
+  // Reads the values pushed back, in order (decoded from the packed bytes).
+  class Reader {
+   public:
+    explicit Reader(const IntSeries& s) : s_(s) {}
+    bool next(std::int64_t& value);
+
+   private:
+    const IntSeries& s_;
+    std::size_t at_ = 0;
+    std::int64_t prev_ = 0;
+  };
 
  private:
   friend class SeriesPack;
@@ -37,8 +49,9 @@ class SeriesPack {
   SeriesPack(const SeriesPack&) = delete;
   SeriesPack& operator=(const SeriesPack&) = delete;
   ~SeriesPack();
-  // A series built by IntSeries.
+  // A series built by IntSeries (its bytes are freed; the const one is copied).
   void add(IntSeries&& series);
+  void add(const IntSeries& series);
   // An integer series; `delta`: stored as differences (time stamps); `scale`: the page
   // multiplies each value by it (1e-9: ns to s).
   void add_ints(const std::string& name, const std::vector<std::int64_t>& values, bool delta,

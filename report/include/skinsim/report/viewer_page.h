@@ -17,5 +17,7 @@ std::string viewer_html(const nlohmann::json& data);
 // Reads the run folder `run_dir` and writes the page to `file` (atomically).
 void write_viewer(const scenario::Scenario& s, const std::filesystem::path& run_dir,
                   const std::filesystem::path& file);
+// Writes the page of `data` (viewer_data.h; freed once it is text) to `file` (atomically).
+void write_viewer_page(nlohmann::json&& data, const std::filesystem::path& file);
 
 }  // namespace skinsim::report

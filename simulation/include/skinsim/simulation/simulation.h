@@ -38,6 +38,9 @@ class StallWatch;
 }
 
 namespace skinsim {
+namespace report {
+class TracedSeries;
+}
 
 struct SimulationOptions {
   // The output folder (none: no traces, no plots, no files; an empty path is refused as by
@@ -134,6 +137,9 @@ class Simulation {
   std::unique_ptr<scheduler::StallWatch> watch_;
   std::shared_ptr<const scheduler::CompiledModel> model_;
   std::unique_ptr<traces::OutputDir> out_;
+  // The viewer's and the plots' series, packed as the traces are written (outlives the
+  // session, which feeds it).
+  std::unique_ptr<report::TracedSeries> traced_;
   mutable std::unique_ptr<scheduler::CosimSession> session_;
   std::vector<SimulationEdit> edits_;
   std::optional<SimulationResult> result_;

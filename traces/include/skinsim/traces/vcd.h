@@ -37,6 +37,19 @@ struct VcdSignal {
   std::size_t index = 0;
 };
 
+// Told what the file says as it is written, as numbers (a reader of the run's records need
+// not parse the file back: report::TracedSeries).
+class VcdListener {
+ public:
+  virtual ~VcdListener() = default;
+  // Each $var of the header, in the file's order, before any value: its dotted name below
+  // the top scope ("senscon.mux_addr"), width and whether it is real.
+  virtual void vcd_variable(const std::string& name, int width, bool real) = 0;
+  // A value line of a non-real variable (`variable`: its position in the header), at
+  // time_ns; the $dumpvars values at 0 come first.
+  virtual void vcd_value(std::size_t variable, std::int64_t time_ns, std::uint64_t value) = 0;
+};
+
 class VcdWriter {
  public:
   explicit VcdWriter(const std::filesystem::path& file, std::string top_scope = "skinsim",
@@ -57,6 +70,9 @@ class VcdWriter {
   // Writes pending changes and a final timestamp `end` (>= the last change), renames the
   // file into place.
   void finish(SimTime end);
+
+  // From now on (before the first change) `listener` hears the header and every value.
+  void set_listener(VcdListener* listener) { listener_ = listener; }
 
   // The identifier code of signal index i ("!", "\"", ..., then two characters).
   static std::string id_code(std::size_t i);
@@ -86,6 +102,8 @@ class VcdWriter {
   bool header_written_ = false;
   std::int64_t current_time_ns_ = 0;
   std::int64_t last_written_time_ns_ = 0;
+  VcdListener* listener_ = nullptr;
+  std::vector<std::size_t> header_position_;  // by signal index, set by write_header()
 };
 
 // A parsed VCD: signals by full dotted name ("skinsim.senscon.mux_addr") with their value

@@ -35,6 +35,7 @@
 #include "skinsim/core/sim_time.h"
 #include "skinsim/scenario/scenario.h"
 #include "skinsim/scheduler/run_status.h"
+#include "skinsim/scheduler/trace_tap.h"
 
 namespace skinsim::traces {
 class OutputDir;
@@ -89,6 +90,9 @@ struct CosimOptions {
   // Compiled hardware shared by runs (a study's cases; compiled_model.h), used when no
   // model is given: the run compiles inside its own stall watch. Changes no result.
   HardwareCache* hardware = nullptr;
+  // Told every ADC sample and VCD value as the traces are written (with an output folder;
+  // trace_tap.h); not owned, outlives the run. Changes no result and no file.
+  TraceTap* trace_tap = nullptr;
 };
 
 // What a run will cost at most, from its scenario alone: simulated seconds (sim.max_time,
