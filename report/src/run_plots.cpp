@@ -44,6 +44,9 @@ constexpr const char* kStart = "#000000";
 constexpr const char* kTarget = "#e6a100";  // viridis 1.0, darkened to show on white
 }  // namespace plot_style
 
+// The scripts of run_plot_scripts, in its order.
+constexpr std::array<const char*, 2> kPlotScriptNames{"cspace_path.gp", "workspace.gp"};
+
 // Column `name` of `t`, or an error naming the file.
 const tr::SignalColumn& column(const tr::SignalTrace& t, const char* name, const char* file) {
   const int i = t.find(name);
@@ -309,18 +312,42 @@ std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s, const fs::
   const tr::SignalTrace sig = tr::read_signal_trace(dir / "signals.csv");
   const tr::SignalTrace plan = tr::read_signal_trace(dir / "planner.csv");
   const auto adc = tr::find_trace(dir, "adc_samples.csv");  // plain or .gz
-  return {{"cspace_path.gp", cspace_script(s, dir, sig, plan, v)},
-          {"workspace.gp", workspace_script(s, dir, sig, adc, tap)}};
+  return {{kPlotScriptNames[0], cspace_script(s, dir, sig, plan, v)},
+          {kPlotScriptNames[1], workspace_script(s, dir, sig, adc, tap)}};
+}
+
+struct RunPlotters::Processes {
+  std::vector<std::unique_ptr<tr::GnuplotProcess>> list;
+};
+
+RunPlotters::RunPlotters(const fs::path& dir) : processes_(std::make_unique<Processes>()) {
+  for (const char* name : kPlotScriptNames)
+    processes_->list.push_back(std::make_unique<tr::GnuplotProcess>(dir, name));
+}
+
+RunPlotters::~RunPlotters() = default;
+
+void RunPlotters::run(const fs::path& dir, const std::string& name, const std::string& script) {
+  for (auto& p : processes_->list)
+    if (p && p->script_name() == name) {
+      p->run(script);
+      return;
+    }
+  tr::run_gnuplot(dir, name, script);
 }
 
 void write_run_plots(const scenario::Scenario& s, const fs::path& dir, const RunVerdict& v,
-                     const TracedSeries* tap) {
+                     const TracedSeries* tap, RunPlotters* plotters) {
   // Each gnuplot is a process of its own: all at once (the first error is thrown).
   const std::vector<PlotScript> scripts = run_plot_scripts(s, dir, v, tap);
   std::vector<std::future<void>> runs;
   for (const auto& p : scripts)
-    runs.push_back(
-        std::async(std::launch::async, [&dir, &p] { tr::run_gnuplot(dir, p.name, p.text); }));
+    runs.push_back(std::async(std::launch::async, [&dir, &p, plotters] {
+      if (plotters)
+        plotters->run(dir, p.name, p.text);
+      else
+        tr::run_gnuplot(dir, p.name, p.text);
+    }));
   for (auto& r : runs) r.wait();
   for (auto& r : runs) r.get();
 }

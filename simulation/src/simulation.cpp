@@ -88,7 +88,10 @@ void Simulation::set_output(const std::optional<std::filesystem::path>& out, boo
   // The folder's rule is checked before anything changes: a refused folder keeps the old.
   std::unique_ptr<traces::OutputDir> dir;
   if (out) dir = std::make_unique<traces::OutputDir>(*out, traces::run_output_rule(force));
+  plotters_.reset();  // before the folder they draw in
   out_ = std::move(dir);
+  // gnuplot's start-up and font set-up while the run simulates (traces::GnuplotProcess).
+  if (out_ && plots) plotters_ = std::make_unique<report::RunPlotters>(out_->staging());
   options_.out = out;
   options_.force = force;
   options_.plots = plots;
@@ -262,6 +265,7 @@ const SimulationResult& Simulation::finish(bool run_to_end) {
     out_->commit();
     r.out = out_->final_dir();
   } else if (out_) {
+    plotters_.reset();
     out_->discard();  // a failed run writes nothing
   }
   result_ = std::move(r);
@@ -285,7 +289,7 @@ void Simulation::write_outputs(SimulationResult& r, std::future<void>& plots) {
                   legs[i].value("reason", std::string());
     // Plots are not traces: the hash below and the viewer do not wait for them.
     plots = std::async(std::launch::async, [this, &now_sc, dir = out_->staging(), v] {
-      report::write_run_plots(now_sc, dir, v, traced_.get());
+      report::write_run_plots(now_sc, dir, v, traced_.get(), plotters_.get());
     });
   }
   if (out_) r.summary["trace_sha256"] = traces::trace_sha256(out_->staging());

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <random>
 
 #include "skinsim/core/error.h"
+#include "skinsim/report/traced_series.h"
 #include "skinsim/report/viewer_data.h"
 #include "skinsim/report/viewer_pack.h"
 #include "skinsim/report/viewer_page.h"
@@ -145,6 +147,57 @@ TEST(ViewerPack, SeriesComeBackExactlyThroughZlibAndBase64) {
   }
   EXPECT_EQ(decode_varints(bytes, pos, s[3]["count"], true), values);
   EXPECT_EQ(pos, bytes.size());
+}
+
+// IntSeries::Reader (the plots' pass over the run's own samples) against the values pushed
+// and the page's decoder.
+TEST(ViewerPack, IntSeriesReadsBackWhatWasPushed) {
+  std::mt19937_64 rng(23);
+  std::vector<std::int64_t> values{0, -1, 1, (1ll << 62), -(1ll << 62)};
+  for (int i = 0; i < 3000; ++i) values.push_back(static_cast<std::int64_t>(rng() >> (rng() % 64)));
+  for (const bool delta : {false, true}) {
+    IntSeries s("x", delta);
+    for (const auto v : values) s.push(v);
+    std::vector<std::int64_t> back;
+    IntSeries::Reader r(s);
+    for (std::int64_t v = 0; r.next(v);) back.push_back(v);
+    EXPECT_EQ(back, values);
+    EXPECT_EQ(s.count(), values.size());
+  }
+}
+
+// The run's own samples: the same series as pack_samples of the file, and a value the file
+// cannot give back (NaN) or a pair out of range hands the readers back to the files.
+TEST(TracedSeries, SamplesPackAsTheFileWouldAndOddValuesDeferToIt) {
+  const fs::path root(SKINSIM_SOURCE_DIR);
+  const scenario::Scenario s =
+      scenario::load_scenario_or_throw(root / "scenarios/paper/rectangle.yaml", {});
+  TracedSeries tap(s);
+  tap.adc_sample(1000, 0, 3, 17, 1.234567891, true);
+  tap.adc_sample(2000, 4, 15, 255, -0.0, false);
+  EXPECT_TRUE(tap.adc_exact());
+  EXPECT_TRUE(tap.lit_pairs_exact());
+  std::vector<std::array<std::int64_t, 4>> seen;
+  tap.for_each_sample([&](std::int64_t t, int m, int p, int on) { seen.push_back({t, m, p, on}); });
+  EXPECT_EQ(seen, (std::vector<std::array<std::int64_t, 4>>{{1000, 0, 3, 1}, {2000, 4, 15, 0}}));
+  SeriesPack pack;
+  tap.add_samples(pack);
+  const json j = pack.finish();
+  const std::string bytes = inflate(unbase64(j["data"]));
+  std::size_t pos = 0;
+  const auto& series = j["series"];
+  ASSERT_EQ(series.size(), 5u);
+  EXPECT_EQ(series[3]["name"], "adc.v");
+  std::vector<std::vector<std::int64_t>> got;
+  for (const auto& x : series) got.push_back(decode_varints(bytes, pos, x["count"], x["delta"]));
+  const int ppm = s.hardware.layout.pairs_per_module;
+  EXPECT_EQ(got[1], (std::vector<std::int64_t>{3, 4 * ppm + 15}));
+  EXPECT_EQ(got[3], (std::vector<std::int64_t>{1234568, 0}));  // llround(V * 1e6)
+  tap.adc_sample(3000, 1, 16, 0, 0.5, true);                   // pair beyond the module's
+  EXPECT_FALSE(tap.lit_pairs_exact());
+  EXPECT_TRUE(tap.adc_exact());
+  tap.adc_sample(4000, 1, 2, 0, std::nan(""), true);
+  EXPECT_FALSE(tap.adc_exact());
 }
 
 TEST(ViewerRead, ColumnsAgreeWithTheTracesLibrary) {

@@ -17,8 +17,8 @@ extern char** environ;
 namespace skinsim::traces {
 namespace fs = std::filesystem;
 
-SpawnResult spawn_and_wait(const std::vector<std::string>& args, const fs::path& stderr_file) {
-  SpawnResult result;
+int spawn_child(const std::vector<std::string>& args, const fs::path& stderr_file,
+                std::string& error) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -32,11 +32,16 @@ SpawnResult spawn_and_wait(const std::vector<std::string>& args, const fs::path&
   const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
-    result.spawn_error = std::strerror(rc);
+    error = std::strerror(rc);
     std::error_code ec;
     fs::remove(stderr_file, ec);
-    return result;
+    return -1;
   }
+  return pid;
+}
+
+SpawnResult wait_child(int pid, const fs::path& stderr_file) {
+  SpawnResult result;
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
@@ -48,6 +53,17 @@ SpawnResult spawn_and_wait(const std::vector<std::string>& args, const fs::path&
   std::error_code ec;
   fs::remove(stderr_file, ec);
   return result;
+}
+
+SpawnResult spawn_and_wait(const std::vector<std::string>& args, const fs::path& stderr_file) {
+  std::string error;
+  const int pid = spawn_child(args, stderr_file, error);
+  if (pid < 0) {
+    SpawnResult result;
+    result.spawn_error = error;
+    return result;
+  }
+  return wait_child(pid, stderr_file);
 }
 
 }  // namespace skinsim::traces

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,23 @@ struct PlotScript {
 
 class TracedSeries;
 
+// The gnuplot processes of write_run_plots started ahead (traces::GnuplotProcess), one per
+// script, in `dir`: made before the run, their start-up overlaps the simulation. Without
+// one, write_run_plots starts gnuplot when its script is ready.
+class RunPlotters {
+ public:
+  explicit RunPlotters(const std::filesystem::path& dir);
+  ~RunPlotters();  // the processes not used are ended
+  RunPlotters(const RunPlotters&) = delete;
+  RunPlotters& operator=(const RunPlotters&) = delete;
+  // Draws `script` (in `dir`) with its process started ahead, or as run_gnuplot.
+  void run(const std::filesystem::path& dir, const std::string& name, const std::string& script);
+
+ private:
+  struct Processes;
+  std::unique_ptr<Processes> processes_;
+};
+
 // Writes the plots' data files into `dir` (from signals.csv, planner.csv, adc_samples.csv
 // there; the samples from `tap` instead when given, traced_series.h) and returns the
 // scripts, not yet run (the tests read them).
@@ -38,7 +56,9 @@ std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s,
 
 // The same, run through gnuplot: cspace_path.png/.svg and workspace.png in `dir`. Throws
 // traces::GnuplotError or InputError.
+// `plotters`: the processes started ahead in `dir`.
 void write_run_plots(const scenario::Scenario& s, const std::filesystem::path& dir,
-                     const RunVerdict& v, const TracedSeries* tap = nullptr);
+                     const RunVerdict& v, const TracedSeries* tap = nullptr,
+                     RunPlotters* plotters = nullptr);
 
 }  // namespace skinsim::report

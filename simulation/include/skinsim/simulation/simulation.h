@@ -39,8 +39,9 @@ class StallWatch;
 
 namespace skinsim {
 namespace report {
+class RunPlotters;
 class TracedSeries;
-}
+}  // namespace report
 
 struct SimulationOptions {
   // The output folder (none: no traces, no plots, no files; an empty path is refused as by
@@ -137,6 +138,8 @@ class Simulation {
   std::unique_ptr<scheduler::StallWatch> watch_;
   std::shared_ptr<const scheduler::CompiledModel> model_;
   std::unique_ptr<traces::OutputDir> out_;
+  // The plots' gnuplot processes, started with the output folder (ended before it goes).
+  std::unique_ptr<report::RunPlotters> plotters_;
   // The viewer's and the plots' series, packed as the traces are written (outlives the
   // session, which feeds it).
   std::unique_ptr<report::TracedSeries> traced_;

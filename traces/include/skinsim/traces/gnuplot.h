@@ -41,6 +41,34 @@ bool gnuplot_available();
 std::string run_gnuplot(const std::filesystem::path& dir, const std::string& script_name,
                         const std::string& script);
 
+// A gnuplot started before its script exists, so that its start-up and the cairo
+// terminal's font set-up (a warm-up plot to /dev/null) overlap the work that makes the
+// script: `gnuplot -e "cd DIR; WARM-UP; reset" DIR/NAME`, DIR/NAME a fifo until run() writes
+// the script through it and puts the script file in its place. The same files, messages
+// and errors as run_gnuplot(dir, name, script); when the process cannot be used (gnuplot
+// missing, or gone before run), run() is run_gnuplot.
+class GnuplotProcess {
+ public:
+  GnuplotProcess(const std::filesystem::path& dir, std::string script_name);
+  GnuplotProcess(const GnuplotProcess&) = delete;
+  GnuplotProcess& operator=(const GnuplotProcess&) = delete;
+  // Never run: the process reads an empty script and is waited for; the fifo is removed.
+  ~GnuplotProcess();
+  // Writes `script` to DIR/NAME and has gnuplot draw it, as run_gnuplot; once.
+  std::string run(const std::string& script);
+  const std::string& script_name() const { return name_; }
+
+ private:
+  // Opens the fifo for writing once gnuplot reads it; -1 when gnuplot ended first.
+  int open_fifo();
+  void end();  // the fifo gone, the process waited for (no effect after run())
+
+  std::filesystem::path dir_, abs_dir_;  // as given (for messages), absolute (for gnuplot)
+  std::string name_;
+  int pid_ = -1;  // -1: not started, or already waited for
+  bool fifo_made_ = false;
+};
+
 // "set terminal pngcairo size W,H ...\nset output 'file'\n" (or svg) for a script.
 std::string gnuplot_terminal(PlotFormat format, int width_px, int height_px,
                              std::string_view output_file);

@@ -17,4 +17,10 @@ struct SpawnResult {
 SpawnResult spawn_and_wait(const std::vector<std::string>& args,
                            const std::filesystem::path& stderr_file);
 
+// The same in two steps: starts argv (its pid, or -1 with `error` set and the stderr file
+// removed), then waits for it and collects its status and stderr (the file removed).
+int spawn_child(const std::vector<std::string>& args, const std::filesystem::path& stderr_file,
+                std::string& error);
+SpawnResult wait_child(int pid, const std::filesystem::path& stderr_file);
+
 }  // namespace skinsim::traces
