@@ -1,6 +1,11 @@
 // Event trace writer and reader.
 #include "skinsim/traces/event_trace.h"
 
+#include <cstring>
+#include <memory>
+
+#include "skinsim/traces/background_writer.h"
+
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
 #include "skinsim/traces/gzip.h"
@@ -75,12 +80,90 @@ std::string format_event(const EventRecord& e) {
   return s;
 }
 
+namespace {
+// One event's line (with '\n') appended to `l`: v2 (compact) relative to the previous
+// event's time and sequence, or v1.
+void append_line(std::string& l, bool compact, std::int64_t time_ns, int priority,
+                 std::string_view owner, std::string_view name, std::uint64_t sequence,
+                 std::int64_t scheduled_at_ns, std::int64_t last_time_ns,
+                 std::uint64_t last_sequence) {
+  if (compact) {
+    append_int(l, time_ns - last_time_ns);
+    l += ' ';
+    append_int(l, priority);
+    l += ' ';
+    l += owner;
+    l += ' ';
+    if (owner_prefixed(owner, name))
+      l += name.substr(owner.size());
+    else
+      l += name;
+    l += ' ';
+    append_int(l, static_cast<std::int64_t>(sequence - last_sequence));
+    l += ' ';
+    append_int(l, scheduled_at_ns - last_time_ns);
+  } else {
+    append_int(l, time_ns);
+    l += ' ';
+    append_int(l, priority);
+    l += ' ';
+    l += owner;
+    l += ' ';
+    l += name;
+    l += ' ';
+    append_int(l, static_cast<std::int64_t>(sequence));
+    l += ' ';
+    append_int(l, scheduled_at_ns);
+  }
+}
+
+// The binary records the simulation thread hands to the writer thread (native layout,
+// never stored): fixed fields, then length-prefixed strings.
+template <class T>
+void put_raw(std::string& out, T v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+void put_text(std::string& out, std::string_view t) {
+  put_raw(out, static_cast<std::uint32_t>(t.size()));
+  out.append(t);
+}
+template <class T>
+T get_raw(std::string_view& in) {
+  T v;
+  std::memcpy(&v, in.data(), sizeof v);
+  in.remove_prefix(sizeof v);
+  return v;
+}
+std::string_view get_text(std::string_view& in) {
+  const auto n = get_raw<std::uint32_t>(in);
+  const std::string_view t = in.substr(0, n);
+  in.remove_prefix(n);
+  return t;
+}
+constexpr std::size_t kRecordBatchBytes = 1 << 16;
+}  // namespace
+
+// The lines' state on the writer thread: only its jobs touch it.
+struct EventTraceWriter::Formatter {
+  std::int64_t last_time_ns = 0;
+  std::uint64_t last_sequence = 0;
+  std::string line;
+};
+
 EventTraceWriter::EventTraceWriter(const fs::path& file, EventTraceOptions options)
     : file_(std::make_unique<AtomicFile>(file, options.file)), compact_(options.compact) {
   file_->write(header(compact_));
+  // With a writer thread the lines are formatted there, from binary records.
+  if (options.file.writer) {
+    writer_ = options.file.writer;
+    formatter_ = std::make_unique<Formatter>();
+    records_.reserve(kRecordBatchBytes + 4096);
+  }
 }
 
-EventTraceWriter::~EventTraceWriter() = default;
+EventTraceWriter::~EventTraceWriter() {
+  if (writer_) writer_->drain();  // its jobs use formatter_ and file_
+}
 
 void EventTraceWriter::on_event(const EventRecord& event) {
   if (!file_) throw skinsim::InputError("event trace already finished");
@@ -98,51 +181,80 @@ void EventTraceWriter::on_event(const EventRecord& event) {
                               event.name + " at " + std::to_string(event.time_ns) +
                               " ns is earlier than the previous one");
   }
-  std::string& l = line_;
-  l.clear();
-  if (compact_) {
-    append_int(l, event.time_ns - last_time_ns_);
-    l += ' ';
-    append_int(l, event.priority);
-    l += ' ';
-    l += event.owner;
-    l += ' ';
-    if (owner_prefixed(event.owner, event.name))
-      l.append(event.name, event.owner.size(), std::string::npos);
-    else
-      l += event.name;
-    l += ' ';
-    append_int(l, static_cast<std::int64_t>(event.sequence - last_sequence_));
-    l += ' ';
-    append_int(l, event.scheduled_at_ns - last_time_ns_);
+  if (writer_) {
+    std::string& r = records_;
+    put_raw(r, event.time_ns);
+    put_raw(r, event.priority);
+    put_raw(r, event.sequence);
+    put_raw(r, event.scheduled_at_ns);
+    put_text(r, event.owner);
+    put_text(r, event.name);
+    put_raw(r, static_cast<std::uint32_t>(event.payload.size()));
+    for (const auto& [k, v] : event.payload) {
+      put_text(r, k);
+      put_text(r, v);
+    }
+    if (records_.size() >= kRecordBatchBytes) post_records();
   } else {
-    append_int(l, event.time_ns);
-    l += ' ';
-    append_int(l, event.priority);
-    l += ' ';
-    l += event.owner;
-    l += ' ';
-    l += event.name;
-    l += ' ';
-    append_int(l, static_cast<std::int64_t>(event.sequence));
-    l += ' ';
-    append_int(l, event.scheduled_at_ns);
+    std::string& l = line_;
+    l.clear();
+    append_line(l, compact_, event.time_ns, event.priority, event.owner, event.name, event.sequence,
+                event.scheduled_at_ns, last_time_ns_, last_sequence_);
+    for (const auto& [k, v] : event.payload) {
+      l += ' ';
+      l += k;
+      l += '=';
+      l += v;
+    }
+    l += '\n';
+    file_->write(l);
   }
-  for (const auto& [k, v] : event.payload) {
-    l += ' ';
-    l += k;
-    l += '=';
-    l += v;
-  }
-  l += '\n';
-  file_->write(l);
   last_time_ns_ = event.time_ns;
   last_sequence_ = event.sequence;
   ++count_;
 }
 
+void EventTraceWriter::post_records() {
+  if (records_.empty()) return;
+  auto batch = std::make_shared<std::string>(std::move(records_));
+  records_ = std::string();
+  records_.reserve(kRecordBatchBytes + 4096);
+  writer_->post([batch, f = formatter_.get(), file = file_.get(), compact = compact_] {
+    std::string_view in(*batch);
+    std::string& l = f->line;
+    try {  // a job must not throw: out of memory fails the file's commit()
+      while (!in.empty()) {
+        const auto time_ns = get_raw<std::int64_t>(in);
+        const auto priority = get_raw<int>(in);
+        const auto sequence = get_raw<std::uint64_t>(in);
+        const auto scheduled_at_ns = get_raw<std::int64_t>(in);
+        const std::string_view owner = get_text(in), name = get_text(in);
+        l.clear();
+        append_line(l, compact, time_ns, priority, owner, name, sequence, scheduled_at_ns,
+                    f->last_time_ns, f->last_sequence);
+        for (auto n = get_raw<std::uint32_t>(in); n > 0; --n) {
+          l += ' ';
+          l += get_text(in);
+          l += '=';
+          l += get_text(in);
+        }
+        l += '\n';
+        file->write_on_writer(l);  // the same chunks as write() of the same lines
+        f->last_time_ns = time_ns;
+        f->last_sequence = sequence;
+      }
+    } catch (...) {
+      file->set_write_failed();
+    }
+  });
+}
+
 void EventTraceWriter::finish() {
   if (!file_) return;
+  if (writer_) {
+    post_records();
+    writer_->drain();  // every line in the file's buffer before commit() reads it
+  }
   file_->commit();
   file_.reset();
 }

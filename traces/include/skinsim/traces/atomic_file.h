@@ -36,6 +36,17 @@ class AtomicFile {
     buffer_.append(bytes);
     if (buffer_.size() >= kChunkBytes) send_chunk();
   }
+  // write() from a job on the writer thread: the same chunks, each compressed and written
+  // there at once. The caller drains the writer before commit() (which reads the buffer).
+  void write_on_writer(std::string_view bytes) {
+    buffer_.append(bytes);
+    if (buffer_.size() >= kChunkBytes) {
+      put(buffer_);
+      buffer_.clear();
+    }
+  }
+  // A writer-thread job that could not make its bytes: commit() fails.
+  void set_write_failed() { write_failed_ = true; }
   // Flushes, fsyncs and renames onto the target; throws skinsim::InputError on any I/O
   // failure (the temporary is then removed). With a writer thread, waits for its jobs.
   void commit();

@@ -75,7 +75,8 @@ struct EventTraceOptions {
   FileOptions file;      // gzip, writer thread
 };
 
-// Streams events to a file, which appears (atomically) at finish(). Throws
+// Streams events to a file, which appears (atomically) at finish(); with a writer thread
+// the lines are formatted there from binary records (the same bytes). Throws
 // skinsim::InputError for a token with white space or '=' or a time that goes backwards
 // (and, compact, a name beginning with '.').
 class EventTraceWriter : public EventSink {
@@ -87,6 +88,9 @@ class EventTraceWriter : public EventSink {
   std::size_t count() const { return count_; }
 
  private:
+  struct Formatter;
+  void post_records();  // the pending records to the writer thread, formatted there
+
   std::unique_ptr<AtomicFile> file_;
   bool compact_ = false;
   std::size_t count_ = 0;
@@ -94,6 +98,10 @@ class EventTraceWriter : public EventSink {
   std::uint64_t last_sequence_ = 0;
   std::string line_;
   std::string checked_owner_, checked_name_;  // the last tokens found valid
+  // With a writer thread (FileOptions::writer): the events as binary records, batched.
+  BackgroundWriter* writer_ = nullptr;
+  std::string records_;
+  std::unique_ptr<Formatter> formatter_;
 };
 
 // One event as a line (without '\n').
