@@ -58,11 +58,13 @@ void TracedSeries::add_samples(SeriesPack& pack) const {
   for (const IntSeries* s : {&t_, &pair_, &code_, &v_, &sensing_}) pack.add(*s);
 }
 
-nlohmann::json TracedSeries::add_digital(SeriesPack& pack) const {
-  for (const auto& s : digital_) {
+nlohmann::json TracedSeries::take_digital(SeriesPack& pack) {
+  digital_taken_ = true;
+  for (auto& s : digital_) {
     if (!s) continue;
-    pack.add(s->first);
-    pack.add(s->second);
+    pack.add(std::move(s->first));
+    pack.add(std::move(s->second));
+    s.reset();
   }
   return lines_;
 }

@@ -216,7 +216,7 @@ json pack_digital(SeriesPack& pack, const fs::path& file) {
 
 }  // namespace
 
-json viewer_data(const scenario::Scenario& s, const fs::path& run_dir, const TracedSeries* tap) {
+json viewer_data(const scenario::Scenario& s, const fs::path& run_dir, TracedSeries* tap) {
   json d = viewer_series(s, run_dir, tap);
   add_viewer_summary(d, run_dir / "summary.json");
   return d;
@@ -226,7 +226,7 @@ void add_viewer_summary(json& d, const fs::path& summary_file) {
   d["summary"] = summary_json(summary_file);
 }
 
-json viewer_series(const scenario::Scenario& s, const fs::path& run_dir, const TracedSeries* tap) {
+json viewer_series(const scenario::Scenario& s, const fs::path& run_dir, TracedSeries* tap) {
   const models::World world(s.world, s.arm.geometry);
   json d;
   d["format_version"] = 1;
@@ -256,7 +256,7 @@ json viewer_series(const scenario::Scenario& s, const fs::path& run_dir, const T
   throw_if_interrupted();
   const auto vcd = tr::find_trace(run_dir, "digital.vcd");
   if (vcd && tap && tap->vcd_exact())
-    d["digital"] = tap->add_digital(pack);
+    d["digital"] = tap->take_digital(pack);
   else
     d["digital"] = vcd ? pack_digital(pack, *vcd) : json::array();
   throw_if_interrupted();

@@ -34,11 +34,13 @@ class TracedSeries : public scheduler::TraceTap {
   // VCD variable wider than the viewer reads): the readers then take the files, and report
   // the same error as without a tap.
   bool adc_exact() const { return adc_exact_; }
-  bool vcd_exact() const { return vcd_exact_; }
+  bool vcd_exact() const { return vcd_exact_ && !digital_taken_; }
   // Adds the ADC series (pack_samples of viewer_data.cpp) to `pack`, copies.
   void add_samples(SeriesPack& pack) const;
-  // Adds the digital series (pack_digital) to `pack` and returns their "digital" lines.
-  nlohmann::json add_digital(SeriesPack& pack) const;
+  // Moves the digital series (pack_digital) into `pack`, each freed once deflated (a 600 s
+  // run holds 7 million changes), and returns their "digital" lines; once (vcd_exact()
+  // is false after).
+  nlohmann::json take_digital(SeriesPack& pack);
   // Every ADC sample's (time_ns, module, pair, sensing) in order, decoded from the series;
   // only when lit_pairs_exact() (every pair within 0..pairs_per_module - 1).
   void for_each_sample(const std::function<void(std::int64_t, int, int, int)>& f) const;
@@ -47,7 +49,7 @@ class TracedSeries : public scheduler::TraceTap {
  private:
   int pairs_per_module_;
   IntSeries t_, pair_, code_, v_, sensing_;
-  bool adc_exact_ = true, pairs_in_range_ = true, vcd_exact_ = true;
+  bool adc_exact_ = true, pairs_in_range_ = true, vcd_exact_ = true, digital_taken_ = false;
   nlohmann::json lines_ = nlohmann::json::array();
   // By header position: the bus lines' (time, value) series; none for the others.
   std::vector<std::optional<std::pair<IntSeries, IntSeries>>> digital_;

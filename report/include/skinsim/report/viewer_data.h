@@ -20,11 +20,11 @@ class TracedSeries;
 // `tap`: the run's own ADC and digital series (traced_series.h), taken instead of reading
 // adc_samples.csv and digital.vcd when they read back the same.
 nlohmann::json viewer_data(const scenario::Scenario& s, const std::filesystem::path& run_dir,
-                           const TracedSeries* tap = nullptr);
+                           TracedSeries* tap = nullptr);
 // The same in two steps: everything but "summary" (a run packs it before its summary.json
 // is written), then "summary" from summary.json (nothing when there is none).
 nlohmann::json viewer_series(const scenario::Scenario& s, const std::filesystem::path& run_dir,
-                             const TracedSeries* tap = nullptr);
+                             TracedSeries* tap = nullptr);
 void add_viewer_summary(nlohmann::json& data, const std::filesystem::path& summary_file);
 
 }  // namespace skinsim::report
