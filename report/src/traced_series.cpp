@@ -17,8 +17,23 @@ TracedSeries::TracedSeries(const scenario::Scenario& s)
       v_("adc.v", true, 1e-6),
       sensing_("adc.sensing", false) {}
 
+void TracedSeries::check_budget() {
+  if ((++records_ & 4095u) != 0 || given_up_) return;
+  std::size_t held = 0;
+  for (const IntSeries* s : {&t_, &pair_, &code_, &v_, &sensing_}) held += s->held_bytes();
+  for (const auto& d : digital_)
+    if (d) held += d->first.held_bytes() + d->second.held_bytes();
+  if (held <= kBudgetBytes) return;
+  given_up_ = true;  // the readers take the files: exact by construction
+  adc_exact_ = vcd_exact_ = false;
+  for (IntSeries* s : {&t_, &pair_, &code_, &v_, &sensing_}) *s = IntSeries("", false);
+  for (auto& d : digital_) d.reset();
+}
+
 void TracedSeries::adc_sample(std::int64_t time_ns, int module, int pair, std::int64_t code,
                               double sampled_v, bool sensing) {
+  check_budget();
+  if (given_up_) return;
   // The file's text of a non-finite value does not read back: the reader reports it.
   if (!std::isfinite(sampled_v)) adc_exact_ = false;
   if (pair < 0 || pair >= pairs_per_module_) pairs_in_range_ = false;
@@ -49,7 +64,8 @@ void TracedSeries::vcd_variable(const std::string& name, int width, bool real) {
 }
 
 void TracedSeries::vcd_value(std::size_t variable, std::int64_t time_ns, std::uint64_t value) {
-  if (variable >= digital_.size() || !digital_[variable]) return;
+  check_budget();
+  if (given_up_ || variable >= digital_.size() || !digital_[variable]) return;
   digital_[variable]->first.push(time_ns);
   digital_[variable]->second.push(static_cast<std::int64_t>(value));
 }

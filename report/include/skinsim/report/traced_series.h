@@ -46,7 +46,15 @@ class TracedSeries : public scheduler::TraceTap {
   void for_each_sample(const std::function<void(std::int64_t, int, int, int)>& f) const;
   bool lit_pairs_exact() const { return adc_exact_ && pairs_in_range_; }
 
+  // What the series may hold (packed bytes) before the tap lets go of them and the readers
+  // take the files, so a long run's memory stays that of the streamed traces (a 600 s run
+  // would hold about 60 MB): the rectangle's 30 s hold 3 MB.
+  static constexpr std::size_t kBudgetBytes = 24u << 20;
+
  private:
+  void check_budget();
+  bool given_up_ = false;
+  std::size_t records_ = 0;
   int pairs_per_module_;
   IntSeries t_, pair_, code_, v_, sensing_;
   bool adc_exact_ = true, pairs_in_range_ = true, vcd_exact_ = true, digital_taken_ = false;

@@ -22,6 +22,7 @@ class IntSeries {
       : name_(std::move(name)), delta_(delta), scale_(scale) {}
   void push(std::int64_t v);
   std::size_t count() const { return count_; }
+  std::size_t held_bytes() const { return bytes_.capacity(); }
   // Reads the values pushed back, in order (decoded from the packed bytes).
   class Reader {
    public:
