@@ -243,9 +243,12 @@ const SimulationResult& Simulation::finish(bool run_to_end) {
   std::future<void> plots;  // drawn while the summary and the viewer are written
   // The viewer's data but its summary, packed on a thread of its own while the traces are
   // hashed (not in wall_time_s: it overlaps the summary and the plots).
+  // A long run whose series went over the tap's budget reads its files for the viewer, after
+  // the hash (as without a tap), so the two do not hold their buffers at once.
   std::future<nlohmann::json> viewer;
+  const bool overlap = !traced_ || !traced_->over_budget();
   if (out_ && !r.failed() && options_.viewer)
-    viewer = std::async(std::launch::async, [this] {
+    viewer = std::async(overlap ? std::launch::async : std::launch::deferred, [this] {
       return report::viewer_series(initial_, out_->staging(), traced_.get());
     });
   if (!r.failed()) {

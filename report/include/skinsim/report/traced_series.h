@@ -50,6 +50,7 @@ class TracedSeries : public scheduler::TraceTap {
   // take the files, so a long run's memory stays that of the streamed traces (a 600 s run
   // would hold about 60 MB): the rectangle's 30 s hold 3 MB.
   static constexpr std::size_t kBudgetBytes = 24u << 20;
+  bool over_budget() const { return given_up_; }
 
  private:
   void check_budget();
