@@ -1,6 +1,7 @@
 // `--no-cache` for the commands that build receiver envelope tables (run, timing, study,
-// response, receiver): the tables are then built afresh from circuit runs, and the table
-// cache (hardware_models/table_cache.h) is neither read nor written.
+// response, receiver): the tables and the receiver calibration are then built afresh from
+// circuit runs, and their cache (hardware_models/table_cache.h, calibration_cache.h) is
+// neither read nor written.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -12,8 +13,8 @@ namespace skinsim::apps {
 // Adds --no-cache to `sub`; the flag lands in `no_cache`.
 inline void add_no_cache_option(CLI::App& sub, bool& no_cache) {
   sub.add_flag("--no-cache", no_cache,
-               "Build the receiver envelope tables afresh, without reading or writing the "
-               "table cache ($SKINSIM_CACHE_DIR, else $XDG_CACHE_HOME/skinsim or "
+               "Build the receiver envelope tables and calibration afresh, without reading or "
+               "writing the cache ($SKINSIM_CACHE_DIR, else $XDG_CACHE_HOME/skinsim or "
                "~/.cache/skinsim)");
 }
 

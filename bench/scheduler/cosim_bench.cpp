@@ -1,8 +1,9 @@
 // Real-time factor of the co-simulation on the paper's rectangle experiment: simulated
 // seconds per wall-clock second and per CPU second, at envelope and at circuit fidelity,
-// one core, no output files. A warm-up run builds the envelope tables first (set
-// SKINSIM_CACHE_DIR to keep them on disk); every timed run still compiles its hardware,
-// receiver calibration included, except in BM_RectangleCircuitCompiled. The *Reference benchmarks
+// one core, no output files. A warm-up run builds the envelope tables and the receiver
+// calibration first (set SKINSIM_CACHE_DIR to keep them on disk); every timed run still
+// compiles its hardware (with a warm cache: the tables and the calibration read from disk,
+// the optics, the range table), except in BM_RectangleCircuitCompiled. The *Reference benchmarks
 // run without the speed approximations of sim.* (sim.arm_rk4_substeps=0: CVODE arm;
 // sim.optics_reuse_below_m=0: optics at every servo tick), for comparison. Environment, for
 // measurements: COSIM_BENCH_SIM_S overrides the simulated time of the envelope runs (s);
@@ -36,7 +37,7 @@ double cpu_s() {
 enum class Mode { kFast, kReference };
 
 // With `reuse_hardware`, the warm-up's compiled hardware (optical scale, lock threshold and
-// IC4 gain from CVODE circuit runs, the range table) is reused by the timed runs, as a
+// IC4 gain, the range table) is reused by the timed runs, as a
 // study's cases reuse it: the figure is then the run alone, without the compile.
 void run_rectangle(benchmark::State& state, const char* fidelity, double sim_s, Mode mode,
                    bool reuse_hardware = false) {
@@ -94,8 +95,9 @@ void BM_RectangleEnvelope(benchmark::State& state) {
 void BM_RectangleCircuit(benchmark::State& state) {
   run_rectangle(state, "circuit", 0.05, Mode::kFast);
 }
-// The same with the compiled hardware reused: at 0.05 s simulated, the compile (every run
-// calibrates the receiver again on CVODE circuit runs) is most of BM_RectangleCircuit.
+// The same with the compiled hardware reused: the run alone, without the compile (before
+// the calibration cache, every run calibrated the receiver again on CVODE circuit runs:
+// most of BM_RectangleCircuit).
 void BM_RectangleCircuitCompiled(benchmark::State& state) {
   run_rectangle(state, "circuit", 0.05, Mode::kFast, true);
 }

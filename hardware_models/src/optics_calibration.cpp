@@ -126,8 +126,7 @@ std::vector<ResponseRow> response_curve(const HardwareParams& hw, const OpticsCa
     r.photocurrent_a = cal.responsivity_a * bench_coupling(optics, hw.layout, t).total();
     // The same input the co-simulation gives the receiver: pulse plus the ambient light.
     const ReceiverInput in = receiver_input(hw.optics, r.photocurrent_a);
-    auto rx = make_receiver(receiver, in);
-    r.vout_v = rx->settled_analog_out_v();
+    r.vout_v = settled_analog_out_v(receiver, in);
     r.code = adc.code(r.vout_v);
     rows.push_back(r);
   }

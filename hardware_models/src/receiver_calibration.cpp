@@ -3,6 +3,7 @@
 
 #include "skinsim/core/error.h"
 #include "skinsim/core/interrupt.h"
+#include "skinsim/hardware_models/calibration_cache.h"
 #include "skinsim/hardware_models/envelope_model.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_blocks.h"
@@ -68,10 +69,8 @@ double settled_v1_rise_v(const ReceiverParams& p, const ModuleParams& m, double 
          p.v1_quiescent_v;
 }
 
-}  // namespace
-
-double lock_threshold_photocurrent_a(const ReceiverParams& params, const ModuleParams& module) {
-  const ReceiverParams p = without_output_calibration(params);
+// The bisection behind lock_threshold_photocurrent_a (p without the output calibration).
+double bisect_lock_threshold_a(const ReceiverParams& p, const ModuleParams& module) {
   const double th = digital_threshold_v(p);
   double lo = 0.0, hi = 1e-8;
   while (settled_v1_rise_v(p, module, hi) < th) {
@@ -86,6 +85,30 @@ double lock_threshold_photocurrent_a(const ReceiverParams& params, const ModuleP
     (settled_v1_rise_v(p, module, mid) < th ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+// IC4's gain for 3 V at nominal_a (p without the output calibration, params' offset).
+double output_gain_for(const ReceiverParams& p, double nominal_a, const ModuleParams& module) {
+  const double rise = settled_v1_rise_v(p, module, nominal_a);
+  if (!(rise > 0.0))
+    throw NumericalError("receiver calibration", 0.0,
+                         "the nominal photocurrent gives no v1 rise; cannot set IC4's gain");
+  constexpr double kNominalOutV = 3.0;
+  const double gain = (p.out_offset_v - kNominalOutV) / rise;
+  if (!(gain > 0.0) || !std::isfinite(gain))
+    throw NumericalError("receiver calibration", 0.0,
+                         "IC4's gain comes out " + std::to_string(gain) + " for a v1 rise of " +
+                             std::to_string(rise) + " V; cannot set it");
+  return gain;
+}
+
+}  // namespace
+
+double lock_threshold_photocurrent_a(const ReceiverParams& params, const ModuleParams& module) {
+  const ReceiverParams p = without_output_calibration(params);
+  // Kept on disk (calibration_cache.h): each compile of the hardware needs it again.
+  return cached_calibration(calibration_cache_key("lock-threshold", p, module, 0.0),
+                            [&] { return bisect_lock_threshold_a(p, module); });
 }
 
 namespace {
@@ -114,17 +137,8 @@ ReceiverCalibration calibrate_receiver(const ReceiverParams& params, const Modul
 double calibrate_output_gain(const ReceiverParams& params, double nominal_a,
                              const ModuleParams& module) {
   const ReceiverParams p = without_output_calibration(params);
-  const double rise = settled_v1_rise_v(p, module, nominal_a);
-  if (!(rise > 0.0))
-    throw NumericalError("receiver calibration", 0.0,
-                         "the nominal photocurrent gives no v1 rise; cannot set IC4's gain");
-  constexpr double kNominalOutV = 3.0;
-  const double gain = (params.out_offset_v - kNominalOutV) / rise;
-  if (!(gain > 0.0) || !std::isfinite(gain))
-    throw NumericalError("receiver calibration", 0.0,
-                         "IC4's gain comes out " + std::to_string(gain) + " for a v1 rise of " +
-                             std::to_string(rise) + " V; cannot set it");
-  return gain;
+  return cached_calibration(calibration_cache_key("out-gain", p, module, nominal_a),
+                            [&] { return output_gain_for(p, nominal_a, module); });
 }
 
 ReceiverParams with_calibrated_gain(const ReceiverParams& params, const ModuleParams& module) {

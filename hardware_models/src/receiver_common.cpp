@@ -97,6 +97,17 @@ std::unique_ptr<Receiver> make_receiver(const ReceiverModel& model, const Receiv
   return rx;
 }
 
+double settled_analog_out_v(const ReceiverModel& model, const ReceiverInput& input) {
+  if (model.fidelity != Fidelity::kCircuit)
+    return make_receiver(model, input)->settled_analog_out_v();
+  // CircuitReceiver::settled_analog_out_v: the tables' settled v1 at the input's pulse and
+  // DC ambient through IC4.
+  const auto tables =
+      model.tables ? model.tables : envelope::load_tables(model.params, model.module);
+  return envelope::settled_analog_out_v(*tables, model.params, input.pulse_photocurrent_a,
+                                        input.ambient_a);
+}
+
 std::unique_ptr<Receiver> make_receiver(const ReceiverParams& params, const ModuleParams& module,
                                         Fidelity fidelity, const ReceiverInput& initial) {
   validate_receiver_params(params, module);

@@ -101,13 +101,16 @@ std::string table_cache_file_name(const std::string& key) {
   return "receiver_envelope_" + hex(fnv1a(key)) + ".txt";
 }
 
-bool write_table_file(const std::filesystem::path& file, const std::string& key,
-                      const EnvelopeTables& t) {
+bool write_checksummed_file(const std::filesystem::path& file, const std::string& key,
+                            const std::string& body) {
   std::error_code ec;
   std::filesystem::create_directories(file.parent_path(), ec);
-  const std::string text = key + "\n" + body_text(t);
-  // One temporary name per process: parallel processes may build the same table.
-  const auto tmp = file.string() + ".tmp." + std::to_string(::getpid());
+  const std::string text = key + "\n" + body;
+  // One temporary name per process and write: parallel processes and threads may build
+  // the same entry.
+  static std::atomic<unsigned long> serial{0};
+  const auto tmp = file.string() + ".tmp." + std::to_string(::getpid()) + "." +
+                   std::to_string(serial.fetch_add(1));
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text << kChecksumTag << hex(fnv1a(text)) << "\n";
@@ -121,7 +124,8 @@ bool write_table_file(const std::filesystem::path& file, const std::string& key,
   return !ec;
 }
 
-bool read_table_file(const std::filesystem::path& file, const std::string& key, EnvelopeTables& t) {
+bool read_checksummed_file(const std::filesystem::path& file, const std::string& key,
+                           std::string& body) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(file, ec);
   if (ec || size > kMaxFileBytes) return false;
@@ -135,7 +139,18 @@ bool read_table_file(const std::filesystem::path& file, const std::string& key, 
   const std::string covered = text.substr(0, tag + 1);
   const std::string stored = text.substr(tag + 1 + std::string(kChecksumTag).size());
   if (stored != hex(fnv1a(covered)) + "\n") return false;
-  return read_body(covered.substr(key.size() + 1), t);
+  body = covered.substr(key.size() + 1);
+  return true;
+}
+
+bool write_table_file(const std::filesystem::path& file, const std::string& key,
+                      const EnvelopeTables& t) {
+  return write_checksummed_file(file, key, body_text(t));
+}
+
+bool read_table_file(const std::filesystem::path& file, const std::string& key, EnvelopeTables& t) {
+  std::string body;
+  return read_checksummed_file(file, key, body) && read_body(body, t);
 }
 
 bool table_cache_enabled() { return g_enabled.load(std::memory_order_relaxed); }

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The receiver envelope tables' cache from the command line: written by default to
-# $XDG_CACHE_HOME/skinsim, else ~/.cache/skinsim, unless SKINSIM_CACHE_DIR says otherwise;
-# read back by the next run (same outputs, file untouched); --no-cache builds fresh tables
-# (same outputs) and leaves no cache behind.
+# The receiver envelope tables' and calibration's cache from the command line: written by
+# default to $XDG_CACHE_HOME/skinsim, else ~/.cache/skinsim, unless SKINSIM_CACHE_DIR says
+# otherwise; read back by the next run (same outputs, files untouched); --no-cache builds
+# fresh tables and calibrates afresh (same outputs) and leaves no cache behind.
 set -u
 skinsim="$1"
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
@@ -21,10 +21,19 @@ rx -u SKINSIM_CACHE_DIR XDG_CACHE_HOME="$tmp/xdg" HOME="$tmp/home" -- -o "$tmp/a
 files=("$tmp"/xdg/skinsim/receiver_envelope_*.txt)
 [ ${#files[@]} -eq 1 ] && [ -f "${files[0]}" ] || fail "no table in \$XDG_CACHE_HOME/skinsim: $(ls -R "$tmp")"
 [ ! -e "$tmp/home/.cache" ] || fail "wrote ~/.cache although XDG_CACHE_HOME is set"
-before=$(stat -c %Y.%i "${files[0]}")
+# The IC4 gain's calibration (lock threshold and gain) is cached beside the table.
+cals=("$tmp"/xdg/skinsim/receiver_calibration_*.txt)
+[ ${#cals[@]} -ge 2 ] && [ -f "${cals[0]}" ] || fail "no calibration in \$XDG_CACHE_HOME/skinsim: $(ls -R "$tmp")"
+stamps() { stat -c %Y.%i "${files[0]}" "${cals[@]}"; }
+before=$(stamps)
 sleep 1
 rx -u SKINSIM_CACHE_DIR XDG_CACHE_HOME="$tmp/xdg" HOME="$tmp/home" -- -o "$tmp/b"
-[ "$(stat -c %Y.%i "${files[0]}")" = "$before" ] || fail "the warm run rewrote the table"
+[ "$(stamps)" = "$before" ] || fail "the warm run rewrote the table or the calibration"
+# A corrupt calibration file is ignored, recomputed (same outputs) and rewritten.
+echo garbage > "${cals[0]}"
+rx -u SKINSIM_CACHE_DIR XDG_CACHE_HOME="$tmp/xdg" HOME="$tmp/home" -- -o "$tmp/e"
+cmp -s "$tmp/a/receiver.csv" "$tmp/e/receiver.csv" || fail "run with a corrupt calibration file differs"
+grep -q '^receiver-calibration-v' "${cals[0]}" || fail "the corrupt calibration file was not rewritten"
 cmp -s "$tmp/a/receiver.csv" "$tmp/b/receiver.csv" || fail "warm run differs from cold run"
 
 rx -u SKINSIM_CACHE_DIR -u XDG_CACHE_HOME HOME="$tmp/home" -- -o "$tmp/c" --no-cache

@@ -34,6 +34,11 @@ ReceiverModel compile_receiver(const ReceiverParams& params, const ModuleParams&
 std::unique_ptr<Receiver> make_receiver(const ReceiverModel& model,
                                         const ReceiverInput& initial = {});
 
+// What make_receiver(model, input)->settled_analog_out_v() returns, bit for bit, without
+// making the receiver (a circuit receiver's DC operating point alone is about 1 M
+// instructions; the range table needs 63 of them per compile).
+double settled_analog_out_v(const ReceiverModel& model, const ReceiverInput& input);
+
 // lock_threshold_photocurrent_a, nominal_photocurrent_a and with_calibrated_gain from one
 // lock-threshold bisection (the functions keep nothing: a caller needing a value again
 // keeps it).

@@ -29,6 +29,15 @@ std::string table_cache_key(const ReceiverParams& p, const ModuleParams& m,
                             int code_version = kTablesCodeVersion);
 std::string table_cache_file_name(const std::string& key);
 
+// The file format of every cache entry: the key line, the body, a checksum line. Written
+// atomically (temporary file, then rename); false when it could not be written.
+bool write_checksummed_file(const std::filesystem::path& file, const std::string& key,
+                            const std::string& body);
+// The body of a file written by write_checksummed_file under exactly `key`; false when the
+// file is absent, too large, holds another key or fails its checksum.
+bool read_checksummed_file(const std::filesystem::path& file, const std::string& key,
+                           std::string& body);
+
 // Writes the table with its key and a checksum, atomically (temporary file, then rename);
 // false when it could not be written (a cache is optional: callers go on).
 bool write_table_file(const std::filesystem::path& file, const std::string& key,
