@@ -51,7 +51,12 @@ int run_study_command(const StudyOptions& o, const sweep::MpiSession& mpi) {
   if (!r.rank0) return kOk;
   std::cout << study.name << ": " << r.cases << " cases (" << r.computed << " computed, "
             << r.resumed << " resumed";
-  if (mpi.size() > 1) std::cout << ", " << mpi.size() << " MPI processes";
+  if (mpi.size() > 1) {
+    std::cout << ", " << mpi.size() << " MPI processes";
+    // Who computed how many (rank 0 hands cases out as the ranks ask for them).
+    for (std::size_t k = 0; k < r.computed_per_rank.size(); ++k)
+      std::cout << (k == 0 ? ": " : " / ") << r.computed_per_rank[k];
+  }
   std::cout << "); results sha256 " << r.results_sha256 << "; outputs in " << o.out_dir << "\n";
   return kOk;
 }

@@ -34,16 +34,11 @@ void MpiSession::send(int to, int tag, const std::string& text) const {
   MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
 }
 
-void MpiSession::receive_any(int& source, int& tag, std::string& text) const {
-  // OpenMPI's blocking probe spins: rank 0's main thread would take a core from its own
-  // worker threads for the whole study (2 ranks x 1 thread ran at 64 % efficiency). Poll
-  // instead, sleeping 1 ms between probes: cases take 0.1 s and more.
+bool MpiSession::try_receive(int from, int& source, int& tag, std::string& text) const {
   MPI_Status status;
-  for (int flag = 0;;) {
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-    if (flag) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  int flag = 0;
+  MPI_Iprobe(from < 0 ? MPI_ANY_SOURCE : from, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  if (!flag) return false;
   int count = 0;
   MPI_Get_count(&status, MPI_CHAR, &count);
   text.assign(static_cast<std::size_t>(count), '\0');
@@ -51,6 +46,15 @@ void MpiSession::receive_any(int& source, int& tag, std::string& text) const {
            MPI_STATUS_IGNORE);
   source = status.MPI_SOURCE;
   tag = status.MPI_TAG;
+  return true;
+}
+
+void MpiSession::receive_any(int& source, int& tag, std::string& text) const {
+  // OpenMPI's blocking probe spins: rank 0's main thread would take a core from its own
+  // worker threads for the whole study (2 ranks x 1 thread ran at 64 % efficiency). Poll
+  // instead, sleeping 1 ms between probes: cases take 0.1 s and more.
+  while (!try_receive(-1, source, tag, text))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 void MpiSession::broadcast(std::vector<unsigned long long>& values) const {

@@ -31,7 +31,11 @@ namespace {
 namespace fs = std::filesystem;
 using detail::CaseRecord;
 
-constexpr int kTagRecord = 1, kTagError = 2;
+// Messages between the ranks: records and errors of finished cases, a worker's request for
+// a case and rank 0's answer (an index, or empty: no more), a rank's last message, and
+// rank 0's failure to prepare DIR.
+constexpr int kTagRecord = 1, kTagError = 2, kTagRequest = 3, kTagAssign = 4, kTagDone = 5,
+              kTagSetupFailed = 6;
 // Written into DIR when a signal stopped the study: where it stopped (docs/studies.md).
 constexpr const char* kIncompleteFile = "incomplete.json";
 
@@ -243,7 +247,7 @@ std::string write_outputs(const Study& s, const std::string& hash,
   return summary["results_sha256"].get<std::string>();
 }
 
-// A queue of finished records (non-root ranks: workers push, the MPI thread sends).
+// A queue of messages for rank 0 (other ranks: workers push, the MPI thread sends).
 struct Outbox {
   std::mutex mutex;
   std::condition_variable ready;
@@ -255,14 +259,70 @@ struct Outbox {
     }
     ready.notify_one();
   }
-  std::pair<int, std::string> pop() {
+  // The next item, waiting at most `timeout` for one.
+  bool pop_for(std::pair<int, std::string>& item, std::chrono::microseconds timeout) {
     std::unique_lock<std::mutex> lock(mutex);
-    ready.wait(lock, [&] { return !items.empty(); });
-    auto item = std::move(items.front());
+    if (!ready.wait_for(lock, timeout, [&] { return !items.empty(); })) return false;
+    item = std::move(items.front());
     items.pop_front();
-    return item;
+    return true;
   }
 };
+
+// The cases rank 0 hands to this rank (other ranks: the MPI thread pushes, workers pop).
+struct Inbox {
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<std::optional<std::size_t>> items;  // a case index, or none: no more
+  bool closed = false;
+  void push(std::optional<std::size_t> index) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      items.push_back(index);
+    }
+    ready.notify_one();
+  }
+  // No more cases for anyone (rank 0 failed to prepare DIR).
+  void close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      closed = true;
+    }
+    ready.notify_all();
+  }
+  std::optional<std::size_t> pop() {
+    std::unique_lock<std::mutex> lock(mutex);
+    ready.wait(lock, [&] { return !items.empty() || closed; });
+    if (items.empty()) return std::nullopt;
+    auto index = items.front();
+    items.pop_front();
+    return index;
+  }
+};
+
+// An error as text for rank 0, its kind first ('I'nput, 'N'umerical, 'O'ther) so that
+// rank 0 exits alike, and back.
+std::string error_text(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const InputError& e) {
+    return std::string("I") + e.what();
+  } catch (const NumericalError& e) {
+    return std::string("N") + e.what();
+  } catch (const std::exception& e) {
+    return std::string("O") + e.what();
+  } catch (...) {
+  }
+  return "Oerror";
+}
+std::exception_ptr error_from_text(int source, const std::string& text) {
+  const char kind = text.empty() ? 'O' : text[0];
+  const std::string what =
+      "rank " + std::to_string(source) + ": " + (text.empty() ? "" : text.substr(1));
+  if (kind == 'I') return std::make_exception_ptr(InputError(what));
+  if (kind == 'N') return std::make_exception_ptr(NumericalError("study case", 0.0, what));
+  return std::make_exception_ptr(std::runtime_error(what));
+}
 
 }  // namespace
 
@@ -277,35 +337,27 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
   const CaseEvaluator evaluate = o.evaluator ? o.evaluator : evaluator_for(s.kind);
   check_case_scenarios(s, cases, o);
 
-  // Rank 0 prepares DIR and decides what is left; the others learn it by broadcast.
+  // Rank 0 prepares DIR and decides what is left; the other ranks ask it for cases one at a
+  // time as their workers become free (dynamic assignment: a rank that starts late or is
+  // slower takes fewer cases, and rank 0 computes from the start). Which rank computes a
+  // case does not change its record, and the outputs are assembled in case order.
   std::vector<std::optional<CaseRecord>> done;
-  std::vector<unsigned long long> todo_msg{0};  // [status, indices...]
-  std::string setup_error;
+  std::vector<std::size_t> todo;
   if (rank == 0) {
     try {
       done = prepare_dir(s, result.study_hash, cases, o, result.recomputed_stale);
       for (std::size_t i = 0; i < cases.size(); ++i)
-        if (!done[i]) todo_msg.push_back(i);
+        if (!done[i]) todo.push_back(i);
     } catch (const std::exception& e) {
-      setup_error = e.what();
-      todo_msg = {1};
+      if (mpi)
+        for (int r = 1; r < size; ++r) o.mpi->send(r, kTagSetupFailed, e.what());
+      throw InputError(e.what());
     }
+    result.resumed = cases.size() - todo.size();
+    if (!o.quiet && result.recomputed_stale)
+      std::fprintf(stderr, "skinsim study: %zu case file(s) in %s do not match; recomputing them\n",
+                   result.recomputed_stale, o.out_dir.string().c_str());
   }
-  if (mpi) o.mpi->broadcast(todo_msg);
-  if (todo_msg[0] != 0) {
-    if (rank == 0) throw InputError(setup_error);
-    throw InputError("rank 0 could not prepare the output folder");
-  }
-  const std::vector<unsigned long long> todo(todo_msg.begin() + 1, todo_msg.end());
-  result.resumed = cases.size() - todo.size();
-  if (rank == 0 && !o.quiet && result.recomputed_stale)
-    std::fprintf(stderr, "skinsim study: %zu case file(s) in %s do not match; recomputing them\n",
-                 result.recomputed_stale, o.out_dir.string().c_str());
-
-  // This rank's share: every size-th remaining case.
-  std::vector<std::size_t> mine;
-  for (std::size_t k = static_cast<std::size_t>(rank); k < todo.size(); k += size)
-    mine.push_back(static_cast<std::size_t>(todo[k]));
 
   std::unique_ptr<Progress> progress;
   if (rank == 0)
@@ -315,6 +367,7 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
   std::atomic<bool> stop{false};
   std::atomic<std::size_t> next{0}, computed{0};
   Outbox outbox;
+  Inbox inbox;
 
   // Kind faults: every case is compared with the base scenario's own run.
   std::optional<scenario::Scenario> baseline;
@@ -353,12 +406,26 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
     }
     progress->tick();
   };
+  // Rank 0: the next case left, in case order, to whichever worker (a thread of its own or
+  // of another rank) asks first; none once stopped or when all are handed out.
+  auto take_next = [&]() -> std::optional<std::size_t> {
+    if (stop || interrupt_signal()) return std::nullopt;
+    const std::size_t k = next++;
+    if (k >= todo.size()) return std::nullopt;
+    return todo[k];
+  };
+  // A worker's next case: from the queue on rank 0, by asking rank 0 elsewhere.
+  auto next_case = [&]() -> std::optional<std::size_t> {
+    if (rank == 0) return take_next();
+    outbox.push(kTagRequest, "");
+    return inbox.pop();
+  };
   auto worker = [&] {
     while (!stop && !interrupt_signal()) {
-      const std::size_t k = next++;
-      if (k >= mine.size()) break;
+      const std::optional<std::size_t> index = next_case();
+      if (!index || stop || interrupt_signal()) break;
       try {
-        CaseRecord r = evaluate_case(mine[k]);
+        CaseRecord r = evaluate_case(*index);
         if (rank == 0)
           save(std::move(r));
         else
@@ -366,16 +433,23 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
         const std::size_t n = ++computed;
         if (o.stop_after && n >= *o.stop_after) stop = true;
       } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!first_error) first_error = std::current_exception();
+        const std::exception_ptr error = std::current_exception();
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (!first_error) first_error = error;
+        }
         stop = true;
+        // Rank 0 stops handing out cases at once.
+        if (rank != 0) outbox.push(kTagError, error_text(error));
         break;
       }
     }
   };
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  // Other ranks do not know how many cases are left: at most all of them.
+  const std::size_t work = rank == 0 ? todo.size() : cases.size();
   const std::size_t threads =
-      std::max<std::size_t>(1, std::min<std::size_t>(o.jobs ? o.jobs : hw, mine.size()));
+      std::max<std::size_t>(1, std::min<std::size_t>(o.jobs ? o.jobs : hw, work));
   std::vector<std::thread> pool;
   if (!mpi && threads == 1) {
     worker();  // no thread needed
@@ -384,79 +458,88 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
   }
 
   if (mpi && rank != 0) {
-    // Forward every finished record to rank 0; an error ends this rank's share.
+    // This thread alone talks to rank 0: it forwards the workers' requests, records and
+    // errors, and hands rank 0's answers to the workers; the last message says this rank's
+    // workers have all ended.
     std::thread closer([&] {
       for (auto& t : pool) t.join();
-      std::lock_guard<std::mutex> lock(mutex);
-      outbox.push(first_error ? kTagError : 0, "");
+      outbox.push(kTagDone, "");
     });
-    std::size_t sent = 0;
+    std::size_t sent = 0, awaited = 0;  // records sent, answers still to come
+    bool setup_failed = false;
     for (;;) {
-      auto [tag, text] = outbox.pop();
-      if (tag == kTagRecord) {
-        o.mpi->send(0, kTagRecord, text);
-        ++sent;
+      std::pair<int, std::string> item;
+      // Poll rank 0 often while a worker waits for its answer, rarely otherwise.
+      const auto wait = std::chrono::microseconds(awaited > 0 ? 200 : 10000);
+      if (outbox.pop_for(item, wait)) {
+        const auto [tag, text] = item;
+        if (tag == kTagDone) {
+          if (!setup_failed) o.mpi->send(0, kTagDone, "");
+          break;
+        }
+        if (setup_failed) continue;  // rank 0 has given up: nothing more to tell it
+        o.mpi->send(0, tag, text);
+        if (tag == kTagRecord) ++sent;
+        if (tag == kTagRequest) ++awaited;
         continue;
       }
-      if (tag == kTagError || sent < mine.size()) {
-        // The kind of error first ('I'nput, 'N'umerical, 'O'ther), so rank 0 exits alike.
-        std::string what = "Oerror";
-        try {
-          if (first_error) std::rethrow_exception(first_error);
-        } catch (const InputError& e) {
-          what = std::string("I") + e.what();
-        } catch (const NumericalError& e) {
-          what = std::string("N") + e.what();
-        } catch (const std::exception& e) {
-          what = std::string("O") + e.what();
+      int source = 0, tag = 0;
+      std::string text;
+      while (o.mpi->try_receive(0, source, tag, text)) {
+        if (tag == kTagAssign) {
+          if (awaited > 0) --awaited;
+          inbox.push(text.empty() ? std::nullopt : std::optional<std::size_t>(std::stoull(text)));
+        } else if (tag == kTagSetupFailed) {
+          setup_failed = true;
+          inbox.close();
         }
-        o.mpi->send(0, kTagError, what);
       }
-      break;
     }
     closer.join();
     result.computed = sent;
+    if (setup_failed) throw InputError("rank 0 could not prepare the output folder");
     if (first_error) std::rethrow_exception(first_error);
     return result;
   }
 
   if (mpi) {
-    // Rank 0 receives the other ranks' records while its own threads compute.
-    std::vector<std::size_t> remaining(static_cast<std::size_t>(size), 0);
-    for (std::size_t k = 0; k < todo.size(); ++k)
-      if (k % size != 0) ++remaining[k % size];
-    std::size_t waiting = todo.size() - mine.size();
+    // Rank 0's main thread answers the other ranks' requests and saves their records while
+    // its own threads compute, until every rank has said it is done.
+    int ranks_left = size - 1;
     std::exception_ptr remote_error;
-    while (waiting > 0) {
+    result.computed_per_rank.assign(static_cast<std::size_t>(size), 0);
+    while (ranks_left > 0) {
       int source = 0, tag = 0;
       std::string text;
       o.mpi->receive_any(source, tag, text);
-      auto& left = remaining[static_cast<std::size_t>(source)];
-      if (tag == kTagError) {
-        if (!remote_error) {
-          const char kind = text.empty() ? 'O' : text[0];
-          const std::string what =
-              "rank " + std::to_string(source) + ": " + (text.empty() ? "" : text.substr(1));
-          remote_error = kind == 'I' ? std::make_exception_ptr(InputError(what))
-                         : kind == 'N'
-                             ? std::make_exception_ptr(NumericalError("study case", 0.0, what))
-                             : std::make_exception_ptr(std::runtime_error(what));
+      if (tag == kTagRequest) {
+        const std::optional<std::size_t> index = take_next();
+        o.mpi->send(source, kTagAssign, index ? std::to_string(*index) : "");
+      } else if (tag == kTagRecord) {
+        auto r = detail::parse_record(text);
+        if (!r || r->c.index >= cases.size() || r->c.id != cases[r->c.index].id) {
+          if (!remote_error)
+            remote_error = std::make_exception_ptr(std::runtime_error(
+                "rank " + std::to_string(source) + " sent a malformed case record"));
+          stop = true;
+          continue;
         }
-        waiting -= left;
-        left = 0;
-        continue;
+        r->c = cases[r->c.index];
+        save(std::move(*r));
+        ++result.computed_per_rank[static_cast<std::size_t>(source)];
+        const std::size_t n = ++computed;
+        if (o.stop_after && n >= *o.stop_after) stop = true;
+      } else if (tag == kTagError) {
+        if (!remote_error) remote_error = error_from_text(source, text);
+        stop = true;
+      } else if (tag == kTagDone) {
+        --ranks_left;
       }
-      auto r = detail::parse_record(text);
-      if (!r || r->c.index >= cases.size() || r->c.id != cases[r->c.index].id)
-        throw std::runtime_error("rank " + std::to_string(source) +
-                                 " sent a malformed case record");
-      r->c = cases[r->c.index];
-      save(std::move(*r));
-      ++computed;
-      --left;
-      --waiting;
     }
     for (auto& t : pool) t.join();
+    std::size_t remote = 0;
+    for (std::size_t n : result.computed_per_rank) remote += n;
+    result.computed_per_rank[0] = computed - remote;  // the rest by rank 0's own threads
     if (remote_error && !first_error) first_error = remote_error;
   } else {
     for (auto& t : pool) t.join();

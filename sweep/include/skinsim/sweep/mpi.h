@@ -25,8 +25,11 @@ class MpiSession {
 
   // Point-to-point text messages (rank 0 gathers); tag distinguishes kinds of message.
   void send(int to, int tag, const std::string& text) const;
-  // Receives the next message from any rank: (source, tag, text).
+  // Receives the next message from any rank: (source, tag, text); polls, sleeping 1 ms
+  // between probes.
   void receive_any(int& source, int& tag, std::string& text) const;
+  // The next message from rank `from` (-1: any rank) if one has arrived; false at once if not.
+  bool try_receive(int from, int& source, int& tag, std::string& text) const;
   // Rank 0's `values` to every rank (the others' are replaced).
   void broadcast(std::vector<unsigned long long>& values) const;
   // All ranks agree: the maximum of `value` over the ranks.

@@ -2,8 +2,10 @@
 //   DIR/study.json         the study's hash and size (written first; marks DIR as this study's)
 //   DIR/cases/<index>.json one per finished case, written atomically as it finishes
 //   DIR/results.csv, DIR/summary.json, DIR/study.yaml, DIR/plots/*.png|svg  at the end
-// Cases run on `jobs` local threads and, under MPI, across ranks (case k of the remaining
-// ones on rank k % size; results gathered to rank 0, which alone writes). Finished cases
+// Cases run on `jobs` local threads and, under MPI, across ranks (rank 0 hands the remaining
+// cases out in case order to whichever worker, its own or another rank's, asks first; the
+// other ranks send their records to rank 0, which alone writes; the outputs do not depend
+// on which rank computed what). Finished cases
 // found in DIR are loaded, not recomputed; a case file whose id does not match is
 // recomputed; a DIR of another study is an error unless `force`, and so is a folder made by
 // another skinsim command; a folder skinsim did not make is refused even with `force`
@@ -17,6 +19,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "skinsim/sweep/case_evaluator.h"
 #include "skinsim/sweep/study.h"
@@ -47,12 +50,13 @@ struct RunnerOptions {
 };
 
 struct StudyRunResult {
-  std::size_t cases = 0;             // in the study
-  std::size_t computed = 0;          // evaluated by this invocation (all ranks)
-  std::size_t resumed = 0;           // loaded from DIR/cases
-  std::size_t recomputed_stale = 0;  // case files present but not matching, so recomputed
-  bool interrupted = false;          // stop_after hit: outputs not written
-  bool rank0 = true;                 // false on MPI ranks other than 0 (they write nothing)
+  std::size_t cases = 0;                       // in the study
+  std::size_t computed = 0;                    // evaluated by this invocation (all ranks)
+  std::vector<std::size_t> computed_per_rank;  // rank 0, under MPI: how many each rank did
+  std::size_t resumed = 0;                     // loaded from DIR/cases
+  std::size_t recomputed_stale = 0;            // case files present but not matching, so recomputed
+  bool interrupted = false;                    // stop_after hit: outputs not written
+  bool rank0 = true;  // false on MPI ranks other than 0 (they write nothing)
   std::string study_hash;
   std::string results_sha256;  // of results.csv
 };
