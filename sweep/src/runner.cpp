@@ -456,6 +456,8 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
   } else {
     for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
   }
+  // MPI_Init (about 0.35 s of wall time) only now: rank 0's workers are computing already.
+  if (mpi) o.mpi->start();
 
   if (mpi && rank != 0) {
     // This thread alone talks to rank 0: it forwards the workers' requests, records and

@@ -13,11 +13,17 @@ bool mpi_launch_detected();
 
 class MpiSession {
  public:
-  // Initialises MPI (MPI_THREAD_FUNNELED) when `enable`; otherwise a one-process session.
+  // A session of the launch when `enable` (otherwise a one-process session): the rank and
+  // size come from the launcher's environment, and MPI itself (MPI_THREAD_FUNNELED) is
+  // initialised by start() or the first call that talks to another rank, on this thread.
+  // MPI_Init takes about 0.35 s of wall time: a study starts its first cases before it.
   explicit MpiSession(bool enable);
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
-  ~MpiSession();  // MPI_Finalize
+  ~MpiSession();  // MPI_Finalize (when started)
+
+  // Initialises MPI unless done (throws if it disagrees with the environment's rank).
+  void start() const;
 
   bool active() const { return active_; }
   int rank() const { return rank_; }
@@ -37,7 +43,8 @@ class MpiSession {
 
  private:
   bool active_ = false;
-  int rank_ = 0, size_ = 1;
+  mutable bool started_ = false;
+  mutable int rank_ = 0, size_ = 1;
 };
 
 }  // namespace skinsim::sweep
