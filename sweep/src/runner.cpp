@@ -32,10 +32,10 @@ namespace fs = std::filesystem;
 using detail::CaseRecord;
 
 // Messages between the ranks: records and errors of finished cases, a worker's request for
-// a case and rank 0's answer (an index, or empty: no more), a rank's last message, and
-// rank 0's failure to prepare DIR.
+// a case and rank 0's answer (an index, or empty: no more), a rank's last message, rank 0's
+// failure to prepare DIR, and the record of a case a rank computed before it could ask.
 constexpr int kTagRecord = 1, kTagError = 2, kTagRequest = 3, kTagAssign = 4, kTagDone = 5,
-              kTagSetupFailed = 6;
+              kTagSetupFailed = 6, kTagEarlyRecord = 7;
 // Written into DIR when a signal stopped the study: where it stopped (docs/studies.md).
 constexpr const char* kIncompleteFile = "incomplete.json";
 
@@ -365,7 +365,8 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
   std::mutex mutex;  // guards done, first_error
   std::exception_ptr first_error;
   std::atomic<bool> stop{false};
-  std::atomic<std::size_t> next{0}, computed{0};
+  std::size_t next = 0;  // rank 0: the next position in todo (guarded by queue_mutex)
+  std::atomic<std::size_t> computed{0};
   Outbox outbox;
   Inbox inbox;
 
@@ -406,13 +407,27 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
     }
     progress->tick();
   };
+  // Rank 0: which cases are finished or handed out (guarded by queue_mutex with `next`).
+  std::mutex queue_mutex;
+  std::vector<char> claimed(cases.size(), 0);
+  for (std::size_t i = 0; i < done.size(); ++i) claimed[i] = done[i].has_value();
   // Rank 0: the next case left, in case order, to whichever worker (a thread of its own or
   // of another rank) asks first; none once stopped or when all are handed out.
   auto take_next = [&]() -> std::optional<std::size_t> {
     if (stop || interrupt_signal()) return std::nullopt;
-    const std::size_t k = next++;
-    if (k >= todo.size()) return std::nullopt;
-    return todo[k];
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    while (next < todo.size() && claimed[todo[next]]) ++next;
+    if (next >= todo.size()) return std::nullopt;
+    claimed[todo[next]] = 1;
+    return todo[next++];
+  };
+  // Rank 0: claims a case another rank computed before it could ask; false when it is
+  // finished or handed out already (the record is then dropped: the same bytes either way).
+  auto claim = [&](std::size_t index) {
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    if (claimed[index]) return false;
+    claimed[index] = 1;
+    return true;
   };
   // A worker's next case: from the queue on rank 0, by asking rank 0 elsewhere.
   auto next_case = [&]() -> std::optional<std::size_t> {
@@ -420,29 +435,37 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
     outbox.push(kTagRequest, "");
     return inbox.pop();
   };
-  auto worker = [&] {
+  // Computes one case and saves it (rank 0) or sends it with `tag`; false after an error.
+  auto compute = [&](std::size_t index, int tag) {
+    try {
+      CaseRecord r = evaluate_case(index);
+      if (rank == 0)
+        save(std::move(r));
+      else
+        outbox.push(tag, detail::record_text(r));
+      const std::size_t n = ++computed;
+      if (o.stop_after && n >= *o.stop_after) stop = true;
+      return true;
+    } catch (...) {
+      const std::exception_ptr error = std::current_exception();
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!first_error) first_error = error;
+      }
+      stop = true;
+      // Rank 0 stops handing out cases at once.
+      if (rank != 0) outbox.push(kTagError, error_text(error));
+      return false;
+    }
+  };
+  // `early`: a case to compute before asking (another rank's first thread, while MPI_Init
+  // runs: rank 0 hands cases out from the front, so the early ones are taken from the back).
+  auto worker = [&](std::optional<std::size_t> early) {
+    if (early && !stop && !interrupt_signal() && !compute(*early, kTagEarlyRecord)) return;
     while (!stop && !interrupt_signal()) {
       const std::optional<std::size_t> index = next_case();
       if (!index || stop || interrupt_signal()) break;
-      try {
-        CaseRecord r = evaluate_case(*index);
-        if (rank == 0)
-          save(std::move(r));
-        else
-          outbox.push(kTagRecord, detail::record_text(r));
-        const std::size_t n = ++computed;
-        if (o.stop_after && n >= *o.stop_after) stop = true;
-      } catch (...) {
-        const std::exception_ptr error = std::current_exception();
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!first_error) first_error = error;
-        }
-        stop = true;
-        // Rank 0 stops handing out cases at once.
-        if (rank != 0) outbox.push(kTagError, error_text(error));
-        break;
-      }
+      if (!compute(*index, kTagRecord)) break;
     }
   };
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
@@ -451,10 +474,15 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
   const std::size_t threads =
       std::max<std::size_t>(1, std::min<std::size_t>(o.jobs ? o.jobs : hw, work));
   std::vector<std::thread> pool;
+  // Rank r > 0 computes case n - r first, unasked, when the study has at least two cases
+  // per rank (a case rank 0 reaches first, or finished before a resume, is computed twice).
+  const bool early = mpi && rank != 0 && cases.size() >= 2 * static_cast<std::size_t>(size);
   if (!mpi && threads == 1) {
-    worker();  // no thread needed
+    worker(std::nullopt);  // no thread needed
   } else {
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (std::size_t t = 0; t < threads; ++t)
+      pool.emplace_back(
+          worker, t == 0 && early ? std::optional<std::size_t>(cases.size() - rank) : std::nullopt);
   }
   // MPI_Init (about 0.35 s of wall time) only now: rank 0's workers are computing already.
   if (mpi) o.mpi->start();
@@ -481,7 +509,7 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
         }
         if (setup_failed) continue;  // rank 0 has given up: nothing more to tell it
         o.mpi->send(0, tag, text);
-        if (tag == kTagRecord) ++sent;
+        if (tag == kTagRecord || tag == kTagEarlyRecord) ++sent;
         if (tag == kTagRequest) ++awaited;
         continue;
       }
@@ -517,7 +545,7 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
       if (tag == kTagRequest) {
         const std::optional<std::size_t> index = take_next();
         o.mpi->send(source, kTagAssign, index ? std::to_string(*index) : "");
-      } else if (tag == kTagRecord) {
+      } else if (tag == kTagRecord || tag == kTagEarlyRecord) {
         auto r = detail::parse_record(text);
         if (!r || r->c.index >= cases.size() || r->c.id != cases[r->c.index].id) {
           if (!remote_error)
@@ -526,6 +554,7 @@ StudyRunResult run_study(const Study& s, const RunnerOptions& o) {
           stop = true;
           continue;
         }
+        if (tag == kTagEarlyRecord && !claim(r->c.index)) continue;
         r->c = cases[r->c.index];
         save(std::move(*r));
         ++result.computed_per_rank[static_cast<std::size_t>(source)];
