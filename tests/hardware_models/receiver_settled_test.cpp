@@ -12,8 +12,10 @@ namespace hm = skinsim::hardware_models;
 
 TEST(ReceiverSettled, WithoutAReceiverIsWhatTheReceiverReports) {
   hm::ReceiverParams p;
-  p.rel_tol = 1e-3;  // loose: the test compares two routes to one value, not accuracy
-  p.abs_tol = 1e-5;
+  // Loose: the test compares two routes to one value, not accuracy (10x the defaults; at
+  // 100x CVODE diverges at an ambient the tables' refinement probes).
+  p.rel_tol = 1e-4;
+  p.abs_tol = 1e-6;
   const hm::ModuleParams m;
   for (hm::Fidelity f : {hm::Fidelity::kCircuit, hm::Fidelity::kEnvelope}) {
     const hm::ReceiverModel model = hm::compile_receiver(p, m, f);
