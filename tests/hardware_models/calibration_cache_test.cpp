@@ -21,30 +21,20 @@
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/table_cache.h"
 
+#include "cache_test_files.h"
+
 namespace fs = std::filesystem;
 namespace hm = skinsim::hardware_models;
 namespace env = skinsim::hardware_models::envelope;
 
 namespace {
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-void spit(const fs::path& f, const std::string& text) {
-  std::ofstream(f, std::ios::binary) << text;
-}
+using skinsim::testing::slurp;
+using skinsim::testing::spit;
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
-// A fresh folder per test process (CTest runs the cases as parallel processes).
 fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("skinsim-calcache-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return skinsim::testing::temp_dir("skinsim-calcache-test", name);
 }
 
 // Number of calibration files in `dir`.

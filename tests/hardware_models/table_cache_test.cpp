@@ -19,21 +19,16 @@
 #include "skinsim/hardware_models/envelope_tables.h"
 #include "skinsim/hardware_models/receiver.h"
 
+#include "cache_test_files.h"
+
 namespace fs = std::filesystem;
 namespace hm = skinsim::hardware_models;
 namespace env = skinsim::hardware_models::envelope;
 
 namespace {
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-void spit(const fs::path& f, const std::string& text) {
-  std::ofstream(f, std::ios::binary) << text;
-}
+using skinsim::testing::slurp;
+using skinsim::testing::spit;
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) return false;
@@ -57,13 +52,8 @@ env::EnvelopeTables small_table() {
   return t;
 }
 
-// A fresh folder per test process (CTest runs the cases as parallel processes).
 fs::path temp_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("skinsim-cache-test-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return skinsim::testing::temp_dir("skinsim-cache-test", name);
 }
 
 }  // namespace

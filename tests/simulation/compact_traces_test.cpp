@@ -15,20 +15,18 @@
 #include "skinsim/traces/signal_trace.h"
 #include "skinsim/traces/vcd.h"
 
+#include "short_run.h"
+
 namespace skinsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kRectangle = std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml";
-// Through the first contact (about 2.5 s) and some contour following.
-const std::vector<std::string> kShort{"sim.max_time=4"};
+using testing::kRectangle;
+using testing::kShort;
 
 fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("skinsim_compact_traces_test_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  return d;
+  return testing::run_dir("skinsim_compact_traces_test", name);
 }
 
 struct RunDir {
