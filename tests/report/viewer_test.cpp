@@ -225,6 +225,35 @@ TEST(ViewerRead, ColumnsAgreeWithTheTracesLibrary) {
   }
 }
 
+// A long run's series go over the tap's budget: it lets go of them (exact no longer, so
+// the readers take the files) and holds nothing more, whatever comes after.
+TEST(TracedSeries, OverItsBudgetTheTapDefersToTheFiles) {
+  const fs::path root(SKINSIM_SOURCE_DIR);
+  const scenario::Scenario s =
+      scenario::load_scenario_or_throw(root / "scenarios/paper/rectangle.yaml", {});
+  TracedSeries tap(s);
+  tap.vcd_variable("senscon.select", 8, false);
+  std::mt19937_64 rng(7);
+  std::int64_t t = 0;
+  std::size_t n = 0;
+  while (!tap.over_budget() && n < 40'000'000) {
+    t += 1 + static_cast<std::int64_t>(rng() % 2'000'000);  // wide steps: several bytes each
+    tap.adc_sample(t, static_cast<int>(n % 5), static_cast<int>(n % 16),
+                   static_cast<std::int64_t>(rng() % 256), 1e-3 * static_cast<double>(rng() % 5000),
+                   n % 3 == 0);
+    tap.vcd_value(0, t, rng() % 256);
+    ++n;
+  }
+  ASSERT_TRUE(tap.over_budget()) << n << " records";
+  EXPECT_FALSE(tap.adc_exact());
+  EXPECT_FALSE(tap.vcd_exact());
+  EXPECT_FALSE(tap.lit_pairs_exact());
+  tap.adc_sample(t + 1, 0, 0, 1, 1.0, true);  // ignored from now on
+  std::size_t seen = 0;
+  tap.for_each_sample([&](std::int64_t, int, int, int) { ++seen; });
+  EXPECT_EQ(seen, 0u);
+}
+
 TEST(ViewerRead, VcdLinesAgreeWithTheTracesLibrary) {
   const fs::path dir = scratch(), file = dir / "d.vcd";
   std::mt19937_64 rng(7);
