@@ -121,32 +121,20 @@ bool held_at_least(const Optics& optics, const HardwareParams& hw, const CornerB
   return bisect_held(reads, h, h + g.step_m) >= floor_m;
 }
 
-// Whether a corner of full angle apex_deg is protected at every offset and tilt of the bench
-// (corner_worst_case(...).protected_corner). Stops at the first offset and tilt that fails,
-// trying first the one that failed last (*last_failed, an index into the samples).
-bool corner_protected(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
-                      double level, double apex_deg, int* last_failed) {
-  const int n = b.lateral_samples * b.tilt_samples;
-  for (int m = 0; m < n; ++m) {
-    const int idx = (m + *last_failed) % n;
-    const int i = idx / b.tilt_samples, j = idx % b.tilt_samples;
-    const double u = b.lateral_samples > 1 ? 0.5 * b.spacing_m * i / (b.lateral_samples - 1) : 0;
-    const double t =
-        b.tilt_samples > 1 ? -b.max_tilt_deg + 2 * b.max_tilt_deg * j / (b.tilt_samples - 1) : 0;
-    if (!held_at_least(optics, hw, b, level, apex_deg, u, t, b.required_clearance_m)) {
-      *last_failed = idx;
-      return false;
-    }
-  }
-  return true;
+// The bench's wedge (i, j): lateral offset i of lateral_samples across half a spacing, tilt j
+// of tilt_samples across +-max_tilt.
+struct Wedge {
+  double lateral_m, tilt_deg;
+};
+Wedge wedge(const CornerBench& b, int i, int j) {
+  return {b.lateral_samples > 1 ? 0.5 * b.spacing_m * i / (b.lateral_samples - 1) : 0,
+          b.tilt_samples > 1 ? -b.max_tilt_deg + 2 * b.max_tilt_deg * j / (b.tilt_samples - 1) : 0};
 }
 
-}  // namespace
-
-double corner_held_height_m(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
-                            double apex_deg, double lateral_m, double tilt_deg) {
+// The held height (corner_held_height_m) against the following-distance reading `level`.
+double held_height_m(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                     double level, double apex_deg, double lateral_m, double tilt_deg) {
   check_bench(b, apex_deg);
-  const double level = following_coupling(optics, hw);
   auto reads = [&](double h) {
     return row_coupling(optics, hw, b, apex_deg, lateral_m, tilt_deg, h) >= level;
   };
@@ -161,30 +149,54 @@ double corner_held_height_m(const Optics& optics, const HardwareParams& hw, cons
   return 0.0;
 }
 
+// Whether a corner of full angle apex_deg is protected at every offset and tilt of the bench
+// (corner_worst_case(...).protected_corner). Stops at the first offset and tilt that fails,
+// trying first the one that failed last (*last_failed, an index into the samples).
+bool corner_protected(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                      double level, double apex_deg, int* last_failed) {
+  const int n = b.lateral_samples * b.tilt_samples;
+  for (int m = 0; m < n; ++m) {
+    const int idx = (m + *last_failed) % n;
+    const Wedge w = wedge(b, idx / b.tilt_samples, idx % b.tilt_samples);
+    if (!held_at_least(optics, hw, b, level, apex_deg, w.lateral_m, w.tilt_deg,
+                       b.required_clearance_m)) {
+      *last_failed = idx;
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+double corner_held_height_m(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
+                            double apex_deg, double lateral_m, double tilt_deg) {
+  check_bench(b, apex_deg);
+  return held_height_m(optics, hw, b, following_coupling(optics, hw), apex_deg, lateral_m,
+                       tilt_deg);
+}
+
 CornerResult corner_worst_case(const Optics& optics, const HardwareParams& hw, const CornerBench& b,
                                double apex_deg) {
   CornerResult r;
   r.held_height_m = INFINITY;
   const double level = following_coupling(optics, hw);
-  for (int i = 0; i < b.lateral_samples; ++i) {
-    const double u = b.lateral_samples > 1 ? 0.5 * b.spacing_m * i / (b.lateral_samples - 1) : 0;
-    for (int j = 0; j < b.tilt_samples; ++j) {
-      const double t =
-          b.tilt_samples > 1 ? -b.max_tilt_deg + 2 * b.max_tilt_deg * j / (b.tilt_samples - 1) : 0;
-      if (r.held_height_m == 0) break;  // nothing is held lower
+  // Stops once a wedge is held at 0: nothing is held lower.
+  for (int i = 0; i < b.lateral_samples && r.held_height_m != 0; ++i)
+    for (int j = 0; j < b.tilt_samples && r.held_height_m != 0; ++j) {
+      const Wedge w = wedge(b, i, j);
       // Only a wedge held lower than the least so far changes the result: the quick test
       // first, the full scan for the few that are.
       if (std::isfinite(r.held_height_m) &&
-          held_at_least(optics, hw, b, level, apex_deg, u, t, r.held_height_m))
+          held_at_least(optics, hw, b, level, apex_deg, w.lateral_m, w.tilt_deg, r.held_height_m))
         continue;
-      const double h = corner_held_height_m(optics, hw, b, apex_deg, u, t);
+      const double h = held_height_m(optics, hw, b, level, apex_deg, w.lateral_m, w.tilt_deg);
       if (h < r.held_height_m) {
         r.held_height_m = h;
-        r.lateral_m = u;
-        r.tilt_deg = t;
+        r.lateral_m = w.lateral_m;
+        r.tilt_deg = w.tilt_deg;
       }
     }
-  }
   r.protected_corner = r.held_height_m >= b.required_clearance_m;
   return r;
 }

@@ -84,14 +84,18 @@ struct Column {
   std::vector<double> v1, v2;  // rises at the pulse grid's nodes
 };
 
+// Node j of column c from the circuit's steady state at (pulse, ambient).
+void run_node(const ReceiverParams& p, const ModuleParams& m, double pulse_a, double ambient_a,
+              Column& c, std::size_t j) {
+  const CircuitSteadyState s = circuit_steady_state(p, m, pulse_a, ambient_a);
+  c.v1[j] = s.v1_mean_v - p.v1_quiescent_v;
+  c.v2[j] = s.v2_mean_v - p.v2_quiescent_v;
+}
+
 Column column(const ReceiverParams& p, const ModuleParams& m, const std::vector<double>& pulses,
               double ambient_a) {
-  Column c;
-  for (double ip : pulses) {
-    const CircuitSteadyState s = circuit_steady_state(p, m, ip, ambient_a);
-    c.v1.push_back(s.v1_mean_v - p.v1_quiescent_v);
-    c.v2.push_back(s.v2_mean_v - p.v2_quiescent_v);
-  }
+  Column c{std::vector<double>(pulses.size()), std::vector<double>(pulses.size())};
+  for (std::size_t j = 0; j < pulses.size(); ++j) run_node(p, m, pulses[j], ambient_a, c, j);
   return c;
 }
 
@@ -129,9 +133,7 @@ EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m,
     bool refine = false;
     for (std::size_t j = 0; j < np && !refine; ++j) {
       if (std::abs(cols[k].v1[j] - cols[k + 1].v1[j]) <= tol_v) continue;
-      const CircuitSteadyState st = circuit_steady_state(p, m, t.pulse_grid_a[j], mid);
-      c.v1[j] = st.v1_mean_v - p.v1_quiescent_v;
-      c.v2[j] = st.v2_mean_v - p.v2_quiescent_v;
+      run_node(p, m, t.pulse_grid_a[j], mid, c, j);
       refine = std::abs(cubic_at(nodes, cols, j, mid) - c.v1[j]) > tol_v;
     }
     if (!refine) {
@@ -147,9 +149,7 @@ EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m,
         c.v2[j] = cubic_at(nodes, cols, j, mid, &Column::v2);
         continue;
       }
-      const CircuitSteadyState st = circuit_steady_state(p, m, t.pulse_grid_a[j], mid);
-      c.v1[j] = st.v1_mean_v - p.v1_quiescent_v;
-      c.v2[j] = st.v2_mean_v - p.v2_quiescent_v;
+      run_node(p, m, t.pulse_grid_a[j], mid, c, j);
     }
     nodes.insert(nodes.begin() + static_cast<std::ptrdiff_t>(k) + 1, mid);
     cols.insert(cols.begin() + static_cast<std::ptrdiff_t>(k) + 1, std::move(c));

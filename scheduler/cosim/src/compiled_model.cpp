@@ -45,12 +45,12 @@ scenario::Scenario hardware_inputs(const scenario::Scenario& sc,
 
 std::string hardware_key(const scenario::Scenario& sc, hardware_models::Fidelity fidelity) {
   std::string key = scenario::to_yaml(hardware_inputs(sc, fidelity));
-  // Lamps only matter through the tables' ambient grid (the hardware's own ambient is in
-  // the text already).
-  if (fault_lamps_a(sc) > 0)
-    key += "# ambient grid to " +
-           std::to_string(hardware_models::envelope::ambient_grid_for(max_ambient_a(sc)).back()) +
-           "\n";
+  // Lamps only matter where they widen the tables' ambient grid beyond what the hardware's
+  // own ambient (in the text already) gives: otherwise the same model as without them.
+  namespace env = hardware_models::envelope;
+  const double top = env::ambient_grid_for(max_ambient_a(sc)).back();
+  if (top != env::ambient_grid_for(max_ambient_a(sc) - fault_lamps_a(sc)).back())
+    key += "# ambient grid to " + std::to_string(top) + "\n";
   return key;
 }
 

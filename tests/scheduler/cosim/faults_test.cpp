@@ -409,31 +409,33 @@ TEST(Faults, SelectResetClockAndVcoFaultsActWhereTheHardwareWould) {
   EXPECT_GT(d.result.faults.at(0).acted, 0);
 }
 
-// A lamp brighter than the envelope tables' default 16 uA (here 40 uA on a pair that sees
-// the box): at envelope fidelity the tables reach it (their grid doubles on to 64 uA), and
-// the pair's codes follow the circuit's (the independent model) in the same run; before,
-// the envelope held the 16 uA edge.
-TEST(Faults, ALampBeyondTheDefaultTablesReadsAsAtCircuitFidelity) {
-  std::map<std::string, std::vector<double>> codes;
-  for (const char* fidelity : {"envelope", "circuit"}) {
-    scenario::Scenario s = motion({"sim.max_time=0.4", std::string("sim.fidelity=") + fidelity});
-    FaultParams f = fault(FaultKind::kDetectorBlinded, 0, 0);
-    f.module = 2;
-    f.pair = 9;
-    f.ambient_a = 40e-6;
-    s.faults = {f};
-    const Traces t = run(s, std::string("lamp_") + fidelity);
-    EXPECT_TRUE(t.result.status.ok()) << t.result.status.message;
-    for (std::size_t i = 0; i < t.samples.rows(); ++i)
-      if (of_pair(t.samples, i, 2, 9)) codes[fidelity].push_back(at(t.samples, "code_count", i));
+// Lamps on a pair that sees the box, at envelope and circuit fidelity (the independent
+// model) in the same run: at 10 uA, just past the circuit's loss of lock near 9-10 uA, which
+// the tables' base grid interpolated across (the envelope read 235 -> 182 where the circuit
+// reads 255 -> 253), and at 40 uA, beyond the base grid's 16 uA (its grid doubles on to 64
+// uA; before, the envelope held the 16 uA edge).
+TEST(Faults, LampsReadAtEnvelopeFidelityAsAtCircuitFidelity) {
+  for (double lamp_a : {10e-6, 40e-6}) {
+    std::map<std::string, std::vector<double>> codes;
+    for (const char* fidelity : {"envelope", "circuit"}) {
+      scenario::Scenario s = motion({"sim.max_time=0.4", std::string("sim.fidelity=") + fidelity});
+      FaultParams f = fault(FaultKind::kDetectorBlinded, 0, 0);
+      f.module = 2;
+      f.pair = 9;
+      f.ambient_a = lamp_a;
+      s.faults = {f};
+      const Traces t = run(s, std::string("lamp_") + fidelity);
+      EXPECT_TRUE(t.result.status.ok()) << t.result.status.message;
+      for (std::size_t i = 0; i < t.samples.rows(); ++i)
+        if (of_pair(t.samples, i, 2, 9)) codes[fidelity].push_back(at(t.samples, "code_count", i));
+    }
+    ASSERT_EQ(codes["envelope"].size(), codes["circuit"].size());
+    ASSERT_GT(codes["envelope"].size(), 10u);
+    double worst = 0;
+    for (std::size_t i = 0; i < codes["envelope"].size(); ++i)
+      worst = std::max(worst, std::abs(codes["envelope"][i] - codes["circuit"][i]));
+    EXPECT_LE(worst, 3.0) << lamp_a * 1e6 << " uA";
   }
-  ASSERT_EQ(codes["envelope"].size(), codes["circuit"].size());
-  ASSERT_GT(codes["envelope"].size(), 10u);
-  double worst = 0;
-  for (std::size_t i = 0; i < codes["envelope"].size(); ++i)
-    worst = std::max(worst, std::abs(codes["envelope"][i] - codes["circuit"][i]));
-  RecordProperty("worst_code_difference", std::to_string(worst));
-  EXPECT_LE(worst, 3.0);
 }
 
 }  // namespace
