@@ -154,6 +154,78 @@ bool Dpp::vetoed(const Eigen::Vector2d& d, std::span<const Contact> contacts) co
   return false;
 }
 
+// Whether the point has gone away from H, and (turned back) passed near it on the retrace.
+void Dpp::note_hit_distance(DppState& s, const Eigen::Vector2d& pos) const {
+  const Eigen::Vector2d lifted = pos - s.hit;
+  const Eigen::Vector2d dh = p_.torus ? wrap(lifted) : lifted;
+  if (dh.norm() > 2 * return_tol_) s.away_from_hit = true;
+  // Turned back: the retrace passes H once on its way round the other side.
+  if (s.turned_back && !s.passed_hit) {
+    if (dh.norm() <= 4 * return_window_) s.near_hit = true;
+    if (s.near_hit && dh.norm() > 4 * return_window_) s.passed_hit = true;
+  }
+}
+
+// Back at H (dpp.h): within the tolerance, through the gate, or the closing M-line crossing;
+// `shift` is the lift of H it came back to (torus). `approaching`: a point on the M-line
+// within its tolerance counts by the side it came from (a leave is taken there, before the
+// crossing itself).
+bool Dpp::back_at_hit(const DppState& s, const Eigen::Vector2d& prev, const Eigen::Vector2d& pos,
+                      const Probe& pr, Eigen::Vector2d& shift, bool approaching) const {
+  const Eigen::Vector2d lifted = pos - s.hit;
+  const Eigen::Vector2d dh = p_.torus ? wrap(lifted) : lifted;
+  shift = lifted - dh;
+  const bool settled = !s.reversed || s.path_rad - s.path_at_reverse >= 4 * return_window_;
+  const bool retracing = s.turned_back && !s.passed_hit;
+  // On the first loop round (rectangle), after a path of a circle round the window, the
+  // closing crossing may also fall up to 2 windows beyond H (closer to T; where the leave
+  // is refused, the way to T is vetoed there, as it was at H).
+  const double beyond = !p_.torus && !s.reversed && !s.turned_back &&
+                                s.path_rad - s.path_at_hit >= 2 * kPi * 2 * return_window_
+                            ? 2 * return_window_
+                            : 0.0;
+  // A loop round anything is longer than 4 windows: the f-contour of the smallest
+  // obstacle image is 2 pi f / lever long (26 deg at the arm's largest lever). Less is
+  // the arm's own lag: it runs on past H before the first follow command takes hold,
+  // more than 2 tolerances away, and the follower brings it back through H.
+  const bool looped = s.path_rad - s.path_at_hit >= 4 * return_window_;
+  if (!s.away_from_hit || !settled || retracing || !looped) return false;
+  if (dh.norm() <= return_tol_ || crosses_gate(s, prev, pos)) return true;
+  if (pr.on && pr.dist_to_goal >= s.hit_dist - beyond - mline_tol_ &&
+      pr.dist_to_goal <= std::min(s.stretch_dist, s.hit_dist + 5 * return_window_) + mline_tol_ &&
+      (approaching ? pr.approach : pr.crossing) == (s.dir == LocalDirection::kLeft ? 1 : -1)) {
+    shift = pr.shift;
+    return true;
+  }
+  return false;
+}
+
+// At a leave point (rectangle): what a grazing leave's re-hit needs (dpp.h).
+void Dpp::remember_left_follow(DppState& s, bool closing) const {
+  DppState::LeftFollow& m = s.left_follow;
+  m.valid = !p_.torus && closing;
+  m.path_at_leave = s.path_rad;
+  m.hit = s.hit;
+  m.followed = s.followed;
+}
+
+// At a hit: true (unreachable) when it ends a grazing leave that was also the loop's
+// closing crossing (dpp.h).
+bool Dpp::closes_grazing_leave(DppState& s) const {
+  DppState::LeftFollow& m = s.left_follow;
+  const bool grazing = m.valid && s.path_rad - m.path_at_leave <= 2 * return_window_ &&
+                       m.followed.norm() > 0 && s.hit_normal.norm() > 0 &&
+                       s.hit_normal.dot(m.followed) >= std::cos(p_.follow_continuity_deg * kDeg);
+  m.valid = false;
+  if (!grazing) return false;
+  s.hit = m.hit;
+  s.mode = DppMode::kUnreachable;
+  s.reason =
+      "back at the hit point with no leave point (the leave at its closing crossing met "
+      "the same surface again at once)";
+  return true;
+}
+
 // Distance to T along the current M-line from the projection of pos.
 double Dpp::along_distance(const DppState& s, const Eigen::Vector2d& pos) const {
   const Eigen::Vector2d ab = s.mline_to - s.mline_from;
@@ -200,6 +272,7 @@ Dpp::Probe Dpp::probe_mline(const DppState& s, const Eigen::Vector2d& prev,
       best.dist_to_goal = (1 - t) * len;
       best.shift = shift;
       best.crossing = crossing;
+      best.approach = sd_prev < 0 ? 1 : (sd_prev > 0 ? -1 : 0);
     }
   return best;
 }
@@ -353,25 +426,36 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
           break;
         }
       s.hit_dist = along_distance(s, pos);
-      s.path_at_hit = s.path_rad;
-      if (s.turned_back) s.dir = dir_;  // each obstacle starts in the local direction
-      s.turned_back = s.near_hit = s.passed_hit = false;
-      s.trail.clear();
-      s.trail_path.clear();
-      s.away_from_hit = false;
-      s.reversed = false;
-      s.contact_held = false;
       ++s.hits;
       out.hit = true;
+      if (closes_grazing_leave(s)) {
+        out.mode = s.mode;
+        return out;
+      }
+      {
+        s.path_at_hit = s.path_rad;
+        if (s.turned_back) s.dir = dir_;  // each obstacle starts in the local direction
+        s.turned_back = s.near_hit = s.passed_hit = false;
+        s.trail.clear();
+        s.trail_path.clear();
+        s.away_from_hit = false;
+        s.reversed = false;
+        s.contact_held = false;
+      }
     }
     if (s.mode != DppMode::kFollow) break;
     if (!out.hit) {
-      // Leave point?
       const Probe pr = probe_mline(s, prev, pos);
+      note_hit_distance(s, pos);
+      Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+      const bool back = back_at_hit(s, prev, pos, pr, shift);
+      // Leave point?
       if (pr.on && pr.dist_to_goal < s.hit_dist - mline_tol_) {
         const Eigen::Vector2d goal = s.mline_to + pr.shift;
         const Eigen::Vector2d dir = (goal - pos).normalized();
         if (!vetoed(dir, contacts)) {
+          Eigen::Vector2d unused;
+          remember_left_follow(s, back || back_at_hit(s, prev, pos, pr, unused, true));
           s.mline_from += pr.shift;
           s.mline_to += pr.shift;
           s.mode = DppMode::kMoveToTarget;
@@ -386,6 +470,7 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
       const double capture = p_.target_capture_deg * kDeg;
       if (to_target.norm() <= capture && to_target.norm() < s.hit_dist - mline_tol_ &&
           !vetoed(to_target.normalized(), contacts)) {
+        s.left_follow.valid = false;  // a new M-line: not the one the follow was on
         s.mline_from = pos;
         s.mline_to = pos + to_target;
         s.mode = DppMode::kMoveToTarget;
@@ -393,43 +478,6 @@ DppOutput Dpp::update(DppState& s, const Eigen::Vector2d& pos,
         ++s.leaves;
         out.leave = true;
         continue;
-      }
-      // Back at H?
-      const Eigen::Vector2d lifted = pos - s.hit;
-      const Eigen::Vector2d dh = p_.torus ? wrap(lifted) : lifted;
-      if (dh.norm() > 2 * return_tol_) s.away_from_hit = true;
-      bool back = false;
-      Eigen::Vector2d shift = lifted - dh;
-      const bool settled = !s.reversed || s.path_rad - s.path_at_reverse >= 4 * return_window_;
-      // Turned back: the retrace passes H once on its way round the other side.
-      if (s.turned_back && !s.passed_hit) {
-        if (dh.norm() <= 4 * return_window_) s.near_hit = true;
-        if (s.near_hit && dh.norm() > 4 * return_window_) s.passed_hit = true;
-      }
-      const bool retracing = s.turned_back && !s.passed_hit;
-      // On the first loop round (rectangle), after a path of a circle round the window, the
-      // closing crossing may also fall up to 2 windows beyond H (closer to T; the leave was
-      // refused above, so the way to T is vetoed there, as it was at H).
-      const double beyond = !p_.torus && !s.reversed && !s.turned_back &&
-                                    s.path_rad - s.path_at_hit >= 2 * kPi * 2 * return_window_
-                                ? 2 * return_window_
-                                : 0.0;
-      // A loop round anything is longer than 4 windows: the f-contour of the smallest
-      // obstacle image is 2 pi f / lever long (26 deg at the arm's largest lever). Less is
-      // the arm's own lag: it runs on past H before the first follow command takes hold,
-      // more than 2 tolerances away, and the follower brings it back through H.
-      const bool looped = s.path_rad - s.path_at_hit >= 4 * return_window_;
-      if (s.away_from_hit && settled && !retracing && looped) {
-        if (dh.norm() <= return_tol_ || crosses_gate(s, prev, pos)) {
-          back = true;
-        } else if (pr.on && pr.dist_to_goal >= s.hit_dist - beyond - mline_tol_ &&
-                   pr.dist_to_goal <=
-                       std::min(s.stretch_dist, s.hit_dist + 5 * return_window_) + mline_tol_ &&
-                   pr.crossing == (s.dir == LocalDirection::kLeft ? 1 : -1) &&
-                   s.path_rad - s.path_at_hit >= 4 * return_window_) {
-          back = true;
-          shift = pr.shift;
-        }
       }
       if (back) {
         const bool essential = p_.torus && shift.norm() > kPi;

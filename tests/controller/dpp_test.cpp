@@ -542,5 +542,66 @@ TEST(Dpp, DeadEndCorridorIsFollowedOutNotTurnedBackIn) {
   EXPECT_TRUE(loop.turned_back);
 }
 
+// seed 11 world-0013: round the whole boundary from H, the loop comes back onto the M-line
+// 3.6 deg beyond H with the way to T free there (the follower keeps a little more than its
+// distance in a concave corner), leaves, and meets the same surface again at once. Bug2 from
+// that new hit would go round the same boundary again (twice the path); it is the return.
+namespace grazing {
+// The loop round H's obstacle, then up-left onto the M-line at x = x_cross with a far surface
+// (normal (1, 1)/sqrt 2, 4.5 V) in view that does not veto the way to T (+x); returns the leave's output.
+DppOutput loop_and_leave(const Dpp& dpp, DppState& s, double x_cross) {
+  const Contact wall{Vector2d(1, 0), 3.0, 0};
+  EXPECT_TRUE(dpp.update(s, Vector2d(0, 0), std::span<const Contact>(&wall, 1)).hit);
+  const std::vector<Vector2d> loop = {
+      {0, 0}, {0, 0.3}, {0.5, 0.3}, {0.5, -0.3}, {x_cross + 0.015, -0.3}};
+  EXPECT_EQ(drive(dpp, s, loop), DppMode::kFollow);
+  const Contact far{Vector2d(0.7, 0.7).normalized(), 4.5, 0};
+  DppOutput o;
+  for (int i = 1; i <= 100 && !o.leave; ++i) {
+    const Vector2d pos(x_cross + 0.015 - 0.0002 * i, -0.3 + 0.004 * i);
+    o = dpp.update(s, pos, std::span<const Contact>(&far, 1));
+    EXPECT_EQ(o.mode, o.leave ? DppMode::kMoveToTarget : DppMode::kFollow)
+        << "at " << pos.transpose();
+  }
+  return o;
+}
+}  // namespace grazing
+
+TEST(Dpp, GrazingLeaveAtTheClosingCrossingIsTheReturn) {
+  const Dpp dpp{PlannerParams{}};
+  const Contact near{Vector2d(0.7, 0.7).normalized(), 2.9, 0};
+  DppState s = dpp.start(Vector2d(-0.5, 0), Vector2d(0.25, 0));
+  ASSERT_TRUE(grazing::loop_and_leave(dpp, s, 0.063).leave);
+  const double path_at_leave = s.path_rad;
+  const DppOutput o =
+      dpp.update(s, s.prev + Vector2d(0.004, 0), std::span<const Contact>(&near, 1));
+  EXPECT_TRUE(o.hit);
+  EXPECT_EQ(o.mode, DppMode::kUnreachable) << s.reason;
+  EXPECT_LT(s.path_rad - path_at_leave, 0.01);
+  EXPECT_EQ(s.hit, Vector2d(0, 0));  // H stays the loop's
+
+  // Controls. The way to T free for 3 windows (9 deg) before the surface: a new hit.
+  DppState later = dpp.start(Vector2d(-0.5, 0), Vector2d(0.25, 0));
+  ASSERT_TRUE(grazing::loop_and_leave(dpp, later, 0.063).leave);
+  const double x_leave = later.prev.x();
+  for (int i = 1; i <= 39; ++i)
+    ASSERT_EQ(dpp.update(later, Vector2d(x_leave + 0.004 * i, 0), {}).mode, DppMode::kMoveToTarget);
+  DppOutput o2 = dpp.update(later, Vector2d(x_leave + 0.16, 0), std::span<const Contact>(&near, 1));
+  EXPECT_TRUE(o2.hit);
+  EXPECT_EQ(o2.mode, DppMode::kFollow);
+  // A surface facing another way (a different obstacle across the M-line): a new hit.
+  DppState other = dpp.start(Vector2d(-0.5, 0), Vector2d(0.25, 0));
+  ASSERT_TRUE(grazing::loop_and_leave(dpp, other, 0.063).leave);
+  const Contact across{Vector2d(0.6, -0.8), 2.9, 0};
+  o2 = dpp.update(other, other.prev + Vector2d(0.004, 0), std::span<const Contact>(&across, 1));
+  EXPECT_TRUE(o2.hit);
+  EXPECT_EQ(o2.mode, DppMode::kFollow);
+  // A leave 9 deg beyond H is not the closing crossing: the re-hit is a new hit.
+  DppState beyond = dpp.start(Vector2d(-0.5, 0), Vector2d(0.25, 0));
+  ASSERT_TRUE(grazing::loop_and_leave(dpp, beyond, 0.157).leave);
+  o2 = dpp.update(beyond, Vector2d(beyond.prev.x() + 0.004, 0), std::span<const Contact>(&near, 1));
+  EXPECT_TRUE(o2.hit);
+  EXPECT_EQ(o2.mode, DppMode::kFollow);
+}
 }  // namespace
 }  // namespace skinsim::controller

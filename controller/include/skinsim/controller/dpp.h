@@ -53,6 +53,14 @@
 //     loop means the boundary met from H, followed both ways round at the follower's
 //     distance, has no leave point: unreachable (in finite time, not at the host's leg
 //     timeout).
+//   Grazing leave (rectangle): a leave point that was also the loop's closing crossing
+//     (the M-line crossing up to 2 windows beyond H on the first loop round, where the way
+//     to T was not vetoed), followed within 2 hit_return_window_deg of path by a hit on a
+//     surface whose normal is within follow_continuity_deg of the one followed there, is
+//     the return to H: unreachable. The M-line grazed the boundary the point had followed
+//     all the way round (in a concave corner the follower keeps a little more than its
+//     nominal distance, so its crossing fell just outside the surface the M-line meets
+//     again at once); Bug2 from the new hit would go round the same boundary again.
 //   Reached: within target_tolerance of T.
 // Joint limits (rectangle C-space) are known obstacles: each limit within limit_sense_deg
 // is added as a contact with normal towards the limit and a Vs that equals reference_v at
@@ -116,6 +124,13 @@ struct DppState {
   bool turned_back = false;                   // rectangle: direction reversed after a closed loop
   bool near_hit = false, passed_hit = false;  // the retrace came near H / went past it
   double path_at_turn = 0;                    // path_rad when it turned back
+  // Rectangle: the last leave point, when it was also the loop's closing crossing (its
+  // H, the surface followed there), for a re-hit just after it ("Grazing leave" above).
+  struct LeftFollow {
+    bool valid = false;
+    double path_at_leave = 0;
+    Eigen::Vector2d hit = Eigen::Vector2d::Zero(), followed = Eigen::Vector2d::Zero();
+  } left_follow;
   int hits = 0, leaves = 0, blocked_steps = 0;
   // Losses of contact while following: steps that chose no contact to follow (none in view,
   // or the surface followed out of view with only far ones left: lost_followed) right after
@@ -154,6 +169,7 @@ class Dpp {
     bool on = false;
     double dist_to_goal = 0;
     int crossing = 0;  // +1: crossed from right to left of the M-line, -1: left to right
+    int approach = 0;  // the same for the side the point came from (on the line, not across)
     Eigen::Vector2d shift = Eigen::Vector2d::Zero();
   };
   Probe probe_mline(const DppState& s, const Eigen::Vector2d& prev,
@@ -163,6 +179,11 @@ class Dpp {
   bool blocked(const Eigen::Vector2d& d, std::span<const Contact> contacts) const;
   bool vetoed(const Eigen::Vector2d& d, std::span<const Contact> contacts) const;
   bool lost_followed(const DppState& s, std::span<const Contact> contacts) const;
+  void note_hit_distance(DppState& s, const Eigen::Vector2d& pos) const;
+  bool back_at_hit(const DppState& s, const Eigen::Vector2d& prev, const Eigen::Vector2d& pos,
+                   const Probe& pr, Eigen::Vector2d& shift, bool approaching = false) const;
+  void remember_left_follow(DppState& s, bool closing) const;
+  bool closes_grazing_leave(DppState& s) const;
   void begin_pattern(DppState& s, const Eigen::Vector2d& from) const;
   bool fail_arc(DppState& s, const Eigen::Vector2d& pos) const;
   bool closed_own_loop(DppState& s, const Eigen::Vector2d& pos) const;
