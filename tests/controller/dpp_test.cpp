@@ -548,7 +548,8 @@ TEST(Dpp, DeadEndCorridorIsFollowedOutNotTurnedBackIn) {
 // that new hit would go round the same boundary again (twice the path); it is the return.
 namespace grazing {
 // The loop round H's obstacle, then up-left onto the M-line at x = x_cross with a far surface
-// (normal (1, 1)/sqrt 2, 4.5 V) in view that does not veto the way to T (+x); returns the leave's output.
+// (normal (1, 1)/sqrt 2, 4.5 V) in view that does not veto the way to T (+x); returns the leave's
+// output.
 DppOutput loop_and_leave(const Dpp& dpp, DppState& s, double x_cross) {
   const Contact wall{Vector2d(1, 0), 3.0, 0};
   EXPECT_TRUE(dpp.update(s, Vector2d(0, 0), std::span<const Contact>(&wall, 1)).hit);
