@@ -90,4 +90,14 @@ mutations:
   - "arm.servo.velocity_scale_deg_s=0.5"
   - "arm.servo.velocity_scale_deg_s=0.125"
   - "hardware.costs[5].worst_s=0.0018"
+  # Design mutations thought of after the checks were built (docs/verification.md, "Fresh
+  # design mutations"): receiver, optics, servo and layout changes.
+  - "hardware.receiver.highpass_hz=640"
+  - "hardware.optics.ambient_ripple_a=2e-7"
+  - "hardware.receiver.out_corner_hz=100"
+  - "hardware.optics.detector_half_angle_deg=5"
+  - "hardware.layout.standoff_m=0.03"
+  - "arm.servo.kd1_nms_rad=0"
+  - "arm.servo.inner_rate_hz=100"
+  - "arm.dynamics.motor_torque_limit_nm=0.1"
   - "faults=[{kind: dead_led, module: 3, pair: 0}, {kind: dead_led, module: 3, pair: 1}, {kind: dead_led, module: 3, pair: 2}, {kind: dead_led, module: 3, pair: 3}, {kind: dead_led, module: 3, pair: 4}, {kind: dead_led, module: 3, pair: 5}, {kind: dead_led, module: 3, pair: 6}, {kind: dead_led, module: 3, pair: 7}, {kind: dead_led, module: 3, pair: 8}, {kind: dead_led, module: 3, pair: 9}, {kind: dead_led, module: 3, pair: 10}, {kind: dead_led, module: 3, pair: 11}, {kind: dead_led, module: 3, pair: 12}, {kind: dead_led, module: 3, pair: 13}, {kind: dead_led, module: 3, pair: 14}, {kind: dead_led, module: 3, pair: 15}]"

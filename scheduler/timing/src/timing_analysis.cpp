@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "skinsim/core/error.h"
+#include "skinsim/scheduler/timing_ripple.h"
 
 namespace skinsim::scheduler::timing {
 namespace {
@@ -237,6 +238,14 @@ TimingAnalysis analyze_timing(const scenario::Scenario& sc, const TimingModel& m
         cb.analytic = s.bound_counts;
         cb.limit = c.counts;
         cb.derivation = s.derivation;
+        break;
+      }
+      case ConstraintKind::kRipple: {
+        const RippleBound r = ripple_bound(sc, options.threads);
+        cb.unit = "counts";
+        cb.analytic = r.bound_counts;
+        cb.limit = c.counts;
+        cb.derivation = r.derivation;
         break;
       }
       case ConstraintKind::kNoOverrun: {

@@ -193,6 +193,9 @@ scenario::TimingModelParams default_timing_params(const scenario::Scenario& sc,
   constraint("reaction_obstacle_to_motion", ConstraintKind::kReaction, "obstacle_to_motion",
              reaction_bound);
   constraint("adc_after_settling", ConstraintKind::kSettling, "adc.sample", SimTime::ns(0), 2.0);
+  // what the lamp ripple alone puts on a settled sample, within the same 2 counts (the
+  // design's intent, 1-2 counts near 3 V: SYSTEM.md section 5).
+  constraint("analog_out_ripple", ConstraintKind::kRipple, "adc.sample", SimTime::ns(0), 2.0);
   constraint("planner_no_overrun", ConstraintKind::kNoOverrun, "planner.step", SimTime::ns(0));
   return p;
 }
@@ -256,9 +259,9 @@ TimingModel build_timing_model(const scenario::Scenario& sc, const scenario::Tim
     c.bound = cp.bound;
     c.counts = cp.counts;
     c.kind = cp.kind;
-    const bool wants_task = c.kind == ConstraintKind::kDeadline ||
-                            c.kind == ConstraintKind::kNoOverrun ||
-                            c.kind == ConstraintKind::kSettling;
+    const bool wants_task =
+        c.kind == ConstraintKind::kDeadline || c.kind == ConstraintKind::kNoOverrun ||
+        c.kind == ConstraintKind::kSettling || c.kind == ConstraintKind::kRipple;
     if (wants_task && !m.find_task(c.target))
       throw InputError(key + ": expected a task of timing.tasks, got '" + c.target + "'");
     if (c.kind == ConstraintKind::kDataAge && !items.count(c.target))

@@ -119,6 +119,8 @@ const Measurement* measurement_for(const TimingModel& m, const Constraint& c,
       return &r.settling_error;
     case ConstraintKind::kNoOverrun:
       return m.task(c.target).start_event == "planner.step" ? &r.overruns : nullptr;
+    case ConstraintKind::kRipple:
+      return nullptr;  // analysis only: the samples' error is the settling monitor's
   }
   return nullptr;
 }

@@ -87,13 +87,14 @@ struct ChainParams {
   std::vector<std::string> steps;  // task or event names, cause to effect
 };
 
-enum class ConstraintKind { kDeadline, kDataAge, kReaction, kSettling, kNoOverrun };
-inline constexpr NameTable<ConstraintKind, 5> kConstraintKindNames{
+enum class ConstraintKind { kDeadline, kDataAge, kReaction, kSettling, kNoOverrun, kRipple };
+inline constexpr NameTable<ConstraintKind, 6> kConstraintKindNames{
     {{"deadline", ConstraintKind::kDeadline},
      {"data_age", ConstraintKind::kDataAge},
      {"reaction", ConstraintKind::kReaction},
      {"settling", ConstraintKind::kSettling},
-     {"no_overrun", ConstraintKind::kNoOverrun}}};
+     {"no_overrun", ConstraintKind::kNoOverrun},
+     {"ripple", ConstraintKind::kRipple}}};
 
 struct ConstraintParams {
   std::string name;
