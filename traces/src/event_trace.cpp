@@ -4,8 +4,7 @@
 #include <cstring>
 #include <memory>
 
-#include "skinsim/traces/background_writer.h"
-
+#include "record_batch.h"
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
 #include "skinsim/traces/gzip.h"
@@ -117,30 +116,11 @@ void append_line(std::string& l, bool compact, std::int64_t time_ns, int priorit
   }
 }
 
-// The binary records the simulation thread hands to the writer thread (native layout,
-// never stored): fixed fields, then length-prefixed strings.
-template <class T>
-void put_raw(std::string& out, T v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-void put_text(std::string& out, std::string_view t) {
-  put_raw(out, static_cast<std::uint32_t>(t.size()));
-  out.append(t);
-}
-template <class T>
-T get_raw(std::string_view& in) {
-  T v;
-  std::memcpy(&v, in.data(), sizeof v);
-  in.remove_prefix(sizeof v);
-  return v;
-}
-std::string_view get_text(std::string_view& in) {
-  const auto n = get_raw<std::uint32_t>(in);
-  const std::string_view t = in.substr(0, n);
-  in.remove_prefix(n);
-  return t;
-}
-constexpr std::size_t kRecordBatchBytes = 1 << 16;
+using detail::get_raw;
+using detail::get_text;
+using detail::kRecordBatchBytes;
+using detail::put_raw;
+using detail::put_text;
 }  // namespace
 
 // The lines' state on the writer thread: only its jobs touch it.
@@ -215,38 +195,31 @@ void EventTraceWriter::on_event(const EventRecord& event) {
 }
 
 void EventTraceWriter::post_records() {
-  if (records_.empty()) return;
-  auto batch = std::make_shared<std::string>(std::move(records_));
-  records_ = std::string();
-  records_.reserve(kRecordBatchBytes + 4096);
-  writer_->post([batch, f = formatter_.get(), file = file_.get(), compact = compact_] {
-    std::string_view in(*batch);
-    std::string& l = f->line;
-    try {  // a job must not throw: out of memory fails the file's commit()
-      while (!in.empty()) {
-        const auto time_ns = get_raw<std::int64_t>(in);
-        const auto priority = get_raw<int>(in);
-        const auto sequence = get_raw<std::uint64_t>(in);
-        const auto scheduled_at_ns = get_raw<std::int64_t>(in);
-        const std::string_view owner = get_text(in), name = get_text(in);
-        l.clear();
-        append_line(l, compact, time_ns, priority, owner, name, sequence, scheduled_at_ns,
-                    f->last_time_ns, f->last_sequence);
-        for (auto n = get_raw<std::uint32_t>(in); n > 0; --n) {
-          l += ' ';
-          l += get_text(in);
-          l += '=';
-          l += get_text(in);
+  detail::post_records(
+      *writer_, *file_, records_,
+      [f = formatter_.get(), file = file_.get(), compact = compact_](std::string_view in) {
+        std::string& l = f->line;
+        while (!in.empty()) {
+          const auto time_ns = get_raw<std::int64_t>(in);
+          const auto priority = get_raw<int>(in);
+          const auto sequence = get_raw<std::uint64_t>(in);
+          const auto scheduled_at_ns = get_raw<std::int64_t>(in);
+          const std::string_view owner = get_text(in), name = get_text(in);
+          l.clear();
+          append_line(l, compact, time_ns, priority, owner, name, sequence, scheduled_at_ns,
+                      f->last_time_ns, f->last_sequence);
+          for (auto n = get_raw<std::uint32_t>(in); n > 0; --n) {
+            l += ' ';
+            l += get_text(in);
+            l += '=';
+            l += get_text(in);
+          }
+          l += '\n';
+          file->write_on_writer(l);  // the same chunks as write() of the same lines
+          f->last_time_ns = time_ns;
+          f->last_sequence = sequence;
         }
-        l += '\n';
-        file->write_on_writer(l);  // the same chunks as write() of the same lines
-        f->last_time_ns = time_ns;
-        f->last_sequence = sequence;
-      }
-    } catch (...) {
-      file->set_write_failed();
-    }
-  });
+      });
 }
 
 void EventTraceWriter::finish() {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "record_batch.h"
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
 #include "skinsim/traces/gzip.h"
@@ -90,15 +91,30 @@ std::string_view column_type_name(ColumnType t) {
   return "?";
 }
 
+// The lines' state on the writer thread: only its jobs touch it.
+struct SignalTraceWriter::Formatter {
+  std::vector<ColumnType> types;
+  std::string line;
+};
+
 SignalTraceWriter::SignalTraceWriter(const fs::path& file, std::vector<ColumnSpec> columns,
                                      FileOptions options)
     : columns_(std::move(columns)) {
   check_columns(columns_, file.string());
   file_ = std::make_unique<AtomicFile>(file, options);
   file_->write(header_text(columns_));
+  // With a writer thread the rows are formatted there, from binary records.
+  if (options.writer) {
+    writer_ = options.writer;
+    formatter_ = std::make_unique<Formatter>();
+    for (const auto& c : columns_) formatter_->types.push_back(c.type);
+    records_.reserve(detail::kRecordBatchBytes + 4096);
+  }
 }
 
-SignalTraceWriter::~SignalTraceWriter() = default;
+SignalTraceWriter::~SignalTraceWriter() {
+  if (writer_) writer_->drain();  // its jobs use formatter_ and file_
+}
 
 void SignalTraceWriter::begin_cell(ColumnType t) {
   if (!file_) throw skinsim::InputError("signal trace already finished");
@@ -111,7 +127,7 @@ void SignalTraceWriter::begin_cell(ColumnType t) {
                               " is " + std::string(column_type_name(columns_[cell_].type)) +
                               ", got " + std::string(column_type_name(t)));
   }
-  if (cell_ > 0) line_ += ',';
+  if (cell_ > 0 && !writer_) line_ += ',';
 }
 
 SignalTraceWriter& SignalTraceWriter::add_int(std::int64_t v) {
@@ -124,7 +140,10 @@ SignalTraceWriter& SignalTraceWriter::add_int(std::int64_t v) {
     last_time_ = static_cast<double>(v);
     has_time_ = true;
   }
-  append_int(line_, v);
+  if (writer_)
+    detail::put_raw(records_, v);
+  else
+    append_int(line_, v);
   ++cell_;
   return *this;
 }
@@ -139,7 +158,10 @@ SignalTraceWriter& SignalTraceWriter::add_real(double v) {
     last_time_ = v;
     has_time_ = true;
   }
-  append_double(line_, v);
+  if (writer_)
+    detail::put_raw(records_, v);
+  else
+    append_double(line_, v);
   ++cell_;
   return *this;
 }
@@ -150,7 +172,10 @@ SignalTraceWriter& SignalTraceWriter::add_text(std::string_view v) {
     throw skinsim::InputError(file_->target().string() + ": text cell '" + std::string(v) +
                               "' must be non-empty without ',', '\"', '#' or spaces");
   }
-  line_ += v;
+  if (writer_)
+    detail::put_text(records_, v);
+  else
+    line_ += v;
   ++cell_;
   return *this;
 }
@@ -162,16 +187,50 @@ void SignalTraceWriter::end_row() {
                               " has " + std::to_string(cell_) + " of " +
                               std::to_string(columns_.size()) + " cells");
   }
+  cell_ = 0;
+  ++rows_;
+  if (writer_) {
+    if (records_.size() >= detail::kRecordBatchBytes) post_rows();
+    return;
+  }
   line_ += '\n';
   file_->write(line_);
   line_.clear();
-  cell_ = 0;
-  ++rows_;
+}
+
+void SignalTraceWriter::post_rows() {
+  detail::post_records(
+      *writer_, *file_, records_, [f = formatter_.get(), file = file_.get()](std::string_view in) {
+        std::string& l = f->line;
+        while (!in.empty()) {
+          l.clear();
+          for (std::size_t c = 0; c < f->types.size(); ++c) {
+            if (c) l += ',';
+            switch (f->types[c]) {
+              case ColumnType::kInt:
+                append_int(l, detail::get_raw<std::int64_t>(in));
+                break;
+              case ColumnType::kReal:
+                append_double(l, detail::get_raw<double>(in));
+                break;
+              case ColumnType::kText:
+                l += detail::get_text(in);
+                break;
+            }
+          }
+          l += '\n';
+          file->write_on_writer(l);  // the same chunks as write() of the same lines
+        }
+      });
 }
 
 void SignalTraceWriter::finish() {
   if (!file_) return;
   if (cell_ != 0) throw skinsim::InputError(file_->target().string() + ": unfinished row");
+  if (writer_) {
+    post_rows();
+    writer_->drain();  // every line in the file's buffer before commit() reads it
+  }
   file_->commit();
   file_.reset();
 }

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <functional>
 
+#include "record_batch.h"
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
 #include "skinsim/traces/gzip.h"
@@ -37,7 +38,48 @@ std::vector<std::string> split_scope(std::string_view scope) {
   }
   return parts;
 }
+
+// One value line (with '\n') of a variable `id`; `bits` is the value, or a real's double.
+void append_value_line(std::string& out, std::string_view id, int width, bool real,
+                       std::uint64_t bits) {
+  if (real) {
+    double v = 0;
+    std::memcpy(&v, &bits, sizeof v);
+    out += 'r';
+    append_double(out, v);
+    out += ' ';
+  } else if (width == 1) {
+    out += bits ? '1' : '0';
+  } else {
+    out += 'b';
+    for (int b = width - 1; b >= 0; --b) out += ((bits >> b) & 1u) ? '1' : '0';
+    out += ' ';
+  }
+  out += id;
+  out += '\n';
+}
+
+std::uint64_t real_bits(double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+
+// Ends an instant's changes in the binary records (no signal has this index).
+constexpr std::uint32_t kEndOfInstant = 0xffffffffu;
 }  // namespace
+
+// The text's state on the writer thread: only its jobs touch it.
+struct VcdWriter::Formatter {
+  struct Var {
+    std::string id;
+    int width = 1;
+    bool real = false;
+  };
+  std::vector<Var> vars;  // by signal index
+  std::int64_t last_written_time_ns = 0;
+  std::string stamp, text;
+};
 
 std::string VcdWriter::id_code(std::size_t i) {
   // Base-94 over '!'..'~', shortest codes first.
@@ -52,9 +94,17 @@ std::string VcdWriter::id_code(std::size_t i) {
 VcdWriter::VcdWriter(const fs::path& file, std::string top_scope, FileOptions options)
     : file_(std::make_unique<AtomicFile>(file, options)), top_(std::move(top_scope)) {
   if (!is_vcd_name(top_)) throw skinsim::InputError("bad VCD top scope '" + top_ + "'");
+  // With a writer thread the value lines are made there, from binary records.
+  if (options.writer) {
+    writer_ = options.writer;
+    formatter_ = std::make_unique<Formatter>();
+    records_.reserve(detail::kRecordBatchBytes + 4096);
+  }
 }
 
-VcdWriter::~VcdWriter() = default;
+VcdWriter::~VcdWriter() {
+  if (writer_) writer_->drain();  // its jobs use formatter_ and file_
+}
 
 VcdSignal VcdWriter::declare(std::string_view scope, std::string_view name, int width) {
   if (header_written_)
@@ -106,19 +156,7 @@ std::string VcdWriter::value_text(const Signal& s, std::uint64_t v) const {
 }
 
 void VcdWriter::append_value(std::string& out, const Signal& s) const {
-  if (s.real) {
-    out += 'r';
-    append_double(out, s.real_value);
-    out += ' ';
-  } else if (s.width == 1) {
-    out += s.value ? '1' : '0';
-  } else {
-    out += 'b';
-    for (int b = s.width - 1; b >= 0; --b) out += ((s.value >> b) & 1u) ? '1' : '0';
-    out += ' ';
-  }
-  out += s.id;
-  out += '\n';
+  append_value_line(out, s.id, s.width, s.real, s.real ? real_bits(s.real_value) : s.value);
 }
 
 void VcdWriter::write_header() {
@@ -176,6 +214,9 @@ void VcdWriter::write_header() {
   h += "$end\n";
   file_->write(h);
   header_written_ = true;
+  if (formatter_) {
+    for (const Signal& s : signals_) formatter_->vars.push_back({s.id, s.width, s.real});
+  }
 }
 
 void VcdWriter::flush_pending() {
@@ -183,6 +224,9 @@ void VcdWriter::flush_pending() {
   // Declaration order within the instant (the list holds each signal once).
   std::sort(pending_.begin(), pending_.end());
   out_.clear();
+  const std::size_t mark = records_.size();
+  if (writer_) detail::put_raw(records_, current_time_ns_);
+  bool any = false;
   for (const std::size_t i : pending_) {
     Signal& s = signals_[i];
     s.has_pending = false;
@@ -194,18 +238,56 @@ void VcdWriter::flush_pending() {
       s.value = s.pending;
       if (listener_) listener_->vcd_value(header_position_[i], current_time_ns_, s.value);
     }
-    append_value(out_, s);
+    any = true;
+    if (writer_) {
+      detail::put_raw(records_, static_cast<std::uint32_t>(i));
+      detail::put_raw(records_, s.real ? real_bits(s.real_value) : s.value);
+    } else {
+      append_value(out_, s);
+    }
   }
   pending_.clear();
-  if (out_.empty()) return;
-  if (current_time_ns_ != last_written_time_ns_) {
-    std::string stamp = "#";
-    append_int(stamp, current_time_ns_);
-    stamp += '\n';
-    file_->write(stamp);
-    last_written_time_ns_ = current_time_ns_;
+  if (!any) {
+    records_.resize(mark);
+    return;
+  }
+  const bool stamp = current_time_ns_ != last_written_time_ns_;
+  last_written_time_ns_ = current_time_ns_;
+  if (writer_) {
+    detail::put_raw(records_, kEndOfInstant);
+    if (records_.size() >= detail::kRecordBatchBytes) post_changes();
+    return;
+  }
+  if (stamp) {
+    std::string text = "#";
+    append_int(text, current_time_ns_);
+    text += '\n';
+    file_->write(text);
   }
   file_->write(out_);
+}
+
+void VcdWriter::post_changes() {
+  detail::post_records(
+      *writer_, *file_, records_, [f = formatter_.get(), file = file_.get()](std::string_view in) {
+        while (!in.empty()) {
+          const auto t = detail::get_raw<std::int64_t>(in);
+          if (t != f->last_written_time_ns) {  // the same two writes as without the thread
+            f->stamp = "#";
+            append_int(f->stamp, t);
+            f->stamp += '\n';
+            file->write_on_writer(f->stamp);
+            f->last_written_time_ns = t;
+          }
+          f->text.clear();
+          for (auto i = detail::get_raw<std::uint32_t>(in); i != kEndOfInstant;
+               i = detail::get_raw<std::uint32_t>(in)) {
+            const Formatter::Var& v = f->vars[i];
+            append_value_line(f->text, v.id, v.width, v.real, detail::get_raw<std::uint64_t>(in));
+          }
+          file->write_on_writer(f->text);
+        }
+      });
 }
 
 VcdWriter::Signal& VcdWriter::at_time(SimTime t, VcdSignal sig) {
@@ -259,6 +341,10 @@ void VcdWriter::finish(SimTime end) {
   if (end.count_ns() < current_time_ns_)
     throw skinsim::InputError("VCD end time before the last change");
   flush_pending();
+  if (writer_) {
+    post_changes();
+    writer_->drain();  // every line in the file's buffer before the last one and commit()
+  }
   if (end.count_ns() > last_written_time_ns_) file_->write("#" + format_int(end.count_ns()) + "\n");
   file_->commit();
   file_.reset();

@@ -38,9 +38,12 @@ struct ColumnSpec {
 };
 
 class AtomicFile;
+class BackgroundWriter;
 
 // Streams rows to a CSV file (atomically: the file appears at finish()). Cells are added
 // left to right and must match the column types; throws skinsim::InputError on misuse.
+// With a writer thread (FileOptions::writer) the cells are checked here and formatted
+// there from binary records (the same bytes).
 class SignalTraceWriter {
  public:
   SignalTraceWriter(const std::filesystem::path& file, std::vector<ColumnSpec> columns,
@@ -60,10 +63,16 @@ class SignalTraceWriter {
   const std::vector<ColumnSpec>& columns() const { return columns_; }
 
  private:
+  struct Formatter;
   void begin_cell(ColumnType t);
+  void post_rows();  // the pending rows to the writer thread, formatted there
   std::vector<ColumnSpec> columns_;
   std::unique_ptr<AtomicFile> file_;
   std::string line_;
+  // With a writer thread: the rows as binary records, batched.
+  BackgroundWriter* writer_ = nullptr;
+  std::string records_;
+  std::unique_ptr<Formatter> formatter_;
   std::size_t cell_ = 0;
   std::size_t rows_ = 0;
   double last_time_ = 0;

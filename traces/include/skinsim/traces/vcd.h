@@ -15,7 +15,9 @@
 // (format_double). Several changes of one signal at the same time collapse to the
 // last one (VCD cannot show a zero-width pulse); changes at one time are written in
 // declaration order; a change to the current value writes nothing. No $date, so the file
-// is the same on every run.
+// is the same on every run. With a writer thread (FileOptions::writer) the changes are
+// checked and collapsed here and their text made there from binary records (the same
+// bytes).
 #pragma once
 
 #include <cstdint>
@@ -32,6 +34,7 @@
 namespace skinsim::traces {
 
 class AtomicFile;
+class BackgroundWriter;
 
 struct VcdSignal {
   std::size_t index = 0;
@@ -87,10 +90,12 @@ class VcdWriter {
     std::uint64_t pending = 0;  // value at current_time_ (if has_pending)
     bool has_pending = false;
   };
+  struct Formatter;
   VcdSignal declare(std::string_view scope, std::string_view name, int width);
   Signal& at_time(SimTime t, VcdSignal sig);  // checks and moves the time; the signal
   void write_header();
   void flush_pending();
+  void post_changes();  // the pending instants to the writer thread, formatted there
   std::string value_text(const Signal& s, std::uint64_t v) const;
   void append_value(std::string& out, const Signal& s) const;  // value_text + '\n'
 
@@ -104,6 +109,10 @@ class VcdWriter {
   std::int64_t last_written_time_ns_ = 0;
   VcdListener* listener_ = nullptr;
   std::vector<std::size_t> header_position_;  // by signal index, set by write_header()
+  // With a writer thread: the instants' changes as binary records, batched.
+  BackgroundWriter* writer_ = nullptr;
+  std::string records_;
+  std::unique_ptr<Formatter> formatter_;
 };
 
 // A parsed VCD: signals by full dotted name ("skinsim.senscon.mux_addr") with their value
