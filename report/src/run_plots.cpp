@@ -46,6 +46,22 @@ constexpr const char* kTarget = "#e6a100";  // viridis 1.0, darkened to show on 
 
 // The scripts of run_plot_scripts, in its order.
 constexpr std::array<const char*, 2> kPlotScriptNames{"cspace_path.gp", "workspace.gp"};
+// The C-space plot's SVG, drawn by a gnuplot of its own beside its PNG (cairo's PNG is the
+// longest of the drawings): this script is removed after; cspace_path.gp keeps both images.
+constexpr const char* kCspaceSvgScriptName = "cspace_path_svg.gp";
+
+// The C-space plot's script without its terminal, and the one script for both images.
+struct CspaceScript {
+  std::string body;
+  std::string png() const {
+    return tr::gnuplot_terminal(tr::PlotFormat::kPng, 900, 1000, "cspace_path.png") + body;
+  }
+  std::string svg_terminal() const {
+    return tr::gnuplot_terminal(tr::PlotFormat::kSvg, 900, 1000, "cspace_path.svg");
+  }
+  std::string svg() const { return svg_terminal() + body; }
+  std::string both() const { return png() + svg_terminal() + "replot\n"; }
+};
 
 // Column `name` of `t`, or an error naming the file.
 const tr::SignalColumn& column(const tr::SignalTrace& t, const char* name, const char* file) {
@@ -97,9 +113,9 @@ std::string verdict_text(const RunVerdict& v) {
 }
 
 // The configuration-space plot (Fig. 16).
-std::string cspace_script(const scenario::Scenario& s, const fs::path& dir,
-                          const tr::SignalTrace& sig, const tr::SignalTrace& plan,
-                          const RunVerdict& v) {
+CspaceScript cspace_script(const scenario::Scenario& s, const fs::path& dir,
+                           const tr::SignalTrace& sig, const tr::SignalTrace& plan,
+                           const RunVerdict& v) {
   const auto& t1 = column(sig, "theta1_rad", "signals.csv");
   const auto& t2 = column(sig, "theta2_rad", "signals.csv");
   const auto& mode = column(sig, "mode", "signals.csv");
@@ -166,10 +182,7 @@ std::string cspace_script(const scenario::Scenario& s, const fs::path& dir,
           "')\nset cbrange [0:1]\nunset colorbox\n";
   body += "set key outside below horizontal noenhanced\nset grid front lc rgb '#cccccc'\n";
   body += labels + plot_command(layers);
-  std::string script =
-      tr::gnuplot_terminal(tr::PlotFormat::kPng, 900, 1000, "cspace_path.png") + body;
-  script += tr::gnuplot_terminal(tr::PlotFormat::kSvg, 900, 1000, "cspace_path.svg") + "replot\n";
-  return script;
+  return {body};
 }
 
 // Appends the outline of a link box as a closed polygon (then a blank separator row).
@@ -307,13 +320,26 @@ std::string workspace_script(const scenario::Scenario& s, const fs::path& dir,
 
 }  // namespace
 
-std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s, const fs::path& dir,
-                                         const RunVerdict& v, const TracedSeries* tap) {
+namespace {
+// The plots' data files written into `dir`, and their scripts.
+struct Scripts {
+  CspaceScript cspace;
+  std::string workspace;
+};
+Scripts make_scripts(const scenario::Scenario& s, const fs::path& dir, const RunVerdict& v,
+                     const TracedSeries* tap) {
   const tr::SignalTrace sig = tr::read_signal_trace(dir / "signals.csv");
   const tr::SignalTrace plan = tr::read_signal_trace(dir / "planner.csv");
   const auto adc = tr::find_trace(dir, "adc_samples.csv");  // plain or .gz
-  return {{kPlotScriptNames[0], cspace_script(s, dir, sig, plan, v)},
-          {kPlotScriptNames[1], workspace_script(s, dir, sig, adc, tap)}};
+  CspaceScript cspace = cspace_script(s, dir, sig, plan, v);
+  return {std::move(cspace), workspace_script(s, dir, sig, adc, tap)};
+}
+}  // namespace
+
+std::vector<PlotScript> run_plot_scripts(const scenario::Scenario& s, const fs::path& dir,
+                                         const RunVerdict& v, const TracedSeries* tap) {
+  const Scripts scripts = make_scripts(s, dir, v, tap);
+  return {{kPlotScriptNames[0], scripts.cspace.both()}, {kPlotScriptNames[1], scripts.workspace}};
 }
 
 struct RunPlotters::Processes {
@@ -321,7 +347,7 @@ struct RunPlotters::Processes {
 };
 
 RunPlotters::RunPlotters(const fs::path& dir) : processes_(std::make_unique<Processes>()) {
-  for (const char* name : kPlotScriptNames)
+  for (const char* name : {kPlotScriptNames[0], kCspaceSvgScriptName, kPlotScriptNames[1]})
     processes_->list.push_back(std::make_unique<tr::GnuplotProcess>(dir, name));
 }
 
@@ -338,16 +364,26 @@ void RunPlotters::run(const fs::path& dir, const std::string& name, const std::s
 
 void write_run_plots(const scenario::Scenario& s, const fs::path& dir, const RunVerdict& v,
                      const TracedSeries* tap, RunPlotters* plotters) {
-  // Each gnuplot is a process of its own: all at once (the first error is thrown).
-  const std::vector<PlotScript> scripts = run_plot_scripts(s, dir, v, tap);
+  const Scripts scripts = make_scripts(s, dir, v, tap);
+  const auto draw = [&dir, plotters](const std::string& name, const std::string& text) {
+    if (plotters)
+      plotters->run(dir, name, text);
+    else
+      tr::run_gnuplot(dir, name, text);
+  };
+  // Each gnuplot is a process of its own: all at once (the first error is thrown). The
+  // C-space PNG and SVG apart; cspace_path.gp is then the one script that draws both.
   std::vector<std::future<void>> runs;
-  for (const auto& p : scripts)
-    runs.push_back(std::async(std::launch::async, [&dir, &p, plotters] {
-      if (plotters)
-        plotters->run(dir, p.name, p.text);
-      else
-        tr::run_gnuplot(dir, p.name, p.text);
-    }));
+  runs.push_back(std::async(std::launch::async, [&] {
+    draw(kPlotScriptNames[0], scripts.cspace.png());
+    tr::write_file_atomic(dir / kPlotScriptNames[0], scripts.cspace.both());
+  }));
+  runs.push_back(std::async(std::launch::async, [&] {
+    draw(kCspaceSvgScriptName, scripts.cspace.svg());
+    fs::remove(dir / kCspaceSvgScriptName);
+  }));
+  runs.push_back(
+      std::async(std::launch::async, [&] { draw(kPlotScriptNames[1], scripts.workspace); }));
   for (auto& r : runs) r.wait();
   for (auto& r : runs) r.get();
 }
