@@ -243,3 +243,106 @@ TEST(CompactTrace, DiffComparesCompressedWithPlainAndFindsOneChange) {
   // The hash takes the compressed file as a trace, as stored.
   EXPECT_EQ(tr::trace_files(root / "same"), (std::vector<std::string>{"trace.events.gz"}));
 }
+
+// With a writer thread the signal rows and the VCD's value lines are formatted there from
+// binary records: the bytes of the same writer without the thread (its lines made on the
+// caller's thread), plain and compressed (the same writes, so the same gzip members).
+// Random rows and changes over many batches: ints of every size, reals with -0, tiny and
+// huge magnitudes, text cells; VCD changes that collapse within an instant, changes back
+// to the current value (nothing written) and reals whose -0 and 0 differ.
+TEST(CompactTrace, WriterThreadWritesTheBytesOfTheCallersThread) {
+  const auto dir = tr::testing::scratch_dir();
+  skinsim::Rng rng(21, "writer_thread_bytes");
+  tr::BackgroundWriter writer;
+  const std::vector<tr::ColumnSpec> cols{{"time_ns", tr::ColumnType::kInt},
+                                         {"n_count", tr::ColumnType::kInt},
+                                         {"v_V", tr::ColumnType::kReal},
+                                         {"mode", tr::ColumnType::kText},
+                                         {"w_V", tr::ColumnType::kReal}};
+  struct Files {
+    std::unique_ptr<tr::SignalTraceWriter> csv;
+    std::unique_ptr<tr::VcdWriter> vcd;
+    std::vector<tr::VcdSignal> sig;
+  };
+  std::vector<Files> files;
+  for (const auto& [name, opt] : std::vector<std::pair<std::string, tr::FileOptions>>{
+           {"sync", {}},
+           {"thread", {.writer = &writer}},
+           {"sync_gz", {.gzip = true}},
+           {"thread_gz", {.gzip = true, .writer = &writer}}}) {
+    Files f;
+    const std::string gz = opt.gzip ? ".gz" : "";
+    f.csv = std::make_unique<tr::SignalTraceWriter>(dir / (name + ".csv" + gz), cols, opt);
+    f.vcd = std::make_unique<tr::VcdWriter>(dir / (name + ".vcd" + gz), "skinsim", opt);
+    f.sig = {f.vcd->add_signal("bus", "addr", 4), f.vcd->add_signal("bus", "busy", 1),
+             f.vcd->add_real("m0", "out_V"), f.vcd->add_signal("bus", "wide", 64, 7),
+             f.vcd->add_real("m1", "code", -1.5)};
+    files.push_back(std::move(f));
+  }
+  const char* modes[] = {"free", "follow", "x"};
+  std::int64_t t = 0;
+  for (int i = 0; i < 150000; ++i) {
+    t += static_cast<std::int64_t>(rng.next_u64() % 4 == 0 ? 0 : rng.next_u64() % 5000);
+    const auto n = static_cast<std::int64_t>(rng.next_u64()) >> (rng.next_u64() % 64);
+    const double v = rng.uniform(-5, 5) * std::pow(10.0, rng.uniform(-300, 300));
+    const double w = i % 7 == 0 ? -0.0 : (i % 11 == 0 ? 0.0 : rng.uniform(0, 1));
+    const char* mode = modes[rng.next_u64() % 3];
+    const auto addr = rng.next_u64() % 16, busy = rng.next_u64() % 2, wide = rng.next_u64();
+    const int changes = static_cast<int>(rng.next_u64() % 4);
+    for (auto& f : files) {
+      const auto at = skinsim::SimTime::ns(t);
+      f.csv->add_time(at).add_int(n).add_real(v).add_text(mode).add_real(w).end_row();
+      for (int c = 0; c < changes; ++c) {  // several changes of one instant collapse
+        f.vcd->change(at, f.sig[0], (addr + static_cast<std::uint64_t>(c)) % 16);
+        f.vcd->change(at, f.sig[1], busy);
+      }
+      f.vcd->change_real(at, f.sig[2], w);
+      if (i % 5 == 0) f.vcd->change(at, f.sig[3], wide);
+      if (i % 3 == 0) f.vcd->change_real(at, f.sig[4], v);
+    }
+  }
+  for (auto& f : files) {
+    f.csv->finish();
+    f.vcd->finish(skinsim::SimTime::ns(t + 10));
+  }
+  const std::string csv = tr::read_file(dir / "sync.csv"), vcd = tr::read_file(dir / "sync.vcd");
+  ASSERT_GT(csv.size(), 3u << 20);  // many batches and chunks
+  ASSERT_GT(vcd.size(), 4u << 20);
+  EXPECT_TRUE(tr::read_file(dir / "thread.csv") == csv);
+  EXPECT_TRUE(tr::read_file(dir / "thread.vcd") == vcd);
+  EXPECT_TRUE(tr::read_file(dir / "thread_gz.csv.gz") == tr::read_file(dir / "sync_gz.csv.gz"));
+  EXPECT_TRUE(tr::read_file(dir / "thread_gz.vcd.gz") == tr::read_file(dir / "sync_gz.vcd.gz"));
+  EXPECT_TRUE(gunzip_file(dir / "thread_gz.csv.gz") == csv);
+  EXPECT_TRUE(gunzip_file(dir / "thread_gz.vcd.gz") == vcd);
+  // And the rows read back are the values written (not only the two paths agreeing).
+  const tr::SignalTrace back = tr::read_signal_trace(dir / "thread.csv");
+  EXPECT_EQ(back.rows(), 150000u);
+  EXPECT_EQ(tr::format_signal_trace(back), csv);
+}
+
+// With a writer thread the checks still throw on the caller's thread, at the bad cell, and
+// a file whose rows went on after a refused cell is still whole.
+TEST(CompactTrace, WriterThreadChecksOnTheCallersThread) {
+  const auto dir = tr::testing::scratch_dir();
+  tr::BackgroundWriter writer;
+  const tr::FileOptions opt{.gzip = true, .writer = &writer};
+  tr::SignalTraceWriter w(
+      dir / "s.csv.gz", {{"time_ns", tr::ColumnType::kInt}, {"mode", tr::ColumnType::kText}}, opt);
+  w.add_time(skinsim::SimTime::ns(5));
+  EXPECT_THROW(w.add_text("a,b"), skinsim::InputError);  // refused, nothing recorded
+  EXPECT_THROW(w.add_int(3), skinsim::InputError);       // a text column
+  w.add_text("ok").end_row();
+  EXPECT_THROW(w.add_time(skinsim::SimTime::ns(4)), skinsim::InputError);  // backwards
+  w.add_time(skinsim::SimTime::ns(6)).add_text("b").end_row();
+  w.finish();
+  EXPECT_EQ(gunzip_file(dir / "s.csv.gz"),
+            "# skinsim signal trace v1\n# types: int,text\ntime_ns,mode\n5,ok\n6,b\n");
+  tr::VcdWriter v(dir / "d.vcd.gz", "skinsim", opt);
+  const auto a = v.add_signal("bus", "addr", 4);
+  v.change(skinsim::SimTime::ns(10), a, 3);
+  EXPECT_THROW(v.change(skinsim::SimTime::ns(10), a, 16), skinsim::InputError);  // too wide
+  EXPECT_THROW(v.change(skinsim::SimTime::ns(9), a, 1), skinsim::InputError);    // backwards
+  v.finish(skinsim::SimTime::ns(20));
+  EXPECT_EQ(tr::read_vcd(dir / "d.vcd.gz").vars.at("skinsim.bus.addr").changes,
+            (std::vector<std::pair<std::int64_t, std::string>>{{0, "0000"}, {10, "0011"}}));
+}
