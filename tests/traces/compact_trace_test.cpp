@@ -5,6 +5,8 @@
 
 #include <zlib.h>
 
+#include <map>
+
 #include "skinsim/core/error.h"
 #include "skinsim/core/rng.h"
 #include "skinsim/traces/atomic_file.h"
@@ -345,4 +347,53 @@ TEST(CompactTrace, WriterThreadChecksOnTheCallersThread) {
   v.finish(skinsim::SimTime::ns(20));
   EXPECT_EQ(tr::read_vcd(dir / "d.vcd.gz").vars.at("skinsim.bus.addr").changes,
             (std::vector<std::pair<std::int64_t, std::string>>{{0, "0000"}, {10, "0011"}}));
+}
+
+// Events told by owner and name ids (the kernel's dispatches: each pair checked and sent
+// to the writer thread once, then by number) among events told as records (those with a
+// payload): the very lines of every event told as a record on the caller's thread, in the
+// same gzip members; with or without a writer thread; v1 and v2. A bad token or a compact
+// name beginning with '.' is refused at its first use by ids, as for a record.
+TEST(CompactTrace, EventsByIdsWriteTheLinesOfTheRecords) {
+  const auto dir = tr::testing::scratch_dir();
+  const auto events = random_events(17, 60000);
+  std::map<std::string, std::uint32_t> ids;  // texts to ids, as a kernel's interning
+  const auto id = [&](const std::string& s) {
+    return ids.emplace(s, static_cast<std::uint32_t>(ids.size())).first->second;
+  };
+  tr::BackgroundWriter writer;
+  for (const bool compact : {false, true}) {
+    const std::string v = compact ? "v2" : "v1";
+    write_events(dir / (v + "_records.events.gz"), events,
+                 {.compact = compact, .file = {.gzip = true}});
+    for (const bool thread : {false, true}) {
+      const std::string name = v + (thread ? "_thread" : "_here") + ".events.gz";
+      tr::EventTraceWriter w(
+          dir / name,
+          {.compact = compact, .file = {.gzip = true, .writer = thread ? &writer : nullptr}});
+      for (const auto& e : events) {
+        if (!e.payload.empty()) {
+          w.on_event(e);
+          continue;
+        }
+        w.on_event(e.time_ns, e.priority, id(e.owner), e.owner, id(e.name) + 1000, e.name,
+                   e.sequence, e.scheduled_at_ns);
+      }
+      w.finish();
+      EXPECT_TRUE(tr::read_file(dir / name) == tr::read_file(dir / (v + "_records.events.gz")))
+          << name;
+    }
+  }
+  EXPECT_TRUE(tr::read_event_trace(dir / "v2_thread.events.gz") == events);
+  for (const bool thread : {false, true}) {
+    tr::EventTraceWriter w(dir / "bad.events.gz",
+                           {.compact = true, .file = {.writer = thread ? &writer : nullptr}});
+    w.on_event(5, 1, 0, "a", 0, "b", 1, 0);
+    EXPECT_THROW(w.on_event(6, 1, 0, "a", 1, "b c", 2, 0), skinsim::InputError);
+    EXPECT_THROW(w.on_event(6, 1, 0, "a", 2, ".x", 2, 0), skinsim::InputError);
+    EXPECT_THROW(w.on_event(4, 1, 0, "a", 0, "b", 2, 0), skinsim::InputError);  // backwards
+    w.on_event(7, 1, 0, "a", 0, "b", 3, 0);
+    w.finish();
+    EXPECT_EQ(tr::read_event_trace(dir / "bad.events.gz").size(), 2u);
+  }
 }

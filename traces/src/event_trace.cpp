@@ -2,6 +2,7 @@
 #include "skinsim/traces/event_trace.h"
 
 #include <cstring>
+#include <deque>
 #include <memory>
 
 #include "record_batch.h"
@@ -121,6 +122,10 @@ using detail::get_text;
 using detail::kRecordBatchBytes;
 using detail::put_raw;
 using detail::put_text;
+// A record's pair field: the owner and name texts follow (kInlinePair), the texts follow and
+// are the next numbered pair (kNewPair), or the number of a pair said before.
+constexpr std::uint32_t kInlinePair = 0xffffffffu;
+constexpr std::uint32_t kNewPair = 0xfffffffeu;
 }  // namespace
 
 // The lines' state on the writer thread: only its jobs touch it.
@@ -128,6 +133,7 @@ struct EventTraceWriter::Formatter {
   std::int64_t last_time_ns = 0;
   std::uint64_t last_sequence = 0;
   std::string line;
+  std::deque<std::pair<std::string, std::string>> pairs;  // by number, as kNewPair said
 };
 
 EventTraceWriter::EventTraceWriter(const fs::path& file, EventTraceOptions options)
@@ -145,28 +151,38 @@ EventTraceWriter::~EventTraceWriter() {
   if (writer_) writer_->drain();  // its jobs use formatter_ and file_
 }
 
+void EventTraceWriter::check_pair(const EventRecord& event) {
+  check_event(event);
+  if (compact_ && event.name[0] == '.')
+    throw skinsim::InputError("event " + event.owner + "/" + event.name +
+                              ": a name beginning with '.' has no compact form");
+}
+
+void EventTraceWriter::check_order(std::int64_t time_ns, std::string_view owner,
+                                   std::string_view name) const {
+  if (count_ > 0 && time_ns < last_time_ns_) {
+    throw skinsim::InputError(file_->target().string() + ": event " + std::string(owner) + "/" +
+                              std::string(name) + " at " + std::to_string(time_ns) +
+                              " ns is earlier than the previous one");
+  }
+}
+
 void EventTraceWriter::on_event(const EventRecord& event) {
   if (!file_) throw skinsim::InputError("event trace already finished");
   // The kernel's tokens repeat: check a pair once until it changes.
   if (!event.payload.empty() || event.owner != checked_owner_ || event.name != checked_name_) {
-    check_event(event);
-    if (compact_ && event.name[0] == '.')
-      throw skinsim::InputError("event " + event.owner + "/" + event.name +
-                                ": a name beginning with '.' has no compact form");
+    check_pair(event);
     checked_owner_ = event.owner;
     checked_name_ = event.name;
   }
-  if (count_ > 0 && event.time_ns < last_time_ns_) {
-    throw skinsim::InputError(file_->target().string() + ": event " + event.owner + "/" +
-                              event.name + " at " + std::to_string(event.time_ns) +
-                              " ns is earlier than the previous one");
-  }
+  check_order(event.time_ns, event.owner, event.name);
   if (writer_) {
     std::string& r = records_;
     put_raw(r, event.time_ns);
     put_raw(r, event.priority);
     put_raw(r, event.sequence);
     put_raw(r, event.scheduled_at_ns);
+    put_raw(r, kInlinePair);
     put_text(r, event.owner);
     put_text(r, event.name);
     put_raw(r, static_cast<std::uint32_t>(event.payload.size()));
@@ -194,6 +210,51 @@ void EventTraceWriter::on_event(const EventRecord& event) {
   ++count_;
 }
 
+void EventTraceWriter::on_event(std::int64_t time_ns, int priority, std::uint32_t owner_id,
+                                std::string_view owner, std::uint32_t name_id,
+                                std::string_view name, std::uint64_t sequence,
+                                std::int64_t scheduled_at_ns) {
+  if (!writer_) {  // lines made here: as a record
+    scratch_.time_ns = time_ns;
+    scratch_.priority = priority;
+    scratch_.owner.assign(owner);
+    scratch_.name.assign(name);
+    scratch_.sequence = sequence;
+    scratch_.scheduled_at_ns = scheduled_at_ns;
+    on_event(scratch_);
+    return;
+  }
+  if (!file_) throw skinsim::InputError("event trace already finished");
+  if (owner_id >= pair_numbers_.size()) pair_numbers_.resize(owner_id + 1);
+  std::vector<std::uint32_t>& by_name = pair_numbers_[owner_id];
+  if (name_id >= by_name.size()) by_name.resize(name_id + 1, 0);
+  const bool new_pair = by_name[name_id] == 0;
+  if (new_pair) {  // checked once, before it is numbered
+    scratch_.owner.assign(owner);
+    scratch_.name.assign(name);
+    check_pair(scratch_);
+  }
+  check_order(time_ns, owner, name);
+  if (new_pair) by_name[name_id] = ++pairs_;
+  std::string& r = records_;
+  put_raw(r, time_ns);
+  put_raw(r, priority);
+  put_raw(r, sequence);
+  put_raw(r, scheduled_at_ns);
+  if (new_pair) {
+    put_raw(r, kNewPair);
+    put_text(r, owner);
+    put_text(r, name);
+  } else {
+    put_raw(r, by_name[name_id] - 1);
+  }
+  put_raw(r, std::uint32_t{0});  // no payload
+  if (records_.size() >= kRecordBatchBytes) post_records();
+  last_time_ns_ = time_ns;
+  last_sequence_ = sequence;
+  ++count_;
+}
+
 void EventTraceWriter::post_records() {
   detail::post_records(
       *writer_, *file_, records_,
@@ -204,7 +265,16 @@ void EventTraceWriter::post_records() {
           const auto priority = get_raw<int>(in);
           const auto sequence = get_raw<std::uint64_t>(in);
           const auto scheduled_at_ns = get_raw<std::int64_t>(in);
-          const std::string_view owner = get_text(in), name = get_text(in);
+          const auto pair = get_raw<std::uint32_t>(in);
+          std::string_view owner, name;
+          if (pair == kInlinePair || pair == kNewPair) {
+            owner = get_text(in);
+            name = get_text(in);
+            if (pair == kNewPair) f->pairs.emplace_back(owner, name);
+          } else {
+            owner = f->pairs[pair].first;
+            name = f->pairs[pair].second;
+          }
           l.clear();
           append_line(l, compact, time_ns, priority, owner, name, sequence, scheduled_at_ns,
                       f->last_time_ns, f->last_sequence);

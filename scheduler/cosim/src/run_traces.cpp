@@ -13,17 +13,17 @@ using traces::ColumnType;
 // Feeds every dispatched event to the event-trace writer.
 class EventTraceObserver : public KernelObserver {
  public:
-  EventTraceObserver(traces::EventSink& sink, const FaultInjector* faults)
+  EventTraceObserver(traces::EventTraceWriter& sink, const FaultInjector* faults)
       : sink_(sink), faults_(faults) {}
   void describe_faults(const FaultInjector* faults) { faults_ = faults; }
   void on_dispatch(const DispatchRecord& r) override {
-    if (faults_) {  // a fault window's event says which fault it is
-      const auto* payload = faults_->payload(r.sequence);
-      if (payload)
-        record_.payload = *payload;
-      else
-        record_.payload.clear();
+    const auto* payload = faults_ ? faults_->payload(r.sequence) : nullptr;
+    if (!payload) {  // the kernel's ids name the same texts: the writer checks a pair once
+      sink_.on_event(r.time.count_ns(), r.priority, r.owner, r.owner_name, r.name, r.event_name,
+                     r.sequence, r.scheduled_at.count_ns());
+      return;
     }
+    record_.payload = *payload;  // a fault window's event says which fault it is
     record_.time_ns = r.time.count_ns();
     record_.priority = r.priority;
     record_.owner.assign(r.owner_name);
@@ -34,7 +34,7 @@ class EventTraceObserver : public KernelObserver {
   }
 
  private:
-  traces::EventSink& sink_;
+  traces::EventTraceWriter& sink_;
   const FaultInjector* faults_;
   traces::EventRecord record_;
 };

@@ -188,7 +188,7 @@ std::optional<RunStatus> Kernel::step(SimTime stop_time) {
   watch_event_.store(&names_[e.name], std::memory_order_release);
   if (observer_)
     observer_->on_dispatch({e.time, e.priority, e.owner, owners_[e.owner], names_[e.name],
-                            e.sequence, e.scheduled_at});
+                            e.sequence, e.scheduled_at, e.name});
   current_owner_ = e.owner;
   last_owner_ = e.owner;
   last_name_ = e.name;

@@ -84,12 +84,20 @@ class EventTraceWriter : public EventSink {
   explicit EventTraceWriter(const std::filesystem::path& file, EventTraceOptions options = {});
   ~EventTraceWriter() override;  // without finish() the file is discarded
   void on_event(const EventRecord& event) override;
+  // An event without payload whose owner and name come with ids (small numbers: a
+  // kernel's OwnerId and NameId) that always name the same texts: each pair is checked and
+  // handed to the writer thread once. The same line as on_event of the same record.
+  void on_event(std::int64_t time_ns, int priority, std::uint32_t owner_id, std::string_view owner,
+                std::uint32_t name_id, std::string_view name, std::uint64_t sequence,
+                std::int64_t scheduled_at_ns);
   void finish();
   std::size_t count() const { return count_; }
 
  private:
   struct Formatter;
   void post_records();  // the pending records to the writer thread, formatted there
+  void check_order(std::int64_t time_ns, std::string_view owner, std::string_view name) const;
+  void check_pair(const EventRecord& event);  // throws for a bad token
 
   std::unique_ptr<AtomicFile> file_;
   bool compact_ = false;
@@ -98,6 +106,10 @@ class EventTraceWriter : public EventSink {
   std::uint64_t last_sequence_ = 0;
   std::string line_;
   std::string checked_owner_, checked_name_;  // the last tokens found valid
+  // By owner id and name id, 1 + the pair's number on the writer thread (0: not seen yet).
+  std::vector<std::vector<std::uint32_t>> pair_numbers_;
+  std::uint32_t pairs_ = 0;
+  EventRecord scratch_;  // on_event by ids without a writer thread
   // With a writer thread (FileOptions::writer): the events as binary records, batched.
   BackgroundWriter* writer_ = nullptr;
   std::string records_;

@@ -1,6 +1,7 @@
 // The kernel's observer hook: the trace writer and the timing monitors see every dispatched
 // event (before its callback runs).
-// The string_views are valid only during the call.
+// The string_views are valid only during the call; an owner id or a name id names the same
+// text for the kernel's life.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,7 @@ struct DispatchRecord {
   std::string_view event_name;
   std::uint64_t sequence;  // global insertion counter at scheduling
   SimTime scheduled_at;    // simulated time at which it was scheduled
+  NameId name = 0;         // the interned event_name's id
 };
 
 class KernelObserver {
