@@ -13,6 +13,7 @@
 #include "skinsim/core/error.h"
 #include "skinsim/core/rng.h"
 #include "skinsim/traces/atomic_file.h"
+#include "skinsim/traces/background_writer.h"
 #include "test_util.h"
 
 namespace tr = skinsim::traces;
@@ -300,4 +301,55 @@ TEST(Vcd, RealVariablesRoundTripAndRepeatsWriteNothing) {
   const auto t = tr::read_vcd(dir / "r.vcd");  // the library's reader keeps the text
   EXPECT_TRUE(t.vars.at("skinsim.module0.analog_out_V").real);
   EXPECT_EQ(t.vars.at("skinsim.module0.analog_out_V").changes.size(), fed.size() + 1);
+}
+
+// More signals than one word of pending bits (130): changed in a random order, some twice
+// or back to their value within an instant; each instant's lines come in declaration
+// order, one per signal whose value changed, with its last value (checked against a model
+// of the rules kept here), on the caller's thread and through a writer thread alike.
+TEST(Vcd, ManySignalsFlushInDeclarationOrder) {
+  const auto dir = tr::testing::scratch_dir();
+  constexpr std::size_t kSignals = 130;
+  skinsim::Rng rng(3, "vcd_many_signals");
+  tr::BackgroundWriter writer;
+  tr::VcdWriter here(dir / "here.vcd"), there(dir / "there.vcd", "skinsim", {.writer = &writer});
+  std::vector<tr::VcdSignal> a, b;
+  for (std::size_t i = 0; i < kSignals; ++i) {
+    a.push_back(here.add_signal("m", "s" + std::to_string(i), 2));
+    b.push_back(there.add_signal("m", "s" + std::to_string(i), 2));
+  }
+  std::vector<std::uint64_t> value(kSignals, 0);
+  std::vector<std::string> expected;  // the value lines after the header, with the stamps
+  for (int step = 1; step <= 400; ++step) {
+    std::map<std::size_t, std::uint64_t> last;  // this instant's last value per signal
+    for (int k = 0; k < 40; ++k) {
+      const std::size_t i = rng.next_u64() % kSignals;
+      const std::uint64_t v = rng.next_u64() % 4;
+      here.change(SimTime::ns(step * 10), a[i], v);
+      there.change(SimTime::ns(step * 10), b[i], v);
+      last[i] = v;
+    }
+    std::vector<std::string> lines;
+    for (const auto& [i, v] : last) {  // a map: by index = declaration order
+      if (v == value[i]) continue;
+      value[i] = v;
+      lines.push_back(std::string("b") + ((v >> 1) ? '1' : '0') + ((v & 1) ? '1' : '0') + " " +
+                      tr::VcdWriter::id_code(i));
+    }
+    if (!lines.empty()) expected.push_back("#" + std::to_string(step * 10));
+    expected.insert(expected.end(), lines.begin(), lines.end());
+  }
+  here.finish(SimTime::ns(5000));
+  there.finish(SimTime::ns(5000));
+  expected.push_back("#5000");
+  const std::string text = tr::read_file(dir / "here.vcd");
+  EXPECT_TRUE(tr::read_file(dir / "there.vcd") == text);
+  const std::string head = "$dumpvars\n";
+  std::size_t p = text.find(head);
+  ASSERT_NE(p, std::string::npos);
+  p = text.find("$end\n", p) + 5;  // past the initial values
+  std::vector<std::string> got;
+  std::istringstream in(text.substr(p));
+  for (std::string line; std::getline(in, line);) got.push_back(line);
+  EXPECT_EQ(got, expected);
 }

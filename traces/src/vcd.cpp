@@ -2,6 +2,7 @@
 #include "skinsim/traces/vcd.h"
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -126,6 +127,7 @@ VcdSignal VcdWriter::declare(std::string_view scope, std::string_view name, int 
            .id = id_code(signals_.size()),
            .width = width};
   signals_.push_back(std::move(s));
+  pending_bits_.resize((signals_.size() + 63) / 64, 0);
   return VcdSignal{signals_.size() - 1};
 }
 
@@ -220,33 +222,35 @@ void VcdWriter::write_header() {
 }
 
 void VcdWriter::flush_pending() {
-  if (pending_.empty()) return;
-  // Declaration order within the instant (the list holds each signal once).
-  std::sort(pending_.begin(), pending_.end());
+  if (!any_pending_) return;
+  any_pending_ = false;
   out_.clear();
   const std::size_t mark = records_.size();
   if (writer_) detail::put_raw(records_, current_time_ns_);
   bool any = false;
-  for (const std::size_t i : pending_) {
-    Signal& s = signals_[i];
-    s.has_pending = false;
-    if (s.real) {  // bitwise: -0 and 0 differ, a NaN never reaches here
-      if (std::memcmp(&s.real_pending, &s.real_value, sizeof(double)) == 0) continue;
-      s.real_value = s.real_pending;
-    } else {
-      if (s.pending == s.value) continue;
-      s.value = s.pending;
-      if (listener_) listener_->vcd_value(header_position_[i], current_time_ns_, s.value);
+  // Declaration order within the instant: the pending bits from the lowest index up.
+  for (std::size_t w = 0; w < pending_bits_.size(); ++w) {
+    for (std::uint64_t bits = pending_bits_[w]; bits != 0; bits &= bits - 1) {
+      const std::size_t i = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+      Signal& s = signals_[i];
+      if (s.real) {  // bitwise: -0 and 0 differ, a NaN never reaches here
+        if (std::memcmp(&s.real_pending, &s.real_value, sizeof(double)) == 0) continue;
+        s.real_value = s.real_pending;
+      } else {
+        if (s.pending == s.value) continue;
+        s.value = s.pending;
+        if (listener_) listener_->vcd_value(header_position_[i], current_time_ns_, s.value);
+      }
+      any = true;
+      if (writer_) {
+        detail::put_raw(records_, static_cast<std::uint32_t>(i));
+        detail::put_raw(records_, s.real ? real_bits(s.real_value) : s.value);
+      } else {
+        append_value(out_, s);
+      }
     }
-    any = true;
-    if (writer_) {
-      detail::put_raw(records_, static_cast<std::uint32_t>(i));
-      detail::put_raw(records_, s.real ? real_bits(s.real_value) : s.value);
-    } else {
-      append_value(out_, s);
-    }
+    pending_bits_[w] = 0;
   }
-  pending_.clear();
   if (!any) {
     records_.resize(mark);
     return;
@@ -318,8 +322,8 @@ void VcdWriter::change(SimTime t, VcdSignal sig, std::uint64_t value) {
   }
   Signal& s = at_time(t, sig);
   s.pending = value;
-  if (!s.has_pending) pending_.push_back(sig.index);
-  s.has_pending = true;
+  pending_bits_[sig.index / 64] |= std::uint64_t{1} << (sig.index % 64);
+  any_pending_ = true;
 }
 
 void VcdWriter::change_real(SimTime t, VcdSignal sig, double value) {
@@ -331,8 +335,8 @@ void VcdWriter::change_real(SimTime t, VcdSignal sig, double value) {
   }
   Signal& s = at_time(t, sig);
   s.real_pending = value;
-  if (!s.has_pending) pending_.push_back(sig.index);
-  s.has_pending = true;
+  pending_bits_[sig.index / 64] |= std::uint64_t{1} << (sig.index % 64);
+  any_pending_ = true;
 }
 
 void VcdWriter::finish(SimTime end) {

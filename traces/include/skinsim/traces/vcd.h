@@ -87,8 +87,7 @@ class VcdWriter {
     bool real = false;  // a `real` variable: the doubles below hold its value
     double real_value = 0, real_pending = 0;
     std::uint64_t value = 0;    // last written value
-    std::uint64_t pending = 0;  // value at current_time_ (if has_pending)
-    bool has_pending = false;
+    std::uint64_t pending = 0;  // value at current_time_ (if its pending bit is set)
   };
   struct Formatter;
   VcdSignal declare(std::string_view scope, std::string_view name, int width);
@@ -102,8 +101,10 @@ class VcdWriter {
   std::unique_ptr<AtomicFile> file_;
   std::string top_;
   std::vector<Signal> signals_;
-  std::vector<std::size_t> pending_;  // signals with has_pending, in order of their change
-  std::string out_;                   // one instant's text
+  // A bit per signal (by index) with a pending value: flushed in declaration order.
+  std::vector<std::uint64_t> pending_bits_;
+  bool any_pending_ = false;
+  std::string out_;  // one instant's text
   bool header_written_ = false;
   std::int64_t current_time_ns_ = 0;
   std::int64_t last_written_time_ns_ = 0;
