@@ -2,12 +2,16 @@
 // output layout.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
+#include <thread>
 
 #include "skinsim/core/error.h"
 #include "skinsim/traces/atomic_file.h"
+#include "skinsim/traces/background_writer.h"
 #include "skinsim/traces/hash.h"
 #include "skinsim/traces/json_io.h"
 #include "test_util.h"
@@ -62,6 +66,48 @@ TEST(Sha256, TraceHashIsWhatSha256sumComputes) {
   EXPECT_EQ(tr::trace_sha256(dir), h);
   tr::write_file_atomic(dir / "joints.csv", "time_ns,q_rad\n0,2\n");
   EXPECT_NE(tr::trace_sha256(dir), h);
+}
+
+// Files hashed as they are written (FileOptions::hash: plain, gzip on the caller's thread,
+// gzip on a writer thread, several chunks each) give the trace hash of their bytes read
+// back; the noted digest is what trace_sha256 takes (a planted one shows), once, and not
+// for a file changed since (same size, new contents).
+TEST(Sha256, DigestsNotedAtTheWriteAreTheFilesAndUsedWhileUnchanged) {
+  const auto dir = tr::testing::scratch_dir();
+  std::string text;
+  for (int i = 0; i < 120000; ++i) text += std::to_string(i * 7919 % 100003) + ",";
+  tr::BackgroundWriter writer;
+  const std::vector<std::pair<std::string, tr::FileOptions>> files{
+      {"a.csv", {.hash = true}},
+      {"b.events.gz", {.gzip = true, .hash = true}},
+      {"c.vcd.gz", {.gzip = true, .writer = &writer, .hash = true}},
+      {"d.csv", {}}};
+  for (const auto& [name, opt] : files) {
+    tr::AtomicFile f(dir / name, opt);
+    for (std::size_t p = 0; p < text.size(); p += 1000) f.write(text.substr(p, 1000));
+    f.commit();
+  }
+  std::string listing;  // the reference: every file read back
+  for (const auto& [name, opt] : files)
+    listing += tr::sha256_hex(tr::read_file(dir / name)) + "  " + name + "\n";
+  const std::vector<std::string> names{"a.csv", "b.events.gz", "c.vcd.gz", "d.csv"};
+  EXPECT_EQ(tr::trace_sha256(dir, names), tr::sha256_hex(listing));
+  const std::string planted(64, '0');
+  tr::note_written_sha256(dir / "a.csv", planted);
+  EXPECT_EQ(tr::trace_sha256(dir, {"a.csv"}), tr::sha256_hex(planted + "  a.csv\n"));
+  const std::string real =
+      tr::sha256_hex(tr::sha256_hex(tr::read_file(dir / "a.csv")) + "  a.csv\n");
+  EXPECT_EQ(tr::trace_sha256(dir, {"a.csv"}), real);  // the note was taken
+  tr::note_written_sha256(dir / "a.csv", planted);
+  std::string changed = tr::read_file(dir / "a.csv");
+  changed[10] = changed[10] == '1' ? '2' : '1';
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a later modification time
+  {
+    std::ofstream out(dir / "a.csv", std::ios::binary | std::ios::trunc);
+    out << changed;
+  }
+  EXPECT_EQ(tr::trace_sha256(dir, {"a.csv"}),
+            tr::sha256_hex(tr::sha256_hex(changed) + "  a.csv\n"));
 }
 
 TEST(JsonIo, KeysSortedAndLayoutFixed) {

@@ -12,10 +12,12 @@
 #include <sstream>
 #include <system_error>
 
+#include "sha256.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/input_file.h"
 #include "skinsim/traces/background_writer.h"
 #include "skinsim/traces/gzip.h"
+#include "skinsim/traces/hash.h"
 
 namespace skinsim::traces {
 namespace fs = std::filesystem;
@@ -97,6 +99,7 @@ AtomicFile::AtomicFile(fs::path target, FileOptions options)
     : target_(std::move(target)), writer_(options.writer) {
   check_output_file(target_);
   if (options.gzip) gzip_ = std::make_unique<GzipEncoder>();
+  if (options.hash) sha256_ = std::make_unique<detail::Sha256>();
   temp_ = unique_temp_sibling(target_);
   out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
@@ -119,8 +122,10 @@ void AtomicFile::put(const std::string& chunk) {
       packed_.clear();
       gzip_->add_member(chunk, packed_);
       out_.write(packed_.data(), static_cast<std::streamsize>(packed_.size()));
+      if (sha256_) sha256_->update(packed_.data(), packed_.size());
     } else {
       out_.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+      if (sha256_) sha256_->update(chunk.data(), chunk.size());
     }
     if (!out_) write_failed_ = true;
   } catch (...) {  // libdeflate out of memory: commit() reports it
@@ -175,6 +180,12 @@ void AtomicFile::commit() {
   if (ec) {
     fs::remove(temp_, ec);
     throw skinsim::InputError("cannot rename onto " + target_.string() + ": " + ec.message());
+  }
+  if (sha256_) {
+    try {
+      note_written_sha256(target_, sha256_->hex());
+    } catch (...) {  // no note: trace_sha256 reads the file
+    }
   }
   if (deferred_sync) return;
   const fs::path parent = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();

@@ -5,8 +5,12 @@
 
 #include <array>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
 
+#include "sha256.h"
 #include "skinsim/core/error.h"
 #include "skinsim/core/input_file.h"
 #include "skinsim/traces/output_dir.h"
@@ -15,47 +19,13 @@ namespace skinsim::traces {
 namespace fs = std::filesystem;
 
 namespace {
-struct CtxDeleter {
-  void operator()(EVP_MD_CTX* c) const { EVP_MD_CTX_free(c); }
-};
-
-// Incremental SHA-256; throws std::runtime_error if OpenSSL fails (out of memory).
-class Sha256 {
- public:
-  Sha256() : ctx_(EVP_MD_CTX_new()) {
-    if (!ctx_ || EVP_DigestInit_ex(ctx_.get(), EVP_sha256(), nullptr) != 1) {
-      throw std::runtime_error("OpenSSL SHA-256 init failed");
-    }
-  }
-  void update(const void* data, std::size_t n) {
-    if (EVP_DigestUpdate(ctx_.get(), data, n) != 1)
-      throw std::runtime_error("OpenSSL SHA-256 update failed");
-  }
-  std::string hex() {
-    std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
-    unsigned int len = 0;
-    if (EVP_DigestFinal_ex(ctx_.get(), md.data(), &len) != 1)
-      throw std::runtime_error("OpenSSL SHA-256 final failed");
-    static constexpr char kHex[] = "0123456789abcdef";
-    std::string s;
-    for (unsigned int i = 0; i < len; ++i) {
-      s += kHex[md[i] >> 4];
-      s += kHex[md[i] & 15];
-    }
-    return s;
-  }
-
- private:
-  std::unique_ptr<EVP_MD_CTX, CtxDeleter> ctx_;
-};
-
 bool ends_with(std::string_view s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
 }
 }  // namespace
 
 std::string sha256_hex(std::string_view bytes) {
-  Sha256 h;
+  detail::Sha256 h;
   h.update(bytes.data(), bytes.size());
   return h.hex();
 }
@@ -65,7 +35,7 @@ std::string sha256_file(const fs::path& file) {
     throw skinsim::InputError(why);
   std::ifstream in(file, std::ios::binary);
   if (!in) throw skinsim::InputError("cannot read " + file.string());
-  Sha256 h;
+  detail::Sha256 h;
   std::array<char, 1 << 16> buf{};
   while (in) {
     in.read(buf.data(), buf.size());
@@ -88,9 +58,54 @@ std::vector<std::string> trace_files(const fs::path& dir) {
   return out;
 }
 
+namespace {
+// The digests noted by note_written_sha256, by file, with what the file was then.
+struct Written {
+  std::uintmax_t size = 0;
+  fs::file_time_type modified;
+  std::string hex;
+};
+std::mutex written_mutex;
+std::map<std::string, Written> written;
+
+bool file_now(const fs::path& file, std::uintmax_t& size, fs::file_time_type& modified) {
+  std::error_code ec, ec2;
+  size = fs::file_size(file, ec);
+  modified = fs::last_write_time(file, ec2);
+  return !ec && !ec2;
+}
+
+// The noted digest of `file` if it is still the file written (the note is used once).
+std::optional<std::string> take_written_sha256(const fs::path& file) {
+  Written w;
+  {
+    std::lock_guard lock(written_mutex);
+    const auto it = written.find(file.lexically_normal().string());
+    if (it == written.end()) return std::nullopt;
+    w = std::move(it->second);
+    written.erase(it);
+  }
+  std::uintmax_t size = 0;
+  fs::file_time_type modified;
+  if (!file_now(file, size, modified) || size != w.size || modified != w.modified)
+    return std::nullopt;
+  return w.hex;
+}
+}  // namespace
+
+void note_written_sha256(const fs::path& file, std::string hex) {
+  Written w{.hex = std::move(hex)};
+  if (!file_now(file, w.size, w.modified)) return;
+  std::lock_guard lock(written_mutex);
+  written[file.lexically_normal().string()] = std::move(w);
+}
+
 std::string trace_sha256(const fs::path& dir, const std::vector<std::string>& files) {
   std::string listing;
-  for (const auto& f : files) listing += sha256_file(dir / f) + "  " + f + "\n";
+  for (const auto& f : files) {
+    const auto noted = take_written_sha256(dir / f);  // hashed as it was written
+    listing += (noted ? *noted : sha256_file(dir / f)) + "  " + f + "\n";
+  }
   return sha256_hex(listing);
 }
 

@@ -67,23 +67,26 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
       held_reference_(held_reference),
       tap_(tap) {
   // The high-rate traces: compressed on the writer thread unless full.
-  const traces::FileOptions bulk{.gzip = !full, .writer = writer_.get()};
+  // Every trace hashed as it is written (the run's trace_sha256 reads none back).
+  const traces::FileOptions bulk{.gzip = !full, .writer = writer_.get(), .hash = true};
   const std::string gz = full ? "" : ".gz";
   signals_ = std::make_unique<traces::SignalTraceWriter>(
-      out.path("signals.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
-                                                               {"leg", ColumnType::kInt},
-                                                               {"theta1_rad", ColumnType::kReal},
-                                                               {"theta2_rad", ColumnType::kReal},
-                                                               {"omega1_rad_s", ColumnType::kReal},
-                                                               {"omega2_rad_s", ColumnType::kReal},
-                                                               {"reported1_rad", ColumnType::kReal},
-                                                               {"reported2_rad", ColumnType::kReal},
-                                                               {"cmd1_count", ColumnType::kInt},
-                                                               {"cmd2_count", ColumnType::kInt},
-                                                               {"torque1_Nm", ColumnType::kReal},
-                                                               {"torque2_Nm", ColumnType::kReal},
-                                                               {"clearance_m", ColumnType::kReal},
-                                                               {"mode", ColumnType::kText}});
+      out.path("signals.csv"),
+      std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
+                                      {"leg", ColumnType::kInt},
+                                      {"theta1_rad", ColumnType::kReal},
+                                      {"theta2_rad", ColumnType::kReal},
+                                      {"omega1_rad_s", ColumnType::kReal},
+                                      {"omega2_rad_s", ColumnType::kReal},
+                                      {"reported1_rad", ColumnType::kReal},
+                                      {"reported2_rad", ColumnType::kReal},
+                                      {"cmd1_count", ColumnType::kInt},
+                                      {"cmd2_count", ColumnType::kInt},
+                                      {"torque1_Nm", ColumnType::kReal},
+                                      {"torque2_Nm", ColumnType::kReal},
+                                      {"clearance_m", ColumnType::kReal},
+                                      {"mode", ColumnType::kText}},
+      traces::FileOptions{.hash = true});
   std::vector<traces::ColumnSpec> sample_columns{{"time_ns", ColumnType::kInt},
                                                  {"module", ColumnType::kInt},
                                                  {"pair", ColumnType::kInt},
@@ -101,22 +104,24 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
   samples_ = std::make_unique<traces::SignalTraceWriter>(out.path("adc_samples.csv" + gz),
                                                          sample_columns, bulk);
   planner_ = std::make_unique<traces::SignalTraceWriter>(
-      out.path("planner.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
-                                                               {"leg", ColumnType::kInt},
-                                                               {"mode", ColumnType::kText},
-                                                               {"reported1_rad", ColumnType::kReal},
-                                                               {"reported2_rad", ColumnType::kReal},
-                                                               {"contacts", ColumnType::kInt},
-                                                               {"chosen_pair", ColumnType::kInt},
-                                                               {"tangent1", ColumnType::kReal},
-                                                               {"tangent2", ColumnType::kReal},
-                                                               {"rot_deg", ColumnType::kReal},
-                                                               {"cmd1_count", ColumnType::kInt},
-                                                               {"cmd2_count", ColumnType::kInt},
-                                                               {"hit", ColumnType::kInt},
-                                                               {"leave", ColumnType::kInt},
-                                                               {"hit1_rad", ColumnType::kReal},
-                                                               {"hit2_rad", ColumnType::kReal}});
+      out.path("planner.csv"),
+      std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
+                                      {"leg", ColumnType::kInt},
+                                      {"mode", ColumnType::kText},
+                                      {"reported1_rad", ColumnType::kReal},
+                                      {"reported2_rad", ColumnType::kReal},
+                                      {"contacts", ColumnType::kInt},
+                                      {"chosen_pair", ColumnType::kInt},
+                                      {"tangent1", ColumnType::kReal},
+                                      {"tangent2", ColumnType::kReal},
+                                      {"rot_deg", ColumnType::kReal},
+                                      {"cmd1_count", ColumnType::kInt},
+                                      {"cmd2_count", ColumnType::kInt},
+                                      {"hit", ColumnType::kInt},
+                                      {"leave", ColumnType::kInt},
+                                      {"hit1_rad", ColumnType::kReal},
+                                      {"hit2_rad", ColumnType::kReal}},
+      traces::FileOptions{.hash = true});
   if (sc.sim.event_trace)
     events_ = std::make_unique<traces::EventTraceWriter>(
         out.path("trace.events" + gz), traces::EventTraceOptions{.compact = !full, .file = bulk});

@@ -13,10 +13,15 @@ namespace skinsim::traces {
 
 class BackgroundWriter;
 class GzipEncoder;
+namespace detail {
+class Sha256;
+}
 
 struct FileOptions {
   bool gzip = false;                   // the bytes go out as one gzip member (gzip.h)
   BackgroundWriter* writer = nullptr;  // compressed and written on that thread; null: here
+  bool hash = false;  // the bytes' SHA-256 made as they are written, noted at the commit
+                      // for trace_sha256 (hash.h: note_written_sha256)
 };
 
 // A file being written under a temporary name next to `target`. commit() makes it appear
@@ -64,7 +69,8 @@ class AtomicFile {
   std::ofstream out_;
   std::string buffer_;
   std::unique_ptr<GzipEncoder> gzip_;
-  std::string packed_;  // gzip output of one chunk (writer side)
+  std::unique_ptr<detail::Sha256> sha256_;  // FileOptions::hash: of the bytes put
+  std::string packed_;                      // gzip output of one chunk (writer side)
   BackgroundWriter* writer_ = nullptr;
   bool write_failed_ = false;  // set by put(); read after wait_for_writer()
   bool committed_ = false;

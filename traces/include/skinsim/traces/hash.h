@@ -21,6 +21,11 @@ std::vector<std::string> trace_files(const std::filesystem::path& dir);
 // True if a relative path names a trace file by the rule above.
 bool is_trace_file(std::string_view relative_path);
 
+// The digest of `file` as an AtomicFile with FileOptions::hash wrote it, noted at its
+// commit with the file's size and modification time: trace_sha256 takes it (once) instead
+// of reading the file back while both are unchanged, and reads the file otherwise.
+void note_written_sha256(const std::filesystem::path& file, std::string hex);
+
 // SHA-256 over the trace files of `dir` in trace_files() order: the hash of the text
 // "<sha256 of file>  <relative path>\n" for each file, i.e. what
 //   cd DIR && sha256sum $(LC_ALL=C sorted trace files) | sha256sum
