@@ -13,17 +13,17 @@ using traces::ColumnType;
 // Feeds every dispatched event to the event-trace writer.
 class EventTraceObserver : public KernelObserver {
  public:
-  EventTraceObserver(traces::EventSink& sink, const FaultInjector* faults)
+  EventTraceObserver(traces::EventTraceWriter& sink, const FaultInjector* faults)
       : sink_(sink), faults_(faults) {}
   void describe_faults(const FaultInjector* faults) { faults_ = faults; }
   void on_dispatch(const DispatchRecord& r) override {
-    if (faults_) {  // a fault window's event says which fault it is
-      const auto* payload = faults_->payload(r.sequence);
-      if (payload)
-        record_.payload = *payload;
-      else
-        record_.payload.clear();
+    const auto* payload = faults_ ? faults_->payload(r.sequence) : nullptr;
+    if (!payload) {  // the kernel's ids name the same texts: the writer checks a pair once
+      sink_.on_event(r.time.count_ns(), r.priority, r.owner, r.owner_name, r.name, r.event_name,
+                     r.sequence, r.scheduled_at.count_ns());
+      return;
     }
+    record_.payload = *payload;  // a fault window's event says which fault it is
     record_.time_ns = r.time.count_ns();
     record_.priority = r.priority;
     record_.owner.assign(r.owner_name);
@@ -34,7 +34,7 @@ class EventTraceObserver : public KernelObserver {
   }
 
  private:
-  traces::EventSink& sink_;
+  traces::EventTraceWriter& sink_;
   const FaultInjector* faults_;
   traces::EventRecord record_;
 };
@@ -67,23 +67,26 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
       held_reference_(held_reference),
       tap_(tap) {
   // The high-rate traces: compressed on the writer thread unless full.
-  const traces::FileOptions bulk{.gzip = !full, .writer = writer_.get()};
+  // Every trace hashed as it is written (the run's trace_sha256 reads none back).
+  const traces::FileOptions bulk{.gzip = !full, .writer = writer_.get(), .hash = true};
   const std::string gz = full ? "" : ".gz";
   signals_ = std::make_unique<traces::SignalTraceWriter>(
-      out.path("signals.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
-                                                               {"leg", ColumnType::kInt},
-                                                               {"theta1_rad", ColumnType::kReal},
-                                                               {"theta2_rad", ColumnType::kReal},
-                                                               {"omega1_rad_s", ColumnType::kReal},
-                                                               {"omega2_rad_s", ColumnType::kReal},
-                                                               {"reported1_rad", ColumnType::kReal},
-                                                               {"reported2_rad", ColumnType::kReal},
-                                                               {"cmd1_count", ColumnType::kInt},
-                                                               {"cmd2_count", ColumnType::kInt},
-                                                               {"torque1_Nm", ColumnType::kReal},
-                                                               {"torque2_Nm", ColumnType::kReal},
-                                                               {"clearance_m", ColumnType::kReal},
-                                                               {"mode", ColumnType::kText}});
+      out.path("signals.csv"),
+      std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
+                                      {"leg", ColumnType::kInt},
+                                      {"theta1_rad", ColumnType::kReal},
+                                      {"theta2_rad", ColumnType::kReal},
+                                      {"omega1_rad_s", ColumnType::kReal},
+                                      {"omega2_rad_s", ColumnType::kReal},
+                                      {"reported1_rad", ColumnType::kReal},
+                                      {"reported2_rad", ColumnType::kReal},
+                                      {"cmd1_count", ColumnType::kInt},
+                                      {"cmd2_count", ColumnType::kInt},
+                                      {"torque1_Nm", ColumnType::kReal},
+                                      {"torque2_Nm", ColumnType::kReal},
+                                      {"clearance_m", ColumnType::kReal},
+                                      {"mode", ColumnType::kText}},
+      traces::FileOptions{.hash = true});
   std::vector<traces::ColumnSpec> sample_columns{{"time_ns", ColumnType::kInt},
                                                  {"module", ColumnType::kInt},
                                                  {"pair", ColumnType::kInt},
@@ -101,22 +104,24 @@ RunTraces::RunTraces(traces::OutputDir& out, const scenario::Scenario& sc, const
   samples_ = std::make_unique<traces::SignalTraceWriter>(out.path("adc_samples.csv" + gz),
                                                          sample_columns, bulk);
   planner_ = std::make_unique<traces::SignalTraceWriter>(
-      out.path("planner.csv"), std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
-                                                               {"leg", ColumnType::kInt},
-                                                               {"mode", ColumnType::kText},
-                                                               {"reported1_rad", ColumnType::kReal},
-                                                               {"reported2_rad", ColumnType::kReal},
-                                                               {"contacts", ColumnType::kInt},
-                                                               {"chosen_pair", ColumnType::kInt},
-                                                               {"tangent1", ColumnType::kReal},
-                                                               {"tangent2", ColumnType::kReal},
-                                                               {"rot_deg", ColumnType::kReal},
-                                                               {"cmd1_count", ColumnType::kInt},
-                                                               {"cmd2_count", ColumnType::kInt},
-                                                               {"hit", ColumnType::kInt},
-                                                               {"leave", ColumnType::kInt},
-                                                               {"hit1_rad", ColumnType::kReal},
-                                                               {"hit2_rad", ColumnType::kReal}});
+      out.path("planner.csv"),
+      std::vector<traces::ColumnSpec>{{"time_ns", ColumnType::kInt},
+                                      {"leg", ColumnType::kInt},
+                                      {"mode", ColumnType::kText},
+                                      {"reported1_rad", ColumnType::kReal},
+                                      {"reported2_rad", ColumnType::kReal},
+                                      {"contacts", ColumnType::kInt},
+                                      {"chosen_pair", ColumnType::kInt},
+                                      {"tangent1", ColumnType::kReal},
+                                      {"tangent2", ColumnType::kReal},
+                                      {"rot_deg", ColumnType::kReal},
+                                      {"cmd1_count", ColumnType::kInt},
+                                      {"cmd2_count", ColumnType::kInt},
+                                      {"hit", ColumnType::kInt},
+                                      {"leave", ColumnType::kInt},
+                                      {"hit1_rad", ColumnType::kReal},
+                                      {"hit2_rad", ColumnType::kReal}},
+      traces::FileOptions{.hash = true});
   if (sc.sim.event_trace)
     events_ = std::make_unique<traces::EventTraceWriter>(
         out.path("trace.events" + gz), traces::EventTraceOptions{.compact = !full, .file = bulk});
