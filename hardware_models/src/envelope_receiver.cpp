@@ -82,6 +82,18 @@ class EnvelopeReceiver final : public Receiver {
           "ambient photocurrent " + std::to_string(hi * 1e6) + " uA beyond the envelope tables' " +
               std::to_string(tables_->ambient_grid_a.back() * 1e6) +
               " uA; run at sim.fidelity=circuit");
+    // So would a pulse beyond its pulse grid (it reaches the module's light ceiling:
+    // optics_bound.h).
+    if (!tables_->pulse_grid_a.empty() &&
+        in.pulse_photocurrent_a > tables_->pulse_grid_a.back() * (1 + 1e-9))
+      throw NumericalError(
+          "receiver envelope (module f0 " + std::to_string(m_.f0_hz) + " Hz)", t_s_,
+          "pulse photocurrent " + std::to_string(in.pulse_photocurrent_a * 1e6) + " uA (" +
+              std::to_string(in.pulse_photocurrent_a / tables_->lock_threshold_a) +
+              " x lock) beyond the envelope tables' " +
+              std::to_string(tables_->pulse_grid_a.back() * 1e6) + " uA (" +
+              std::to_string(tables_->pulse_grid_a.back() / tables_->lock_threshold_a) +
+              " x lock); run at sim.fidelity=circuit");
     const double ambients[3] = {amb, hi, lo};
     double e1[3], e2[3];
     tables_->rises_at_ambients(in.pulse_photocurrent_a, ambients, r > 0.0 ? 3 : 1, e1, e2);

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <tuple>
+#include <utility>
 
 #include "skinsim/core/error.h"
 #include "skinsim/hardware_models/envelope_model.h"
@@ -84,18 +87,39 @@ struct Column {
   std::vector<double> v1, v2;  // rises at the pulse grid's nodes
 };
 
+// The circuit's settled rises, each (pulse, ambient) run once: a refinement pass tries
+// points the pass before tried already (a node inserted to the right of an interval moves
+// the cubic in it, so the passes repeat until none inserts). Looked up only: the order of
+// the runs and so the tables are the same as without it.
+class Circuit {
+ public:
+  Circuit(const ReceiverParams& p, const ModuleParams& m) : p_(p), m_(m) {}
+  std::pair<double, double> rises(double pulse_a, double ambient_a) {
+    const auto key = std::make_pair(pulse_a, ambient_a);
+    if (auto it = runs_.find(key); it != runs_.end()) return it->second;
+    const CircuitSteadyState s = circuit_steady_state(p_, m_, pulse_a, ambient_a);
+    const std::pair<double, double> r{s.v1_mean_v - p_.v1_quiescent_v,
+                                      s.v2_mean_v - p_.v2_quiescent_v};
+    runs_.emplace(key, r);
+    return r;
+  }
+  double v1(double pulse_a, double ambient_a) { return rises(pulse_a, ambient_a).first; }
+  std::size_t runs() const { return runs_.size(); }
+
+ private:
+  const ReceiverParams& p_;
+  const ModuleParams& m_;
+  std::map<std::pair<double, double>, std::pair<double, double>> runs_;
+};
+
 // Node j of column c from the circuit's steady state at (pulse, ambient).
-void run_node(const ReceiverParams& p, const ModuleParams& m, double pulse_a, double ambient_a,
-              Column& c, std::size_t j) {
-  const CircuitSteadyState s = circuit_steady_state(p, m, pulse_a, ambient_a);
-  c.v1[j] = s.v1_mean_v - p.v1_quiescent_v;
-  c.v2[j] = s.v2_mean_v - p.v2_quiescent_v;
+void run_node(Circuit& circuit, double pulse_a, double ambient_a, Column& c, std::size_t j) {
+  std::tie(c.v1[j], c.v2[j]) = circuit.rises(pulse_a, ambient_a);
 }
 
-Column column(const ReceiverParams& p, const ModuleParams& m, const std::vector<double>& pulses,
-              double ambient_a) {
+Column column(Circuit& circuit, const std::vector<double>& pulses, double ambient_a) {
   Column c{std::vector<double>(pulses.size()), std::vector<double>(pulses.size())};
-  for (std::size_t j = 0; j < pulses.size(); ++j) run_node(p, m, pulses[j], ambient_a, c, j);
+  for (std::size_t j = 0; j < pulses.size(); ++j) run_node(circuit, pulses[j], ambient_a, c, j);
   return c;
 }
 
@@ -107,52 +131,114 @@ double cubic_at(const std::vector<double>& nodes, const std::vector<Column>& col
   return monotone_cubic(nodes, y.data(), bracket(nodes, x));
 }
 
-// Runs the circuit over the grid, refining it in ambient. Only pulse nodes whose rise
-// changes by more than the tolerance across an interval are tried at its midpoint: the
-// rise is monotone in ambient there, and so is the cubic, so both lie between the ends.
-EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m,
-                     const std::vector<double>& ambient_grid_a) {
-  EnvelopeTables t;
-  t.lock_threshold_a = lock_threshold_photocurrent_a(p, m);
-  for (double r : kPulseGridRel) t.pulse_grid_a.push_back(r * t.lock_threshold_a);
-  const std::size_t np = t.pulse_grid_a.size();
-  const double tol_v = kRefineOut_v / std::max(std::abs(p.out_gain), 1e-300);  // in v1's rise
-  std::vector<double> nodes = ambient_grid_a;
-  std::vector<Column> cols;
-  for (double amb : nodes) cols.push_back(column(p, m, t.pulse_grid_a, amb));
-  for (std::size_t k = 0; k + 1 < nodes.size();) {  // left to right: deterministic
+// One pass of the pulse grid's refinement on the ambient columns `cols` (envelope_tables.h),
+// left to right (deterministic): each interval from kTableRefinePulseFromRel on is tried at
+// its midpoint on every column; where the cubic through the pulse nodes misses the circuit
+// there, the midpoint joins the grid. Returns whether it inserted a node.
+bool refine_pulses(Circuit& circuit, double lock_a, double tol_v,
+                   const std::vector<double>& ambients, std::vector<double>& pulses,
+                   std::vector<Column>& cols) {
+  bool inserted = false;
+  for (std::size_t j = 0; j + 1 < pulses.size();) {
+    const double a = pulses[j], b = pulses[j + 1];
+    if (a < kTableRefinePulseFromRel * lock_a * (1 - 1e-12) ||
+        b - a <= 1.001 * kTableMinPulseStepRel * a) {
+      ++j;
+      continue;
+    }
+    const double mid = 0.5 * (a + b);
+    bool refine = false;
+    for (std::size_t c = 0; c < cols.size() && !refine; ++c)
+      refine = std::abs(monotone_cubic(pulses, cols[c].v1.data(), bracket(pulses, mid)) -
+                        circuit.v1(mid, ambients[c])) > tol_v;
+    if (!refine) {
+      ++j;
+      continue;
+    }
+    const auto at = static_cast<std::ptrdiff_t>(j) + 1;
+    pulses.insert(pulses.begin() + at, mid);
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const auto [v1, v2] = circuit.rises(mid, ambients[c]);
+      cols[c].v1.insert(cols[c].v1.begin() + at, v1);
+      cols[c].v2.insert(cols[c].v2.begin() + at, v2);
+    }
+    inserted = true;
+  }
+  return inserted;
+}
+
+// One pass of the ambient grid's refinement (envelope_tables.h), left to right. Within the
+// base pulse grid only pulse nodes whose rise changes by more than the tolerance across an
+// interval are tried at its midpoint: the rise is monotone in ambient there, and so is the
+// cubic, so both lie between the ends. Beyond it the rise is not monotone in ambient: it
+// dips and rises again before the loss of lock (module 4 at 128x lock: 3.963, 3.953, 3.886,
+// 4.07 V x gain at 4, 7, 8, 9 uA), so there every interval is tried, at its quarter points
+// too. Returns whether it inserted a node.
+bool refine_ambients(Circuit& circuit, double lock_a, double tol_v,
+                     const std::vector<double>& pulses, std::vector<double>& nodes,
+                     std::vector<Column>& cols) {
+  const std::size_t np = pulses.size();
+  bool inserted = false;
+  for (std::size_t k = 0; k + 1 < nodes.size();) {
     const double a = nodes[k], b = nodes[k + 1];
     if (b - a <= 1.001 * kMinAmbientStep_a) {
       ++k;
       continue;
     }
     const double mid = 0.5 * (a + b);
-    Column c;
-    c.v1.assign(np, NAN);
-    c.v2.assign(np, NAN);
+    auto beyond = [&](std::size_t j) {
+      return pulses[j] > kBaseTablePulseRel * lock_a * (1 + 1e-12);
+    };
+    auto flat = [&](std::size_t j) {
+      return !beyond(j) && std::abs(cols[k].v1[j] - cols[k + 1].v1[j]) <= tol_v;
+    };
     bool refine = false;
     for (std::size_t j = 0; j < np && !refine; ++j) {
-      if (std::abs(cols[k].v1[j] - cols[k + 1].v1[j]) <= tol_v) continue;
-      run_node(p, m, t.pulse_grid_a[j], mid, c, j);
-      refine = std::abs(cubic_at(nodes, cols, j, mid) - c.v1[j]) > tol_v;
+      if (flat(j)) continue;
+      for (double f : {0.5, 0.25, 0.75}) {
+        if (f != 0.5 && !beyond(j)) break;
+        const double x = a + f * (b - a);
+        refine = refine || std::abs(cubic_at(nodes, cols, j, x) - circuit.v1(pulses[j], x)) > tol_v;
+      }
     }
     if (!refine) {
       ++k;
       continue;
     }
-    // The rest of the new column: the circuit where the rise changes across the interval,
-    // the cubic where it changes by less than the tolerance (and so is within it).
+    // The new column: the circuit where the rise may change across the interval, the cubic
+    // where it changes by less than the tolerance (and so is within it).
+    Column c{std::vector<double>(np), std::vector<double>(np)};
     for (std::size_t j = 0; j < np; ++j) {
-      if (!std::isnan(c.v1[j])) continue;
-      if (std::abs(cols[k].v1[j] - cols[k + 1].v1[j]) <= tol_v) {
+      if (flat(j)) {
         c.v1[j] = cubic_at(nodes, cols, j, mid);
         c.v2[j] = cubic_at(nodes, cols, j, mid, &Column::v2);
-        continue;
+      } else {
+        run_node(circuit, pulses[j], mid, c, j);
       }
-      run_node(p, m, t.pulse_grid_a[j], mid, c, j);
     }
     nodes.insert(nodes.begin() + static_cast<std::ptrdiff_t>(k) + 1, mid);
     cols.insert(cols.begin() + static_cast<std::ptrdiff_t>(k) + 1, std::move(c));
+    inserted = true;
+  }
+  return inserted;
+}
+
+// Runs the circuit over the grid, refining it in pulse (on the base ambient columns) and
+// then in ambient, each until a pass inserts no node.
+EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m,
+                     const std::vector<double>& ambient_grid_a,
+                     const std::vector<double>& pulse_grid_rel) {
+  EnvelopeTables t;
+  t.lock_threshold_a = lock_threshold_photocurrent_a(p, m);
+  for (double r : pulse_grid_rel) t.pulse_grid_a.push_back(r * t.lock_threshold_a);
+  const double tol_v = kRefineOut_v / std::max(std::abs(p.out_gain), 1e-300);  // in v1's rise
+  Circuit circuit(p, m);
+  std::vector<Column> cols;
+  for (double amb : ambient_grid_a) cols.push_back(column(circuit, t.pulse_grid_a, amb));
+  while (refine_pulses(circuit, t.lock_threshold_a, tol_v, ambient_grid_a, t.pulse_grid_a, cols)) {
+  }
+  std::vector<double> nodes = ambient_grid_a;
+  while (refine_ambients(circuit, t.lock_threshold_a, tol_v, t.pulse_grid_a, nodes, cols)) {
   }
   t.ambient_grid_a = nodes;
   for (const Column& c : cols) {
@@ -162,18 +248,21 @@ EnvelopeTables build(const ReceiverParams& p, const ModuleParams& m,
   return t;
 }
 
-// A cached table on this build's grid: its lock threshold times the pulse grid, exactly,
-// and an ambient grid that holds the base grid's nodes (refined between them).
-bool on_this_grid(const EnvelopeTables& t, const std::vector<double>& ambient_grid_a) {
-  if (t.pulse_grid_a.size() != kPulseGridRel.size() ||
-      !std::is_sorted(t.ambient_grid_a.begin(), t.ambient_grid_a.end()) ||
-      !std::includes(t.ambient_grid_a.begin(), t.ambient_grid_a.end(), ambient_grid_a.begin(),
-                     ambient_grid_a.end()) ||
-      t.ambient_grid_a.back() != ambient_grid_a.back())
-    return false;
-  for (std::size_t i = 0; i < kPulseGridRel.size(); ++i)
-    if (t.pulse_grid_a[i] != kPulseGridRel[i] * t.lock_threshold_a) return false;
-  return true;
+// Whether `refined` holds every node of `base` and ends where it does.
+bool refines(const std::vector<double>& refined, const std::vector<double>& base) {
+  return std::is_sorted(refined.begin(), refined.end()) &&
+         std::includes(refined.begin(), refined.end(), base.begin(), base.end()) &&
+         !refined.empty() && refined.back() == base.back();
+}
+
+// A cached table on this build's grid: pulse and ambient grids that hold the base grids'
+// nodes (the pulse grid's: its lock threshold times the relative grid, exactly), refined
+// between them.
+bool on_this_grid(const EnvelopeTables& t, const std::vector<double>& ambient_grid_a,
+                  const std::vector<double>& pulse_grid_rel) {
+  std::vector<double> pulses;
+  for (double r : pulse_grid_rel) pulses.push_back(r * t.lock_threshold_a);
+  return refines(t.ambient_grid_a, ambient_grid_a) && refines(t.pulse_grid_a, pulses);
 }
 
 }  // namespace
@@ -187,6 +276,17 @@ std::vector<double> ambient_grid_for(double max_ambient_a) {
                      " uA): the phototransistor is deep in saturation there");
   std::vector<double> grid = kAmbientGridA;
   while (grid.back() < max_ambient_a) grid.push_back(2 * grid.back());
+  return grid;
+}
+
+std::vector<double> pulse_grid_rel_for(double max_pulse_rel) {
+  if (!(max_pulse_rel <= kMaxTablePulseRel))  // NaN too
+    throw InputError("a pulse photocurrent of " + std::to_string(max_pulse_rel) +
+                     " lock thresholds (the module's light ceiling: optics_bound.h) is beyond "
+                     "the envelope receiver's range (" +
+                     std::to_string(kMaxTablePulseRel) + ")");
+  std::vector<double> grid = kPulseGridRel;
+  while (grid.back() < max_pulse_rel) grid.push_back(2 * grid.back());
   return grid;
 }
 
@@ -234,7 +334,7 @@ void EnvelopeTables::prepare_slopes() {
 }
 
 std::string tables_cache_key(const ReceiverParams& params, const ModuleParams& module,
-                             int code_version, double max_ambient_a) {
+                             int code_version, double max_ambient_a, double max_pulse_rel) {
   // Every parameter, IC4's too: its carriers are CVODE states, so its gain moves the step
   // sizes and with them the v1 / v2 means at the tolerance level (a key without IC4's
   // fields served one command's table to another, whose own build differs by ~1e-4).
@@ -243,28 +343,38 @@ std::string tables_cache_key(const ReceiverParams& params, const ModuleParams& m
   const std::vector<double> grid = ambient_grid_for(max_ambient_a);
   if (grid.size() > kAmbientGridA.size())
     key += "\nambient_grid_top_a " + std::to_string(grid.back());
+  // So is a pulse grid extended for a module's light ceiling.
+  const std::vector<double> pulses = pulse_grid_rel_for(max_pulse_rel);
+  if (pulses.size() > kPulseGridRel.size())
+    key += "\npulse_grid_top_rel " + std::to_string(pulses.back());
   return key;
 }
 
 std::filesystem::path tables_cache_file(const ReceiverParams& params, const ModuleParams& module,
-                                        double max_ambient_a) {
+                                        double max_ambient_a, double max_pulse_rel) {
   const std::filesystem::path dir = table_cache_dir();
   if (dir.empty()) return {};
-  return dir /
-         table_cache_file_name(tables_cache_key(params, module, kTablesCodeVersion, max_ambient_a));
+  return dir / table_cache_file_name(tables_cache_key(params, module, kTablesCodeVersion,
+                                                      max_ambient_a, max_pulse_rel));
 }
 
 std::shared_ptr<const EnvelopeTables> load_tables(const ReceiverParams& params,
-                                                  const ModuleParams& module,
-                                                  double max_ambient_a) {
+                                                  const ModuleParams& module, double max_ambient_a,
+                                                  double max_pulse_a) {
   const std::vector<double> grid = ambient_grid_for(max_ambient_a);
-  const std::string key = tables_cache_key(params, module, kTablesCodeVersion, max_ambient_a);
-  const std::filesystem::path file = table_cache_enabled()
-                                         ? tables_cache_file(params, module, max_ambient_a)
-                                         : std::filesystem::path();
+  // The pulse grid is in lock thresholds (kept on disk: calibration_cache.h).
+  const double max_pulse_rel =
+      max_pulse_a > 0 ? max_pulse_a / lock_threshold_photocurrent_a(params, module) : 0.0;
+  const std::vector<double> pulses = pulse_grid_rel_for(max_pulse_rel);
+  const std::string key =
+      tables_cache_key(params, module, kTablesCodeVersion, max_ambient_a, max_pulse_rel);
+  const std::filesystem::path file =
+      table_cache_enabled() ? tables_cache_file(params, module, max_ambient_a, max_pulse_rel)
+                            : std::filesystem::path();
   auto tables = std::make_shared<EnvelopeTables>();
-  if (file.empty() || !read_table_file(file, key, *tables) || !on_this_grid(*tables, grid)) {
-    *tables = build(params, module, grid);
+  if (file.empty() || !read_table_file(file, key, *tables) ||
+      !on_this_grid(*tables, grid, pulses)) {
+    *tables = build(params, module, grid, pulses);
     if (!file.empty()) write_table_file(file, key, *tables);
   }
   tables->prepare_slopes();

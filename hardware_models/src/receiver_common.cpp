@@ -82,10 +82,10 @@ double digital_threshold_v(const ReceiverParams& p) {
 }
 
 ReceiverModel compile_receiver(const ReceiverParams& params, const ModuleParams& module,
-                               Fidelity fidelity, double max_ambient_a) {
+                               Fidelity fidelity, double max_ambient_a, double max_pulse_a) {
   validate_receiver_params(params, module);
   ReceiverModel m{with_calibrated_gain(params, module), module, fidelity, nullptr};
-  m.tables = envelope::load_tables(m.params, module, max_ambient_a);
+  m.tables = envelope::load_tables(m.params, module, max_ambient_a, max_pulse_a);
   return m;
 }
 
@@ -112,7 +112,11 @@ std::unique_ptr<Receiver> make_receiver(const ReceiverParams& params, const Modu
                                         Fidelity fidelity, const ReceiverInput& initial) {
   validate_receiver_params(params, module);
   ReceiverModel m{with_calibrated_gain(params, module), module, fidelity, nullptr};
-  if (fidelity == Fidelity::kEnvelope) m.tables = envelope::load_tables(m.params, module);
+  // Tables that reach the initial input (a bench's own light).
+  if (fidelity == Fidelity::kEnvelope)
+    m.tables = envelope::load_tables(m.params, module,
+                                     initial.ambient_a + std::abs(initial.ambient_ripple_a),
+                                     initial.pulse_photocurrent_a);
   return make_receiver(m, initial);
 }
 

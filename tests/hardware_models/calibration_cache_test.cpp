@@ -208,7 +208,7 @@ TEST_F(CalibrationThroughCache, CompiledHardwareBitIdenticalColdWarmAndNoCache) 
   hm::HardwareParams hw;
   hw.receiver.rel_tol = 1e-3;
   hw.receiver.abs_tol = 1e-5;
-  auto compile = [&] { return hm::compile_hardware(hw, hm::Fidelity::kCircuit, 1); };
+  auto compile = [&] { return hm::compile_hardware(hw, {}, hm::Fidelity::kCircuit, 1); };
   hm::HardwareModel fresh = [&] {
     const env::TableCacheScope off(false);
     return compile();

@@ -28,14 +28,17 @@ double max_ambient_a(const scenario::Scenario& sc) {
 
 hardware_models::HardwareModel compile_hardware_of(const scenario::Scenario& sc,
                                                    hardware_models::Fidelity fidelity) {
-  return hardware_models::compile_hardware(sc.hardware, fidelity, sc.sim.seed, max_ambient_a(sc));
+  return hardware_models::compile_hardware(sc.hardware, sc.arm.geometry, fidelity, sc.sim.seed,
+                                           max_ambient_a(sc));
 }
 
-// The defaults, but for what compile_hardware reads.
+// The defaults, but for what compile_hardware reads (the arm's geometry places the pairs,
+// whose light ceilings the tables' pulse grids reach).
 scenario::Scenario hardware_inputs(const scenario::Scenario& sc,
                                    hardware_models::Fidelity fidelity) {
   scenario::Scenario inputs;
   inputs.hardware = sc.hardware;
+  inputs.arm.geometry = sc.arm.geometry;
   inputs.sim.seed = sc.sim.seed;
   inputs.sim.fidelity = fidelity;
   return inputs;
@@ -57,7 +60,6 @@ std::string hardware_key(const scenario::Scenario& sc, hardware_models::Fidelity
 std::string compile_key(const scenario::Scenario& sc, hardware_models::Fidelity fidelity) {
   scenario::Scenario inputs = hardware_inputs(sc, fidelity);
   inputs.world = sc.world;
-  inputs.arm.geometry = sc.arm.geometry;
   return scenario::to_yaml(inputs);
 }
 

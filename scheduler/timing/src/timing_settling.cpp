@@ -222,16 +222,15 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
   const hw::Fidelity fidelity = sc.sim.fidelity;
   s.fidelity = hw::fidelity_name(fidelity);
   s.window_min = window_min;
-  const hw::HardwareModel hwm = hw::compile_hardware(sc.hardware, fidelity, sc.sim.seed);
+  const hw::HardwareModel hwm =
+      hw::compile_hardware(sc.hardware, sc.arm.geometry, fidelity, sc.sim.seed);
   const double lsb = hw::Adc(sc.hardware.adc).lsb_v();
   const auto& op = sc.hardware.optics;
   // Pulse photocurrents up to the strongest of the range table (white paper on axis from
-  // 0.25 in) scaled to albedo 1, and at least the top of the calibration tables (beyond it
-  // the settled value is the tables' end value).
+  // 0.25 in) scaled to albedo 1, and at least the base tables' top, 64x lock. (The tables
+  // themselves now reach each module's ceiling with no clearance, beyond any judged run.)
   const double lock = hwm.calibration.lock_threshold_a;
-  double table_top = 64.0 * lock;
-  if (const auto& t = hwm.receivers.at(0).tables; t && !t->pulse_grid_a.empty())
-    table_top = std::max(table_top, t->pulse_grid_a.back());
+  double table_top = hw::envelope::kBaseTablePulseRel * lock;
   for (const auto& row : hwm.calibration.range_table)
     table_top = std::max(table_top, row.photocurrent_a / std::max(op.calibration_albedo, 1e-9));
   // And up to the light ceiling of each module (optics_bound.h): whatever the scene, with
@@ -313,7 +312,7 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
       "0.1 us grid)\n"
       "  worst residual after the window = %.3g x %.1f counts = %.3f counts\n"
       "  settling to within %.3g counts takes %s\n"
-      "scope: pulse photocurrents up to max(the tables' top, the range table's strongest at "
+      "scope: pulse photocurrents up to max(64x lock, the range table's strongest at "
       "albedo 1) = %.4g uA and each module's light ceiling = responsivity %.4g A m^2 x max over "
       "its pairs of sum_i w_i / pi max(arm albedo %.2f / r_i^2, obstacle albedo %.2f / max(r_i, "
       "clearance %.2f mm)^2), r_i = ray i's nearest countable hit: %s\n"

@@ -31,7 +31,8 @@ TEST(SettlingScope, SelfViewOfTheTailPairStaysWithinTheCircuitBound) {
   auto sc = scenario::load_scenario_or_throw(std::string(SKINSIM_SOURCE_DIR) +
                                              "/scenarios/paper/rectangle.yaml");
   sc.sim.fidelity = hw::Fidelity::kCircuit;
-  const hw::HardwareModel hwm = hw::compile_hardware(sc.hardware, sc.sim.fidelity, sc.sim.seed);
+  const hw::HardwareModel hwm =
+      hw::compile_hardware(sc.hardware, sc.arm.geometry, sc.sim.fidelity, sc.sim.seed);
   const double lsb = hw::Adc(sc.hardware.adc).lsb_v(), lock = hwm.calibration.lock_threshold_a;
 
   // The pose of the run at that sample, the box far away: the light is the arm's own.

@@ -16,8 +16,9 @@ namespace skinsim::hardware_models::envelope {
 // criterion) changes what a table holds, so a cache written by an older build is never
 // read. v6: caches of v5 were found written with an older lock threshold; v7: the cache
 // file gained a checksum and the key the SUNDIALS version; v8: the ambient grid is refined
-// where the cubic misses the circuit (envelope_tables.cpp).
-inline constexpr int kTablesCodeVersion = 8;
+// where the cubic misses the circuit (envelope_tables.cpp); v9: the pulse grid reaches the
+// module's light ceiling and is refined where the cubic misses the circuit.
+inline constexpr int kTablesCodeVersion = 9;
 
 // The tables' base ambient grid (refined between its nodes where the circuit needs it,
 // envelope_tables.cpp): 0, 1, 2, 4, 8, 16 uA, doubled on until it reaches
@@ -33,10 +34,32 @@ std::vector<double> ambient_grid_for(double max_ambient_a);
 // more, the midpoint becomes a node and both halves are examined again, down to intervals
 // of kTableMinAmbientStep_a. The rise is monotone in ambient, so a pulse node whose ends
 // differ by less than the tolerance is within it all along (the new node takes the cubic's
-// value there). Within an interval of the minimum width the cubic can still miss a loss
-// of lock by up to the ends' difference.
+// value there). Beyond the base pulse grid the rise is not monotone in ambient (it dips
+// before the loss of lock), so there every interval is tried, at its quarter points too.
+// Passes repeat until none inserts a node (a node moves the cubic in its neighbours too).
+// Within an interval of the minimum width the cubic can still miss a loss of lock by up
+// to the ends' difference.
 inline constexpr double kTableRefineOut_v = 0.04;  // about two ADC counts (5 V / 256 each)
 inline constexpr double kTableMinAmbientStep_a = 0.25e-6;
+
+// The tables' base pulse grid in lock thresholds, 0 to 64, doubled on until it reaches
+// max_pulse_rel (the brightest pulse light a detector of the module can receive, over its
+// lock threshold: optics_bound.h), so no input of a run falls beyond the grid; more than
+// kMaxTablePulseRel is an InputError.
+inline constexpr double kBaseTablePulseRel = 64;
+inline constexpr double kMaxTablePulseRel = 64 * 1024;  // 3.3 mA at a 50 nA lock threshold
+std::vector<double> pulse_grid_rel_for(double max_pulse_rel);
+
+// Refinement of the pulse grid, on the base ambient columns before the ambient refinement:
+// at the midpoint of an interval the circuit is run at every such column, and where the
+// cubic through the pulse nodes misses it by more than kTableRefineOut_v at analog out the
+// midpoint becomes a node (both halves examined again, passes repeated), down to intervals of
+// kTableMinPulseStepRel of their lower node. The rise is not monotone in the pulse (the
+// limiter saturates beyond about 32x lock and v1's rise falls again), so every column is
+// run. Only intervals from kTableRefinePulseFromRel on are examined: below it the base
+// grid is what the paper goldens were made with (docs/receiver.md, "Pulse range").
+inline constexpr double kTableMinPulseStepRel = 1.0 / 16;
+inline constexpr double kTableRefinePulseFromRel = 32;
 
 struct EnvelopeTables {
   double lock_threshold_a = 0.0;
@@ -48,7 +71,7 @@ struct EnvelopeTables {
   std::vector<double> v1_pulse_slope_v, v2_pulse_slope_v;
   void prepare_slopes();
   // Monotone cubic in pulse photocurrent, then in ambient; flat outside the grid (the
-  // receiver refuses an ambient beyond it: envelope_receiver.cpp).
+  // envelope receiver refuses a pulse or an ambient beyond it: envelope_receiver.cpp).
   double interpolate(const std::vector<double>& table, double pulse_a, double ambient_a) const;
   double v1_rise(double pulse_a, double ambient_a) const {
     return interpolate(v1_rise_v, pulse_a, ambient_a);
@@ -67,15 +90,17 @@ struct EnvelopeTables {
 // (about 110 steady states) and written there; neither while the cache is switched off
 // (--no-cache). Nothing is kept in memory: the caller keeps the result
 // (ReceiverModel::tables) for as long as it needs it.
-// max_ambient_a extends the ambient grid (ambient_grid_for).
+// max_ambient_a extends the ambient grid (ambient_grid_for), max_pulse_a the pulse grid
+// (pulse_grid_rel_for, over the module's lock threshold).
 std::shared_ptr<const EnvelopeTables> load_tables(const ReceiverParams& params,
                                                   const ModuleParams& module,
-                                                  double max_ambient_a = 0);
+                                                  double max_ambient_a = 0, double max_pulse_a = 0);
 // The cache key (table_cache.h) and file that load_tables uses for these parameters (the
-// file empty: no cache folder).
+// file empty: no cache folder); max_pulse_rel in lock thresholds.
 std::string tables_cache_key(const ReceiverParams& params, const ModuleParams& module,
-                             int code_version = kTablesCodeVersion, double max_ambient_a = 0);
+                             int code_version = kTablesCodeVersion, double max_ambient_a = 0,
+                             double max_pulse_rel = 0);
 std::filesystem::path tables_cache_file(const ReceiverParams& params, const ModuleParams& module,
-                                        double max_ambient_a = 0);
+                                        double max_ambient_a = 0, double max_pulse_rel = 0);
 
 }  // namespace skinsim::hardware_models::envelope

@@ -13,6 +13,7 @@
 #include "skinsim/hardware_models/optics_calibration.h"
 #include "skinsim/hardware_models/receiver.h"
 #include "skinsim/hardware_models/receiver_model.h"
+#include "skinsim/models/arm_params.h"
 
 namespace skinsim::hardware_models {
 
@@ -26,8 +27,18 @@ struct HardwareModel {
 // each module's receiver at `fidelity` and measures the range table with module 0's.
 // Throws InputError for bad parameters (hw.modules must have hw.layout.modules entries).
 // max_ambient_a: the brightest ambient a detector can get beyond hw's own (lamps of faults);
-// the receivers' tables reach it and hw's ambient DC + ripple.
-HardwareModel compile_hardware(const HardwareParams& hw, Fidelity fidelity, std::uint64_t seed,
-                               double max_ambient_a = 0);
+// the receivers' tables reach it and hw's ambient DC + ripple. Their pulse grids reach
+// each module's pulse_light_ceilings_a (the layout on `arm`).
+HardwareModel compile_hardware(const HardwareParams& hw, const models::ArmGeometryParams& arm,
+                               Fidelity fidelity, std::uint64_t seed, double max_ambient_a = 0);
+
+// The brightest pulse photocurrent a detector of each module can receive from its own LED,
+// whatever the scene: module_light_ceilings (optics_bound.h) with every surface white
+// (albedo 1, the largest a scenario accepts) and no clearance (an obstacle may touch the
+// arm), times the calibrated responsivity. Faults only take light away (a degraded LED's
+// factor and a detector's gain are at most 1).
+std::vector<double> pulse_light_ceilings_a(const Optics& optics, const HardwareParams& hw,
+                                           const models::ArmGeometryParams& arm,
+                                           double responsivity_a_m2);
 
 }  // namespace skinsim::hardware_models

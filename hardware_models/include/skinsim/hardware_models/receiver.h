@@ -59,7 +59,8 @@ class Receiver {
 
 // Builds a receiver at t = 0 with `initial` as its input: the circuit starts in the DC
 // operating point of the initial ambient with v1, v2 at their quiescent levels, the
-// envelope settled for no signal. params.out_gain == 0 is calibrated first
+// envelope settled for no signal (its tables reach the initial input's light, so a later
+// input beyond it is refused). params.out_gain == 0 is calibrated first
 // (with_calibrated_gain). Asserts validate_receiver_params.
 std::unique_ptr<Receiver> make_receiver(const ReceiverParams& params, const ModuleParams& module,
                                         Fidelity fidelity, const ReceiverInput& initial = {});

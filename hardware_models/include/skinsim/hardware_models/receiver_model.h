@@ -27,9 +27,9 @@ struct ReceiverModel {
 
 // Validates the parameters (InputError), calibrates out_gain == 0 (with_calibrated_gain)
 // and loads or builds the tables (envelope::load_tables), their ambient grid reaching
-// max_ambient_a.
+// max_ambient_a, their pulse grid max_pulse_a.
 ReceiverModel compile_receiver(const ReceiverParams& params, const ModuleParams& module,
-                               Fidelity fidelity, double max_ambient_a = 0);
+                               Fidelity fidelity, double max_ambient_a = 0, double max_pulse_a = 0);
 
 // A receiver of `model` at t = 0 with `initial` as its input (see make_receiver).
 std::unique_ptr<Receiver> make_receiver(const ReceiverModel& model,

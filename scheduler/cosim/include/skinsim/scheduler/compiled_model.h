@@ -27,8 +27,8 @@ struct CompiledModel {
   hardware_models::OpticsScene scene;  // of models::World(sc.world, sc.arm.geometry)
 };
 
-// What compile_hardware reads of `sc` at `fidelity` (hardware, seed, fidelity) and what a
-// whole compile reads (also the world and the arm's geometry), as the scenario printer's
+// What compile_hardware reads of `sc` at `fidelity` (hardware, arm geometry, seed, fidelity)
+// and what a whole compile reads (also the world), as the scenario printer's
 // text of those keys: equal keys compile equal models.
 std::string hardware_key(const scenario::Scenario& sc, hardware_models::Fidelity fidelity);
 std::string compile_key(const scenario::Scenario& sc, hardware_models::Fidelity fidelity);
