@@ -20,17 +20,17 @@ namespace {
 
 const std::string kRectangle = std::string(SKINSIM_SOURCE_DIR) + "/scenarios/paper/rectangle.yaml";
 
-// Module 4's codes at every poll of a 0.3 s run held at the self-viewing pose, the box far
-// away (the light is the arm's own), at `fidelity`.
+// Module 4's last codes every 11 ms of a short run whose elbow sweeps through the self-viewing
+// pose (theta2 46 -> 54 deg), the box far away (the light is the arm's own), at `fidelity`.
 std::vector<std::vector<int>> module4_codes(const std::string& fidelity) {
   Simulation sim(
       kRectangle,
-      {"sim.max_time=0.3", "sim.fidelity=" + fidelity, "world.obstacles[0].x_m=5",
-       "host.start_theta1_deg=43.76", "host.start_theta2_deg=49.77",
-       "host.targets=[{theta1_deg: 43.76, theta2_deg: 49.77}]", "expect.leg_results=[reached]"});
+      {"sim.max_time=1", "sim.fidelity=" + fidelity, "world.obstacles[0].x_m=5",
+       "host.start_theta1_deg=43.76", "host.start_theta2_deg=46",
+       "host.targets=[{theta1_deg: 43.76, theta2_deg: 54}]", "expect.leg_results=[reached]"});
   std::vector<std::vector<int>> codes;
-  for (int k = 1; k <= 12; ++k) {
-    sim.advance_to(SimTime::ms(24 * k));
+  for (int k = 1; !sim.over() && k < 200; ++k) {
+    sim.advance_to(SimTime::ms(11 * k));
     const scheduler::CosimProbe p = sim.probe();
     const std::size_t per = p.pairs.size() / p.modules.size();
     std::vector<int> c;
@@ -44,13 +44,14 @@ TEST(SelfViewFidelity, TailPairsReadTheCircuitsCodesAtEnvelopeFidelity) {
   const auto env = module4_codes("envelope"), circ = module4_codes("circuit");
   ASSERT_EQ(env.size(), circ.size());
   int worst = 0, bright = 0;
-  for (std::size_t k = 2; k < env.size(); ++k)  // after the first poll settled
+  for (std::size_t k = 0; k < env.size(); ++k)
     for (std::size_t j = 0; j < env[k].size(); ++j) {
       if (circ[k][j] < 0) continue;
       worst = std::max(worst, std::abs(env[k][j] - circ[k][j]));
       if (circ[k][j] < 100) ++bright;  // far more light than the 3 V level (code 154)
     }
-  std::printf("module 4: %d bright samples, worst |envelope - circuit| %d counts\n", bright, worst);
+  std::printf("module 4: %zu probes, %d bright codes, worst |envelope - circuit| %d counts\n",
+              env.size(), bright, worst);
   EXPECT_GT(bright, 0);  // the pose does light the tail pairs
   EXPECT_LE(worst, 3);
 }
