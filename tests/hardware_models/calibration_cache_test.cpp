@@ -206,8 +206,8 @@ TEST_F(CalibrationThroughCache, PlantedValueIsReadStaleOrCorruptFilesAreRebuilt)
 
 TEST_F(CalibrationThroughCache, CompiledHardwareBitIdenticalColdWarmAndNoCache) {
   hm::HardwareParams hw;
-  hw.receiver.rel_tol = 1e-3;
-  hw.receiver.abs_tol = 1e-5;
+  // The default tolerances: at 10x and 100x looser ones CVODE fails at a point the pulse
+  // grids, extended to the modules' light ceilings (module 4: 8192x lock), probe.
   auto compile = [&] { return hm::compile_hardware(hw, {}, hm::Fidelity::kCircuit, 1); };
   hm::HardwareModel fresh = [&] {
     const env::TableCacheScope off(false);

@@ -18,7 +18,8 @@ TEST(ReceiverSettled, WithoutAReceiverIsWhatTheReceiverReports) {
   p.abs_tol = 1e-6;
   const hm::ModuleParams m;
   for (hm::Fidelity f : {hm::Fidelity::kCircuit, hm::Fidelity::kEnvelope}) {
-    const hm::ReceiverModel model = hm::compile_receiver(p, m, f);
+    // Tables that reach the brightest input (4 uA: 91x lock, beyond the base 64x).
+    const hm::ReceiverModel model = hm::compile_receiver(p, m, f, 0, 4e-6);
     for (double pulse_a : {0.0, 1e-9, 3e-8, 1.2e-7, 5e-7, 4e-6}) {
       for (double ripple_a : {0.0, 0.2e-6}) {
         hm::ReceiverInput in;

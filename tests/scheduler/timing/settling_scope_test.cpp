@@ -2,9 +2,10 @@
 // the old bound missed (rectangle, 10 s: module 4 pair 8 at t = 8.938 s, 14.34 counts against
 // 10.10), rebuilt from its causes. The optics: a tail pair of module 4 looking along the upper
 // arm at theta2 near 50 deg gets far more light than any range-table target, obstacle or no
-// obstacle. The receiver: module 4's circuit from a dark pair to that light sits, in the window
-// and in steady state alike, well above the tables' flat value beyond their top. The bound
-// must cover it.
+// obstacle. The receiver: module 4's circuit from a dark pair to that light sat, in the window
+// and in steady state alike, 14.5 counts from the tables' flat value beyond their old top
+// (64x lock). The tables now reach the module's light ceiling, so the circuit's settled value
+// follows it there; the bound must cover what is left.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,8 +53,9 @@ TEST(SettlingScope, SelfViewOfTheTailPairStaysWithinTheCircuitBound) {
       "strongest at albedo 1 %.3g uA, tables' top %.3g uA)\n",
       q.theta2_rad * 180 / std::numbers::pi, pulse_a * 1e6, pulse_a / lock, range_top * 1e6,
       model.tables->pulse_grid_a.back() * 1e6);
-  // Beyond everything the old scope held (64 x lock, the tables, the range table).
-  EXPECT_GT(pulse_a, 2 * std::max({64 * lock, range_top, model.tables->pulse_grid_a.back()}));
+  // Beyond everything the old scope held (64 x lock, the range table), within the tables.
+  EXPECT_GT(pulse_a, 2 * std::max(64 * lock, range_top));
+  EXPECT_GE(model.tables->pulse_grid_a.back(), pulse_a);
 
   // The module bench: dark (the pair before saw nothing) for a poll's worth, then that light.
   const hw::OpticsParams& op = sc.hardware.optics;
@@ -74,9 +76,10 @@ TEST(SettlingScope, SelfViewOfTheTailPairStaysWithinTheCircuitBound) {
       "worst |out - settled| 1252-2252 us after the latch %.2f counts, 10-20 ms after "
       "%.2f counts; bound %.2f (steady %.2f)\n",
       in_window, steady, b.bound_counts, b.steady_counts);
-  // Not a transient: the circuit settles there, away from the tables' flat end value.
-  EXPECT_GT(in_window, 5.0);
-  EXPECT_GT(steady, 0.8 * in_window);
+  // The tables' settled value is the circuit's own there now: within 2 counts in the window
+  // and in steady state (14.45 and 14.58 against the old tables' flat end).
+  EXPECT_LT(in_window, 2.0);
+  EXPECT_LT(steady, 2.0);
   EXPECT_LE(in_window, b.bound_counts);
   EXPECT_LE(steady, b.steady_counts);
 }
