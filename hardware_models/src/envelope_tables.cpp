@@ -167,13 +167,12 @@ bool refine_pulses(Circuit& circuit, double lock_a, double tol_v,
   return inserted;
 }
 
-// One pass of the ambient grid's refinement (envelope_tables.h), left to right. Within the
-// base pulse grid only pulse nodes whose rise changes by more than the tolerance across an
-// interval are tried at its midpoint: the rise is monotone in ambient there, and so is the
-// cubic, so both lie between the ends. Beyond it the rise is not monotone in ambient: it
-// dips and rises again before the loss of lock (module 4 at 128x lock: 3.963, 3.953, 3.886,
-// 4.07 V x gain at 4, 7, 8, 9 uA), so there every interval is tried, at its quarter points
-// too. Returns whether it inserted a node.
+// One pass of the ambient grid's refinement (envelope_tables.h), left to right: only pulse
+// nodes whose rise changes by more than the tolerance across an interval are tried, at its
+// midpoint; the rise is monotone in ambient there, and so is the cubic, so both lie between
+// the ends. Beyond the base pulse grid the rise dips and rises again before the loss of
+// lock (module 4 at 128x lock: 3.963, 3.953, 3.886, 4.07 V x gain at 4, 7, 8, 9 uA), so
+// there the quarter points are tried too. Returns whether it inserted a node.
 bool refine_ambients(Circuit& circuit, double lock_a, double tol_v,
                      const std::vector<double>& pulses, std::vector<double>& nodes,
                      std::vector<Column>& cols) {
@@ -189,9 +188,7 @@ bool refine_ambients(Circuit& circuit, double lock_a, double tol_v,
     auto beyond = [&](std::size_t j) {
       return pulses[j] > kBaseTablePulseRel * lock_a * (1 + 1e-12);
     };
-    auto flat = [&](std::size_t j) {
-      return !beyond(j) && std::abs(cols[k].v1[j] - cols[k + 1].v1[j]) <= tol_v;
-    };
+    auto flat = [&](std::size_t j) { return std::abs(cols[k].v1[j] - cols[k + 1].v1[j]) <= tol_v; };
     bool refine = false;
     for (std::size_t j = 0; j < np && !refine; ++j) {
       if (flat(j)) continue;

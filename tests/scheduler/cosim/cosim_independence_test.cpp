@@ -90,6 +90,10 @@ TEST(CosimIndependence, HardwareCacheCompilesOncePerKey) {
   EXPECT_EQ(compile(world, f, &cache)->hardware, ha);
   EXPECT_NE(compile_key(world, f), compile_key(a, f));
   EXPECT_EQ(hardware_key(world, f), hardware_key(a, f));
+  // The arm's geometry places the pairs, whose light ceilings the tables' pulse grids reach.
+  auto arm = a;
+  arm.arm.geometry.fore_width_m *= 1.1;
+  EXPECT_NE(hardware_key(arm, f), hardware_key(a, f));
 }
 
 }  // namespace

@@ -34,8 +34,8 @@ std::vector<double> ambient_grid_for(double max_ambient_a);
 // more, the midpoint becomes a node and both halves are examined again, down to intervals
 // of kTableMinAmbientStep_a. The rise is monotone in ambient, so a pulse node whose ends
 // differ by less than the tolerance is within it all along (the new node takes the cubic's
-// value there). Beyond the base pulse grid the rise is not monotone in ambient (it dips
-// before the loss of lock), so there every interval is tried, at its quarter points too.
+// value there). Beyond the base pulse grid the rise dips and rises again before the loss of
+// lock, so there the quarter points are tried too.
 // Passes repeat until none inserts a node (a node moves the cubic in its neighbours too).
 // Within an interval of the minimum width the cubic can still miss a loss of lock by up
 // to the ends' difference.
