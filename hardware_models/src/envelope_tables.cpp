@@ -257,9 +257,32 @@ bool refines(const std::vector<double>& refined, const std::vector<double>& base
 // between them.
 bool on_this_grid(const EnvelopeTables& t, const std::vector<double>& ambient_grid_a,
                   const std::vector<double>& pulse_grid_rel) {
-  std::vector<double> pulses;
-  for (double r : pulse_grid_rel) pulses.push_back(r * t.lock_threshold_a);
-  return refines(t.ambient_grid_a, ambient_grid_a) && refines(t.pulse_grid_a, pulses);
+  if (!refines(t.ambient_grid_a, ambient_grid_a)) return false;
+  // The pulse grid, or one ended doublings lower where the circuit failed (build_reaching).
+  for (std::size_t n = pulse_grid_rel.size(); n >= kPulseGridRel.size(); --n) {
+    std::vector<double> pulses;
+    for (std::size_t i = 0; i < n; ++i) pulses.push_back(pulse_grid_rel[i] * t.lock_threshold_a);
+    if (refines(t.pulse_grid_a, pulses)) return true;
+  }
+  return false;
+}
+
+// build() on the extended pulse grid; where the circuit fails to integrate somewhere beyond
+// the base grid (CVODE's error test at 1e-11 s steps, with some parameters near 8192x lock)
+// the grid ends one doubling lower, down to the base grid (whose failure is the error, as
+// before): a run that never sees that light still runs, and an envelope receiver given it
+// refuses it (envelope_receiver.cpp). Deterministic: the same parameters fail alike.
+EnvelopeTables build_reaching(const ReceiverParams& p, const ModuleParams& m,
+                              const std::vector<double>& ambient_grid_a,
+                              std::vector<double> pulse_grid_rel) {
+  for (;;) {
+    try {
+      return build(p, m, ambient_grid_a, pulse_grid_rel);
+    } catch (const NumericalError&) {
+      if (pulse_grid_rel.size() <= kPulseGridRel.size()) throw;
+      pulse_grid_rel.pop_back();
+    }
+  }
 }
 
 }  // namespace
@@ -371,7 +394,7 @@ std::shared_ptr<const EnvelopeTables> load_tables(const ReceiverParams& params,
   auto tables = std::make_shared<EnvelopeTables>();
   if (file.empty() || !read_table_file(file, key, *tables) ||
       !on_this_grid(*tables, grid, pulses)) {
-    *tables = build(params, module, grid, pulses);
+    *tables = build_reaching(params, module, grid, pulses);
     if (!file.empty()) write_table_file(file, key, *tables);
   }
   tables->prepare_slopes();
