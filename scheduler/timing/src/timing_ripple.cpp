@@ -81,7 +81,8 @@ ModuleRipple module_ripple(const hw::ReceiverModel& envelope_model, const hw::Op
 }  // namespace
 
 RippleBound ripple_bound(const scenario::Scenario& sc, int threads) {
-  const hw::HardwareModel hwm = hw::compile_hardware(sc.hardware, sc.sim.fidelity, sc.sim.seed);
+  const hw::HardwareModel hwm =
+      hw::compile_hardware(sc.hardware, sc.arm.geometry, sc.sim.fidelity, sc.sim.seed);
   const double lsb = hw::Adc(sc.hardware.adc).lsb_v();
   const SensingDistances sd = sensing_distances(sc, hwm.calibration);
   const auto& op = sc.hardware.optics;

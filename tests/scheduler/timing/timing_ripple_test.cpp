@@ -28,7 +28,8 @@ scenario::Scenario rectangle(const std::vector<std::string>& sets) {
 // ngspice's peak-to-peak of analog out (counts) over the ripple period after `settle_s`.
 double spice_peak_to_peak(const scenario::Scenario& sc, int module, double pulse_a, double settle_s,
                           const std::string& name) {
-  const hw::HardwareModel hwm = hw::compile_hardware(sc.hardware, sc.sim.fidelity, sc.sim.seed);
+  const hw::HardwareModel hwm =
+      hw::compile_hardware(sc.hardware, sc.arm.geometry, sc.sim.fidelity, sc.sim.seed);
   const hw::ReceiverModel& m = hwm.receivers.at(static_cast<std::size_t>(module));
   hw::SpiceBench bench;
   bench.input = hw::receiver_input(sc.hardware.optics, pulse_a);
