@@ -34,8 +34,12 @@ HardwareModel compile_hardware(const HardwareParams& hw, const models::ArmGeomet
       std::max(max_ambient_a, hw.optics.ambient_dc_a + std::abs(hw.optics.ambient_ripple_a));
   // The modules' receivers (their tables: circuit runs on a cache miss) on threads of their
   // own; each is independent of the others, and they are taken in module order.
-  const std::vector<double> pulse_a =
+  // Each module's tables reach its light ceiling and the range table's strongest row (read
+  // by the range table itself and the analyses; module 0's receiver makes the table).
+  std::vector<double> pulse_a =
       pulse_light_ceilings_a(m.optics, hw, arm, m.calibration.responsivity_a);
+  const double range_top_a = range_table_top_a(hw, m.calibration, m.optics);
+  for (double& p : pulse_a) p = std::max(p, range_top_a);
   if (pulse_a.size() != hw.modules.size())
     throw InputError("hardware.layout: its modules do not match hardware.modules");
   std::vector<std::future<ReceiverModel>> receivers;

@@ -1,6 +1,7 @@
 // Optical-scale calibration and the Fig. 5 bench (see optics_calibration.h).
 #include "skinsim/hardware_models/optics_calibration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -94,6 +95,18 @@ OpticsCalibration calibrate_optical_scale(const HardwareParams& hw, const Module
   return c;
 }
 
+double range_table_top_a(const HardwareParams& hw, const OpticsCalibration& cal,
+                         const Optics& optics) {
+  double top = 0;
+  for (double d : range_table_distances_m()) {
+    BenchTarget t = calibration_target(hw.optics, 1.0);
+    t.distance_m = d;
+    t.albedo = 1.0;  // light is proportional to albedo; the analyses scale the table to 1
+    top = std::max(top, cal.responsivity_a * bench_coupling(optics, hw.layout, t).total());
+  }
+  return top;
+}
+
 std::vector<ResponseRow> range_table(const HardwareParams& hw, const OpticsCalibration& cal,
                                      const ReceiverModel& receiver, const Optics& optics) {
   std::vector<BenchTarget> targets;
@@ -110,7 +123,9 @@ OpticsCalibration calibrate_optics(const HardwareParams& hw, int module, Fidelit
   const Optics optics(hw.optics, hw.layout, seed);
   const ModuleParams& mp = module_params(hw, module);
   OpticsCalibration c = calibrate_optical_scale(hw, mp, optics);
-  c.range_table = range_table(hw, c, compile_receiver(c.receiver, mp, fidelity), optics);
+  c.range_table = range_table(
+      hw, c, compile_receiver(c.receiver, mp, fidelity, 0, range_table_top_a(hw, c, optics)),
+      optics);
   return c;
 }
 

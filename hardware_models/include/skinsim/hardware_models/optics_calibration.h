@@ -67,6 +67,12 @@ std::vector<double> range_table_distances_m();
 OpticsCalibration calibrate_optical_scale(const HardwareParams& hw, const ModuleParams& module,
                                           const Optics& optics);
 
+// The strongest pulse photocurrent of the range table's target (calibration target
+// at albedo 1, range_table_distances_m()): what a receiver's tables must reach for the
+// range table and the analyses that read it (the envelope refuses light beyond its tables).
+double range_table_top_a(const HardwareParams& hw, const OpticsCalibration& cal,
+                         const Optics& optics);
+
 // The range table of `cal`: the calibration target (white paper, on axis) at
 // range_table_distances_m(), seen by `receiver` (compiled from cal.receiver).
 std::vector<ResponseRow> range_table(const HardwareParams& hw, const OpticsCalibration& cal,
