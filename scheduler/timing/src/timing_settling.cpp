@@ -250,12 +250,22 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
   for (std::size_t m = 0; m < top.size(); ++m) {
     const double ceiling_a = responsivity * ceilings.at(m).per_m2;
     if (std::isfinite(ceiling_a)) top[m] = std::max(top[m], ceiling_a);
-    char b[200];
+    char b[300];
     std::snprintf(b, sizeof b,
                   "%s%zu: %.4g /m^2 (pair %d, nearest countable hit %.2f mm) = %.4g uA",
                   m ? ", " : "", m, ceilings[m].per_m2, ceilings[m].pair,
                   ceilings[m].nearest_r_m * 1e3, ceiling_a * 1e6);
     scope += b;
+    // The envelope tables stop lower where the circuit could not be integrated above 64x
+    // lock (envelope_tables.h); a run given more light stops with an error there, so the
+    // bound is for the light a run can be judged at.
+    const auto& t = hwm.receivers[m].tables;
+    if (t && !t->pulse_grid_a.empty() && top[m] > t->pulse_grid_a.back()) {
+      top[m] = t->pulse_grid_a.back();
+      std::snprintf(b, sizeof b, " (scanned to the tables' top %.4g uA: beyond it a run stops)",
+                    top[m] * 1e6);
+      scope += b;
+    }
   }
   std::string per_module;
   int worst_module = 0;
