@@ -165,7 +165,7 @@ SteadyDeviation steady_deviation(const hw::ReceiverModel& model, const hw::Optic
   d.pulse_a.push_back(0.0);
   for (int k = -18;; ++k) {  // from 1/8 of the lock threshold, 2^(1/6) apart
     const double p = lock_threshold_a * std::pow(2.0, k / 6.0);
-    d.pulse_a.push_back(p);
+    d.pulse_a.push_back(std::min(p, top_a));  // the scope's top is the last level
     if (p >= top_a) break;
   }
   const auto steps = static_cast<long>(std::ceil(d.window_s / d.sample_step_s));
