@@ -1,13 +1,12 @@
 // The ripple bound of analog out on the circuit model (timing_ripple.h, docs/timing.md).
 #include "skinsim/scheduler/timing_ripple.h"
 
+#include "parallel_modules.h"
+
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <numbers>
-#include <thread>
 
 #include "skinsim/core/interrupt.h"
 #include "skinsim/hardware_models/adc.h"
@@ -99,22 +98,9 @@ RippleBound ripple_bound(const scenario::Scenario& sc, int threads) {
     if (p >= hi) break;
   }
   std::vector<ModuleRipple> per(hwm.receivers.size());
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> failed(per.size());
-  auto work = [&] {
-    for (std::size_t m; (m = next.fetch_add(1)) < per.size();) try {
-        per[m] = module_ripple(hwm.receivers[m], op, lsb, levels);
-      } catch (...) {
-        failed[m] = std::current_exception();  // rethrown below, the lowest module first
-      }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(threads, static_cast<int>(per.size())); ++t)
-    pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  for (const auto& e : failed)
-    if (e) std::rethrow_exception(e);
+  detail::for_each_module(per.size(), threads, [&](std::size_t m) {
+    per[m] = module_ripple(hwm.receivers[m], op, lsb, levels);
+  });
 
   RippleBound b;
   std::string per_module;

@@ -1,15 +1,14 @@
 // The settling bound at the fidelity in force (timing_settling.h, docs/timing.md).
 #include "skinsim/scheduler/timing_settling.h"
 
+#include "parallel_modules.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <exception>
 #include <numbers>
-#include <thread>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "skinsim/checks/consistency.h"
@@ -272,22 +271,9 @@ SettlingBound settling_bound(const scenario::Scenario& sc, SimTime window_min,
   ReceiverSettling w;
   // Each module's runs are independent: threads take the next module, results keep their slot.
   std::vector<ReceiverSettling> per(hwm.receivers.size());
-  std::atomic<std::size_t> next{0};
-  std::vector<std::exception_ptr> failed(per.size());
-  auto work = [&] {
-    for (std::size_t m; (m = next.fetch_add(1)) < per.size();) try {
-        per[m] = receiver_settling(hwm.receivers[m], op, lsb, lock, top[m], window_min.seconds());
-      } catch (...) {
-        failed[m] = std::current_exception();  // rethrown below, the lowest module first
-      }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(threads, static_cast<int>(per.size())); ++t)
-    pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  for (const auto& e : failed)
-    if (e) std::rethrow_exception(e);
+  detail::for_each_module(per.size(), threads, [&](std::size_t m) {
+    per[m] = receiver_settling(hwm.receivers[m], op, lsb, lock, top[m], window_min.seconds());
+  });
   for (std::size_t m = 0; m < per.size(); ++m) {
     ReceiverSettling& r = per[m];
     char b[160];
